@@ -1,0 +1,1 @@
+# Benchmarks: one Google Benchmark program per layer, plus arena bench subcommands.

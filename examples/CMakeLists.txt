@@ -1,0 +1,1 @@
+# Examples: filled in by the agents issue (example allocator plugin).

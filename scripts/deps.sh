@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages garcia-arena needs, only those missing (apt-get as root).
+set -euo pipefail
+PKGS=(
+  build-essential cmake pkg-config git
+  libmujoco-dev libosmesa6-dev libeigen3-dev libcli11-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  nlohmann-json3-dev libtinyxml2-dev libpng-dev
+  clang-14 libclang-rt-14-dev
+  iproute2 python3 python3-scipy
+)
+missing=()
+for p in "${PKGS[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "deps: installing ${missing[*]}"
+  SUDO=""
+  [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  $SUDO apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi

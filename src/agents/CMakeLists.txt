@@ -1,0 +1,1 @@
+# garcia_agents: filled in by its issue.

@@ -1,0 +1,1 @@
+# garcia_cli: filled in by its issue.

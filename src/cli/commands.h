@@ -1,0 +1,29 @@
+// The arena subcommands. Each is built in its own file by one add_*() function that adds a
+// CLI11 subcommand with its options and a callback; main.cc holds the one registration list.
+// A callback reports failure by throwing garcia::cli::CommandError (exit code + message) or
+// any std::exception (exit 1); main catches, prints and exits.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace garcia::cli {
+
+// Thrown by a command to end the program with a message and a given exit status.
+class CommandError : public std::runtime_error {
+ public:
+  CommandError(int exit_code, const std::string& what)
+      : std::runtime_error(what), exit_code_(exit_code) {}
+  int exit_code() const { return exit_code_; }  // process exit status
+
+ private:
+  int exit_code_;  // non-zero
+};
+
+// `arena bench <what>`: the parent subcommand; each layer adds its own child below.
+CLI::App* add_bench_command(CLI::App& app);
+void add_bench_physics(CLI::App& bench);  // bench_physics.cc: physics RTF and memory
+
+}  // namespace garcia::cli

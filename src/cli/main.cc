@@ -1,0 +1,41 @@
+// arena: the garcia-arena command line. Subcommands are registered here, in one list.
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/commands.h"
+#include "core/log.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "garcia-arena: a MuJoCo testbed for multi-robot task allocation with simulated Acroname "
+      "Garcia robots speaking the 2008 thesis protocol.\nRun 'arena <command> --help' for the "
+      "options of a command."};
+  app.require_subcommand(1);
+  std::string level = "info";
+  app.add_option("--log-level", level, "debug, info, warn, error or off")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"debug", "info", "warn", "error", "off"}));
+  app.parse_complete_callback([&] {
+    garcia::LogLevel l;
+    if (garcia::parse_log_level(level, &l)) garcia::set_log_level(l);
+  });
+
+  // --- the registration list ---
+  CLI::App* bench = garcia::cli::add_bench_command(app);
+  garcia::cli::add_bench_physics(*bench);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const garcia::cli::CommandError& e) {
+    std::fprintf(stderr, "arena: %s\n", e.what());
+    return e.exit_code();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "arena: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,7 @@
+# garcia_core: time, the lockstep gate, logging, seeded randomness. No third-party dependencies.
+add_library(garcia_core
+  lockstep_gate.cc
+  log.cc
+)
+target_include_directories(garcia_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(garcia_core PUBLIC Threads::Threads PRIVATE garcia_warnings)

@@ -1,0 +1,153 @@
+#include "core/lockstep_gate.h"
+
+#include <sys/eventfd.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "core/log.h"
+
+namespace garcia {
+
+LockstepGate::LockstepGate(Options options) : options_(options) {
+  if (!(options_.rtf > 0)) {
+    throw std::invalid_argument("realtime factor must be > 0 (got " +
+                                std::to_string(options_.rtf) + "); use e.g. --rtf 1");
+  }
+}
+
+LockstepGate::~LockstepGate() {
+  for (auto& p : participants_) {
+    if (p.event_fd >= 0) ::close(p.event_fd);
+  }
+}
+
+LockstepGate::ParticipantId LockstepGate::join(std::string name) {
+  int fd = ::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
+  if (fd < 0) throw std::runtime_error(std::string("eventfd: ") + std::strerror(errno));
+  std::lock_guard<std::mutex> lock(mutex_);
+  participants_.push_back(Participant{std::move(name), fd, true, false});
+  return static_cast<ParticipantId>(participants_.size() - 1);
+}
+
+void LockstepGate::leave(ParticipantId id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  participants_.at(static_cast<size_t>(id)).active = false;
+  cv_.notify_all();
+}
+
+int LockstepGate::tick_fd(ParticipantId id) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return participants_.at(static_cast<size_t>(id)).event_fd;
+}
+
+void LockstepGate::consume_tick(ParticipantId id) {
+  int fd = tick_fd(id);
+  std::uint64_t value = 0;
+  // Non-blocking: EAGAIN just means no tick was pending.
+  [[maybe_unused]] ssize_t n = ::read(fd, &value, sizeof value);
+}
+
+void LockstepGate::park(ParticipantId id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  participants_.at(static_cast<size_t>(id)).parked = true;
+  if (quiescent_locked()) cv_.notify_all();
+}
+
+void LockstepGate::unpark(ParticipantId id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  participants_.at(static_cast<size_t>(id)).parked = false;
+}
+
+void LockstepGate::message_sent(int count) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  in_flight_ += count;
+}
+
+void LockstepGate::message_handled(int count) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  in_flight_ -= count;
+  // After a watchdog reset a late message can drive the count below zero: clamp.
+  if (in_flight_ < 0) in_flight_ = 0;
+  if (quiescent_locked()) cv_.notify_all();
+}
+
+bool LockstepGate::quiescent_locked() const {
+  if (in_flight_ > 0) return false;
+  for (const auto& p : participants_) {
+    if (p.active && !p.parked) return false;
+  }
+  return true;
+}
+
+bool LockstepGate::await_quiescence() {
+  if (options_.mode == ClockMode::kRealtime) return true;
+  std::unique_lock<std::mutex> lock(mutex_);
+  bool ok = cv_.wait_for(lock, options_.watchdog, [&] { return shutdown_ || quiescent_locked(); });
+  if (ok) return true;
+  std::ostringstream who;
+  for (const auto& p : participants_) {
+    if (p.active && !p.parked) who << " '" << p.name << "'";
+  }
+  GARCIA_LOG(kWarn, "clock") << "lockstep watchdog: no quiescence after "
+                             << options_.watchdog.count() << " ms (in flight " << in_flight_
+                             << ", busy:" << (who.str().empty() ? " none" : who.str())
+                             << "); forcing the tick and forgetting in-flight messages";
+  in_flight_ = 0;
+  ++stats_.watchdog_fires;
+  return false;
+}
+
+void LockstepGate::release_tick(SimNanos now) {
+  if (options_.mode == ClockMode::kRealtime) {
+    auto wall_now = std::chrono::steady_clock::now();
+    if (!wall_started_) {
+      wall_start_ = wall_now;
+      wall_started_ = true;
+    }
+    auto due = wall_start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                 std::chrono::duration<double>(to_seconds(now) / options_.rtf));
+    if (due > wall_now) {
+      std::this_thread::sleep_until(due);
+    } else {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stats_.lag_s = std::chrono::duration<double>(wall_now - due).count();
+    }
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++stats_.ticks;
+  const std::uint64_t one = 1;
+  for (auto& p : participants_) {
+    if (!p.active) continue;
+    p.parked = false;
+    [[maybe_unused]] ssize_t n = ::write(p.event_fd, &one, sizeof one);
+  }
+}
+
+void LockstepGate::shutdown() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  shutdown_ = true;
+  const std::uint64_t one = 1;
+  for (auto& p : participants_) {
+    if (p.event_fd >= 0) [[maybe_unused]] ssize_t n = ::write(p.event_fd, &one, sizeof one);
+  }
+  cv_.notify_all();
+}
+
+bool LockstepGate::is_shut_down() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return shutdown_;
+}
+
+LockstepGate::Stats LockstepGate::stats() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Stats s = stats_;
+  s.in_flight = in_flight_;
+  return s;
+}
+
+}  // namespace garcia

@@ -1,0 +1,98 @@
+// The gate between the World thread and the in-process agent threads (DESIGN.md, Time).
+//
+// lockstep: the World may advance one control tick only when every participant is parked
+// (nothing left to do at the current simulated time) and no message between in-process
+// endpoints is in flight. A wall-clock watchdog (logged) stops a lost datagram from freezing
+// the run. realtime: the World is paced at rtf times the wall clock; parking is not waited for.
+//
+// Protocol for a participant (an agent thread):
+//   id = gate.join("robot 0");           // starts busy
+//   loop: poll(socket fds + gate.tick_fd(id));
+//         if tick_fd readable: gate.consume_tick(id), run due timers;
+//         handle every readable message, then gate.message_handled() for each counted one;
+//         gate.park(id);                  // nothing more to do now
+//   gate.leave(id);
+// Protocol for a sender to an in-process endpoint: gate.message_sent(k) BEFORE the send, k the
+// number of in-process receivers that will get a copy; if the send fails, message_handled(k).
+#pragma once
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "core/sim_time.h"
+
+namespace garcia {
+
+enum class ClockMode { kLockstep, kRealtime };  // how simulated time relates to wall time
+
+class LockstepGate {
+ public:
+  using ParticipantId = int;  // index handed out by join()
+
+  struct Options {
+    ClockMode mode = ClockMode::kLockstep;        // lockstep (default) or realtime
+    double rtf = 1.0;                             // realtime: sim seconds per wall second
+    std::chrono::milliseconds watchdog{2000};     // lockstep: longest wait before forcing a tick
+  };
+
+  struct Stats {
+    std::uint64_t ticks = 0;              // ticks released
+    std::uint64_t watchdog_fires = 0;     // ticks forced by the watchdog
+    std::int64_t in_flight = 0;           // messages counted and not yet handled
+    double lag_s = 0;                     // realtime: how far the World fell behind (wall s)
+  };
+
+  explicit LockstepGate(Options options);
+  ~LockstepGate();
+  LockstepGate(const LockstepGate&) = delete;
+  LockstepGate& operator=(const LockstepGate&) = delete;
+
+  const Options& options() const { return options_; }  // as constructed
+
+  // --- participant side (any thread) ---
+  ParticipantId join(std::string name);   // register a participant; it starts busy
+  void leave(ParticipantId id);           // unregister (thread ends); no longer waited for
+  int tick_fd(ParticipantId id) const;    // eventfd, readable once a tick has been released
+  void consume_tick(ParticipantId id);    // clear tick_fd's readiness
+  void park(ParticipantId id);            // nothing more to do at the current sim time
+  void unpark(ParticipantId id);          // busy again without a tick (rarely needed)
+  void message_sent(int count = 1);       // count in-flight messages (before sending)
+  void message_handled(int count = 1);    // a counted message was handled (or lost)
+
+  // --- World side (one thread) ---
+  // lockstep: block until quiescent or the watchdog fires (then log and return false).
+  // realtime: return true at once. Returns true also after shutdown().
+  bool await_quiescence();
+  // Publish that a tick happened at sim time `now`: every participant is marked busy and its
+  // tick_fd signalled. realtime: first sleep until the wall clock reaches now / rtf.
+  void release_tick(SimNanos now);
+  void shutdown();                        // stop waiting for anyone, wake everyone
+  bool is_shut_down() const;              // shutdown() was called
+
+  Stats stats() const;                    // counters, for the result file and logs
+
+ private:
+  struct Participant {
+    std::string name;     // for watchdog messages
+    int event_fd = -1;    // signalled on every tick
+    bool active = false;  // joined and not left
+    bool parked = false;  // nothing more to do at the current time
+  };
+  bool quiescent_locked() const;  // all active parked and nothing in flight
+
+  Options options_;
+  mutable std::mutex mutex_;
+  std::condition_variable cv_;
+  std::vector<Participant> participants_;
+  std::int64_t in_flight_ = 0;
+  bool shutdown_ = false;
+  Stats stats_;
+  std::chrono::steady_clock::time_point wall_start_;
+  bool wall_started_ = false;
+};
+
+}  // namespace garcia

@@ -1,0 +1,1 @@
+# garcia_episode: filled in by its issue.

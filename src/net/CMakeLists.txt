@@ -1,0 +1,1 @@
+# garcia_net: filled in by its issue.

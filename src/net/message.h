@@ -1,0 +1,81 @@
+// Typed messages of the Garcia team protocol (PROTOCOL.md) and its extensions. Pure data:
+// formatting and parsing live in codec.h. Field 1 of every message is the sender's IPv4
+// address, kept here as text exactly as it appeared on the wire (dotted quad, validated).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace garcia::net {
+
+// Facing as the host types it, upper-cased (PROTOCOL.md); kUnknown is "u".
+enum class Dir { kN, kNE, kE, kSE, kS, kSW, kW, kNW, kUnknown };
+
+// A grid cell: row grows downward (South), col grows right (East). 9999 = unset (listings).
+struct Cell {
+  int row = 9999;  // 0-based row
+  int col = 9999;  // 0-based column
+  bool operator==(const Cell&) const = default;
+};
+inline constexpr int kUnsetCell = 9999;  // the listings' "location unknown"
+inline constexpr int kMaxRowsCols = 100;  // MAX_ROWS_COLS
+inline constexpr std::size_t kMaxMessageBytes = 512;  // BUFFER_SIZE
+
+// One preference entry of PREF: (value, target key "t<j>"), kept as on the wire.
+struct PrefEntry {
+  float value = 0;      // distance (column-decided) or selection variable (coupled selection)
+  std::string key;      // "t<j>"
+  int target = -1;      // j parsed from key
+  bool operator==(const PrefEntry&) const = default;
+};
+
+// --- host to robots: CONTROL|<host-ip>|... ---
+struct ControlMap { int rows = 0; int cols = 0; bool operator==(const ControlMap&) const = default; };
+struct ControlLoc { Cell cell; Dir dir = Dir::kUnknown; bool operator==(const ControlLoc&) const = default; };
+struct ControlTar { std::vector<Cell> targets; bool operator==(const ControlTar&) const = default; };
+struct ControlBegin { bool operator==(const ControlBegin&) const = default; };
+struct ControlStop { bool operator==(const ControlStop&) const = default; };
+struct ControlQuit { bool operator==(const ControlQuit&) const = default; };
+
+// --- robot to robots ---
+// BEACON|ip  or  BEACON|ip|LOC|r|c|d
+struct Beacon { std::optional<ControlLoc> loc; bool operator==(const Beacon&) const = default; };
+struct QueryWhere { bool operator==(const QueryWhere&) const = default; };  // Q|ip|WHERE
+struct QueryWhat { bool operator==(const QueryWhat&) const = default; };    // Q|ip|WHAT
+struct QueryLoc { Cell cell; Dir dir = Dir::kUnknown; bool operator==(const QueryLoc&) const = default; };  // Q|ip|LOC|r|c|d
+struct QueryPref { std::vector<PrefEntry> entries; bool operator==(const QueryPref&) const = default; };  // Q|ip|PREF|n|v|k...
+
+// --- extensions (thesis endpoints ignore unknown types, so these are safe to send) ---
+// Q|ip|XPREF|<iter>|<n>|<v0>|<k0>|...: an iteration-tagged preference row, for distributed
+// iterative allocators (coupled selection exchanges its row every iteration).
+struct QueryIterPref {
+  int iteration = 0;               // 0-based iteration the row belongs to
+  std::vector<PrefEntry> entries;  // as in PREF
+  bool operator==(const QueryIterPref&) const = default;
+};
+// Q|ip|BID|<round>|<target or -1>|<amount>: one robot's bid in a synchronous auction round
+// (target -1 = no bid this round, sent so that every robot can close the round).
+struct QueryBid {
+  int round = 0;       // 0-based auction round
+  int target = -1;     // target index bid on, -1 for none
+  double amount = 0;   // bid (price increment included)
+  bool operator==(const QueryBid&) const = default;
+};
+
+using Body = std::variant<ControlMap, ControlLoc, ControlTar, ControlBegin, ControlStop,
+                          ControlQuit, Beacon, QueryWhere, QueryWhat, QueryLoc, QueryPref,
+                          QueryIterPref, QueryBid>;
+
+struct Message {
+  std::string sender;  // field 1: dotted IPv4 of the sender
+  Body body;           // which message, with its fields
+  bool operator==(const Message&) const = default;
+};
+
+const char* type_name(const Body& body);  // "MAP", "LOC", "TAR", "BEGIN", ..., "BEACON", "PREF"
+bool is_control(const Body& body);        // a CONTROL|... message (from the host)
+
+}  // namespace garcia::net

@@ -1,0 +1,1 @@
+# garcia_physics: filled in by its issue.

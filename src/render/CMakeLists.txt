@@ -1,0 +1,1 @@
+# garcia_render: filled in by its issue.

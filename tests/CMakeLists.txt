@@ -1,0 +1,24 @@
+# GoogleTest suite under ctest. One test program per layer directory; tests mirror sources
+# (tests/net/codec_test.cc tests src/net/codec.*).
+
+# garcia_add_test(<name> SOURCES <files...> LIBS <targets...> [LABELS <labels...>] [TIMEOUT s])
+# builds <name> and registers each TEST() with ctest through gtest_discover_tests.
+function(garcia_add_test name)
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main garcia_warnings)
+  target_compile_definitions(${name} PRIVATE GARCIA_MODELS_DIR="${GARCIA_MODELS_DIR}"
+                                             GARCIA_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS "${T_LABELS}")
+endfunction()
+
+add_subdirectory(core)
+foreach(layer physics net agents render episode cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+    add_subdirectory(${layer})
+  endif()
+endforeach()

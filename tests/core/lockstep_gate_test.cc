@@ -1,0 +1,133 @@
+#include "core/lockstep_gate.h"
+
+#include <poll.h>
+
+#include <atomic>
+#include <chrono>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/sim_clock.h"
+
+namespace garcia {
+namespace {
+
+using namespace std::chrono_literals;
+
+// Waits until the participant's tick fd is readable (or 5 s pass).
+bool wait_tick(LockstepGate& gate, LockstepGate::ParticipantId id) {
+  pollfd p{gate.tick_fd(id), POLLIN, 0};
+  if (::poll(&p, 1, 5000) != 1) return false;
+  gate.consume_tick(id);
+  return true;
+}
+
+TEST(LockstepGate, WorldWaitsForEveryParticipant) {
+  LockstepGate gate({ClockMode::kLockstep, 1.0, 5000ms});
+  auto a = gate.join("a");
+  auto b = gate.join("b");
+  std::atomic<bool> done{false};
+  std::thread world([&] {
+    EXPECT_TRUE(gate.await_quiescence());
+    done = true;
+  });
+  std::this_thread::sleep_for(50ms);
+  EXPECT_FALSE(done.load());
+  gate.park(a);
+  std::this_thread::sleep_for(50ms);
+  EXPECT_FALSE(done.load());  // b is still busy
+  gate.park(b);
+  world.join();
+  EXPECT_TRUE(done.load());
+}
+
+TEST(LockstepGate, InFlightMessagesHoldTheWorld) {
+  LockstepGate gate({ClockMode::kLockstep, 1.0, 5000ms});
+  auto a = gate.join("a");
+  gate.message_sent(2);
+  gate.park(a);
+  std::atomic<bool> done{false};
+  std::thread world([&] {
+    EXPECT_TRUE(gate.await_quiescence());
+    done = true;
+  });
+  std::this_thread::sleep_for(50ms);
+  EXPECT_FALSE(done.load());
+  gate.message_handled();
+  std::this_thread::sleep_for(50ms);
+  EXPECT_FALSE(done.load());
+  gate.message_handled();
+  world.join();
+  EXPECT_EQ(gate.stats().in_flight, 0);
+}
+
+TEST(LockstepGate, WatchdogForcesTickAndCounts) {
+  LockstepGate gate({ClockMode::kLockstep, 1.0, 100ms});
+  gate.join("stuck");
+  auto t0 = std::chrono::steady_clock::now();
+  EXPECT_FALSE(gate.await_quiescence());
+  EXPECT_GE(std::chrono::steady_clock::now() - t0, 100ms);
+  EXPECT_EQ(gate.stats().watchdog_fires, 1u);
+}
+
+TEST(LockstepGate, LeftParticipantIsNotWaitedFor) {
+  LockstepGate gate({ClockMode::kLockstep, 1.0, 5000ms});
+  auto a = gate.join("a");
+  gate.leave(a);
+  EXPECT_TRUE(gate.await_quiescence());
+}
+
+// Plain threads as agents: each has a timer every 7 ticks; the world ticks 100 times. Every
+// agent must see every tick exactly once and in order, whatever the thread timing.
+TEST(LockstepGate, AgentsSeeEveryTickInOrder) {
+  LockstepGate gate({ClockMode::kLockstep, 1.0, 5000ms});
+  SimClock clock;
+  constexpr int kAgents = 4;
+  constexpr int kTicks = 100;
+  constexpr SimNanos kTick = 10'000'000;
+  std::vector<LockstepGate::ParticipantId> ids;
+  for (int i = 0; i < kAgents; ++i) ids.push_back(gate.join("agent"));
+  std::vector<std::vector<SimNanos>> seen(kAgents);
+  std::vector<std::thread> agents;
+  for (int i = 0; i < kAgents; ++i) {
+    agents.emplace_back([&, i] {
+      gate.park(ids[i]);
+      while (wait_tick(gate, ids[i]) && !gate.is_shut_down()) {
+        seen[i].push_back(clock.now());
+        gate.park(ids[i]);
+      }
+      gate.leave(ids[i]);
+    });
+  }
+  for (int t = 1; t <= kTicks; ++t) {
+    ASSERT_TRUE(gate.await_quiescence());
+    clock.advance_to(t * kTick);
+    gate.release_tick(clock.now());
+  }
+  ASSERT_TRUE(gate.await_quiescence());
+  gate.shutdown();
+  for (auto& th : agents) th.join();
+  for (int i = 0; i < kAgents; ++i) {
+    ASSERT_EQ(seen[i].size(), static_cast<size_t>(kTicks));
+    for (int t = 0; t < kTicks; ++t) EXPECT_EQ(seen[i][t], (t + 1) * kTick);
+  }
+}
+
+TEST(LockstepGate, RealtimePacesTheWallClock) {
+  LockstepGate gate({ClockMode::kRealtime, 2.0, 1000ms});
+  auto t0 = std::chrono::steady_clock::now();
+  gate.release_tick(0);
+  gate.release_tick(from_seconds(0.4));  // 0.4 sim s at 2x = 0.2 wall s
+  auto dt = std::chrono::steady_clock::now() - t0;
+  EXPECT_GE(dt, 190ms);
+  EXPECT_LT(dt, 400ms);
+}
+
+TEST(LockstepGate, RejectsNonPositiveRtf) {
+  EXPECT_THROW(LockstepGate({ClockMode::kRealtime, 0.0, 1000ms}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace garcia

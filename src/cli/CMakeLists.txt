@@ -1,1 +1,7 @@
-# garcia_cli: filled in by its issue.
+# arena: the command-line front end. One file per subcommand; main.cc has the registration list.
+add_executable(arena
+  main.cc
+  bench_command.cc
+)
+target_link_libraries(arena PRIVATE garcia_core CLI11::CLI11 garcia_warnings)
+target_compile_definitions(arena PRIVATE GARCIA_MODELS_DIR="${GARCIA_MODELS_DIR}")

@@ -24,6 +24,5 @@ class CommandError : public std::runtime_error {
 
 // `arena bench <what>`: the parent subcommand; each layer adds its own child below.
 CLI::App* add_bench_command(CLI::App& app);
-void add_bench_physics(CLI::App& bench);  // bench_physics.cc: physics RTF and memory
 
 }  // namespace garcia::cli

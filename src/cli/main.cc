@@ -23,8 +23,7 @@ int main(int argc, char** argv) {
   });
 
   // --- the registration list ---
-  CLI::App* bench = garcia::cli::add_bench_command(app);
-  garcia::cli::add_bench_physics(*bench);
+  [[maybe_unused]] CLI::App* bench = garcia::cli::add_bench_command(app);
 
   try {
     app.parse(argc, argv);

@@ -5,3 +5,5 @@ add_executable(arena
 )
 target_link_libraries(arena PRIVATE garcia_core CLI11::CLI11 garcia_warnings)
 target_compile_definitions(arena PRIVATE GARCIA_MODELS_DIR="${GARCIA_MODELS_DIR}")
+# The binary sits at the top of the build tree: build/arena.
+set_target_properties(arena PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,1 +1,10 @@
-# garcia_agents: filled in by its issue.
+# garcia_agents: the robots' minds (RobotAgent = the thesis AppServer), the host
+# (HostController = AppController) and the motion planners. Allocators live in allocators/.
+add_library(garcia_agents
+  compass.cc
+  planners/planner.cc
+  planners/thesis_grid_planner.cc
+  planners/direct_planner.cc
+)
+target_include_directories(garcia_agents PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(garcia_agents PUBLIC garcia_net garcia_core PRIVATE garcia_warnings)

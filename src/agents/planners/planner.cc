@@ -1,0 +1,52 @@
+#include "agents/planners/planner.h"
+
+#include <stdexcept>
+
+#include "agents/planners/direct_planner.h"
+#include "agents/planners/thesis_grid_planner.h"
+
+namespace garcia::agents {
+
+namespace {
+bool on_grid(const PlannerGrid& g, const net::Cell& c) {
+  return c.row >= 0 && c.row < g.rows && c.col >= 0 && c.col < g.cols;
+}
+std::string cell_text(const net::Cell& c) {
+  return std::to_string(c.row) + "," + std::to_string(c.col);
+}
+}  // namespace
+
+std::vector<std::string> planner_names() {
+  return {"thesis-grid", "direct"};
+}
+
+std::unique_ptr<Planner> make_planner(std::string_view name) {
+  if (name == "thesis-grid") return std::make_unique<ThesisGridPlanner>();
+  if (name == "direct") return std::make_unique<DirectPlanner>();
+  std::string known;
+  for (const auto& n : planner_names()) known += (known.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown planner '" + std::string(name) +
+                              "'; choose one of: " + known);
+}
+
+void validate_request(const PlanRequest& r) {
+  const PlannerGrid& g = r.grid;
+  if (g.rows < 1 || g.cols < 1 || g.rows > net::kMaxRowsCols || g.cols > net::kMaxRowsCols) {
+    throw std::invalid_argument("planner: the map must be 1..100 x 1..100 (got " +
+                                std::to_string(g.rows) + " x " + std::to_string(g.cols) +
+                                "); send a MAP first");
+  }
+  if (!(g.square_m > 0)) {
+    throw std::invalid_argument("planner: the square size must be > 0 m");
+  }
+  if (!on_grid(g, r.start)) {
+    throw std::invalid_argument("planner: start cell " + cell_text(r.start) + " is outside the " +
+                                std::to_string(g.rows) + " x " + std::to_string(g.cols) + " map");
+  }
+  if (!on_grid(g, r.target)) {
+    throw std::invalid_argument("planner: target cell " + cell_text(r.target) + " is outside the " +
+                                std::to_string(g.rows) + " x " + std::to_string(g.cols) + " map");
+  }
+}
+
+}  // namespace garcia::agents

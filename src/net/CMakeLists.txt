@@ -1,1 +1,11 @@
-# garcia_net: filled in by its issue.
+# garcia_net: the wire protocol (codec), UDP/TCP transport, fault injection, message tap and the
+# in-flight accounting for the lockstep clock.
+add_library(garcia_net
+  address.cc
+  codec_format.cc
+  codec_parse.cc
+  message.cc
+)
+target_include_directories(garcia_net PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(garcia_net PUBLIC garcia_core nlohmann_json::nlohmann_json
+                      PRIVATE garcia_warnings)

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -20,33 +21,64 @@ struct Cell {
   int col = 9999;  // 0-based column
   bool operator==(const Cell&) const = default;
 };
-inline constexpr int kUnsetCell = 9999;  // the listings' "location unknown"
-inline constexpr int kMaxRowsCols = 100;  // MAX_ROWS_COLS
+inline constexpr int kUnsetCell = 9999;               // the listings' "location unknown"
+inline constexpr int kMaxRowsCols = 100;              // MAX_ROWS_COLS
 inline constexpr std::size_t kMaxMessageBytes = 512;  // BUFFER_SIZE
 
 // One preference entry of PREF: (value, target key "t<j>"), kept as on the wire.
 struct PrefEntry {
-  float value = 0;      // distance (column-decided) or selection variable (coupled selection)
-  std::string key;      // "t<j>"
-  int target = -1;      // j parsed from key
+  float value = 0;  // distance (column-decided) or selection variable (coupled selection)
+  std::string key;  // "t<j>"
+  int target = -1;  // j parsed from key
   bool operator==(const PrefEntry&) const = default;
 };
 
 // --- host to robots: CONTROL|<host-ip>|... ---
-struct ControlMap { int rows = 0; int cols = 0; bool operator==(const ControlMap&) const = default; };
-struct ControlLoc { Cell cell; Dir dir = Dir::kUnknown; bool operator==(const ControlLoc&) const = default; };
-struct ControlTar { std::vector<Cell> targets; bool operator==(const ControlTar&) const = default; };
-struct ControlBegin { bool operator==(const ControlBegin&) const = default; };
-struct ControlStop { bool operator==(const ControlStop&) const = default; };
-struct ControlQuit { bool operator==(const ControlQuit&) const = default; };
+struct ControlMap {
+  int rows = 0;
+  int cols = 0;
+  bool operator==(const ControlMap&) const = default;
+};
+struct ControlLoc {
+  Cell cell;
+  Dir dir = Dir::kUnknown;
+  bool operator==(const ControlLoc&) const = default;
+};
+struct ControlTar {
+  std::vector<Cell> targets;
+  bool operator==(const ControlTar&) const = default;
+};
+struct ControlBegin {
+  bool operator==(const ControlBegin&) const = default;
+};
+struct ControlStop {
+  bool operator==(const ControlStop&) const = default;
+};
+struct ControlQuit {
+  bool operator==(const ControlQuit&) const = default;
+};
 
 // --- robot to robots ---
 // BEACON|ip  or  BEACON|ip|LOC|r|c|d
-struct Beacon { std::optional<ControlLoc> loc; bool operator==(const Beacon&) const = default; };
-struct QueryWhere { bool operator==(const QueryWhere&) const = default; };  // Q|ip|WHERE
-struct QueryWhat { bool operator==(const QueryWhat&) const = default; };    // Q|ip|WHAT
-struct QueryLoc { Cell cell; Dir dir = Dir::kUnknown; bool operator==(const QueryLoc&) const = default; };  // Q|ip|LOC|r|c|d
-struct QueryPref { std::vector<PrefEntry> entries; bool operator==(const QueryPref&) const = default; };  // Q|ip|PREF|n|v|k...
+struct Beacon {
+  std::optional<ControlLoc> loc;
+  bool operator==(const Beacon&) const = default;
+};
+struct QueryWhere {
+  bool operator==(const QueryWhere&) const = default;
+};  // Q|ip|WHERE
+struct QueryWhat {
+  bool operator==(const QueryWhat&) const = default;
+};  // Q|ip|WHAT
+struct QueryLoc {
+  Cell cell;
+  Dir dir = Dir::kUnknown;
+  bool operator==(const QueryLoc&) const = default;
+};  // Q|ip|LOC|r|c|d
+struct QueryPref {
+  std::vector<PrefEntry> entries;
+  bool operator==(const QueryPref&) const = default;
+};  // Q|ip|PREF|n|v|k...
 
 // --- extensions (thesis endpoints ignore unknown types, so these are safe to send) ---
 // Q|ip|XPREF|<iter>|<n>|<v0>|<k0>|...: an iteration-tagged preference row, for distributed
@@ -59,15 +91,15 @@ struct QueryIterPref {
 // Q|ip|BID|<round>|<target or -1>|<amount>: one robot's bid in a synchronous auction round
 // (target -1 = no bid this round, sent so that every robot can close the round).
 struct QueryBid {
-  int round = 0;       // 0-based auction round
-  int target = -1;     // target index bid on, -1 for none
-  double amount = 0;   // bid (price increment included)
+  int round = 0;      // 0-based auction round
+  int target = -1;    // target index bid on, -1 for none
+  double amount = 0;  // bid (price increment included)
   bool operator==(const QueryBid&) const = default;
 };
 
-using Body = std::variant<ControlMap, ControlLoc, ControlTar, ControlBegin, ControlStop,
-                          ControlQuit, Beacon, QueryWhere, QueryWhat, QueryLoc, QueryPref,
-                          QueryIterPref, QueryBid>;
+using Body =
+    std::variant<ControlMap, ControlLoc, ControlTar, ControlBegin, ControlStop, ControlQuit, Beacon,
+                 QueryWhere, QueryWhat, QueryLoc, QueryPref, QueryIterPref, QueryBid>;
 
 struct Message {
   std::string sender;  // field 1: dotted IPv4 of the sender
@@ -77,5 +109,9 @@ struct Message {
 
 const char* type_name(const Body& body);  // "MAP", "LOC", "TAR", "BEGIN", ..., "BEACON", "PREF"
 bool is_control(const Body& body);        // a CONTROL|... message (from the host)
+// Unambiguous name for counters and the tap: "CONTROL.MAP", "BEACON", "BEACON.LOC", "Q.PREF"...
+const char* qualified_type_name(const Body& body);
+const char* dir_name(Dir d);                       // "N", "NE", ..., "NW", "u"
+std::optional<Dir> parse_dir(std::string_view s);  // exact inverse of dir_name, else nullopt
 
 }  // namespace garcia::net

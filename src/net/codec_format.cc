@@ -1,0 +1,122 @@
+// format_message: builds each message exactly as the thesis listings build it (stringstream
+// with '|' separators; ints in decimal; floats in the ostream default format).
+#include <charconv>
+#include <cmath>
+#include <stdexcept>
+#include <system_error>
+#include <type_traits>
+
+#include "net/codec.h"
+
+namespace garcia::net {
+namespace {
+
+void put_int(std::string& out, long long v) {
+  char buf[24];
+  auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
+}
+
+void put_float(std::string& out, float v, FloatFormat f) {
+  if (!std::isfinite(v)) throw std::invalid_argument("cannot send a non-finite preference value");
+  char buf[48];
+  std::to_chars_result r = f == FloatFormat::kThesis ? std::to_chars(buf, buf + sizeof buf, v,
+                                                                     std::chars_format::general, 6)
+                                                     : std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
+}
+
+void put_double(std::string& out, double v) {
+  if (!std::isfinite(v)) throw std::invalid_argument("cannot send a non-finite bid amount");
+  char buf[48];
+  auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
+}
+
+void put_cell(std::string& out, const Cell& c) {
+  out += '|';
+  put_int(out, c.row);
+  out += '|';
+  put_int(out, c.col);
+}
+
+void put_loc(std::string& out, const Cell& c, Dir d) {
+  out += "|LOC";
+  put_cell(out, c);
+  out += '|';
+  out += dir_name(d);
+}
+
+void put_entries(std::string& out, const std::vector<PrefEntry>& entries, FloatFormat f) {
+  out += '|';
+  put_int(out, static_cast<long long>(entries.size()));
+  for (const PrefEntry& e : entries) {
+    out += '|';
+    put_float(out, e.value, f);
+    out += '|';
+    if (e.key.empty() || e.key.find_first_of("|") != std::string::npos) {
+      throw std::invalid_argument("preference key '" + e.key + "' is not a target key t<j>");
+    }
+    out += e.key;
+  }
+}
+
+}  // namespace
+
+std::string format_message(const Message& m, const FormatOptions& options) {
+  std::string out;
+  out.reserve(64);
+  const bool control = is_control(m.body);
+  const bool beacon = std::holds_alternative<Beacon>(m.body);
+  out += control ? "CONTROL|" : beacon ? "BEACON|" : "Q|";
+  out += m.sender;
+  std::visit(
+      [&](const auto& b) {
+        using T = std::decay_t<decltype(b)>;
+        if constexpr (std::is_same_v<T, ControlMap>) {
+          out += "|MAP|";
+          put_int(out, b.rows);
+          out += '|';
+          put_int(out, b.cols);
+        } else if constexpr (std::is_same_v<T, ControlLoc>) {
+          put_loc(out, b.cell, b.dir);
+        } else if constexpr (std::is_same_v<T, ControlTar>) {
+          out += "|TAR|";
+          put_int(out, static_cast<long long>(b.targets.size()));
+          for (const Cell& c : b.targets) put_cell(out, c);
+        } else if constexpr (std::is_same_v<T, ControlBegin>) {
+          out += "|BEGIN";
+        } else if constexpr (std::is_same_v<T, ControlStop>) {
+          out += "|STOP";
+        } else if constexpr (std::is_same_v<T, ControlQuit>) {
+          out += "|QUIT";
+        } else if constexpr (std::is_same_v<T, Beacon>) {
+          if (b.loc) put_loc(out, b.loc->cell, b.loc->dir);
+          if (options.beacon_nul) out += '\0';
+        } else if constexpr (std::is_same_v<T, QueryWhere>) {
+          out += "|WHERE";
+        } else if constexpr (std::is_same_v<T, QueryWhat>) {
+          out += "|WHAT";
+        } else if constexpr (std::is_same_v<T, QueryLoc>) {
+          put_loc(out, b.cell, b.dir);
+        } else if constexpr (std::is_same_v<T, QueryPref>) {
+          out += "|PREF";
+          put_entries(out, b.entries, options.float_format);
+        } else if constexpr (std::is_same_v<T, QueryIterPref>) {
+          out += "|XPREF|";
+          put_int(out, b.iteration);
+          put_entries(out, b.entries, options.float_format);
+        } else if constexpr (std::is_same_v<T, QueryBid>) {
+          out += "|BID|";
+          put_int(out, b.round);
+          out += '|';
+          put_int(out, b.target);
+          out += '|';
+          put_double(out, b.amount);
+        }
+      },
+      m.body);
+  return out;
+}
+
+}  // namespace garcia::net

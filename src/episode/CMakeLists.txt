@@ -1,1 +1,15 @@
-# garcia_episode: filled in by its issue.
+# garcia_episode: scenarios, one episode (world + agents + host), result files, sweeps.
+add_library(garcia_episode
+  default_scenario.cc
+  json_fields.cc
+  result_json.cc
+  scenario_json.cc
+  sweep_runner.cc
+  sweep_spec.cc
+  sweep_summary.cc
+  trajectory_csv.cc
+)
+target_include_directories(garcia_episode PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(garcia_episode PUBLIC garcia_core nlohmann_json::nlohmann_json
+                      PRIVATE garcia_warnings)
+target_compile_definitions(garcia_episode PRIVATE GARCIA_MODELS_DIR="${GARCIA_MODELS_DIR}")

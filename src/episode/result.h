@@ -1,0 +1,110 @@
+// What one episode produced, as plain data: written to result.json by result_json.h (schema:
+// schemas/result.json). Distances in metres, times in seconds; "sim" times are simulated,
+// "wall" times are the wall clock (the only fields that differ between identical lockstep runs).
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "episode/scenario.h"
+
+namespace garcia::episode {
+
+// How an episode ended; the exit status of `arena run` follows it.
+enum class Outcome {
+  kCompleted,    // every robot idle after the decision (exit 0)
+  kTimeLimit,    // the time limit passed first (exit 3)
+  kNoAgreement,  // the robots derived different assignments (exit 4)
+  kFailed,       // the episode could not run (exit 5)
+};
+const char* to_string(Outcome o);  // "completed", "time_limit", "no_agreement", "failed"
+int exit_code(Outcome o);          // 0, 3, 4, 5 (2 is reserved for an invalid scenario)
+
+struct PoseOut {
+  double x = 0;    // metres East
+  double y = 0;    // metres North
+  double yaw = 0;  // radians CCW from East
+};
+
+// One finished Garcia behaviour of a robot.
+struct BehaviourOut {
+  std::string kind;       // "move", "pivot", "wheels"
+  double param = 0;       // metres or radians or seconds
+  std::string status;     // "NORMAL", "STALL", "FALL_LEFT", ...
+  double started_s = -1;  // sim time it began (-1: never ran)
+  double ended_s = 0;     // sim time it ended
+};
+
+struct RobotOut {
+  int index = 0;                               // robot index in the scenario
+  std::string address;                         // its IPv4 address
+  Cell start;                                  // start cell
+  std::string facing;                          // start heading
+  std::optional<int> target;                   // target index it decided for itself (null: none)
+  std::optional<Cell> target_cell;             // that target's cell
+  std::vector<std::optional<int>> view;        // the whole assignment as this robot derived it
+  PoseOut final_pose;                          // ground truth at the end
+  PoseOut final_odometry;                      // its own dead-reckoned pose at the end
+  std::optional<double> distance_to_target_m;  // final ground truth to the target cell centre
+  double path_length_m = 0;                    // ground-truth path length driven
+  std::optional<double> arrival_s;             // sim time it became idle after the decision
+  std::vector<BehaviourOut> behaviours;        // every behaviour it ran, in order
+};
+
+struct DecisionOut {
+  int iterations = 0;      // allocator iterations or rounds (max over robots)
+  double sim_time_s = 0;   // BEGIN to the last robot's decision, simulated
+  double wall_time_s = 0;  // the same span on the wall clock
+};
+
+struct MessagesOut {
+  std::uint64_t total = 0;                            // messages sent (all endpoints)
+  std::map<std::string, std::uint64_t> by_type;       // "PREF" -> count, ...
+  std::map<std::string, std::uint64_t> by_transport;  // "udp", "tcp" -> count
+  std::uint64_t bytes = 0;                            // payload bytes sent
+  std::uint64_t dropped = 0;                          // dropped by fault injection
+  std::uint64_t rejected = 0;                         // malformed input rejected by receivers
+};
+
+struct CollisionOut {
+  double time_s = 0;    // sim time contact began
+  std::string a;        // first body ("r0")
+  std::string b;        // second body ("r1" or "wall")
+  double x = 0, y = 0;  // contact point, metres
+};
+
+struct FallOut {
+  double time_s = 0;  // sim time the fall was detected
+  std::string robot;  // "r0"
+};
+
+struct CostOut {
+  double chosen_m = 0;   // summed start-to-target distance of the assignment as run
+  double optimal_m = 0;  // the optimal assignment on the same matrix
+  double gap_m = 0;      // chosen - optimal
+  double gap_ratio = 0;  // gap / optimal (0 when optimal is 0)
+};
+
+struct EpisodeResult {
+  Scenario scenario;                           // as run (after command-line overrides)
+  Outcome outcome = Outcome::kFailed;          // how it ended
+  std::string reason;                          // human-readable why (empty when completed)
+  std::vector<std::optional<int>> assignment;  // per robot: target index or null (robot 0's view)
+  bool agreement = false;                      // every robot derived the same assignment
+  bool valid = false;                          // no target is held by two robots
+  std::vector<RobotOut> robots;                // per robot
+  DecisionOut decision;                        // decision timing
+  MessagesOut messages;                        // traffic counters
+  std::vector<CollisionOut> collisions;        // robot-robot and robot-wall contacts
+  std::vector<FallOut> falls;                  // ledge falls
+  CostOut cost;                                // assignment quality
+  double sim_time_s = 0;                       // simulated length of the episode
+  double wall_time_s = 0;                      // wall-clock length
+  double rtf = 0;                              // sim_time_s / wall_time_s
+  std::uint64_t watchdog_fires = 0;            // lockstep ticks forced by the gate watchdog
+};
+
+}  // namespace garcia::episode

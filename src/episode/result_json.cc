@@ -1,0 +1,159 @@
+#include "episode/result_json.h"
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "episode/scenario_json.h"
+
+namespace garcia::episode {
+
+using nlohmann::json;
+
+const char* to_string(Outcome o) {
+  switch (o) {
+    case Outcome::kCompleted:
+      return "completed";
+    case Outcome::kTimeLimit:
+      return "time_limit";
+    case Outcome::kNoAgreement:
+      return "no_agreement";
+    case Outcome::kFailed:
+      return "failed";
+  }
+  return "failed";
+}
+
+int exit_code(Outcome o) {
+  switch (o) {
+    case Outcome::kCompleted:
+      return 0;
+    case Outcome::kTimeLimit:
+      return 3;
+    case Outcome::kNoAgreement:
+      return 4;
+    case Outcome::kFailed:
+      return 5;
+  }
+  return 5;
+}
+
+namespace {
+
+template <typename T>
+json opt(const std::optional<T>& v) {
+  return v ? json(*v) : json(nullptr);
+}
+
+json opt_cell(const std::optional<Cell>& c) {
+  return c ? to_json(*c) : json(nullptr);
+}
+
+json pose(const PoseOut& p) {
+  return json{{"x", p.x}, {"y", p.y}, {"yaw", p.yaw}};
+}
+
+json assignment_array(const std::vector<std::optional<int>>& a) {
+  json out = json::array();
+  for (const auto& t : a) out.push_back(opt(t));
+  return out;
+}
+
+}  // namespace
+
+json to_json(const EpisodeResult& r) {
+  json assignment = json::array();
+  json robots = json::array();
+  for (const RobotOut& ro : r.robots) {
+    assignment.push_back(
+        {{"robot", ro.index}, {"address", ro.address}, {"target", opt(ro.target)}});
+    json behaviours = json::array();
+    for (const BehaviourOut& b : ro.behaviours) {
+      behaviours.push_back({{"kind", b.kind},
+                            {"param", b.param},
+                            {"status", b.status},
+                            {"started_s", b.started_s},
+                            {"ended_s", b.ended_s}});
+    }
+    robots.push_back({{"index", ro.index},
+                      {"address", ro.address},
+                      {"start", to_json(ro.start)},
+                      {"facing", ro.facing},
+                      {"target", opt(ro.target)},
+                      {"target_cell", opt_cell(ro.target_cell)},
+                      {"view", assignment_array(ro.view)},
+                      {"final_pose", pose(ro.final_pose)},
+                      {"final_odometry", pose(ro.final_odometry)},
+                      {"distance_to_target_m", opt(ro.distance_to_target_m)},
+                      {"path_length_m", ro.path_length_m},
+                      {"arrival_s", opt(ro.arrival_s)},
+                      {"behaviours", behaviours}});
+  }
+  json collisions = json::array();
+  for (const auto& c : r.collisions) {
+    collisions.push_back({{"time_s", c.time_s}, {"a", c.a}, {"b", c.b}, {"x", c.x}, {"y", c.y}});
+  }
+  json falls = json::array();
+  for (const auto& f : r.falls) falls.push_back({{"time_s", f.time_s}, {"robot", f.robot}});
+  return json{
+      {"format", "garcia-arena result 1"},
+      {"scenario", to_json(r.scenario)},
+      {"outcome", to_string(r.outcome)},
+      {"reason", r.reason},
+      {"assignment", assignment},
+      {"agreement", r.agreement},
+      {"valid", r.valid},
+      {"robots", robots},
+      {"decision",
+       {{"iterations", r.decision.iterations},
+        {"sim_time_s", r.decision.sim_time_s},
+        {"wall_time_s", r.decision.wall_time_s}}},
+      {"messages",
+       {{"total", r.messages.total},
+        {"by_type", r.messages.by_type},
+        {"by_transport", r.messages.by_transport},
+        {"bytes", r.messages.bytes},
+        {"dropped", r.messages.dropped},
+        {"rejected", r.messages.rejected}}},
+      {"collisions", collisions},
+      {"falls", falls},
+      {"cost",
+       {{"chosen_m", r.cost.chosen_m},
+        {"optimal_m", r.cost.optimal_m},
+        {"gap_m", r.cost.gap_m},
+        {"gap_ratio", r.cost.gap_ratio}}},
+      {"sim_time_s", r.sim_time_s},
+      {"wall_time_s", r.wall_time_s},
+      {"rtf", r.rtf},
+      {"watchdog_fires", r.watchdog_fires},
+  };
+}
+
+void write_result_json(const EpisodeResult& r, const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  const std::string path = (std::filesystem::path(dir) / "result.json").string();
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  out << to_json(r).dump(2) << "\n";
+  if (!out) throw std::runtime_error("error writing " + path);
+}
+
+const std::vector<std::string>& run_dependent_fields() {
+  static const std::vector<std::string> fields = {"/wall_time_s", "/rtf", "/decision/wall_time_s",
+                                                  "/scenario/outputs/dir"};
+  return fields;
+}
+
+json without_run_dependent(const json& result) {
+  json copy = result;
+  for (const std::string& p : run_dependent_fields()) {
+    const json::json_pointer ptr(p);
+    if (copy.contains(ptr)) {
+      const json::json_pointer parent = ptr.parent_pointer();
+      copy.at(parent).erase(ptr.back());
+    }
+  }
+  return copy;
+}
+
+}  // namespace garcia::episode

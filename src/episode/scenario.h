@@ -1,0 +1,74 @@
+// A scenario: everything one episode needs, as plain structs with in-class defaults. Read from
+// JSON by scenario_json.h (schema: schemas/scenario.schema.json); the built-in default (the
+// thesis's Figure 24 setup) is in default_scenario.h. Rows grow downward (South), columns grow
+// right (East), as in the thesis's map.
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "physics/grid.h"
+
+namespace garcia::episode {
+
+using garcia::Cell;  // a map cell: row grows South, col grows East (physics/grid.h)
+
+// One robot: where it starts and which way it faces (N, NE, E, SE, S, SW, W, NW).
+struct RobotSpec {
+  Cell cell;                 // start cell
+  std::string facing = "N";  // start heading; the thesis's robots assume North
+};
+
+// Which allocator decides, with its free-form parameters (passed through to the allocator).
+struct AllocatorSpec {
+  std::string name = "column-decided";               // a name from `arena list`
+  nlohmann::json params = nlohmann::json::object();  // allocator-specific, e.g. {"beta": 0.7}
+};
+
+enum class ClockKind { kLockstep, kRealtime };  // scenario clock mode
+
+struct ClockSpec {
+  ClockKind mode = ClockKind::kLockstep;  // lockstep: as fast as the CPU; realtime: paced
+  double rtf = 1.0;                       // realtime: simulated seconds per wall second (>0)
+};
+
+// Loopback network of the episode. Robot i has address robot_base + i; every endpoint binds
+// its own address, the UDP port is shared per episode (broadcast reaches every socket on it).
+struct NetworkSpec {
+  int udp_port = 8025;                        // UDP_PORT of the thesis
+  int tcp_port = 8100;                        // TCP_PORT of the thesis
+  std::string host_address = "127.0.0.2";     // the host controller's address
+  std::string robot_base = "127.0.0.10";      // address of robot 0; robot i = base + i
+  std::string broadcast = "127.255.255.255";  // UDP broadcast address
+  double loss = 0.0;                          // probability a datagram / connection is dropped
+};
+
+// What files the episode writes and how.
+struct OutputSpec {
+  std::string dir = "out";        // output directory (created)
+  bool trajectories = true;       // trajectories.csv
+  bool messages = true;           // messages.jsonl (the tap)
+  bool image = true;              // paths.png
+  int image_width = 800;          // paths.png width in pixels
+  int image_height = 960;         // paths.png height in pixels
+  double sample_period_s = 0.05;  // trajectory sampling period (simulated seconds)
+};
+
+struct Scenario {
+  std::string name = "thesis-figure-24";  // free text, copied into result.json
+  std::string arena = "thesis-10x8";      // arena model <models>/arenas/<name>.xml; its grid
+                                          // (rows, cols, square) is declared in the file
+  std::vector<RobotSpec> robots;          // at least one; distinct cells
+  std::vector<Cell> targets;              // at least one; distinct cells inside the map
+  AllocatorSpec allocator;                // who decides
+  std::string planner = "thesis-grid";    // how robots drive: thesis-grid or direct
+  std::uint64_t seed = 1;                 // every random draw of the run derives from it
+  ClockSpec clock;                        // lockstep or realtime
+  NetworkSpec network;                    // ports, addresses, loss
+  double time_limit_s = 300;              // simulated seconds before the episode is cut off
+  OutputSpec outputs;                     // files written
+};
+
+}  // namespace garcia::episode

@@ -1,0 +1,331 @@
+#include "episode/scenario_json.h"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "episode/json_fields.h"
+
+namespace garcia::episode {
+
+using nlohmann::json;
+
+namespace {
+
+constexpr const char* kWhat = "scenario";
+constexpr int kMaxRowsCols = 100;  // MAX_ROWS_COLS of the thesis
+
+[[noreturn]] void bad(const std::string& field, const std::string& message) {
+  throw std::invalid_argument(std::string(kWhat) + ": " + field + ": " + message);
+}
+
+const std::array<const char*, 8> kFacings = {"N", "NE", "E", "SE", "S", "SW", "W", "NW"};
+
+// Parses a dotted IPv4 quad; false if malformed.
+bool parse_ipv4(const std::string& s, std::array<int, 4>* out) {
+  std::istringstream in(s);
+  for (int i = 0; i < 4; ++i) {
+    std::string part;
+    if (!std::getline(in, part, i < 3 ? '.' : '\n')) return false;
+    if (part.empty() || part.size() > 3) return false;
+    for (char c : part) {
+      if (!std::isdigit(static_cast<unsigned char>(c))) return false;
+    }
+    (*out)[static_cast<std::size_t>(i)] = std::stoi(part);
+    if ((*out)[static_cast<std::size_t>(i)] > 255) return false;
+  }
+  std::string rest;
+  return !std::getline(in, rest) || rest.empty();
+}
+
+Cell read_cell(const json& j, const std::string& path, bool with_facing, std::string* facing) {
+  ObjectReader r(j, kWhat, path);
+  Cell c;
+  r.get("row", &c.row, true);
+  r.get("col", &c.col, true);
+  if (with_facing) {
+    r.get("facing", facing);
+    std::string up = *facing;
+    std::transform(up.begin(), up.end(), up.begin(),
+                   [](unsigned char ch) { return static_cast<char>(std::toupper(ch)); });
+    if (std::find_if(kFacings.begin(), kFacings.end(), [&](const char* f) { return up == f; }) ==
+        kFacings.end()) {
+      r.fail("facing", "'" + *facing + "' is not a heading; use one of N NE E SE S SW W NW");
+    }
+    *facing = up;
+  }
+  r.reject_unknown();
+  return c;
+}
+
+void check_cell_range(const Cell& c, const std::string& path) {
+  if (c.row < 0 || c.row >= kMaxRowsCols) {
+    bad(join_path(path, "row"), std::to_string(c.row) + " is not a row (0..99)");
+  }
+  if (c.col < 0 || c.col >= kMaxRowsCols) {
+    bad(join_path(path, "col"), std::to_string(c.col) + " is not a column (0..99)");
+  }
+}
+
+void check_cell_in(const Cell& c, const GridSpec& g, const std::string& arena,
+                   const std::string& path) {
+  if (c.row >= g.rows) {
+    bad(join_path(path, "row"), std::to_string(c.row) + " is outside the map (rows 0.." +
+                                    std::to_string(g.rows - 1) + " of arena " + arena + ")");
+  }
+  if (c.col >= g.cols) {
+    bad(join_path(path, "col"), std::to_string(c.col) + " is outside the map (cols 0.." +
+                                    std::to_string(g.cols - 1) + " of arena " + arena + ")");
+  }
+}
+
+void check_address(const std::string& value, const std::string& field) {
+  std::array<int, 4> q{};
+  if (!parse_ipv4(value, &q)) bad(field, "'" + value + "' is not a dotted IPv4 address");
+}
+
+void check_port(int port, const std::string& field) {
+  if (port < 1 || port > 65535) bad(field, std::to_string(port) + " is not a port (1..65535)");
+}
+
+}  // namespace
+
+const char* to_string(ClockKind k) {
+  return k == ClockKind::kLockstep ? "lockstep" : "realtime";
+}
+
+std::string robot_address(const NetworkSpec& net, int i) {
+  std::array<int, 4> q{};
+  if (!parse_ipv4(net.robot_base, &q)) {
+    bad("network.robot_base", "'" + net.robot_base + "' is not a dotted IPv4 address");
+  }
+  if (q[3] + i > 254) {
+    bad("network.robot_base", "robot " + std::to_string(i) + " would get last octet " +
+                                  std::to_string(q[3] + i) + " (> 254); lower the base address");
+  }
+  return std::to_string(q[0]) + "." + std::to_string(q[1]) + "." + std::to_string(q[2]) + "." +
+         std::to_string(q[3] + i);
+}
+
+void check_scenario(const Scenario& s) {
+  if (s.arena.empty()) bad("arena", "must not be empty");
+  if (s.robots.empty()) bad("robots", "needs at least one robot");
+  if (s.targets.empty()) bad("targets", "needs at least one target");
+  for (std::size_t i = 0; i < s.robots.size(); ++i) {
+    const std::string path = index_path("robots", i);
+    check_cell_range(s.robots[i].cell, path);
+    for (std::size_t k = 0; k < i; ++k) {
+      if (s.robots[k].cell == s.robots[i].cell) {
+        bad(path, "two robots in one cell: robots[" + std::to_string(k) + "] is already at (" +
+                      std::to_string(s.robots[i].cell.row) + ", " +
+                      std::to_string(s.robots[i].cell.col) + ")");
+      }
+    }
+  }
+  for (std::size_t j = 0; j < s.targets.size(); ++j) {
+    const std::string path = index_path("targets", j);
+    check_cell_range(s.targets[j], path);
+    for (std::size_t k = 0; k < j; ++k) {
+      if (s.targets[k] == s.targets[j]) {
+        bad(path, "two targets in one cell: targets[" + std::to_string(k) + "] is the same cell");
+      }
+    }
+  }
+  if (s.allocator.name.empty()) bad("allocator.name", "must not be empty");
+  if (!s.allocator.params.is_object()) bad("allocator.params", "must be an object");
+  if (s.planner.empty()) bad("planner", "must not be empty");
+  if (!std::isfinite(s.clock.rtf) || s.clock.rtf <= 0 || s.clock.rtf > 10000) {
+    bad("clock.rtf",
+        "must be a real-time factor in (0, 10000], got " + std::to_string(s.clock.rtf));
+  }
+  const NetworkSpec& n = s.network;
+  check_port(n.udp_port, "network.udp_port");
+  check_port(n.tcp_port, "network.tcp_port");
+  check_address(n.host_address, "network.host_address");
+  check_address(n.robot_base, "network.robot_base");
+  check_address(n.broadcast, "network.broadcast");
+  robot_address(n, static_cast<int>(s.robots.size()) - 1);  // throws if the block overflows
+  for (std::size_t i = 0; i < s.robots.size(); ++i) {
+    if (robot_address(n, static_cast<int>(i)) == n.host_address) {
+      bad("network.host_address", n.host_address + " is also the address of robot " +
+                                      std::to_string(i) + "; move host_address or robot_base");
+    }
+  }
+  if (!std::isfinite(n.loss) || n.loss < 0 || n.loss >= 1) {
+    bad("network.loss", "a loss rate is a probability in [0, 1), got " + std::to_string(n.loss));
+  }
+  if (!(s.time_limit_s > 0) || s.time_limit_s > 1e6) {
+    bad("time_limit_s", "must be in (0, 1e6] simulated seconds");
+  }
+  const OutputSpec& o = s.outputs;
+  if (o.dir.empty()) bad("outputs.dir", "must not be empty");
+  if (o.image_width < 64 || o.image_width > 8192) bad("outputs.image_width", "must be 64..8192");
+  if (o.image_height < 64 || o.image_height > 8192) bad("outputs.image_height", "must be 64..8192");
+  if (!(o.sample_period_s >= 0.002 && o.sample_period_s <= 10)) {
+    bad("outputs.sample_period_s", "must be in [0.002, 10] seconds");
+  }
+}
+
+Scenario parse_scenario(const json& j) {
+  Scenario s;
+  ObjectReader r(j, kWhat, "");
+  r.get("name", &s.name);
+  r.get("arena", &s.arena);
+  const auto robots = r.array("robots", true);
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    RobotSpec rs;
+    rs.cell = read_cell(*robots[i], index_path("robots", i), true, &rs.facing);
+    s.robots.push_back(rs);
+  }
+  const auto targets = r.array("targets", true);
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    s.targets.push_back(read_cell(*targets[i], index_path("targets", i), false, nullptr));
+  }
+  if (r.has("allocator")) {
+    const json& aj = r.raw("allocator");
+    if (aj.is_string()) {
+      s.allocator.name = aj.get<std::string>();
+    } else {
+      ObjectReader a(aj, kWhat, "allocator");
+      a.get("name", &s.allocator.name, true);
+      if (a.has("params")) {
+        const json& p = a.raw("params");
+        if (!p.is_object()) a.fail("params", "expected an object, got " + json_kind(p));
+        s.allocator.params = p;
+      }
+      a.reject_unknown();
+    }
+  }
+  r.get("planner", &s.planner);
+  r.get("seed", &s.seed);
+  if (r.has("clock")) {
+    ObjectReader c = r.object("clock");
+    std::string mode = to_string(s.clock.mode);
+    c.get("mode", &mode);
+    if (mode == "lockstep") {
+      s.clock.mode = ClockKind::kLockstep;
+    } else if (mode == "realtime") {
+      s.clock.mode = ClockKind::kRealtime;
+    } else {
+      c.fail("mode", "'" + mode + "' is not a clock mode; use lockstep or realtime");
+    }
+    c.get("rtf", &s.clock.rtf);
+    c.reject_unknown();
+  }
+  if (r.has("network")) {
+    ObjectReader n = r.object("network");
+    n.get("udp_port", &s.network.udp_port);
+    n.get("tcp_port", &s.network.tcp_port);
+    n.get("host_address", &s.network.host_address);
+    n.get("robot_base", &s.network.robot_base);
+    n.get("broadcast", &s.network.broadcast);
+    n.get("loss", &s.network.loss);
+    n.reject_unknown();
+  }
+  r.get("time_limit_s", &s.time_limit_s);
+  if (r.has("outputs")) {
+    ObjectReader o = r.object("outputs");
+    o.get("dir", &s.outputs.dir);
+    o.get("trajectories", &s.outputs.trajectories);
+    o.get("messages", &s.outputs.messages);
+    o.get("image", &s.outputs.image);
+    o.get("image_width", &s.outputs.image_width);
+    o.get("image_height", &s.outputs.image_height);
+    o.get("sample_period_s", &s.outputs.sample_period_s);
+    o.reject_unknown();
+  }
+  r.reject_unknown();
+  check_scenario(s);
+  return s;
+}
+
+Scenario load_scenario_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("scenario: cannot open '" + path + "'");
+  json j;
+  try {
+    j = json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw std::invalid_argument("scenario: " + path + " is not valid JSON: " + e.what());
+  }
+  try {
+    return parse_scenario(j);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string(e.what()) + " (in " + path + ")");
+  }
+}
+
+const ArenaInfo* Catalog::find_arena(const std::string& name) const {
+  for (const ArenaInfo& a : arenas) {
+    if (a.name == name) return &a;
+  }
+  return nullptr;
+}
+
+void check_against(const Scenario& s, const Catalog& catalog) {
+  auto check = [](const std::string& value, const std::vector<std::string>& known,
+                  const std::string& field, const char* kind) {
+    if (std::find(known.begin(), known.end(), value) != known.end()) return;
+    std::string list;
+    for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+    bad(field, "unknown " + std::string(kind) + " '" + value + "' (known: " +
+                   (list.empty() ? std::string("none") : list) + "; see `arena list`)");
+  };
+  std::vector<std::string> arenas;
+  for (const ArenaInfo& a : catalog.arenas) arenas.push_back(a.name);
+  check(s.arena, arenas, "arena", "arena");
+  check(s.allocator.name, catalog.allocators, "allocator.name", "allocator");
+  check(s.planner, catalog.planners, "planner", "planner");
+  const GridSpec& g = catalog.find_arena(s.arena)->grid;
+  for (std::size_t i = 0; i < s.robots.size(); ++i) {
+    check_cell_in(s.robots[i].cell, g, s.arena, index_path("robots", i));
+  }
+  for (std::size_t j = 0; j < s.targets.size(); ++j) {
+    check_cell_in(s.targets[j], g, s.arena, index_path("targets", j));
+  }
+}
+
+json to_json(const Cell& c) {
+  return json{{"row", c.row}, {"col", c.col}};
+}
+
+json to_json(const Scenario& s) {
+  json robots = json::array();
+  for (const auto& r : s.robots) {
+    robots.push_back({{"row", r.cell.row}, {"col", r.cell.col}, {"facing", r.facing}});
+  }
+  json targets = json::array();
+  for (const auto& t : s.targets) targets.push_back(to_json(t));
+  return json{
+      {"name", s.name},
+      {"arena", s.arena},
+      {"robots", robots},
+      {"targets", targets},
+      {"allocator", {{"name", s.allocator.name}, {"params", s.allocator.params}}},
+      {"planner", s.planner},
+      {"seed", s.seed},
+      {"clock", {{"mode", to_string(s.clock.mode)}, {"rtf", s.clock.rtf}}},
+      {"network",
+       {{"udp_port", s.network.udp_port},
+        {"tcp_port", s.network.tcp_port},
+        {"host_address", s.network.host_address},
+        {"robot_base", s.network.robot_base},
+        {"broadcast", s.network.broadcast},
+        {"loss", s.network.loss}}},
+      {"time_limit_s", s.time_limit_s},
+      {"outputs",
+       {{"dir", s.outputs.dir},
+        {"trajectories", s.outputs.trajectories},
+        {"messages", s.outputs.messages},
+        {"image", s.outputs.image},
+        {"image_width", s.outputs.image_width},
+        {"image_height", s.outputs.image_height},
+        {"sample_period_s", s.outputs.sample_period_s}}},
+  };
+}
+
+}  // namespace garcia::episode

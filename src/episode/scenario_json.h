@@ -1,0 +1,31 @@
+// Scenario <-> JSON (schemas/scenario.schema.json). Parsing is strict: a missing required field,
+// a wrong type, an unknown field, a cell outside the map, two robots in one cell, a bad clock,
+// rtf, loss rate, port or address all throw std::invalid_argument naming the field.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "episode/catalog.h"
+#include "episode/scenario.h"
+
+namespace garcia::episode {
+
+// Parse and check everything that needs no catalog (types, ranges, two robots in one cell).
+Scenario parse_scenario(const nlohmann::json& j);
+// Read a scenario file (parse errors of the JSON itself also name the file and line).
+Scenario load_scenario_file(const std::string& path);
+// Check the rules that need no catalog (also run by parse_scenario); call after editing.
+void check_scenario(const Scenario& s);
+// Check the names (arena, allocator, planner) against the catalog and every cell against the
+// arena's grid; throws std::invalid_argument naming the field.
+void check_against(const Scenario& s, const Catalog& catalog);
+
+nlohmann::json to_json(const Scenario& s);  // full form, every field written out
+nlohmann::json to_json(const Cell& c);      // {"row": r, "col": c}
+
+const char* to_string(ClockKind k);  // "lockstep" / "realtime"
+// Address of robot i (robot_base + i); throws if the last octet would pass 254.
+std::string robot_address(const NetworkSpec& net, int i);
+
+}  // namespace garcia::episode

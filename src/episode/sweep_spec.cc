@@ -1,0 +1,195 @@
+#include "episode/sweep_spec.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <stdexcept>
+
+#include "episode/default_scenario.h"
+#include "episode/json_fields.h"
+#include "episode/scenario_json.h"
+
+namespace garcia::episode {
+
+using nlohmann::json;
+
+namespace {
+
+constexpr const char* kWhat = "sweep spec";
+
+template <typename T, typename Check>
+std::vector<T> read_list(ObjectReader& r, const std::string& key, Check check) {
+  std::vector<T> out;
+  const auto items = r.array(key);
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const json& v = *items[i];
+    const std::string field = index_path(r.field(key), i);
+    if constexpr (std::is_same_v<T, std::string>) {
+      if (!v.is_string()) {
+        throw std::invalid_argument(std::string(kWhat) + ": " + field + ": expected a string");
+      }
+    } else if constexpr (std::is_integral_v<T>) {
+      if (!v.is_number_integer()) {
+        throw std::invalid_argument(std::string(kWhat) + ": " + field + ": expected an integer");
+      }
+    } else {
+      if (!v.is_number()) {
+        throw std::invalid_argument(std::string(kWhat) + ": " + field + ": expected a number");
+      }
+    }
+    const T x = v.get<T>();
+    check(x, field);
+    out.push_back(x);
+  }
+  if (r.has(key) && out.empty()) r.fail(key, "must not be empty (leave it out to keep the base)");
+  return out;
+}
+
+[[noreturn]] void bad(const std::string& field, const std::string& message) {
+  throw std::invalid_argument(std::string(kWhat) + ": " + field + ": " + message);
+}
+
+std::string format_loss(double loss) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", loss);
+  return buf;
+}
+
+}  // namespace
+
+SweepSpec parse_sweep_spec(const json& j, const std::string& spec_dir) {
+  SweepSpec s;
+  s.base = default_scenario();
+  ObjectReader r(j, kWhat, "");
+  if (r.has("base")) {
+    const json& b = r.raw("base");
+    if (b.is_string()) {
+      std::filesystem::path p = b.get<std::string>();
+      if (p.is_relative()) p = std::filesystem::path(spec_dir) / p;
+      s.base = load_scenario_file(p.string());
+    } else if (b.is_object()) {
+      s.base = parse_scenario(b);
+    } else {
+      r.fail("base", "expected a scenario file name or an inline scenario object");
+    }
+  }
+  s.allocators = read_list<std::string>(r, "allocators", [](const std::string& a, auto& f) {
+    if (a.empty()) bad(f, "must not be empty");
+  });
+  s.robots = read_list<int>(r, "robots", [](int n, auto& f) {
+    if (n < 1 || n > 200) bad(f, "a robot count is 1..200");
+  });
+  s.targets = read_list<int>(r, "targets", [](int n, auto& f) {
+    if (n < 1 || n > 10000) bad(f, "a target count is 1..10000");
+  });
+  if (r.has("seeds") && r.raw("seeds").is_object()) {
+    ObjectReader sr = r.object("seeds");
+    std::uint64_t from = 1;
+    int count = 0;
+    sr.get("from", &from);
+    sr.get("count", &count, true);
+    sr.reject_unknown();
+    if (count < 1 || count > 100000) sr.fail("count", "must be 1..100000");
+    for (int i = 0; i < count; ++i) s.seeds.push_back(from + static_cast<std::uint64_t>(i));
+  } else {
+    s.seeds = read_list<std::uint64_t>(r, "seeds", [](std::uint64_t, auto&) {});
+  }
+  s.loss = read_list<double>(r, "loss", [](double l, auto& f) {
+    if (!(l >= 0 && l < 1)) bad(f, "a loss rate is a probability in [0, 1)");
+  });
+  r.get("out", &s.out);
+  if (s.out.empty()) r.fail("out", "must not be empty");
+  r.get("jobs", &s.jobs);
+  if (s.jobs < 0 || s.jobs > 256) r.fail("jobs", "must be 0 (= cores) .. 256");
+  r.get("base_port", &s.base_port);
+  if (s.base_port < 1024 || s.base_port > 65000) r.fail("base_port", "must be 1024..65000");
+  r.reject_unknown();
+  return s;
+}
+
+SweepSpec load_sweep_spec_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("sweep spec: cannot open '" + path + "'");
+  json j;
+  try {
+    j = json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw std::invalid_argument("sweep spec: " + path + " is not valid JSON: " + e.what());
+  }
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  return parse_sweep_spec(j, dir.empty() ? "." : dir);
+}
+
+std::vector<SweepEpisode> expand_sweep(const SweepSpec& spec, const Catalog& catalog) {
+  const Scenario& b = spec.base;
+  check_against(b, catalog);
+  const GridSpec grid = catalog.find_arena(b.arena)->grid;
+  const std::vector<std::string> allocators =
+      spec.allocators.empty() ? std::vector<std::string>{b.allocator.name} : spec.allocators;
+  const std::vector<int> robots =
+      spec.robots.empty() ? std::vector<int>{0} : spec.robots;  // 0 = keep the base's
+  const std::vector<int> targets = spec.targets.empty() ? std::vector<int>{0} : spec.targets;
+  const std::vector<std::uint64_t> seeds =
+      spec.seeds.empty() ? std::vector<std::uint64_t>{b.seed} : spec.seeds;
+  const std::vector<double> losses =
+      spec.loss.empty() ? std::vector<double>{b.network.loss} : spec.loss;
+
+  std::vector<SweepEpisode> out;
+  for (const auto& alloc : allocators) {
+    for (int nr : robots) {
+      for (int nt : targets) {
+        for (std::uint64_t seed : seeds) {
+          for (double loss : losses) {
+            SweepEpisode e;
+            e.index = static_cast<int>(out.size());
+            Scenario s = b;
+            if (alloc != s.allocator.name) s.allocator = AllocatorSpec{alloc, json::object()};
+            s.seed = seed;
+            s.network.loss = loss;
+            if (nr > 0) place_random_robots(&s, grid, nr);
+            if (nt > 0) place_random_targets(&s, grid, nt);
+            // Own ports and own loopback block 127.<a>.<b>.x per episode.
+            const int k = e.index;
+            const int udp = spec.base_port + 2 * k;
+            if (udp + 1 > 65535) {
+              throw std::invalid_argument(
+                  "sweep spec: base_port: " + std::to_string(out.size() + 1) +
+                  " episodes need ports up to " + std::to_string(udp + 1) +
+                  " (> 65535); lower base_port or shrink the sweep");
+            }
+            s.network.udp_port = udp;
+            s.network.tcp_port = udp + 1;
+            const std::string block =
+                "127." + std::to_string(1 + k / 256) + "." + std::to_string(k % 256) + ".";
+            s.network.host_address = block + "2";
+            s.network.robot_base = block + "10";
+            e.allocator = alloc;
+            e.robots = static_cast<int>(s.robots.size());
+            e.targets = static_cast<int>(s.targets.size());
+            e.seed = seed;
+            e.loss = loss;
+            char id[64];
+            std::snprintf(id, sizeof id, "%04d", k);
+            e.id = std::string(id) + "-" + alloc + "-r" + std::to_string(e.robots) + "-t" +
+                   std::to_string(e.targets) + "-s" + std::to_string(seed) + "-l" +
+                   format_loss(loss);
+            s.name = b.name + " / " + e.id;
+            s.outputs.dir = (std::filesystem::path(spec.out) / e.id).string();
+            check_scenario(s);
+            try {
+              check_against(s, catalog);
+            } catch (const std::invalid_argument& err) {
+              throw std::invalid_argument(std::string(err.what()) + " (sweep point " + e.id + ")");
+            }
+            e.scenario = std::move(s);
+            out.push_back(std::move(e));
+          }
+        }
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace garcia::episode

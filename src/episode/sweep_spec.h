@@ -1,0 +1,52 @@
+// A sweep: the cartesian product allocators x robot counts x target counts x seeds x loss rates
+// over a base scenario (schemas/sweep.schema.json). Each point becomes one episode scenario with
+// its own UDP/TCP ports and its own loopback address block, so parallel episodes never hear
+// each other (UDP broadcast on loopback reaches every socket bound to the port).
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "episode/catalog.h"
+#include "episode/scenario.h"
+
+namespace garcia::episode {
+
+struct SweepSpec {
+  Scenario base;                        // the scenario every episode starts from
+  std::vector<std::string> allocators;  // empty: the base's allocator only
+  std::vector<int> robots;              // robot counts (random free cells); empty: base robots
+  std::vector<int> targets;             // target counts (random free cells); empty: base targets
+  std::vector<std::uint64_t> seeds;     // empty: the base's seed only
+  std::vector<double> loss;             // loss rates; empty: the base's loss only
+  std::string out = "sweep-out";        // output directory (one sub-directory per episode)
+  int jobs = 0;                         // parallel processes; 0 = number of cores
+  int base_port = 30000;                // episode k uses UDP base+2k and TCP base+2k+1
+};
+
+// One point of the product, ready to run.
+struct SweepEpisode {
+  int index = 0;          // 0-based, in product order
+  std::string id;         // directory name: "0003-column-decided-r3-t4-s1-l0.1"
+  std::string allocator;  // axis values of this point
+  int robots = 0;
+  int targets = 0;
+  std::uint64_t seed = 0;
+  double loss = 0;
+  Scenario scenario;  // the full scenario (outputs.dir = <out>/<id>)
+};
+
+// Parse a sweep spec; `spec_dir` resolves a relative "base" scenario path. Throws
+// std::invalid_argument naming the field.
+SweepSpec parse_sweep_spec(const nlohmann::json& j, const std::string& spec_dir);
+SweepSpec load_sweep_spec_file(const std::string& path);  // read and parse a file
+
+// Expand into episodes (product order: allocator, robots, targets, seed, loss; the last varies
+// fastest); every point is checked against `catalog`. Throws if a point cannot be built (an
+// unknown allocator, too many robots for the map, ports run out).
+std::vector<SweepEpisode> expand_sweep(const SweepSpec& spec, const Catalog& catalog);
+
+}  // namespace garcia::episode

@@ -1,0 +1,162 @@
+#include "episode/sweep_summary.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+namespace garcia::episode {
+
+using nlohmann::json;
+
+namespace {
+
+double num(const json& j, const char* a, const char* b = nullptr) {
+  const json* p = &j;
+  if (!p->is_object() || !p->contains(a)) return 0;
+  p = &(*p)[a];
+  if (b != nullptr) {
+    if (!p->is_object() || !p->contains(b)) return 0;
+    p = &(*p)[b];
+  }
+  return p->is_number() ? p->get<double>() : 0;
+}
+
+std::string fmt(double v) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+bool completed(const SweepRow& r) {
+  return r.exit_code == 0 && r.result.is_object();
+}
+
+// Worst final distance to the target cell centre over the robots that had a target.
+double max_distance(const json& result) {
+  double worst = 0;
+  if (!result.is_object() || !result.contains("robots")) return 0;
+  for (const json& r : result["robots"]) {
+    if (r.contains("distance_to_target_m") && r["distance_to_target_m"].is_number()) {
+      worst = std::max(worst, r["distance_to_target_m"].get<double>());
+    }
+  }
+  return worst;
+}
+
+}  // namespace
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+void write_summary_csv(const std::vector<SweepRow>& rows, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  out << "episode,allocator,robots,targets,seed,loss,outcome,exit_code,reason,agreement,valid,"
+         "cost_chosen_m,cost_optimal_m,cost_gap_m,cost_gap_ratio,decision_iterations,"
+         "decision_sim_s,decision_wall_s,messages,bytes,dropped,collisions,falls,"
+         "max_distance_to_target_m,sim_time_s,wall_time_s,rtf,dir\n";
+  for (const SweepRow& r : rows) {
+    const SweepEpisode& e = r.episode;
+    const json& j = r.result;
+    const bool have = j.is_object();
+    std::string outcome = have ? j.value("outcome", std::string("failed")) : "failed";
+    out << csv_field(e.id) << ',' << csv_field(e.allocator) << ',' << e.robots << ',' << e.targets
+        << ',' << e.seed << ',' << fmt(e.loss) << ',' << outcome << ',' << r.exit_code << ','
+        << csv_field(r.reason) << ','
+        << (have ? (j.value("agreement", false) ? "true" : "false") : "") << ','
+        << (have ? (j.value("valid", false) ? "true" : "false") : "") << ',';
+    if (have) {
+      out << fmt(num(j, "cost", "chosen_m")) << ',' << fmt(num(j, "cost", "optimal_m")) << ','
+          << fmt(num(j, "cost", "gap_m")) << ',' << fmt(num(j, "cost", "gap_ratio")) << ','
+          << fmt(num(j, "decision", "iterations")) << ',' << fmt(num(j, "decision", "sim_time_s"))
+          << ',' << fmt(num(j, "decision", "wall_time_s")) << ','
+          << fmt(num(j, "messages", "total")) << ',' << fmt(num(j, "messages", "bytes")) << ','
+          << fmt(num(j, "messages", "dropped")) << ','
+          << (j.contains("collisions") ? j["collisions"].size() : 0) << ','
+          << (j.contains("falls") ? j["falls"].size() : 0) << ',' << fmt(max_distance(j)) << ','
+          << fmt(num(j, "sim_time_s")) << ',' << fmt(num(j, "wall_time_s")) << ','
+          << fmt(num(j, "rtf"));
+    } else {
+      out << ",,,,,,,,,,,,,,,,";
+    }
+    out << ',' << csv_field(e.scenario.outputs.dir) << '\n';
+  }
+  if (!out) throw std::runtime_error("error writing " + path);
+}
+
+std::vector<AllocatorAggregate> aggregate(const std::vector<SweepRow>& rows) {
+  std::vector<AllocatorAggregate> agg;
+  for (const SweepRow& r : rows) {
+    auto it = std::find_if(agg.begin(), agg.end(),
+                           [&](const auto& a) { return a.allocator == r.episode.allocator; });
+    if (it == agg.end()) {
+      agg.push_back({});
+      agg.back().allocator = r.episode.allocator;
+      it = agg.end() - 1;
+    }
+    ++it->episodes;
+    if (!completed(r)) {
+      ++it->failures;
+      continue;
+    }
+    const json& j = r.result;
+    if (!j.value("valid", false)) ++it->invalid;
+    it->mean_gap_m += num(j, "cost", "gap_m");
+    it->mean_gap_ratio += num(j, "cost", "gap_ratio");
+    it->mean_decision_sim_s += num(j, "decision", "sim_time_s");
+    it->mean_decision_wall_s += num(j, "decision", "wall_time_s");
+    it->mean_messages += num(j, "messages", "total");
+    it->mean_collisions +=
+        j.contains("collisions") ? static_cast<double>(j["collisions"].size()) : 0;
+  }
+  for (auto& a : agg) {
+    const int n = a.episodes - a.failures;
+    if (n == 0) continue;
+    for (double* v : {&a.mean_gap_m, &a.mean_gap_ratio, &a.mean_decision_sim_s,
+                      &a.mean_decision_wall_s, &a.mean_messages, &a.mean_collisions}) {
+      *v /= n;
+    }
+  }
+  return agg;
+}
+
+void write_aggregate_csv(const std::vector<AllocatorAggregate>& agg, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  out << "allocator,episodes,failures,invalid,mean_gap_m,mean_gap_ratio,mean_decision_sim_s,"
+         "mean_decision_wall_s,mean_messages,mean_collisions\n";
+  for (const auto& a : agg) {
+    out << csv_field(a.allocator) << ',' << a.episodes << ',' << a.failures << ',' << a.invalid
+        << ',' << fmt(a.mean_gap_m) << ',' << fmt(a.mean_gap_ratio) << ','
+        << fmt(a.mean_decision_sim_s) << ',' << fmt(a.mean_decision_wall_s) << ','
+        << fmt(a.mean_messages) << ',' << fmt(a.mean_collisions) << '\n';
+  }
+  if (!out) throw std::runtime_error("error writing " + path);
+}
+
+std::string format_aggregate_table(const std::vector<AllocatorAggregate>& agg) {
+  std::string out;
+  char line[256];
+  std::snprintf(line, sizeof line, "%-22s %8s %8s %8s %10s %9s %12s %10s %10s\n", "allocator",
+                "episodes", "failures", "invalid", "gap_m", "gap_%", "decision_s", "messages",
+                "collisions");
+  out += line;
+  for (const auto& a : agg) {
+    std::snprintf(line, sizeof line, "%-22s %8d %8d %8d %10.3f %9.1f %12.4f %10.1f %10.2f\n",
+                  a.allocator.c_str(), a.episodes, a.failures, a.invalid, a.mean_gap_m,
+                  100.0 * a.mean_gap_ratio, a.mean_decision_sim_s, a.mean_messages,
+                  a.mean_collisions);
+    out += line;
+  }
+  return out;
+}
+
+}  // namespace garcia::episode

@@ -3,3 +3,7 @@
 garcia_add_test(net_codec_tests
   SOURCES codec_test.cc
   LIBS garcia_net)
+# Real-endpoint address helpers (pure, no sockets).
+garcia_add_test(net_realnet_address_tests
+  SOURCES allow_list_test.cc address_range_test.cc
+  LIBS garcia_net)

@@ -1,0 +1,64 @@
+#include "physics/contact_monitor.h"
+
+#include <utility>
+
+namespace garcia {
+
+ContactMonitor::ContactMonitor(const mjModel* m, const std::vector<RobotIds>& robots, double gap_s,
+                               double fall_drop)
+    : m_(m),
+      robots_(robots),
+      gap_(from_seconds(gap_s)),
+      fall_drop_(fall_drop),
+      geom_robot_(m->ngeom, -1),
+      fallen_(robots.size(), false) {
+  for (size_t i = 0; i < robots.size(); ++i) {
+    for (int g = robots[i].geom_begin; g < robots[i].geom_end; ++g) {
+      geom_robot_[g] = static_cast<int>(i);
+    }
+  }
+}
+
+void ContactMonitor::scan(const mjData* d, SimNanos now) {
+  if (start_z_.empty()) {
+    for (const RobotIds& r : robots_) start_z_.push_back(d->xpos[3 * r.body + 2]);
+  }
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& con = d->contact[c];
+    int a = geom_robot_[con.geom1], b = geom_robot_[con.geom2];
+    int ga = con.geom1, gb = con.geom2;
+    if (a < 0 && b < 0) continue;
+    if (a < 0 || (b >= 0 && b < a)) {
+      std::swap(a, b);
+      std::swap(ga, gb);
+    }
+    if (a == b) continue;
+    if (b < 0 && (m_->geom_conaffinity[gb] & 2) != 0) continue;  // the ground
+    const int key = b >= 0 ? b : -1 - gb;
+    auto [it, fresh] = last_seen_.emplace(std::make_pair(a, key), now);
+    if (fresh || now - it->second > gap_) {
+      CollisionEvent e;
+      e.time = now;
+      e.robot = a;
+      e.other_robot = b;
+      e.robot_name = robots_[static_cast<size_t>(a)].name;
+      if (b >= 0) {
+        e.other = robots_[static_cast<size_t>(b)].name;
+      } else {
+        const char* n = mj_id2name(m_, mjOBJ_GEOM, gb);
+        e.other = n != nullptr ? n : "geom " + std::to_string(gb);
+      }
+      collisions_.push_back(std::move(e));
+    }
+    it->second = now;
+  }
+  for (size_t i = 0; i < robots_.size(); ++i) {
+    if (fallen_[i]) continue;
+    if (d->xpos[3 * robots_[i].body + 2] < start_z_[i] - fall_drop_) {
+      fallen_[i] = true;
+      falls_.push_back(FallEvent{now, static_cast<int>(i), robots_[i].name});
+    }
+  }
+}
+
+}  // namespace garcia

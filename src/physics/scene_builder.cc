@@ -1,0 +1,397 @@
+#include "physics/scene_builder.h"
+
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#ifndef GARCIA_MODELS_DIR
+#define GARCIA_MODELS_DIR "models"
+#endif
+
+namespace garcia {
+namespace {
+
+namespace fs = std::filesystem;
+using tinyxml2::XMLDocument;
+using tinyxml2::XMLElement;
+using tinyxml2::XMLNode;
+
+constexpr const char* kRangerSites[kNumRangers] = {"ir_front_left", "ir_front_right",
+                                                   "ir_side_left",  "ir_side_right",
+                                                   "ir_rear_left",  "ir_rear_right"};
+
+// Attributes that name an object (so they get the robot's prefix).
+bool is_reference_attribute(const char* attr) {
+  static const std::set<std::string> kRefs = {
+      "name",    "joint",  "joint1",   "joint2",    "body",       "body1",        "body2",
+      "site",    "geom",   "geom1",    "geom2",     "tendon",     "tendon1",      "tendon2",
+      "objname", "target", "actuator", "cranksite", "slidersite", "jointinparent"};
+  return kRefs.count(attr) != 0;
+}
+
+// Prefix every reference attribute in the subtree rooted at e.
+void prefix_names(XMLElement* e, const std::string& prefix) {
+  for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a != nullptr; a = a->Next()) {
+    if (is_reference_attribute(a->Name())) {
+      e->SetAttribute(a->Name(), (prefix + a->Value()).c_str());
+    }
+  }
+  for (XMLElement* c = e->FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) {
+    prefix_names(c, prefix);
+  }
+}
+
+// The first child element of `parent` called `name`, created (as first or last child) if absent.
+XMLElement* child(XMLDocument& doc, XMLElement* parent, const char* name, bool create_first) {
+  XMLElement* e = parent->FirstChildElement(name);
+  if (e != nullptr) return e;
+  e = doc.NewElement(name);
+  if (create_first) {
+    parent->InsertFirstChild(e);
+  } else {
+    parent->InsertEndChild(e);
+  }
+  return e;
+}
+
+void load_xml(XMLDocument& doc, const std::string& path, const char* what) {
+  if (!fs::exists(path)) {
+    throw std::invalid_argument(std::string(what) + " file '" + path + "' does not exist");
+  }
+  if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS) {
+    throw std::runtime_error(std::string(what) + " file '" + path +
+                             "' is not valid XML: " + doc.ErrorStr());
+  }
+  XMLElement* root = doc.RootElement();
+  if (root == nullptr || std::strcmp(root->Name(), "mujoco") != 0) {
+    throw std::runtime_error(std::string(what) + " file '" + path +
+                             "' is not MJCF: its root element must be <mujoco>");
+  }
+}
+
+std::string known_arenas(const std::string& models_dir) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(fs::path(models_dir) / "arenas", ec)) {
+    if (entry.path().extension() == ".xml") names.push_back(entry.path().stem().string());
+  }
+  std::sort(names.begin(), names.end());
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out.empty() ? "(none found in " + models_dir + "/arenas)" : out;
+}
+
+GridSpec parse_grid(const XMLDocument& doc, const std::string& path) {
+  const XMLElement* custom = doc.RootElement()->FirstChildElement("custom");
+  const XMLElement* numeric = nullptr;
+  for (; custom != nullptr && numeric == nullptr; custom = custom->NextSiblingElement("custom")) {
+    for (const XMLElement* n = custom->FirstChildElement("numeric"); n != nullptr;
+         n = n->NextSiblingElement("numeric")) {
+      const char* name = n->Attribute("name");
+      if (name != nullptr && std::strcmp(name, "garcia_grid") == 0) numeric = n;
+    }
+  }
+  const std::string how =
+      "; declare it as <custom><numeric name=\"garcia_grid\" data=\"rows cols square_m x0 y0 "
+      "[z0]\"/></custom>";
+  if (numeric == nullptr) {
+    throw std::invalid_argument("arena '" + path + "' declares no grid" + how);
+  }
+  const char* data = numeric->Attribute("data");
+  std::vector<double> v;
+  std::istringstream in(data != nullptr ? data : "");
+  for (double x; in >> x;) v.push_back(x);
+  if (!in.eof() || v.size() < 5 || v.size() > 6) {
+    throw std::invalid_argument("arena '" + path + "': garcia_grid data \"" +
+                                (data != nullptr ? data : "") + "\" must be 5 or 6 numbers" + how);
+  }
+  GridSpec g;
+  g.rows = static_cast<int>(v[0]);
+  g.cols = static_cast<int>(v[1]);
+  g.square = v[2];
+  g.origin_x = v[3];
+  g.origin_y = v[4];
+  g.surface_z = v.size() > 5 ? v[5] : 0.0;
+  if (g.rows != v[0] || g.cols != v[1] || g.rows < 1 || g.cols < 1 || g.rows > 1000 ||
+      g.cols > 1000) {
+    throw std::invalid_argument("arena '" + path +
+                                "': garcia_grid rows and cols must be whole numbers 1..1000");
+  }
+  if (!(g.square > 0) || !std::isfinite(g.origin_x) || !std::isfinite(g.origin_y) ||
+      !std::isfinite(g.surface_z)) {
+    throw std::invalid_argument("arena '" + path +
+                                "': garcia_grid square must be > 0 and the origin finite");
+  }
+  return g;
+}
+
+std::string fmt(double x) {
+  std::ostringstream os;
+  os.precision(17);
+  os << x;
+  return os.str();
+}
+
+// Checks names, cells and poses; fills in default names. Throws on the first problem.
+std::vector<RobotPlacement> check_placements(const SceneSpec& spec, const GridSpec& grid,
+                                             const std::string& arena) {
+  std::vector<RobotPlacement> out = spec.robots;
+  std::map<std::string, size_t> names;
+  std::map<std::pair<int, int>, std::string> cells;
+  for (size_t i = 0; i < out.size(); ++i) {
+    RobotPlacement& p = out[i];
+    if (p.name.empty()) p.name = "r" + std::to_string(i);
+    if (p.name.find_first_of("/ \"<>&") != std::string::npos) {
+      throw std::invalid_argument("robot name '" + p.name +
+                                  "' may not contain '/', spaces, quotes or <>&");
+    }
+    if (!names.emplace(p.name, i).second) {
+      throw std::invalid_argument("two robots are named '" + p.name + "'; names must be unique");
+    }
+    Cell cell = p.cell;
+    if (p.pose) {
+      if (!std::isfinite(p.pose->x) || !std::isfinite(p.pose->y) || !std::isfinite(p.pose->yaw)) {
+        throw std::invalid_argument("robot " + p.name + ": start pose is not finite");
+      }
+      cell = grid.cell_of(p.pose->x, p.pose->y);
+      if (!grid.contains(cell)) {
+        throw std::invalid_argument("robot " + p.name + " at (" + fmt(p.pose->x) + ", " +
+                                    fmt(p.pose->y) + ") m is outside the map of arena '" + arena +
+                                    "' (" + grid.describe() + ")");
+      }
+    } else {
+      if (!std::isfinite(p.yaw)) {
+        throw std::invalid_argument("robot " + p.name + ": start heading is not finite");
+      }
+      if (!grid.contains(cell)) {
+        throw std::invalid_argument("robot " + p.name + " at cell (" + std::to_string(cell.row) +
+                                    ", " + std::to_string(cell.col) +
+                                    ") is outside the map of arena '" + arena + "' (" +
+                                    grid.describe() + ": rows 0.." + std::to_string(grid.rows - 1) +
+                                    ", cols 0.." + std::to_string(grid.cols - 1) + ")");
+      }
+      p.pose = Pose2{grid.cell_center_x(cell.col), grid.cell_center_y(cell.row), p.yaw};
+    }
+    auto [it, fresh] = cells.emplace(std::make_pair(cell.row, cell.col), p.name);
+    if (!fresh) {
+      throw std::invalid_argument("robots " + it->second + " and " + p.name +
+                                  " are both placed in cell (" + std::to_string(cell.row) + ", " +
+                                  std::to_string(cell.col) + "); give each robot its own cell");
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string default_models_dir() {
+  const char* env = std::getenv("GARCIA_MODELS_DIR");
+  if (env != nullptr && *env != '\0') return env;
+  return GARCIA_MODELS_DIR;
+}
+
+std::string resolve_arena_path(const std::string& arena, const std::string& models_dir) {
+  if (arena.empty()) throw std::invalid_argument("no arena given: use a name such as thesis-10x8");
+  const bool is_path = arena.find('/') != std::string::npos ||
+                       (arena.size() > 4 && arena.substr(arena.size() - 4) == ".xml");
+  if (is_path) {
+    if (!fs::exists(arena)) {
+      throw std::invalid_argument("arena file '" + arena + "' does not exist");
+    }
+    return arena;
+  }
+  fs::path p = fs::path(models_dir) / "arenas" / (arena + ".xml");
+  if (!fs::exists(p)) {
+    throw std::invalid_argument("unknown arena '" + arena + "' (no file " + p.string() +
+                                "); known arenas: " + known_arenas(models_dir) +
+                                "; or give a path to an .xml file");
+  }
+  return p.string();
+}
+
+GridSpec read_arena_grid(const std::string& arena_path) {
+  XMLDocument doc;
+  load_xml(doc, arena_path, "arena");
+  return parse_grid(doc, arena_path);
+}
+
+std::string compose_scene_xml(const SceneSpec& spec, GridSpec* grid_out) {
+  const std::string models_dir = spec.models_dir.empty() ? default_models_dir() : spec.models_dir;
+  const std::string arena_path = resolve_arena_path(spec.arena, models_dir);
+  if (!(spec.timestep > 0) || spec.timestep > 0.02) {
+    throw std::invalid_argument("physics timestep must be in (0, 0.02] s (got " +
+                                fmt(spec.timestep) + ")");
+  }
+  XMLDocument arena;
+  load_xml(arena, arena_path, "arena");
+  const GridSpec grid = parse_grid(arena, arena_path);
+  const std::vector<RobotPlacement> robots = check_placements(spec, grid, spec.arena);
+
+  XMLDocument tmpl;
+  const std::string robot_path = (fs::path(models_dir) / "garcia.xml").string();
+  load_xml(tmpl, robot_path, "robot model");
+  XMLElement* troot = tmpl.RootElement();
+  XMLElement* twb = troot->FirstChildElement("worldbody");
+  XMLElement* tbody = twb != nullptr ? twb->FirstChildElement("body") : nullptr;
+  while (tbody != nullptr && (tbody->Attribute("name") == nullptr ||
+                              std::strcmp(tbody->Attribute("name"), "garcia") != 0)) {
+    tbody = tbody->NextSiblingElement("body");
+  }
+  if (tbody == nullptr) {
+    throw std::runtime_error("robot model '" + robot_path +
+                             "' has no <worldbody><body name=\"garcia\">");
+  }
+  double tpos[3] = {0, 0, 0};
+  if (const char* pos = tbody->Attribute("pos")) {
+    std::istringstream in(pos);
+    in >> tpos[0] >> tpos[1] >> tpos[2];
+  }
+
+  XMLElement* root = arena.RootElement();
+  if (root->FirstChildElement("include") != nullptr) {
+    throw std::invalid_argument("arena '" + arena_path +
+                                "' uses <include>; compose arenas as one file");
+  }
+  // Relative asset paths in the arena refer to its own directory (the scene loads from memory).
+  const std::string arena_dir = fs::absolute(arena_path).parent_path().string();
+  XMLElement* compiler = child(arena, root, "compiler", true);
+  if (compiler->Attribute("meshdir") == nullptr)
+    compiler->SetAttribute("meshdir", arena_dir.c_str());
+  if (compiler->Attribute("texturedir") == nullptr) {
+    compiler->SetAttribute("texturedir", arena_dir.c_str());
+  }
+
+  // Physics options and the constraint budget sized for N robots.
+  XMLElement* option = child(arena, root, "option", true);
+  option->SetAttribute("timestep", fmt(spec.timestep).c_str());
+  option->SetAttribute("integrator", "implicit");
+  option->SetAttribute("cone", "elliptic");
+  const int n = static_cast<int>(robots.size());
+  const int extra = std::max(0, spec.extra_contacts_per_robot);
+  const int nconmax = 64 + n * (3 + extra);
+  const int njmax = 256 + n * (2 * 3 + 1 + 3 * extra);  // wheels 3 rows, caster 1, others 3
+  XMLElement* size = child(arena, root, "size", true);
+  size->SetAttribute("nconmax", nconmax);
+  size->SetAttribute("njmax", njmax);
+
+  // Defaults and assets of the template, once.
+  if (XMLElement* tdef = troot->FirstChildElement("default")) {
+    XMLElement* def = child(arena, root, "default", true);
+    for (XMLElement* c = tdef->FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) {
+      def->InsertEndChild(c->DeepClone(&arena));
+    }
+  }
+  if (XMLElement* tasset = troot->FirstChildElement("asset")) {
+    XMLElement* asset = child(arena, root, "asset", false);
+    for (XMLElement* c = tasset->FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) {
+      asset->InsertEndChild(c->DeepClone(&arena));
+    }
+  }
+
+  // The robots.
+  XMLElement* wb = child(arena, root, "worldbody", false);
+  for (const RobotPlacement& p : robots) {
+    const std::string prefix = p.name + "/";
+    XMLElement* body = tbody->DeepClone(&arena)->ToElement();
+    prefix_names(body, prefix);
+    const double z = grid.surface_z + tpos[2];
+    body->SetAttribute("pos", (fmt(p.pose->x) + " " + fmt(p.pose->y) + " " + fmt(z)).c_str());
+    body->SetAttribute(
+        "quat",
+        ("" + fmt(std::cos(p.pose->yaw / 2)) + " 0 0 " + fmt(std::sin(p.pose->yaw / 2))).c_str());
+    wb->InsertEndChild(body);
+    for (const char* section : {"actuator", "sensor", "tendon", "equality", "contact"}) {
+      XMLElement* ts = troot->FirstChildElement(section);
+      if (ts == nullptr) continue;
+      XMLElement* s = child(arena, root, section, false);
+      for (XMLElement* c = ts->FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) {
+        XMLElement* copy = c->DeepClone(&arena)->ToElement();
+        prefix_names(copy, prefix);
+        s->InsertEndChild(copy);
+      }
+    }
+  }
+
+  tinyxml2::XMLPrinter printer;
+  arena.Print(&printer);
+  if (grid_out != nullptr) *grid_out = grid;
+  return printer.CStr();
+}
+
+Scene build_scene(const SceneSpec& spec) {
+  Scene scene;
+  scene.xml = compose_scene_xml(spec, &scene.grid);
+  const std::string models_dir = spec.models_dir.empty() ? default_models_dir() : spec.models_dir;
+  scene.arena_name = fs::path(resolve_arena_path(spec.arena, models_dir)).stem().string();
+
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  const char* kFile = "garcia_scene.xml";
+  if (mj_makeEmptyFileVFS(vfs.get(), kFile, static_cast<int>(scene.xml.size())) != 0) {
+    throw std::runtime_error("cannot create the in-memory scene file");
+  }
+  const int idx = mj_findFileVFS(vfs.get(), kFile);
+  std::memcpy(vfs->filedata[idx], scene.xml.data(), scene.xml.size());
+  char error[1024] = "";
+  scene.model.reset(mj_loadXML(kFile, vfs.get(), error, sizeof error));
+  mj_deleteVFS(vfs.get());
+  if (!scene.model) {
+    throw std::runtime_error("arena '" + spec.arena + "' with " +
+                             std::to_string(spec.robots.size()) +
+                             " robots does not compile in MuJoCo: " + error);
+  }
+  const mjModel* m = scene.model.get();
+
+  const std::vector<RobotPlacement> robots = check_placements(spec, scene.grid, spec.arena);
+  auto id = [&](mjtObj type, const std::string& name) {
+    int i = mj_name2id(m, type, name.c_str());
+    if (i < 0) {
+      throw std::runtime_error("robot model lacks '" + name + "' (" + mju_type2Str(type) +
+                               "); is models/garcia.xml intact?");
+    }
+    return i;
+  };
+  for (const RobotPlacement& p : robots) {
+    RobotIds r;
+    r.name = p.name;
+    const std::string pre = p.name + "/";
+    r.body = id(mjOBJ_BODY, pre + "garcia");
+    const int root = id(mjOBJ_JOINT, pre + "root");
+    r.qpos_adr = m->jnt_qposadr[root];
+    r.dof_adr = m->jnt_dofadr[root];
+    const char* wheels[2] = {"left_wheel", "right_wheel"};
+    const char* motors[2] = {"left_motor", "right_motor"};
+    const char* edges[2] = {"edge_left", "edge_right"};
+    for (int s = 0; s < 2; ++s) {
+      const int j = id(mjOBJ_JOINT, pre + wheels[s]);
+      r.wheel_qpos[s] = m->jnt_qposadr[j];
+      r.wheel_dof[s] = m->jnt_dofadr[j];
+      r.actuator[s] = id(mjOBJ_ACTUATOR, pre + motors[s]);
+      r.edge_site[s] = id(mjOBJ_SITE, pre + edges[s]);
+    }
+    for (int k = 0; k < kNumRangers; ++k) r.ranger_site[k] = id(mjOBJ_SITE, pre + kRangerSites[k]);
+    r.chassis_geom = id(mjOBJ_GEOM, pre + "chassis");
+    r.geom_begin = m->ngeom;
+    r.geom_end = 0;
+    for (int g = 0; g < m->ngeom; ++g) {
+      if (m->body_rootid[m->geom_bodyid[g]] == r.body) {
+        r.geom_begin = std::min(r.geom_begin, g);
+        r.geom_end = std::max(r.geom_end, g + 1);
+      }
+    }
+    r.start = *p.pose;
+    scene.robots.push_back(r);
+  }
+  return scene;
+}
+
+}  // namespace garcia

@@ -1,0 +1,68 @@
+// Scene composition: one arena MJCF plus N copies of the Garcia template (models/garcia.xml),
+// each with a name prefix ("r0/", "r1/", ...), composed in memory with tinyxml2 and loaded
+// through an mjVFS (MuJoCo 2.2.2 has no attach/mjSpec and allows one <include>).
+// Bad input (missing or invalid file, no grid, a robot outside the map, two robots in one
+// cell, duplicate names) throws std::invalid_argument / std::runtime_error naming the problem.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "physics/grid.h"
+#include "physics/mujoco_ptr.h"
+#include "physics/robot_hardware.h"
+
+namespace garcia {
+
+// Where one robot starts.
+struct RobotPlacement {
+  std::string name;           // name prefix without '/', e.g. "r0"; empty = "r<index>"
+  Cell cell;                  // start cell; the robot is put at its centre
+  double yaw = kYawNorth;     // start heading, radians (kYawNorth = facing row 0)
+  std::optional<Pose2> pose;  // if set, exact start pose instead of the cell centre (must lie
+                              // inside the map; cell is then ignored)
+};
+
+// What to compose.
+struct SceneSpec {
+  std::string arena = "thesis-10x8";   // arena name (models/arenas/<name>.xml) or a file path
+  std::vector<RobotPlacement> robots;  // one per robot
+  std::string models_dir;              // empty = default_models_dir()
+  double timestep = 0.002;             // physics step, seconds (written into <option>)
+  int extra_contacts_per_robot = 6;    // nconmax/njmax budget beyond the 3 ground contacts
+};
+
+// Ids of one robot's parts in the compiled model.
+struct RobotIds {
+  std::string name;                   // prefix without '/'
+  int body = -1;                      // root (chassis) body
+  int qpos_adr = -1;                  // free joint's first qpos (x y z qw qx qy qz)
+  int dof_adr = -1;                   // free joint's first dof
+  int wheel_qpos[2] = {-1, -1};       // {left, right} hinge qpos address
+  int wheel_dof[2] = {-1, -1};        // {left, right} hinge dof address
+  int actuator[2] = {-1, -1};         // {left, right} velocity actuator
+  int chassis_geom = -1;              // the chassis box geom
+  int ranger_site[kNumRangers] = {};  // sites in Ranger order
+  int edge_site[2] = {-1, -1};        // {left, right} edge detector sites
+  int geom_begin = 0, geom_end = 0;   // this robot's geoms are [geom_begin, geom_end)
+  Pose2 start;                        // placement pose
+};
+
+// A compiled scene.
+struct Scene {
+  MjModelPtr model;              // the compiled model
+  GridSpec grid;                 // the arena's grid
+  std::vector<RobotIds> robots;  // per robot, in placement order
+  std::string arena_name;        // arena file stem, e.g. "thesis-10x8"
+  std::string xml;               // the composed MJCF (for debugging and tests)
+};
+
+std::string default_models_dir();  // $GARCIA_MODELS_DIR, else the source tree's models/
+std::string resolve_arena_path(const std::string& arena,
+                               const std::string& models_dir);  // name or file
+GridSpec read_arena_grid(const std::string& arena_path);        // the arena's garcia_grid
+std::string compose_scene_xml(const SceneSpec& spec, GridSpec* grid_out);  // MJCF text
+Scene build_scene(const SceneSpec& spec);                                  // compose and compile
+
+}  // namespace garcia

@@ -1,0 +1,155 @@
+#include "physics/world.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "core/log.h"
+
+namespace garcia {
+namespace {
+
+double yaw_of(const mjtNum* q) {  // q = (w, x, y, z)
+  return std::atan2(2 * (q[0] * q[3] + q[1] * q[2]), 1 - 2 * (q[2] * q[2] + q[3] * q[3]));
+}
+
+MjDataPtr make_data(const mjModel* m) {
+  if (m == nullptr) throw std::invalid_argument("World needs a compiled scene (model is null)");
+  MjDataPtr d(mj_makeData(m));
+  if (!d) throw std::runtime_error("MuJoCo could not allocate the simulation data");
+  return d;
+}
+
+}  // namespace
+
+World::World(Scene scene, WorldConfig config, LockstepGate* gate)
+    : scene_(std::move(scene)),
+      config_(config),
+      gate_(gate),
+      data_(make_data(scene_.model.get())),
+      rays_(scene_.model.get(), scene_.robots, config.ray_mode),
+      contacts_(scene_.model.get(), scene_.robots, config.collision_gap, config.fall_drop) {
+  const mjModel* m = scene_.model.get();
+  const double ratio = config_.control_period / m->opt.timestep;
+  substeps_ = static_cast<int>(std::lround(ratio));
+  if (substeps_ < 1 || std::abs(ratio - substeps_) > 1e-6) {
+    throw std::invalid_argument("control period " + std::to_string(config_.control_period) +
+                                " s must be a whole multiple of the physics timestep " +
+                                std::to_string(m->opt.timestep) + " s");
+  }
+  if (config_.ranger_every < 1) throw std::invalid_argument("ranger_every must be >= 1 tick");
+  if (config_.trajectory_period < 0) {
+    throw std::invalid_argument("trajectory period must be >= 0 s (0 = off)");
+  }
+  tick_ = from_seconds(config_.control_period);
+  Rng root(config_.seed);
+  for (size_t i = 0; i < scene_.robots.size(); ++i) {
+    bodies_.push_back(std::make_unique<GarciaBody>(m, scene_.robots[i], static_cast<int>(i),
+                                                   config_.body, root.fork(i + 1)));
+  }
+  mj_forward(m, data_.get());
+  rays_.update(data_.get());
+  for (auto& b : bodies_) b->post_step(data_.get(), rays_, true, 0);  // initial readings
+  contacts_.scan(data_.get(), 0);
+  path_.assign(bodies_.size(), 0.0);
+  for (int i = 0; i < num_robots(); ++i) last_pose_.push_back(true_pose(i));
+  if (config_.trajectory_period > 0) sample_trajectory();
+  next_sample_ = from_seconds(config_.trajectory_period);
+}
+
+World::~World() = default;
+
+Pose2 World::true_pose(int i) const {
+  const int b = scene_.robots.at(static_cast<size_t>(i)).body;
+  const mjData* d = data_.get();
+  return Pose2{d->xpos[3 * b], d->xpos[3 * b + 1], yaw_of(d->xquat + 4 * b)};
+}
+
+double World::true_z(int i) const {
+  return data_->xpos[3 * scene_.robots.at(static_cast<size_t>(i)).body + 2];
+}
+
+void World::sample_trajectory() {
+  for (int i = 0; i < num_robots(); ++i) {
+    trajectory_.push_back(TrajectorySample{clock_.now(), i, true_pose(i), bodies_[i]->odometry()});
+  }
+}
+
+void World::tick() {
+  if (gate_ != nullptr) gate_->await_quiescence();
+  const auto wall0 = std::chrono::steady_clock::now();
+  const mjModel* m = scene_.model.get();
+  mjData* d = data_.get();
+  const SimNanos now = clock_.now();
+  const double dt = config_.control_period;
+  for (auto& b : bodies_) b->pre_step(d, now, dt);
+  const SimNanos step_ns = tick_ / substeps_;
+  for (int s = 0; s < substeps_; ++s) {
+    mj_step(m, d);
+    ++steps_;
+    contacts_.scan(d, now + (s + 1) * step_ns);
+  }
+  const SimNanos after = now + tick_;
+  ++ticks_;
+  const bool rangers_due = ticks_ % static_cast<std::uint64_t>(config_.ranger_every) == 0;
+  // mj_step leaves positions one step ahead of the kinematics: refresh them for the sensors.
+  mj_kinematics(m, d);
+  if (rangers_due) rays_.update(d);
+  for (auto& b : bodies_) b->post_step(d, rays_, rangers_due, after);
+  for (int i = 0; i < num_robots(); ++i) {
+    const Pose2 p = true_pose(i);
+    path_[i] += std::hypot(p.x - last_pose_[i].x, p.y - last_pose_[i].y);
+    last_pose_[i] = p;
+  }
+  for (int w = 0; w < mjNWARNING; ++w) {
+    if (d->warning[w].number > 0 && d->warning[w].lastinfo >= 0) {
+      GARCIA_LOG(kWarn, "physics")
+          << "MuJoCo warning " << w << " (" << d->warning[w].number << " times, info "
+          << d->warning[w].lastinfo << ") at t=" << to_seconds(after) << " s";
+      d->warning[w].lastinfo = -1;  // report each kind once
+    }
+  }
+  clock_.advance_to(after);
+  if (config_.trajectory_period > 0 && after >= next_sample_) {
+    sample_trajectory();
+    next_sample_ += from_seconds(config_.trajectory_period);
+  }
+  if (on_tick_) on_tick_(*this);
+  wall_ += std::chrono::steady_clock::now() - wall0;
+  if (gate_ != nullptr) gate_->release_tick(after);
+}
+
+void World::run_for(double seconds) {
+  const SimNanos end = clock_.now() + from_seconds(seconds);
+  while (clock_.now() < end && !stop_.load()) {
+    if (gate_ != nullptr && gate_->is_shut_down()) break;
+    tick();
+  }
+}
+
+bool World::run_until(const std::function<bool()>& done, double max_seconds) {
+  const SimNanos end = clock_.now() + from_seconds(max_seconds);
+  while (!done() && clock_.now() < end && !stop_.load()) {
+    if (gate_ != nullptr && gate_->is_shut_down()) break;
+    tick();
+  }
+  return done();
+}
+
+void World::request_stop() {
+  stop_.store(true);
+}
+
+WorldStats World::stats() const {
+  WorldStats s;
+  s.ticks = ticks_;
+  s.steps = steps_;
+  s.sim_s = clock_.now_s();
+  s.wall_s = std::chrono::duration<double>(wall_).count();
+  s.ray_casts = rays_.casts();
+  s.ray_geom_tests = rays_.geom_tests();
+  for (int w = 0; w < mjNWARNING; ++w) s.mujoco_warnings += data_->warning[w].number;
+  return s;
+}
+
+}  // namespace garcia

@@ -40,7 +40,7 @@ struct BodyConfig {
   double accel = 0.5;              // m/s^2 profile acceleration (estimate)
   double stop_decel = 2.0;         // m/s^2 braking after a failure or a wheels behaviour
   double position_gain = 8.0;      // 1/s encoder position feedback
-  double done_tolerance = 0.0005;  // m per wheel to call a move/pivot done
+  double done_tolerance = 0.0001;  // m per wheel to call a move/pivot done (~1 encoder tick)
   double settle_timeout = 1.0;     // s after the profile before giving up settling
   double stall_error = 0.03;       // m lag behind the profile that means STALL
   double edge_drop = 0.03;         // m: no surface this far below an edge sensor = no floor

@@ -55,3 +55,206 @@ TEST_F(GarciaBodyTest, PivotQuarterTurnsBothWays) {
 
 }  // namespace
 }  // namespace garcia
+
+namespace garcia {
+namespace {
+
+using testing::angle_diff;
+using testing::at;
+using testing::make_world;
+using testing::run_until_idle;
+
+class GarciaHardwareTest : public testing::PhysicsTest {};
+
+TEST_F(GarciaHardwareTest, OneWheelRevolutionIs3648Ticks) {
+  auto w = make_world("thesis-10x8", {at(0, -1.5, kYawNorth)});
+  w->run_for(0.2);
+  const auto e0 = w->body(0).encoders();
+  w->body(0).queue_move(std::numbers::pi * 0.1016);  // one revolution of a 4 in wheel
+  run_until_idle(*w, 0);
+  const auto e1 = w->body(0).encoders();
+  std::printf("one revolution: left %lld ticks, right %lld ticks\n",
+              static_cast<long long>(e1[0] - e0[0]), static_cast<long long>(e1[1] - e0[1]));
+  EXPECT_NEAR(static_cast<double>(e1[0] - e0[0]), 3648, 1);
+  EXPECT_NEAR(static_cast<double>(e1[1] - e0[1]), 3648, 1);
+  // Against the wheel's true angle: ticks per revolution over the whole run.
+  const mjData* d = w->data();
+  const double turns = d->qpos[w->scene().robots[0].wheel_qpos[0]] / (2 * std::numbers::pi);
+  const double per_rev = static_cast<double>(e1[0]) / turns;
+  std::printf("true wheel turns %.6f, ticks per revolution %.2f\n", turns, per_rev);
+  EXPECT_NEAR(per_rev, 3648, 1);
+}
+
+TEST_F(GarciaHardwareTest, OdometryAfterTwoMetreSquareIsWithinFiveCentimetres) {
+  auto w = make_world("thesis-10x8", {at(-1.0, -1.75, kYawNorth)});
+  w->run_for(0.2);
+  GarciaBody& b = w->body(0);
+  b.reset_odometry(w->true_pose(0));
+  for (int side = 0; side < 4; ++side) {
+    b.queue_move(2.0);
+    b.queue_pivot(-std::numbers::pi / 2);
+  }
+  run_until_idle(*w, 0, 120);
+  for (const auto& r : b.take_results()) EXPECT_EQ(r.status, BehaviorStatus::kNormal);
+  const Pose2 truth = w->true_pose(0), odo = b.odometry();
+  const double err = std::hypot(truth.x - odo.x, truth.y - odo.y);
+  RecordProperty("odometry_error_m", std::to_string(err));
+  std::printf(
+      "2 m square: odometry error %.4f m, heading error %.3f deg, truth back at start "
+      "within %.4f m\n",
+      err, testing::deg(angle_diff(truth.yaw, odo.yaw)), std::hypot(truth.x + 1.0, truth.y + 1.75));
+  EXPECT_LT(err, 0.05);
+}
+
+// Puts the robot so that its front-left ranger (yaw +30 deg) faces North, its face `gap`
+// metres south of the thesis arena's north wall (inner face at y = 2.5).
+Pose2 facing_north_wall(double gap) {
+  const double yaw = kYawNorth - std::numbers::pi / 6;
+  const double sx = 0.105, sy = 0.045;  // front-left site in the axle frame
+  const double y = 2.5 - gap - (std::sin(yaw) * sx + std::cos(yaw) * sy);
+  const double x = 0.3 - (std::cos(yaw) * sx - std::sin(yaw) * sy);
+  return Pose2{x, y, yaw};
+}
+
+TEST_F(GarciaHardwareTest, FrontRangerReadsDistanceFromItsFace) {
+  for (double gap : {0.30, 0.60}) {
+    const Pose2 p = facing_north_wall(gap);
+    auto w = make_world("thesis-10x8", {at(p.x, p.y, p.yaw)});
+    w->run_for(0.2);
+    const double r = w->body(0).rangers()[static_cast<int>(Ranger::kFrontLeft)];
+    std::printf("front-left ranger %.2f m from the wall reads %.4f m\n", gap, r);
+    if (gap < 0.5) {
+      EXPECT_NEAR(r, 0.30, 0.01);
+    } else {
+      EXPECT_EQ(r, 0.0);  // beyond 18 in: nothing in range
+    }
+  }
+}
+
+TEST_F(GarciaHardwareTest, RangerThresholdEndsMoveWithItsStatus) {
+  const Pose2 p = facing_north_wall(0.40);
+  auto w = make_world("thesis-10x8", {at(p.x, p.y, p.yaw)});
+  GarciaBody& b = w->body(0);
+  b.set_ranger_threshold(Ranger::kFrontLeft, 0.25);
+  b.queue_move(0.5);
+  b.queue_move(0.5);
+  run_until_idle(*w, 0);
+  auto res = b.take_results();
+  ASSERT_EQ(res.size(), 2u);
+  EXPECT_EQ(res[0].status, BehaviorStatus::kFrontLeft);
+  EXPECT_EQ(res[1].status, BehaviorStatus::kWontExecute);
+  EXPECT_TRUE(w->collisions().empty()) << "stopped before touching the wall";
+}
+
+TEST_F(GarciaHardwareTest, MoveTowardTableEdgeEndsWithFallAndRobotStaysOnTable) {
+  // Tabletop: 2 m x 2 m, top at 0.75 m, east edge at x = 1.0. Start in cell (1, 3) facing East.
+  auto w = make_world("tabletop", {[] {
+                        RobotPlacement r;
+                        r.cell = {1, 3};
+                        r.yaw = kYawEast;
+                        return r;
+                      }()});
+  w->run_for(0.2);
+  const double z0 = w->true_z(0);
+  w->body(0).queue_move(1.0);
+  w->body(0).queue_pivot(1.0);
+  run_until_idle(*w, 0);
+  w->run_for(1.0);
+  auto res = w->body(0).take_results();
+  ASSERT_EQ(res.size(), 2u);
+  EXPECT_TRUE(res[0].status == BehaviorStatus::kFallLeft ||
+              res[0].status == BehaviorStatus::kFallRight)
+      << to_string(res[0].status);
+  EXPECT_EQ(res[1].status, BehaviorStatus::kWontExecute);
+  const Pose2 p = w->true_pose(0);
+  std::printf("fall: stopped with the axle at x = %.4f (edge at 1.0), z drop %.5f m\n", p.x,
+              z0 - w->true_z(0));
+  EXPECT_LT(p.x, 1.0);
+  EXPECT_NEAR(w->true_z(0), z0, 0.005);
+  EXPECT_TRUE(w->falls().empty());
+  EXPECT_TRUE(w->body(0).edges()[0] || w->body(0).edges()[1]);
+}
+
+TEST_F(GarciaHardwareTest, FlushAbortsTheRunningMoveAndDropsTheQueue) {
+  auto w = make_world("thesis-10x8", {at(0, -1.5, kYawNorth)});
+  GarciaBody& b = w->body(0);
+  const auto first = b.queue_move(1.0);
+  const auto second = b.queue_move(1.0);
+  const auto third = b.queue_pivot(1.0);
+  EXPECT_FALSE(b.idle());
+  w->run_for(1.0);
+  b.flush();
+  w->tick();
+  EXPECT_TRUE(b.idle());
+  auto res = b.take_results();
+  ASSERT_EQ(res.size(), 3u);
+  EXPECT_EQ(res[0].id, first);
+  EXPECT_EQ(res[0].status, BehaviorStatus::kAbort);
+  EXPECT_GE(res[0].started, 0);
+  EXPECT_EQ(res[1].id, second);
+  EXPECT_EQ(res[1].status, BehaviorStatus::kWontExecute);
+  EXPECT_EQ(res[1].started, -1);
+  EXPECT_EQ(res[2].id, third);
+  EXPECT_EQ(res[2].status, BehaviorStatus::kWontExecute);
+  const Pose2 at_flush = w->true_pose(0);
+  w->run_for(1.0);
+  EXPECT_LT(std::hypot(w->true_pose(0).x - at_flush.x, w->true_pose(0).y - at_flush.y), 0.03)
+      << "brakes after the flush";
+  // A behaviour queued after a flush runs normally.
+  b.queue_move(0.1);
+  run_until_idle(*w, 0);
+  res = b.take_results();
+  ASSERT_EQ(res.size(), 1u);
+  EXPECT_EQ(res[0].status, BehaviorStatus::kNormal);
+}
+
+TEST_F(GarciaHardwareTest, PushingAWallStalls) {
+  auto w = make_world("thesis-10x8", {at(0, 2.2, kYawNorth)});
+  w->body(0).queue_move(1.0);
+  w->body(0).queue_move(1.0);
+  run_until_idle(*w, 0, 20);
+  auto res = w->body(0).take_results();
+  ASSERT_EQ(res.size(), 2u);
+  EXPECT_EQ(res[0].status, BehaviorStatus::kStall);
+  EXPECT_EQ(res[1].status, BehaviorStatus::kWontExecute);
+  ASSERT_FALSE(w->collisions().empty());
+  EXPECT_EQ(w->collisions()[0].other, "wall_north");
+}
+
+TEST_F(GarciaHardwareTest, WheelsRunsForItsDuration) {
+  auto w = make_world("thesis-10x8", {at(0, -1.5, kYawNorth)});
+  w->body(0).queue_wheels(0.1, 0.1, 2.0);
+  run_until_idle(*w, 0);
+  auto res = w->body(0).take_results();
+  ASSERT_EQ(res.size(), 1u);
+  EXPECT_EQ(res[0].status, BehaviorStatus::kNormal);
+  EXPECT_NEAR(to_seconds(res[0].ended - res[0].started), 2.0, 0.011);
+  w->run_for(0.5);
+  // 0.1 m/s for 2 s with a 0.5 m/s^2 ramp up (0.01 m short) and a braking ramp (+0.0025 m).
+  EXPECT_NEAR(w->true_pose(0).y + 1.5, 0.1925, 0.01);
+}
+
+TEST_F(GarciaHardwareTest, BadCommandsThrow) {
+  auto w = make_world("thesis-10x8", {at(0, 0, kYawNorth)});
+  GarciaBody& b = w->body(0);
+  EXPECT_THROW(b.queue_move(std::nan("")), std::invalid_argument);
+  EXPECT_THROW(b.queue_wheels(0.1, 0.1, 0), std::invalid_argument);
+  EXPECT_THROW(b.set_speed(-1), std::invalid_argument);
+  EXPECT_THROW(b.set_ranger_threshold(Ranger::kRearLeft, -0.1), std::invalid_argument);
+  b.set_speed(5.0);
+  EXPECT_DOUBLE_EQ(b.speed(), 0.40);  // clamped to the maximum
+}
+
+TEST_F(GarciaHardwareTest, PlaceMovesTheBodyAndResetsOdometry) {
+  auto w = make_world("thesis-10x8", {at(0, 0, kYawNorth)});
+  EXPECT_TRUE(w->body(0).place(Pose2{1.25, -0.75, kYawEast}));
+  w->run_for(0.2);
+  const Pose2 p = w->true_pose(0);
+  EXPECT_NEAR(p.x, 1.25, 1e-3);
+  EXPECT_NEAR(p.y, -0.75, 1e-3);
+  EXPECT_NEAR(angle_diff(p.yaw, kYawEast), 0, 1e-3);
+  EXPECT_NEAR(w->body(0).odometry().x, 1.25, 1e-3);
+}
+
+}  // namespace
+}  // namespace garcia

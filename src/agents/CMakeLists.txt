@@ -8,3 +8,4 @@ add_library(garcia_agents
 )
 target_include_directories(garcia_agents PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(garcia_agents PUBLIC garcia_net garcia_core PRIVATE garcia_warnings)
+add_subdirectory(allocators)

@@ -1,0 +1,20 @@
+# garcia_alloc: allocators (centralized and distributed), the registry and plugin loading.
+# Depends on core only: no physics, no net.
+add_library(garcia_alloc
+  auction.cc
+  builtins.cc
+  column_decided.cc
+  cost_csv.cc
+  cost_matrix.cc
+  costs.cc
+  coupled_selection.cc
+  coupled_selection_thesis.cc
+  greedy.cc
+  hungarian.cc
+  params.cc
+  plugin_loader.cc
+  registry.cc
+  round_runner.cc
+)
+target_include_directories(garcia_alloc PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(garcia_alloc PUBLIC garcia_core PRIVATE ${CMAKE_DL_LIBS} garcia_warnings)

@@ -1,0 +1,32 @@
+// Costs as the thesis computes them: the Euclidean distance between grid cells in cell units,
+// plus a seeded random tie-break below 0.01 (DetermineOwnInitialPrefs, Appendix H).
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "agents/allocators/cost_matrix.h"
+#include "core/rng.h"
+
+namespace garcia::alloc {
+
+inline constexpr double kTieBreakRange = 0.01;  // the thesis adds rand()/RAND_MAX * .01
+
+struct GridPoint {  // a cell (row grows South, col grows East); kept free of the net layer
+  int row = 0;      // 0-based row
+  int col = 0;      // 0-based column
+};
+
+// sqrt((r1-r2)^2 + (c1-c2)^2): distance between two cells in cell units.
+double cell_distance(GridPoint a, GridPoint b);
+// Robots x targets matrix of cell distances, no tie-break.
+CostMatrix distance_costs(const std::vector<GridPoint>& robots,
+                          const std::vector<GridPoint>& targets);
+// One tie-break amount, uniform in [0, 0.01), drawn from `rng`.
+double tiebreak_amount(Rng& rng);
+// Adds a tie-break amount to every entry of `row`, in target order (what one robot does).
+void add_tiebreak(std::span<double> row, Rng& rng);
+// Adds a tie-break amount to every entry, row by row (robot 0's targets first).
+void add_tiebreak(CostMatrix& costs, Rng& rng);
+
+}  // namespace garcia::alloc

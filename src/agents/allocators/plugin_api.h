@@ -1,0 +1,42 @@
+/* The C entry point of an allocator plugin (a shared library loaded with --allocator-plugin).
+ * A plugin defines one function,
+ *     const garcia_alloc_plugin* garcia_alloc_plugin_entry(void);
+ * returning a pointer to a static descriptor whose abi_version is GARCIA_ALLOC_PLUGIN_ABI.
+ * The descriptor and the strings it points to must stay valid while the library is loaded.
+ * See docs/allocators.md and examples/nearest_first_plugin.c. Plain C, so that a plugin can be
+ * written in C, C++ or anything that exports C symbols. */
+#ifndef GARCIA_ALLOC_PLUGIN_API_H
+#define GARCIA_ALLOC_PLUGIN_API_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define GARCIA_ALLOC_PLUGIN_ABI 1u                            /* bump on any layout change */
+#define GARCIA_ALLOC_PLUGIN_ENTRY "garcia_alloc_plugin_entry" /* the symbol looked up */
+
+/* A centralized allocator: every robot runs it on the full matrix. */
+typedef struct garcia_alloc_plugin {
+  uint32_t abi_version;    /* must equal GARCIA_ALLOC_PLUGIN_ABI */
+  const char* name;        /* registry name: letters, digits, '-' and '_' only */
+  const char* description; /* one line for `arena list` */
+  /* Solves one problem. costs: rows x cols, row-major (row = robot). params: nparams
+   * key/value strings (--param key=value). Writes rows entries (target index or -1) to
+   * assignment. Returns 0 on success; otherwise non-zero with a message in err (err_size
+   * bytes, NUL-terminated), e.g. for an unknown parameter. Must be reentrant. */
+  int (*solve)(const double* costs, int rows, int cols, const char* const* param_keys,
+               const char* const* param_values, int nparams, int* assignment, char* err,
+               size_t err_size);
+} garcia_alloc_plugin;
+
+/* The type of the entry point. */
+typedef const garcia_alloc_plugin* (*garcia_alloc_plugin_entry_fn)(void);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* GARCIA_ALLOC_PLUGIN_API_H */

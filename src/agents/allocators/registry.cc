@@ -1,0 +1,108 @@
+#include "agents/allocators/registry.h"
+
+#include <stdexcept>
+
+#include "agents/allocators/registry_entry.h"
+
+namespace garcia::alloc {
+
+namespace {
+
+// A plugin's solver; holds the library open while it lives.
+class PluginAllocator : public Allocator {
+ public:
+  PluginAllocator(std::shared_ptr<PluginLibrary> lib, Params params)
+      : lib_(std::move(lib)), params_(std::move(params)) {}
+  Solution solve(const CostMatrix& costs) override {
+    costs.check_finite();
+    Solution s;
+    s.assignment = lib_->solve(costs, params_);
+    return s;
+  }
+
+ private:
+  std::shared_ptr<PluginLibrary> lib_;  // keeps the code loaded
+  Params params_;                       // passed to every solve
+};
+
+}  // namespace
+
+std::vector<AllocatorInfo> registered_allocators() {
+  std::vector<AllocatorInfo> out;
+  for (const auto& e : builtin_entries()) out.push_back(e->info);
+  return out;
+}
+
+AllocatorRegistry::AllocatorRegistry() : entries_(builtin_entries()) {}
+AllocatorRegistry::~AllocatorRegistry() = default;
+
+std::string AllocatorRegistry::load_plugin(const std::string& path) {
+  auto lib = std::make_shared<PluginLibrary>(path);
+  const std::string name = lib->name();
+  if (find(name) != nullptr)
+    throw std::runtime_error("allocator plugin '" + path + "' is named '" + name +
+                             "', which is already registered; rename it");
+  auto e = std::make_unique<Entry>();
+  e->info = {name, lib->description(), false, WireFormat::kXPref, path};
+  e->plugin = lib;
+  e->make = [lib](const Params& p) -> std::unique_ptr<Allocator> {
+    return std::make_unique<PluginAllocator>(lib, p);
+  };
+  entries_.push_back(std::move(e));
+  return name;
+}
+
+bool AllocatorRegistry::unload_plugin(const std::string& name) {
+  for (auto it = entries_.begin(); it != entries_.end(); ++it) {
+    if ((*it)->info.name == name && (*it)->plugin) {
+      entries_.erase(it);
+      return true;
+    }
+  }
+  return false;
+}
+
+std::vector<AllocatorInfo> AllocatorRegistry::list() const {
+  std::vector<AllocatorInfo> out;
+  for (const auto& e : entries_) out.push_back(e->info);
+  return out;
+}
+
+const AllocatorInfo* AllocatorRegistry::find(const std::string& name) const {
+  for (const auto& e : entries_)
+    if (e->info.name == name) return &e->info;
+  return nullptr;
+}
+
+namespace {
+
+std::string known_names(const std::vector<std::unique_ptr<AllocatorRegistry::Entry>>& es) {
+  std::string s;
+  for (const auto& e : es) s += (s.empty() ? "" : ", ") + e->info.name;
+  return s;
+}
+
+}  // namespace
+
+std::unique_ptr<Allocator> AllocatorRegistry::make(const std::string& name,
+                                                   const Params& params) const {
+  for (const auto& e : entries_)
+    if (e->info.name == name) return e->make(params);
+  throw std::invalid_argument("unknown allocator '" + name + "' (known: " + known_names(entries_) +
+                              ")");
+}
+
+std::unique_ptr<DistributedAllocator> AllocatorRegistry::make_distributed(
+    const std::string& name, const Params& params) const {
+  for (const auto& e : entries_) {
+    if (e->info.name != name) continue;
+    if (!e->make_distributed)
+      throw std::invalid_argument("allocator '" + name +
+                                  "' is centralized: every robot runs it on the full matrix");
+    return e->make_distributed(params);
+  }
+  throw std::invalid_argument("unknown allocator '" + name + "' (known: " + known_names(entries_) +
+                              ")");
+}
+
+}  // namespace garcia::alloc

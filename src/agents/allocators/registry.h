@@ -1,0 +1,58 @@
+// The allocator registry: the built-ins (one explicit list, builtins.cc) plus allocators loaded
+// from shared libraries at run time (plugin_api.h describes the C entry point).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "agents/allocators/allocator.h"
+
+namespace garcia::alloc {
+
+class PluginLibrary;  // an open shared library (plugin_loader.h)
+
+// What the registry knows about one allocator.
+struct AllocatorInfo {
+  std::string name;                      // e.g. "hungarian"
+  std::string description;               // one line
+  bool distributed = false;              // true: make_distributed() works too
+  WireFormat wire = WireFormat::kXPref;  // for distributed ones: how their vectors travel
+  std::string source = "built-in";       // "built-in" or the plugin's path
+};
+
+// The built-ins, in registration order (for `arena list`).
+std::vector<AllocatorInfo> registered_allocators();
+
+class AllocatorRegistry {
+ public:
+  AllocatorRegistry();   // holds the built-ins
+  ~AllocatorRegistry();  // unloads plugins no allocator still uses
+  AllocatorRegistry(const AllocatorRegistry&) = delete;
+  AllocatorRegistry& operator=(const AllocatorRegistry&) = delete;
+
+  // dlopen()s `path` and registers the allocator it exports. Throws std::runtime_error when
+  // the file cannot be loaded, lacks the entry point, has another ABI version or a name clash.
+  // Returns the plugin allocator's name.
+  std::string load_plugin(const std::string& path);
+  // Forgets a plugin; its library is closed once no allocator made from it is alive.
+  // Returns false if no plugin has that name.
+  bool unload_plugin(const std::string& name);
+
+  std::vector<AllocatorInfo> list() const;                   // built-ins then plugins
+  const AllocatorInfo* find(const std::string& name) const;  // nullptr if unknown
+  // A centralized solver by name (distributed ones are run through the in-process runner).
+  // Throws std::invalid_argument for an unknown name (listing the known ones) or bad params.
+  std::unique_ptr<Allocator> make(const std::string& name, const Params& params = {}) const;
+  // One robot's instance of a distributed allocator. Throws std::invalid_argument if the name
+  // is unknown or the allocator is not distributed.
+  std::unique_ptr<DistributedAllocator> make_distributed(const std::string& name,
+                                                         const Params& params = {}) const;
+
+  struct Entry;  // one registered allocator (registry.cc)
+
+ private:
+  std::vector<std::unique_ptr<Entry>> entries_;  // built-ins first, then plugins
+};
+
+}  // namespace garcia::alloc

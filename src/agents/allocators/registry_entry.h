@@ -1,0 +1,23 @@
+// Internal to garcia_alloc: one registered allocator, and the built-in registration list.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "agents/allocators/plugin_loader.h"
+#include "agents/allocators/registry.h"
+
+namespace garcia::alloc {
+
+struct AllocatorRegistry::Entry {
+  AllocatorInfo info;                                             // name, description
+  std::function<std::unique_ptr<Allocator>(const Params&)> make;  // centralized solver
+  std::function<std::unique_ptr<DistributedAllocator>(const Params&)> make_distributed;  // or {}
+  std::shared_ptr<PluginLibrary> plugin;  // set for plugins
+};
+
+// The built-ins, in order (builtins.cc).
+std::vector<std::unique_ptr<AllocatorRegistry::Entry>> builtin_entries();
+
+}  // namespace garcia::alloc

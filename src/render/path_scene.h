@@ -1,0 +1,69 @@
+// What a top-down path picture shows: the grid, the targets and each robot's trajectory.
+// World frame: x East, y North (metres). Grid: row 0 is the North edge, rows grow South,
+// columns grow East; cell (r, c) spans x in origin_x + [c, c+1]*square and
+// y in origin_y - [r, r+1]*square, so (origin_x, origin_y) is the North-West corner.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "render/image.h"
+
+namespace garcia::render {
+
+struct GridGeometry {
+  int rows = 0;           // number of rows (North to South)
+  int cols = 0;           // number of columns (West to East)
+  double square = 0.0;    // side of one cell, metres
+  double origin_x = 0.0;  // world x of the North-West corner of cell (0, 0)
+  double origin_y = 0.0;  // world y of the North-West corner of cell (0, 0)
+
+  double cell_center_x(int col) const { return origin_x + (col + 0.5) * square; }  // metres
+  double cell_center_y(int row) const { return origin_y - (row + 0.5) * square; }  // metres
+  double width() const { return cols * square; }   // East-West extent, metres
+  double height() const { return rows * square; }  // North-South extent, metres
+};
+
+struct PoseSample {
+  double t = 0.0;    // simulated time, seconds (non-decreasing along a trajectory)
+  double x = 0.0;    // metres, East
+  double y = 0.0;    // metres, North
+  double yaw = 0.0;  // radians, counter-clockwise from East
+};
+
+struct RobotTrack {
+  std::string name;                 // legend text, e.g. "garcia0 (10.0.0.1)"
+  std::vector<PoseSample> samples;  // the path; may be empty (legend entry only)
+  std::optional<Rgb8> color;        // path colour; unset: palette colour of its index
+  std::string body;                 // optional model body with a free joint to place at the
+                                    // track's pose (empty: the body is drawn where mjData has it)
+};
+
+struct TargetMark {
+  int row = 0;        // grid row of the target cell
+  int col = 0;        // grid column of the target cell
+  std::string label;  // text drawn beside it; empty: its index in PathScene::targets
+};
+
+struct PathScene {
+  GridGeometry grid;                // the arena grid
+  std::vector<TargetMark> targets;  // marked and numbered
+  std::vector<RobotTrack> robots;   // one path, colour and legend entry each
+  std::string title;                // optional caption drawn above the map
+};
+
+// Throws std::invalid_argument naming the field when the scene cannot be drawn (grid without
+// cells or with a non-positive square, a target outside the grid, non-finite samples, time
+// going backwards).
+void validate_scene(const PathScene& scene);
+
+// The samples of a track up to time `until`, ending with the pose interpolated at `until`
+// (position linearly, yaw along the shorter arc). Empty when the track starts after `until`.
+std::vector<PoseSample> track_until(const RobotTrack& track, double until);
+
+// The colour robot i gets when its track sets none: 10 well-separated colours, then hues
+// spread by the golden angle. None is close to the renderer's grid, target or text colours.
+Rgb8 palette_color(int i);
+
+}  // namespace garcia::render

@@ -1,0 +1,24 @@
+// How a top-down picture is drawn: size, anti-aliasing, what is shown and the colours.
+#pragma once
+
+#include "render/image.h"
+
+namespace garcia::render {
+
+struct RenderOptions {
+  ImageSize size{1280, 960};    // picture size (see render_size.h for the limits)
+  int samples = 4;              // multisample anti-aliasing (0, 2, 4 or 8)
+  bool draw_model = true;       // draw the MuJoCo model's geoms under the overlays
+  bool legend = true;           // legend panel on the right
+  bool grid_numbers = true;     // row numbers left, column numbers above the grid
+  double path_width_px = 0.0;   // path line width; 0 picks one from the picture size
+  double camera_height = 50.0;  // metres above the floor for the model pass
+  double floor_z = 0.0;         // world z of the floor the grid lies on
+  Rgb8 page{250, 250, 246};     // colour where the model draws nothing
+  Rgb8 grid_line{90, 90, 90};   // cell borders
+  Rgb8 target{25, 25, 25};      // target rings
+  Rgb8 text{20, 20, 20};        // labels and legend text
+  Rgb8 panel{255, 255, 255};    // legend and label backgrounds
+};
+
+}  // namespace garcia::render

@@ -1,0 +1,43 @@
+// Shared fixtures for the render tests: an inline MJCF arena (a 10 x 8 grid of 0.5 m cells,
+// floor, three box robots with free joints, one emissive blue marker tile) and a path scene
+// on it whose L-shaped paths do not cross.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <string>
+#include <vector>
+
+#include "render/path_scene.h"
+
+namespace garcia::render::testing {
+
+// Loads the test arena; fails the test (ADD_FAILURE) and returns nullptr on a compile error.
+mjModel* load_test_model();
+
+// Records MuJoCo warnings from its construction on; tests assert none arrived.
+class WarningTrap {
+ public:
+  WarningTrap();
+  ~WarningTrap();
+  static std::vector<std::string>& warnings();  // messages recorded so far
+};
+
+inline constexpr double kMarkerX = 1.85;    // centre of the blue tile, metres
+inline constexpr double kMarkerY = -0.35;   // centre of the blue tile, metres
+inline constexpr double kMarkerHalf = 0.1;  // half side of the blue tile, metres
+
+GridGeometry test_grid();  // 8 rows x 10 cols, 0.5 m, NW corner (-2.5, 2.0)
+
+// Poses every 0.1 s along the cell-centre waypoints at 0.2 m/s, pivoting in place at 1 rad/s
+// at each corner, facing along each leg.
+std::vector<PoseSample> drive(const GridGeometry& g, const std::vector<std::pair<int, int>>& cells,
+                              double t0 = 0.0);
+
+// Three robots (bodies r0, r1, r2 unless bodies == false), four targets, a title.
+PathScene test_scene(bool bodies = true);
+
+// The waypoints (row, col) of robot i in test_scene().
+std::vector<std::pair<int, int>> test_route(int i);
+
+}  // namespace garcia::render::testing

@@ -4,7 +4,14 @@ add_library(garcia_net
   address.cc
   codec_format.cc
   codec_parse.cc
+  directory.cc
+  endpoint.cc
+  fault.cc
   message.cc
+  tap.cc
+  tcp_client.cc
+  tcp_server.cc
+  udp_socket.cc
 )
 target_include_directories(garcia_net PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(garcia_net PUBLIC garcia_core nlohmann_json::nlohmann_json

@@ -7,3 +7,6 @@ garcia_add_test(net_codec_tests
 garcia_add_test(net_realnet_address_tests
   SOURCES allow_list_test.cc address_range_test.cc
   LIBS garcia_net)
+garcia_add_test(net_endpoint_tests
+  SOURCES endpoint_test.cc
+  LIBS garcia_net)

@@ -22,3 +22,7 @@ foreach(layer physics net agents render episode cli)
     add_subdirectory(${layer})
   endif()
 endforeach()
+# Real endpoints across network namespaces (root).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/realnet/CMakeLists.txt)
+  add_subdirectory(realnet)
+endif()

@@ -1,0 +1,31 @@
+# Real endpoints across real interfaces: network-namespace tests (root, as CI runs them) with a
+# host program and a stray-traffic program written for the tests. Both speak PROTOCOL.md over
+# raw POSIX sockets, independently of the project's net library.
+
+# Raw sockets and seeded stray traffic shared by the two test programs.
+add_library(realnet_wire STATIC raw_wire.cc fuzz_messages.cc)
+target_include_directories(realnet_wire PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(realnet_wire PUBLIC garcia_core PRIVATE garcia_warnings)
+
+# thesis_host: MAP/LOC/TAR/BEGIN, watches beacons, QUIT; JSON report (like AppController).
+add_executable(thesis_host thesis_host.cc)
+target_link_libraries(thesis_host PRIVATE realnet_wire CLI11::CLI11 nlohmann_json::nlohmann_json
+                      garcia_warnings)
+
+# stray_host: QUIT from outside --allow-hosts, fuzzing, WHERE probes.
+add_executable(stray_host stray_host.cc)
+target_link_libraries(stray_host PRIVATE realnet_wire CLI11::CLI11 nlohmann_json::nlohmann_json
+                      garcia_warnings)
+
+set(REALNET_DEFS REALNET_THESIS_HOST="$<TARGET_FILE:thesis_host>"
+                 REALNET_STRAY_HOST="$<TARGET_FILE:stray_host>"
+                 REALNET_ARENA="$<TARGET_FILE:arena>"
+                 REALNET_LOG_ROOT="${CMAKE_CURRENT_BINARY_DIR}/logs")
+
+# The namespace lab (bridge, veths, processes, cleanup) and its own checks.
+garcia_add_test(realnet_netns_lab_tests
+  SOURCES netns_lab_test.cc netns_lab.cc
+  LIBS realnet_wire
+  LABELS realnet
+  TIMEOUT 120)
+target_compile_definitions(realnet_netns_lab_tests PRIVATE ${REALNET_DEFS})

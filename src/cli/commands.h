@@ -25,4 +25,9 @@ class CommandError : public std::runtime_error {
 // `arena bench <what>`: the parent subcommand; each layer adds its own child below.
 CLI::App* add_bench_command(CLI::App& app);
 
+// `arena demo`: short headless physics demo writing <out>/demo.json (demo_command.cc).
+CLI::App* add_demo_command(CLI::App& app);
+// `arena bench physics`: physics real-time factor and peak memory (bench_physics.cc).
+CLI::App* add_bench_physics_command(CLI::App& bench);
+
 }  // namespace garcia::cli

@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
 
   // --- the registration list ---
   [[maybe_unused]] CLI::App* bench = garcia::cli::add_bench_command(app);
+  garcia::cli::add_demo_command(app);
+  garcia::cli::add_bench_physics_command(*bench);
 
   try {
     app.parse(argc, argv);

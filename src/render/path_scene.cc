@@ -63,9 +63,9 @@ std::vector<PoseSample> track_until(const RobotTrack& track, double until) {
       out.push_back(p);
       continue;
     }
-    if (k > 0) {
+    if (k > 0 && track.samples[k - 1].t < until) {
       const PoseSample& a = track.samples[k - 1];
-      const double f = (until - a.t) / (p.t - a.t);  // p.t > until >= a.t, so 0 <= f < 1
+      const double f = (until - a.t) / (p.t - a.t);  // p.t > until > a.t, so 0 < f < 1
       const double dyaw = std::remainder(p.yaw - a.yaw, 2.0 * std::numbers::pi);
       out.push_back({until, a.x + f * (p.x - a.x), a.y + f * (p.y - a.y), a.yaw + f * dyaw});
     }

@@ -1,6 +1,11 @@
 garcia_add_test(render_tests
   SOURCES
     render_test_scene.cc
+    frame_sequence_test.cc
+    path_scene_test.cc
+    png_io_test.cc
+    render_size_test.cc
     top_down_renderer_test.cc
+    view_layout_test.cc
   LIBS garcia_render
   LABELS render)

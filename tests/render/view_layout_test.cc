@@ -1,0 +1,41 @@
+// The layout: the grid fits the free area at a uniform scale, North up, and the mapping is
+// exact and invertible.
+#include "render/view_layout.h"
+
+#include <gtest/gtest.h>
+
+namespace garcia::render {
+namespace {
+
+TEST(ViewLayout, GridFitsBesideTheLegendAndBelowTheTitle) {
+  const GridGeometry g{8, 10, 0.5, -2.5, 2.0};
+  const ViewLayout L = compute_layout({1280, 960}, g, 300, 40, 30.0);
+  EXPECT_EQ(L.legend.x, 980);
+  EXPECT_EQ(L.legend.width, 300);
+  EXPECT_EQ(L.title.height, 40);
+  // Width-limited: (980 - 60) px for 5 m.
+  EXPECT_DOUBLE_EQ(L.view.pixels_per_metre, 920.0 / 5.0);
+  const PixelPoint nw = L.view.world_to_pixel(g.origin_x, g.origin_y);
+  const PixelPoint se = L.view.world_to_pixel(g.origin_x + 5.0, g.origin_y - 4.0);
+  EXPECT_DOUBLE_EQ(nw.u, 30.0);
+  EXPECT_DOUBLE_EQ(se.u, 950.0);
+  EXPECT_NEAR((nw.v + se.v) / 2.0, 40 + (960 - 40) / 2.0, 1e-9);  // centred vertically
+  EXPECT_LT(nw.v, se.v);                                          // North is up
+  EXPECT_TRUE(L.grid.contains(nw.u, nw.v));
+  EXPECT_TRUE(L.grid.contains(se.u - 0.01, se.v - 0.01));
+}
+
+TEST(ViewLayout, PixelToWorldInvertsWorldToPixel) {
+  const ViewLayout L = compute_layout({640, 480}, {3, 7, 0.61, 1.0, -2.0}, 0, 0, 10.0);
+  for (double x : {-1.0, 0.3, 4.2}) {
+    for (double y : {-3.0, 0.0, 2.5}) {
+      const PixelPoint p = L.view.world_to_pixel(x, y);
+      EXPECT_NEAR(L.view.pixel_to_world_x(p.u), x, 1e-12);
+      EXPECT_NEAR(L.view.pixel_to_world_y(p.v), y, 1e-12);
+    }
+  }
+  EXPECT_EQ(L.legend.width, 0);
+}
+
+}  // namespace
+}  // namespace garcia::render

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "core/log.h"
 #include "net/tcp_server.h"
 #include "net/udp_socket.h"
 
@@ -166,6 +167,18 @@ void Endpoint::handle_bytes(std::string_view bytes, std::size_t size, bool trunc
   if (t == Transport::kUdp && sender == address_) {  // field 1 is us: the thesis ignores it
     ++stats_.own;
     tap(Verdict::kOwn, t, r.message.sender, config_.address, size, r.type, {}, now);
+    uncount(counted);
+    return;
+  }
+  if (is_control(r.message.body) &&
+      !(config_.allow_control.allows(source) && config_.allow_control.allows(sender))) {
+    // --allow-hosts: stray CONTROL on a shared network must not STOP or QUIT anyone.
+    ++stats_.refused;
+    ++stats_.ignored;
+    std::string why = "CONTROL from " + source_text + " (field 1 " + r.message.sender +
+                      ") outside --allow-hosts " + config_.allow_control.to_string();
+    GARCIA_LOG(kWarn, "net") << config_.address << ": ignored " << r.type << ": " << why;
+    tap(Verdict::kIgnored, t, r.message.sender, config_.address, size, r.type, std::move(why), now);
     uncount(counted);
     return;
   }

@@ -26,6 +26,7 @@
 
 #include "core/sim_clock.h"
 #include "net/address.h"
+#include "net/allow_list.h"
 #include "net/codec.h"
 #include "net/directory.h"
 #include "net/fault.h"
@@ -47,6 +48,7 @@ struct EndpointConfig {
   std::size_t tcp_max_connections = 1000;              // server: open at once
   FormatOptions format;                                // float format, BEACON NUL
   FaultConfig faults;                                  // applied to what this endpoint receives
+  AllowList allow_control;  // CONTROL only from sources (socket and field 1) in it; default all
 };
 
 // Shared services of the run; all optional.
@@ -82,6 +84,7 @@ struct EndpointStats {
   std::uint64_t received = 0;                // delivered by drain() (duplicates included)
   std::uint64_t own = 0;                     // own broadcasts dropped
   std::uint64_t rejected = 0, ignored = 0;   // malformed / unknown type
+  std::uint64_t refused = 0;                 // CONTROL from outside allow_control (also ignored)
   std::uint64_t dropped = 0, delayed = 0, duplicated = 0;  // fault injection
 };
 

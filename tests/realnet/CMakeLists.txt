@@ -29,3 +29,10 @@ garcia_add_test(realnet_netns_lab_tests
   LABELS realnet
   TIMEOUT 120)
 target_compile_definitions(realnet_netns_lab_tests PRIVATE ${REALNET_DEFS})
+
+# Unit tests of the real-endpoint pieces of the net layer (sources under tests/net mirror
+# src/net; registered here so that the net layer's test list stays its owner's).
+garcia_add_test(net_realnet_address_tests
+  SOURCES ../net/allow_list_test.cc ../net/address_range_test.cc ../net/endpoint_allow_test.cc
+  LIBS garcia_net)
+target_include_directories(net_realnet_address_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/net)

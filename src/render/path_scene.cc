@@ -75,7 +75,7 @@ std::vector<PoseSample> track_until(const RobotTrack& track, double until) {
 }
 
 void validate_scene(const PathScene& s) {
-  const GridGeometry& g = s.grid;
+  const GridSpec& g = s.grid;
   if (g.rows <= 0 || g.cols <= 0) {
     throw std::invalid_argument("render: grid.rows and grid.cols must be positive (got " +
                                 std::to_string(g.rows) + "x" + std::to_string(g.cols) + ")");
@@ -84,8 +84,8 @@ void validate_scene(const PathScene& s) {
     throw std::invalid_argument("render: grid.square must be a positive length in metres (got " +
                                 std::to_string(g.square) + ")");
   }
-  if (!std::isfinite(g.origin_x) || !std::isfinite(g.origin_y)) {
-    throw std::invalid_argument("render: grid.origin_x/origin_y must be finite");
+  if (!std::isfinite(g.origin_x) || !std::isfinite(g.origin_y) || !std::isfinite(g.surface_z)) {
+    throw std::invalid_argument("render: grid.origin_x, origin_y and surface_z must be finite");
   }
   for (std::size_t i = 0; i < s.targets.size(); ++i) {
     const TargetMark& t = s.targets[i];

@@ -1,29 +1,19 @@
 // What a top-down path picture shows: the grid, the targets and each robot's trajectory.
-// World frame: x East, y North (metres). Grid: row 0 is the North edge, rows grow South,
-// columns grow East; cell (r, c) spans x in origin_x + [c, c+1]*square and
-// y in origin_y - [r, r+1]*square, so (origin_x, origin_y) is the North-West corner.
+// World frame: x East, y North (metres). The grid is physics/grid.h's GridSpec (a plain
+// struct): row 0 is the North edge, rows grow South, columns grow East, (origin_x, origin_y)
+// is the North-West corner of cell (0, 0) and surface_z the height the cells lie on.
 #pragma once
 
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "physics/grid.h"
 #include "render/image.h"
 
 namespace garcia::render {
 
-struct GridGeometry {
-  int rows = 0;           // number of rows (North to South)
-  int cols = 0;           // number of columns (West to East)
-  double square = 0.0;    // side of one cell, metres
-  double origin_x = 0.0;  // world x of the North-West corner of cell (0, 0)
-  double origin_y = 0.0;  // world y of the North-West corner of cell (0, 0)
-
-  double cell_center_x(int col) const { return origin_x + (col + 0.5) * square; }  // metres
-  double cell_center_y(int row) const { return origin_y - (row + 0.5) * square; }  // metres
-  double width() const { return cols * square; }   // East-West extent, metres
-  double height() const { return rows * square; }  // North-South extent, metres
-};
+using ::garcia::GridSpec;  // the arena grid (physics/grid.h, header only)
 
 struct PoseSample {
   double t = 0.0;    // simulated time, seconds (non-decreasing along a trajectory)
@@ -47,7 +37,7 @@ struct TargetMark {
 };
 
 struct PathScene {
-  GridGeometry grid;                // the arena grid
+  GridSpec grid;                    // the arena grid
   std::vector<TargetMark> targets;  // marked and numbered
   std::vector<RobotTrack> robots;   // one path, colour and legend entry each
   std::string title;                // optional caption drawn above the map

@@ -13,7 +13,6 @@ struct RenderOptions {
   bool grid_numbers = true;     // row numbers left, column numbers above the grid
   double path_width_px = 0.0;   // path line width; 0 picks one from the picture size
   double camera_height = 50.0;  // metres above the floor for the model pass
-  double floor_z = 0.0;         // world z of the floor the grid lies on
   Rgb8 page{250, 250, 246};     // colour where the model draws nothing
   Rgb8 grid_line{90, 90, 90};   // cell borders
   Rgb8 target{25, 25, 25};      // target rings

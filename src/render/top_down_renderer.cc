@@ -172,7 +172,7 @@ RenderedFrame TopDownRenderer::render(const PathScene& scene, const mjData* data
     cam.type = mjCAMERA_FREE;
     cam.lookat[0] = v.pixel_to_world_x(size.width / 2.0);
     cam.lookat[1] = v.pixel_to_world_y(size.height / 2.0);
-    cam.lookat[2] = s.opts.floor_z;
+    cam.lookat[2] = scene.grid.surface_z;
     cam.distance = s.opts.camera_height;
     cam.azimuth = 90.0;
     cam.elevation = -90.0;
@@ -187,7 +187,7 @@ RenderedFrame TopDownRenderer::render(const PathScene& scene, const mjData* data
     mjvGLCamera gc;
     gc.pos[0] = static_cast<float>(v.pixel_to_world_x(size.width / 2.0));
     gc.pos[1] = static_cast<float>(v.pixel_to_world_y(size.height / 2.0));
-    gc.pos[2] = static_cast<float>(s.opts.floor_z + D);
+    gc.pos[2] = static_cast<float>(scene.grid.surface_z + D);
     gc.forward[0] = 0.0f, gc.forward[1] = 0.0f, gc.forward[2] = -1.0f;
     gc.up[0] = 0.0f, gc.up[1] = 1.0f, gc.up[2] = 0.0f;
     gc.frustum_near = static_cast<float>(std::max(0.5, D - 10.0));

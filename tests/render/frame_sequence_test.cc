@@ -69,7 +69,7 @@ TEST_F(FrameSequenceTest, WritesNumberedFramesWithGrowingPaths) {
                    .string());
   const RenderedFrame final_frame = r.render(scene);
   EXPECT_TRUE(last == final_frame.image);
-  const GridGeometry& g = scene.grid;
+  const GridSpec& g = scene.grid;
   const PixelPoint mid =
       final_frame.layout.view.world_to_pixel(g.cell_center_x(0), g.cell_center_y(5));
   const int u = static_cast<int>(mid.u), v = static_cast<int>(mid.v);

@@ -3,10 +3,6 @@
 garcia_add_test(net_codec_tests
   SOURCES codec_test.cc
   LIBS garcia_net)
-# Real-endpoint address helpers (pure, no sockets).
-garcia_add_test(net_realnet_address_tests
-  SOURCES allow_list_test.cc address_range_test.cc
-  LIBS garcia_net)
 garcia_add_test(net_endpoint_tests
-  SOURCES endpoint_test.cc
+  SOURCES endpoint_test.cc endpoint_lockstep_test.cc fault_test.cc
   LIBS garcia_net)

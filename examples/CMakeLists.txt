@@ -1,1 +1,10 @@
-# Examples: filled in by the agents issue (example allocator plugin).
+# Examples. nearest_first_allocator: an allocator plugin loaded at run time with
+# `arena allocate --allocator-plugin <build>/examples/nearest_first_allocator.so` (see
+# docs/allocators.md). It needs only the plugin_api.h header, not the garcia libraries.
+add_library(garcia_example_allocator MODULE nearest_first_plugin.cc)
+target_include_directories(garcia_example_allocator PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(garcia_example_allocator PRIVATE garcia_warnings)
+set_target_properties(garcia_example_allocator PROPERTIES
+  PREFIX ""
+  OUTPUT_NAME nearest_first_allocator
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/examples)

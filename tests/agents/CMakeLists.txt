@@ -3,3 +3,4 @@
 garcia_add_test(agents_planner_tests
   SOURCES planners/thesis_grid_planner_test.cc planners/direct_planner_test.cc compass_test.cc
   LIBS garcia_agents)
+add_subdirectory(allocators)

@@ -1,0 +1,24 @@
+# Tests of src/agents/allocators (no physics, no network).
+garcia_add_test(agents_allocator_tests
+  SOURCES auction_test.cc builtins_test.cc column_decided_test.cc cost_csv_test.cc
+          cost_matrix_test.cc costs_test.cc coupled_selection_test.cc
+          coupled_selection_thesis_test.cc greedy_test.cc hungarian_test.cc
+          round_runner_test.cc
+  LIBS garcia_alloc)
+
+# Plugin loading: the example plugin plus two deliberately broken libraries.
+add_library(garcia_test_wrong_abi_plugin MODULE wrong_abi_plugin.cc)
+add_library(garcia_test_no_entry_plugin MODULE no_entry_plugin.cc)
+foreach(lib garcia_test_wrong_abi_plugin garcia_test_no_entry_plugin)
+  target_include_directories(${lib} PRIVATE ${CMAKE_SOURCE_DIR}/src)
+  target_link_libraries(${lib} PRIVATE garcia_warnings)
+endforeach()
+garcia_add_test(agents_allocator_plugin_tests
+  SOURCES plugin_loader_test.cc
+  LIBS garcia_alloc ${CMAKE_DL_LIBS})
+add_dependencies(agents_allocator_plugin_tests garcia_example_allocator
+                 garcia_test_wrong_abi_plugin garcia_test_no_entry_plugin)
+target_compile_definitions(agents_allocator_plugin_tests PRIVATE
+  GARCIA_EXAMPLE_PLUGIN="$<TARGET_FILE:garcia_example_allocator>"
+  GARCIA_WRONG_ABI_PLUGIN="$<TARGET_FILE:garcia_test_wrong_abi_plugin>"
+  GARCIA_NO_ENTRY_PLUGIN="$<TARGET_FILE:garcia_test_no_entry_plugin>")

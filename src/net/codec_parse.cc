@@ -12,7 +12,7 @@
 namespace garcia::net {
 namespace {
 
-constexpr std::size_t kMaxFields = kMaxMessageBytes / 2 + 1;  // 512 bytes of "|" give 257
+constexpr std::size_t kMaxFields = kMaxMessageBytes + 1;  // 512 bytes of '|' are 513 fields
 
 struct Fields {
   std::array<std::string_view, kMaxFields> f;

@@ -1,11 +1,17 @@
 # garcia_agents: the robots' minds (RobotAgent = the thesis AppServer), the host
 # (HostController = AppController) and the motion planners. Allocators live in allocators/.
 add_library(garcia_agents
+  agent_core.cc
+  agent_distributed.cc
+  agent_round.cc
   compass.cc
+  map_drawing.cc
+  robot_agent.cc
   planners/planner.cc
   planners/thesis_grid_planner.cc
   planners/direct_planner.cc
 )
 target_include_directories(garcia_agents PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(garcia_agents PUBLIC garcia_net garcia_core PRIVATE garcia_warnings)
+target_link_libraries(garcia_agents PUBLIC garcia_alloc garcia_net garcia_physics garcia_core
+                      PRIVATE garcia_warnings)
 add_subdirectory(allocators)

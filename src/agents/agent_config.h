@@ -1,0 +1,41 @@
+// Configuration of one robot agent (the thesis's AppServer) and what its decision logic hands
+// to the transport. Plain structs with defaults; the episode layer fills them from a scenario.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "agents/allocators/allocator.h"
+#include "net/codec.h"
+#include "net/message.h"
+#include "physics/grid.h"
+
+namespace garcia::agents {
+
+struct AgentConfig {
+  std::string address;  // own IPv4 (field 1 of every message it sends), required
+  std::string name;     // body name for logs and the result, e.g. "r0"
+  GridSpec grid;        // arena geometry (square, origin); MAP replaces rows/cols
+  std::string allocator = "column-decided";  // registry name (agents/allocators/registry.h)
+  alloc::Params allocator_params;            // --param key=value pairs for it
+  std::string planner = "thesis-grid";       // "thesis-grid" or "direct"
+  double beacon_min_s = 5.0;                 // shortest sim time between beacons (listing: 5 s)
+  double beacon_max_s = 20.0;                // longest (listing: 5 + rand()%15 < 20 s)
+  double query_interval_s = 1.0;   // ask WHERE / WHAT again after this long (listing: 1 s)
+  double answer_timeout_s = 30.0;  // sim s after which a silent robot is left out of a round
+  int expected_robots = 0;         // team size (self included) to wait for; 0: whoever is known
+  bool tiebreak = true;            // add the thesis's random amount below 0.01 to each distance
+  net::FormatOptions format;       // how its messages are written (the endpoint uses the same)
+};
+
+// How a message reaches or leaves the agent.
+enum class Via { kUdp, kTcp };
+
+// A message the agent wants sent: broadcast by UDP, or by TCP to one robot (`to`).
+struct Outgoing {
+  Via via = Via::kTcp;   // transport
+  std::string to;        // TCP: destination address; UDP: empty (broadcast)
+  net::Message message;  // what to send (sender = own address)
+};
+
+}  // namespace garcia::agents

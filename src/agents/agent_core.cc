@@ -1,0 +1,308 @@
+// AgentCore: construction, message handling, beacons, host commands and motion. The decision
+// round itself (WHERE/WHAT/PREF, the matrix, the allocator) is in agent_round.cc.
+#include <algorithm>
+#include <stdexcept>
+
+#include "agents/agent_core_internal.h"
+#include "agents/compass.h"
+#include "core/log.h"
+#include "net/address.h"
+
+namespace garcia::agents {
+
+const char* phase_name(AgentPhase p) {
+  switch (p) {
+    case AgentPhase::kIdle:
+      return "idle";
+    case AgentPhase::kWaitSetup:
+      return "wait-setup";
+    case AgentPhase::kWaitLocations:
+      return "wait-locations";
+    case AgentPhase::kWaitPrefs:
+      return "wait-prefs";
+    case AgentPhase::kRounds:
+      return "rounds";
+    case AgentPhase::kMoving:
+      return "moving";
+    case AgentPhase::kStopping:
+      return "stopping";
+    case AgentPhase::kQuit:
+      return "quit";
+  }
+  return "?";
+}
+
+AgentCore::AgentCore(AgentConfig config, const alloc::AllocatorRegistry& registry,
+                     RobotHardware& body, Rng rng)
+    : config_(std::move(config)),
+      registry_(registry),
+      body_(body),
+      beacon_rng_(rng.fork(1)),
+      tiebreak_rng_(rng.fork(2)) {
+  if (!net::parse_ipv4(config_.address)) {
+    throw std::invalid_argument("agent: address '" + config_.address +
+                                "' is not a dotted IPv4 address (e.g. 127.0.0.10)");
+  }
+  if (!(config_.beacon_min_s > 0) || config_.beacon_max_s < config_.beacon_min_s) {
+    throw std::invalid_argument("agent: beacon interval must satisfy 0 < min <= max (got " +
+                                std::to_string(config_.beacon_min_s) + ".." +
+                                std::to_string(config_.beacon_max_s) + " s)");
+  }
+  if (!(config_.query_interval_s > 0) || !(config_.answer_timeout_s > 0)) {
+    throw std::invalid_argument("agent: query interval and answer timeout must be > 0 s");
+  }
+  const alloc::AllocatorInfo* info = registry_.find(config_.allocator);
+  if (info == nullptr) {
+    std::string known;
+    for (const auto& a : registry_.list()) known += (known.empty() ? "" : ", ") + a.name;
+    throw std::invalid_argument("agent: unknown allocator '" + config_.allocator +
+                                "'; choose one of: " + known);
+  }
+  distributed_ = info->distributed;
+  wire_ = info->wire;
+  // Build one instance now so that bad parameters fail here, not in the middle of a round.
+  if (distributed_) {
+    (void)registry_.make_distributed(config_.allocator, config_.allocator_params);
+  } else {
+    (void)registry_.make(config_.allocator, config_.allocator_params);
+  }
+  planner_ = make_planner(config_.planner);
+  result_.address = config_.address;
+  result_.name = config_.name;
+}
+
+AgentCore::~AgentCore() = default;
+
+void AgentCore::start(SimNanos now) {
+  beacon(now);  // the listing's broadcast thread beacons at once, then sleeps
+}
+
+std::vector<Outgoing> AgentCore::take_outbox() {
+  std::vector<Outgoing> out;
+  out.swap(outbox_);
+  return out;
+}
+
+std::optional<net::ControlLoc> AgentCore::own_location() const {
+  return loc_;
+}
+
+std::vector<std::string> AgentCore::known_robots() const {
+  std::vector<std::string> out;
+  for (const auto& [addr, peer] : peers_) out.push_back(addr);
+  std::sort(out.begin(), out.end(), address_less);
+  return out;
+}
+
+void AgentCore::send_tcp(const std::string& to, net::Body body) {
+  outbox_.push_back(Outgoing{Via::kTcp, to, net::Message{config_.address, std::move(body)}});
+}
+
+void AgentCore::send_udp(net::Body body) {
+  outbox_.push_back(Outgoing{Via::kUdp, "", net::Message{config_.address, std::move(body)}});
+}
+
+void AgentCore::beacon(SimNanos now) {
+  net::Beacon b;
+  if (loc_) b.loc = *loc_;
+  send_udp(b);
+  ++result_.beacons_sent;
+  next_beacon_ =
+      now + from_seconds(beacon_rng_.uniform(config_.beacon_min_s, config_.beacon_max_s));
+}
+
+void AgentCore::learn(const std::string& address, SimNanos now) {
+  auto [it, inserted] = peers_.try_emplace(address);
+  if (!inserted) return;
+  it->second.first_heard = now;
+  result_.known_robots = known_robots();
+  GARCIA_LOG(kDebug, "agent") << config_.address << ": learned of robot " << address;
+  // A robot heard of while waiting for PREFs gets ours too, so it can count us (PROTOCOL.md:
+  // PREF goes to every known robot).
+  if (round_ && phase_ == AgentPhase::kWaitPrefs && own_pref_) send_tcp(address, *own_pref_);
+}
+
+void AgentCore::on_message(const net::Message& m, Via via, SimNanos now) {
+  if (finished()) return;
+  if (m.sender == config_.address) return;  // our own broadcast coming back
+  ++result_.messages_handled;
+  if (net::is_control(m.body)) {
+    handle_control(m, now);
+  } else {
+    learn(m.sender, now);
+    handle_robot(m, now);
+  }
+  (void)via;
+  advance(now);
+}
+
+void AgentCore::handle_control(const net::Message& m, SimNanos now) {
+  if (auto* map = std::get_if<net::ControlMap>(&m.body)) {
+    map_rows_ = map->rows;
+    map_cols_ = map->cols;
+  } else if (auto* loc = std::get_if<net::ControlLoc>(&m.body)) {
+    apply_host_location(*loc);
+  } else if (auto* tar = std::get_if<net::ControlTar>(&m.body)) {
+    targets_ = tar->targets;
+  } else if (std::holds_alternative<net::ControlBegin>(m.body)) {
+    if (phase_ != AgentPhase::kIdle) {
+      GARCIA_LOG(kDebug, "agent") << config_.address << ": BEGIN ignored while "
+                                  << phase_name(phase_);
+      return;
+    }
+    round_ = std::make_unique<Round>();
+    round_->rec.index = decisions_++;
+    round_->rec.allocator = config_.allocator;
+    round_->rec.distributed = distributed_;
+    round_->rec.begin_s = to_seconds(now);
+    round_->wall_begin = std::chrono::steady_clock::now();
+    round_->phase_started = now;
+    last_round_.reset();
+    phase_ = AgentPhase::kWaitSetup;
+  } else if (std::holds_alternative<net::ControlStop>(m.body)) {
+    stop(now);
+  } else if (std::holds_alternative<net::ControlQuit>(m.body)) {
+    body_.flush();
+    if (round_) end_round("quit", "QUIT from the host", now);
+    phase_ = AgentPhase::kQuit;
+    result_.quit = true;
+  }
+}
+
+void AgentCore::handle_robot(const net::Message& m, SimNanos now) {
+  Peer& peer = peers_.at(m.sender);
+  if (auto* b = std::get_if<net::Beacon>(&m.body)) {
+    if (b->loc) peer.loc = *b->loc;
+  } else if (std::holds_alternative<net::QueryWhere>(m.body)) {
+    if (loc_) send_tcp(m.sender, net::QueryLoc{loc_->cell, loc_->dir});
+  } else if (std::holds_alternative<net::QueryWhat>(m.body)) {
+    if (own_pref_) send_tcp(m.sender, *own_pref_);
+  } else if (auto* l = std::get_if<net::QueryLoc>(&m.body)) {
+    peer.loc = net::ControlLoc{l->cell, l->dir};
+  } else if (auto* p = std::get_if<net::QueryPref>(&m.body)) {
+    peer.pref = p->entries;
+  } else if (auto* x = std::get_if<net::QueryIterPref>(&m.body)) {
+    auto row = row_by_target(x->entries, static_cast<int>(x->entries.size()));
+    if (!row) {
+      GARCIA_LOG(kWarn, "agent") << config_.address << ": XPREF from " << m.sender
+                                 << " does not name each target once; ignored";
+      return;
+    }
+    on_round_vector(m.sender, x->iteration, std::move(*row));
+  } else if (auto* bid = std::get_if<net::QueryBid>(&m.body)) {
+    on_round_vector(m.sender, bid->round, {static_cast<double>(bid->target), bid->amount});
+  }
+  (void)now;
+}
+
+void AgentCore::apply_host_location(const net::ControlLoc& loc) {
+  if (phase_ == AgentPhase::kMoving || phase_ == AgentPhase::kStopping) {
+    pending_loc_ = loc;  // placing a body in mid-motion would fight the behaviours
+    return;
+  }
+  loc_ = loc;
+  result_.final_cell = loc.cell;
+  result_.final_dir = loc.dir;
+  Point2 c = config_.grid.cell_center(loc.cell.row, loc.cell.col);
+  Pose2 pose{c.x, c.y, dir_to_yaw(loc.dir)};
+  if (!body_.place(pose)) body_.reset_odometry(pose);  // a real body: the host is its GPS
+}
+
+void AgentCore::stop(SimNanos now) {
+  body_.flush();
+  if (!round_) return;
+  if (phase_ == AgentPhase::kMoving) {
+    phase_ = AgentPhase::kStopping;
+    return;
+  }
+  if (phase_ != AgentPhase::kStopping) end_round("stopped", "STOP before moving", now);
+}
+
+void AgentCore::on_tick(SimNanos now) {
+  if (finished()) return;
+  if (now >= next_beacon_) beacon(now);
+  advance(now);
+}
+
+void AgentCore::start_motion(int target, SimNanos now) {
+  Round& r = *round_;
+  r.target = target;
+  PlanRequest req{PlannerGrid{r.map_rows, r.map_cols, config_.grid.square}, r.own.cell, r.own.dir,
+                  r.targets.at(static_cast<size_t>(target))};
+  Plan plan = planner_->plan(req);
+  for (const MotionStep& s : plan.steps) {
+    r.behaviour_ids.push_back(s.kind == BehaviorKind::kPivot ? body_.queue_pivot(s.value)
+                                                             : body_.queue_move(s.value));
+  }
+  phase_ = AgentPhase::kMoving;
+  GARCIA_LOG(kInfo, "agent") << config_.address << ": going to t" << target << " ("
+                             << plan.steps.size() << " behaviours)";
+  (void)now;
+}
+
+void AgentCore::finish_motion(SimNanos now) {
+  Round& r = *round_;
+  for (BehaviorResult& b : body_.take_results()) {
+    auto it = std::find(r.behaviour_ids.begin(), r.behaviour_ids.end(), b.id);
+    if (it != r.behaviour_ids.end()) r.behaviour_ids.erase(it);
+    r.rec.behaviours.push_back(b);
+  }
+  if (!body_.idle() || !r.behaviour_ids.empty()) return;
+  r.rec.motion_end_s = to_seconds(now);
+  const bool stopped = phase_ == AgentPhase::kStopping;
+  // Where the robot is now, as a real Garcia knows it: from its odometry.
+  Pose2 odo = body_.odometry();
+  Cell c = config_.grid.cell_of(odo.x, odo.y);
+  GridSpec map = config_.grid;
+  map.rows = r.map_rows;
+  map.cols = r.map_cols;
+  phase_ = AgentPhase::kIdle;  // so that a pending host LOC is applied, not deferred again
+  if (pending_loc_) {
+    apply_host_location(*pending_loc_);
+    pending_loc_.reset();
+  } else if (map.contains(c)) {
+    loc_ = net::ControlLoc{net::Cell{c.row, c.col}, yaw_to_dir(odo.yaw)};
+  } else {
+    GARCIA_LOG(kWarn, "agent") << config_.address << ": odometry puts the robot off the map ("
+                               << odo.x << ", " << odo.y << "); location now unknown";
+    loc_.reset();
+  }
+  r.rec.end_cell = loc_ ? loc_->cell : net::Cell{};
+  r.rec.end_dir = loc_ ? loc_->dir : net::Dir::kUnknown;
+  result_.final_cell = r.rec.end_cell;
+  result_.final_dir = r.rec.end_dir;
+  beacon(now);  // tell the others (and the host) where it ended
+  bool all_normal =
+      std::all_of(r.rec.behaviours.begin(), r.rec.behaviours.end(),
+                  [](const BehaviorResult& b) { return b.status == BehaviorStatus::kNormal; });
+  const net::Cell want = r.targets.at(static_cast<size_t>(r.target));
+  if (stopped) {
+    end_round("stopped", "STOP while moving", now);
+  } else if (!all_normal) {
+    end_round("blocked", "a behaviour did not end NORMAL", now);
+  } else if (!loc_ || !(loc_->cell == want)) {
+    end_round("off-target", "odometry cell differs from the target cell", now);
+  } else {
+    end_round("arrived", "", now);
+  }
+}
+
+void AgentCore::end_round(const std::string& outcome, const std::string& detail, SimNanos now) {
+  if (!round_) return;
+  round_->rec.outcome = outcome;
+  round_->rec.detail = detail;
+  GARCIA_LOG(kInfo, "agent") << config_.address << ": decision " << round_->rec.index << " "
+                             << outcome << (detail.empty() ? "" : ": ") << detail << " at "
+                             << to_seconds(now) << " s";
+  result_.decisions.push_back(round_->rec);
+  // ResetAllRobotsPrefs(.., true): the next decision starts from fresh preferences.
+  for (auto& [addr, peer] : peers_) {
+    peer.pref.reset();
+    peer.round_vectors.clear();
+  }
+  own_pref_.reset();
+  last_round_ = std::move(round_);
+  if (phase_ != AgentPhase::kQuit) phase_ = AgentPhase::kIdle;
+}
+
+}  // namespace garcia::agents

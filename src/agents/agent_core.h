@@ -1,0 +1,122 @@
+// The decision logic of one robot (the thesis's AppServer, PROTOCOL.md "The decision round"),
+// as a state machine without sockets or threads: fed typed messages and clock ticks, it queues
+// messages in an outbox and drives its body through RobotHardware. RobotAgent runs it on a
+// thread over a net Endpoint; tests feed it directly.
+//
+// Round: BEGIN -> wait for own LOC, map and targets -> WHERE (every query_interval_s) of robots
+// whose location is unknown -> own PREF (distances + tie-break, sorted ascending as Appendix H)
+// to every known robot -> WHAT (every query_interval_s) of robots whose PREF is missing ->
+// matrix -> allocator (centralized: solve; distributed: XPREF/BID rounds) -> planner ->
+// behaviours -> idle -> LOC from odometry, BEACON -> wait for the next BEGIN.
+//
+// Agreement: the matrix rows are the robots in ascending address order (self included) and
+// every value is the one on the wire, own PREF included (formatted and parsed back), so robots
+// that hold the same PREF messages build the same matrix and derive the same assignment. The
+// thesis puts itself last and the others in the order it heard them, so two robots' matrices
+// are permutations of each other and an order-sensitive allocator (column-decided resolves
+// ties by row order) could disagree; a fixed order removes that. A robot that sends nothing
+// for answer_timeout_s is left out (DecisionRecord::excluded).
+#pragma once
+
+#include <chrono>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "agents/agent_config.h"
+#include "agents/agent_result.h"
+#include "agents/allocators/registry.h"
+#include "agents/planners/planner.h"
+#include "core/rng.h"
+#include "core/sim_time.h"
+#include "physics/robot_hardware.h"
+
+namespace garcia::agents {
+
+// Where the decision round is.
+enum class AgentPhase {
+  kIdle,           // waiting for BEGIN (answers queries, beacons)
+  kWaitSetup,      // BEGIN seen; waiting for own LOC, a map and targets
+  kWaitLocations,  // asking WHERE of robots whose location is unknown
+  kWaitPrefs,      // own PREF sent; asking WHAT of robots whose PREF is missing
+  kRounds,         // distributed allocator: exchanging XPREF / BID rounds
+  kMoving,         // behaviours queued; waiting for the body to be idle
+  kStopping,       // STOP flushed the behaviours; waiting for the body to be idle
+  kQuit,           // QUIT: the agent is finished
+};
+const char* phase_name(AgentPhase p);  // "idle", "wait-setup", ...
+
+class AgentCore {
+ public:
+  // `registry` and `body` must outlive the core. Throws std::invalid_argument on a bad config
+  // (no address, unknown allocator or planner, beacon bounds out of order).
+  AgentCore(AgentConfig config, const alloc::AllocatorRegistry& registry, RobotHardware& body,
+            Rng rng);
+  ~AgentCore();
+
+  void start(SimNanos now);                                       // first beacon, timers from `now`
+  void on_message(const net::Message& m, Via via, SimNanos now);  // one received message
+  void on_tick(SimNanos now);                                     // timers, body completion
+  std::vector<Outgoing> take_outbox();  // messages queued since the last call
+
+  AgentPhase phase() const { return phase_; }                    // where the round is
+  bool finished() const { return phase_ == AgentPhase::kQuit; }  // QUIT seen
+  const AgentResult& result() const { return result_; }          // what it did so far
+  const AgentConfig& config() const { return config_; }          // as constructed
+  int map_rows() const { return map_rows_; }                     // from the last MAP (0: none yet)
+  int map_cols() const { return map_cols_; }                     // from the last MAP (0: none yet)
+  std::optional<net::ControlLoc> own_location() const;           // LOC if known
+  std::vector<std::string> known_robots() const;                 // addresses heard of, ascending
+
+ private:
+  struct Peer;   // what it knows of another robot
+  struct Round;  // the state of the current decision
+  void learn(const std::string& address, SimNanos now);
+  void handle_control(const net::Message& m, SimNanos now);
+  void handle_robot(const net::Message& m, SimNanos now);
+  void send_tcp(const std::string& to, net::Body body);
+  void send_udp(net::Body body);
+  void beacon(SimNanos now);
+  void apply_host_location(const net::ControlLoc& loc);
+  void advance(SimNanos now);  // runs the phase machine as far as it can go
+  bool setup_ready() const;
+  void enter_locations(SimNanos now);
+  void enter_prefs(SimNanos now);
+  bool prefs_complete(SimNanos now);
+  void decide(SimNanos now);
+  void publish_round_vector(int round, const std::vector<double>& v, const std::string& to);
+  std::vector<double> wire_round_trip(int round, const std::vector<double>& v) const;
+  void on_round_vector(const std::string& from, int round, std::vector<double> v);
+  void try_advance_rounds(SimNanos now);
+  void start_motion(int target, SimNanos now);
+  void finish_motion(SimNanos now);
+  void end_round(const std::string& outcome, const std::string& detail, SimNanos now);
+  void stop(SimNanos now);
+
+  AgentConfig config_;
+  const alloc::AllocatorRegistry& registry_;
+  RobotHardware& body_;
+  std::unique_ptr<Planner> planner_;
+  bool distributed_ = false;                            // the allocator runs synchronous rounds
+  alloc::WireFormat wire_ = alloc::WireFormat::kXPref;  // how its vectors travel
+  AgentPhase phase_ = AgentPhase::kIdle;
+  std::vector<Outgoing> outbox_;
+  std::map<std::string, Peer> peers_;  // by address
+  // What the host told this robot.
+  int map_rows_ = 0, map_cols_ = 0;
+  std::vector<net::Cell> targets_;
+  std::optional<net::ControlLoc> loc_;
+  std::optional<net::ControlLoc> pending_loc_;  // LOC that came while moving: applied after
+  std::optional<net::QueryPref> own_pref_;      // the PREF it answers WHAT with (this round)
+  SimNanos next_beacon_ = 0;
+  std::unique_ptr<Round> round_;       // the current decision, if any
+  std::unique_ptr<Round> last_round_;  // the previous one: answers late round queries
+  Rng beacon_rng_;                     // beacon intervals
+  Rng tiebreak_rng_;                   // tie-break amounts
+  int decisions_ = 0;                  // BEGINs acted on
+  AgentResult result_;
+};
+
+}  // namespace garcia::agents

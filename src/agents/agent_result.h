@@ -1,0 +1,63 @@
+// What one robot agent did, for result.json (the episode layer writes it). Plain data; every
+// time is simulated seconds unless the name says wall. Rows of every matrix are in the
+// canonical robot order (addresses ascending as numbers), which every robot uses.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "agents/allocators/cost_matrix.h"
+#include "net/message.h"
+#include "physics/robot_hardware.h"
+
+namespace garcia::agents {
+
+// A robot left out of a decision, and why.
+struct Exclusion {
+  std::string address;  // who
+  std::string reason;   // "no LOC answer", "no PREF answer", ...
+};
+
+// One decision round, from BEGIN to the end of the motion (or STOP).
+struct DecisionRecord {
+  int index = 0;                           // 0-based count of BEGINs acted on
+  std::string outcome;                     // "arrived", "no-target", "stopped", "failed", ...
+  std::string detail;                      // human-readable note on the outcome
+  std::string allocator;                   // registry name used
+  bool distributed = false;                // ran synchronous rounds over XPREF / BID
+  std::vector<std::string> robots;         // matrix row order: robot addresses, self included
+  int self_row = -1;                       // this robot's row
+  std::vector<net::Cell> targets;          // the target list the decision used (copy)
+  std::vector<std::vector<double>> costs;  // the matrix used: PREF values as on the wire
+  std::vector<Exclusion> excluded;         // known robots left out (answer timeout)
+  int expected_missing = 0;                // expected_robots not heard of when deciding
+  alloc::Assignment assignment;            // per row: target index or -1 (this robot's view)
+  int own_target = -1;                     // the target this robot went to, -1 none
+  int rounds = 0;                          // synchronous rounds (distributed), else 0
+  long long messages = 0;                  // robot-to-robot messages the allocator counted
+  bool converged = true;                   // false: stopped at an iteration limit
+  double begin_s = -1;                     // BEGIN acted on
+  double prefs_sent_s = -1;                // own PREF computed and sent
+  double decided_s = -1;                   // assignment known
+  double motion_end_s = -1;                // robot idle again after its behaviours
+  double decide_wall_ms = -1;              // wall time from BEGIN to the assignment
+  std::vector<BehaviorResult> behaviours;  // each queued behaviour and how it ended
+  net::Cell end_cell;                      // LOC set from odometry after moving (9999: lost)
+  net::Dir end_dir = net::Dir::kUnknown;   // facing set from odometry after moving
+};
+
+// Everything one agent reports at the end of a run.
+struct AgentResult {
+  std::string address;                      // own IPv4
+  std::string name;                         // body name
+  std::vector<DecisionRecord> decisions;    // in order
+  net::Cell final_cell;                     // last own LOC (9999 = unknown)
+  net::Dir final_dir = net::Dir::kUnknown;  // last own facing
+  std::vector<std::string> known_robots;    // every robot heard of, ascending
+  std::uint64_t beacons_sent = 0;           // UDP beacons
+  std::uint64_t messages_handled = 0;       // messages acted on (own broadcasts excluded)
+  bool quit = false;                        // ended by QUIT
+};
+
+}  // namespace garcia::agents

@@ -1,0 +1,389 @@
+// The decision round as a pure state machine: several AgentCores wired through an in-memory
+// bus that passes every message through the real codec (format, then parse), with IdealBody
+// bodies. No sockets, no physics.
+#include "agents/agent_core.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <memory>
+#include <stdexcept>
+
+#include "agents/allocators/cost_matrix.h"
+#include "core/rng.h"
+#include "ideal_body.h"
+#include "net/codec.h"
+
+namespace garcia::agents {
+namespace {
+
+using testing::IdealBody;
+
+constexpr SimNanos kTick = 10'000'000;  // 10 ms
+const char* kHost = "127.0.0.2";
+
+struct Team {
+  alloc::AllocatorRegistry registry;
+  std::vector<std::unique_ptr<IdealBody>> bodies;
+  std::vector<std::unique_ptr<AgentCore>> cores;
+  std::vector<std::string> silent;  // addresses that only beacon, never answer
+  double udp_loss = 0;
+  std::uint64_t seed = 1000;
+  std::uint64_t seq = 0;
+  SimNanos now = 0;
+  std::map<std::string, std::vector<std::pair<net::Message, Via>>> inbox;
+  std::vector<net::Message> host_seen;  // what reached the host (beacons)
+
+  AgentCore& add(const std::string& address, AgentConfig cfg = {}) {
+    cfg.address = address;
+    cfg.name = "r" + std::to_string(cores.size());
+    cfg.grid.rows = 10;
+    cfg.grid.cols = 8;
+    if (cfg.beacon_min_s == AgentConfig{}.beacon_min_s) {
+      cfg.beacon_min_s = 0.5;
+      cfg.beacon_max_s = 1.0;
+    }
+    bodies.push_back(std::make_unique<IdealBody>(cfg.name));
+    cores.push_back(
+        std::make_unique<AgentCore>(cfg, registry, *bodies.back(), Rng(seed + cores.size())));
+    cores.back()->start(now);
+    return *cores.back();
+  }
+  AgentCore* find(const std::string& address) {
+    for (auto& c : cores) {
+      if (c->config().address == address) return c.get();
+    }
+    return nullptr;
+  }
+  // Through the codec, as the wire would carry it.
+  static net::Message wire(const net::Message& m) {
+    net::ParseResult r = net::parse_message(net::format_message(m));
+    EXPECT_TRUE(r.ok()) << r.reason;
+    return r.message;
+  }
+  void route(const std::string& from, const Outgoing& o) {
+    net::Message m = wire(o.message);
+    if (o.via == Via::kUdp) {
+      host_seen.push_back(m);
+      for (auto& c : cores) {
+        const std::string& to = c->config().address;
+        if (to == from) continue;
+        if (hash_draw({7, seq++}) < udp_loss) continue;
+        inbox[to].push_back({m, Via::kUdp});
+      }
+    } else {
+      inbox[o.to].push_back({m, Via::kTcp});
+    }
+  }
+  void control(const std::string& to, net::Body body, Via via = Via::kTcp) {
+    inbox[to].push_back({net::Message{kHost, std::move(body)}, via});
+  }
+  void control_all(net::Body body) {
+    for (auto& c : cores) control(c->config().address, body, Via::kUdp);
+  }
+  // Silent robots: beacon with LOC every second, answer nothing.
+  void silent_beacons() {
+    if (now % kNanosPerSecond != 0) return;
+    for (const auto& s : silent) {
+      for (auto& c : cores) {
+        inbox[c->config().address].push_back(
+            {net::Message{s, net::Beacon{net::ControlLoc{{0, 0}, net::Dir::kN}}}, Via::kUdp});
+      }
+    }
+  }
+  void tick() {
+    now += kTick;
+    silent_beacons();
+    for (size_t i = 0; i < cores.size(); ++i) {
+      AgentCore& c = *cores[i];
+      auto msgs = std::move(inbox[c.config().address]);
+      inbox[c.config().address].clear();
+      for (auto& [m, via] : msgs) c.on_message(m, via, now);
+      bodies[i]->step(now);
+      c.on_tick(now);
+    }
+    for (auto& c : cores) {
+      for (auto& o : c->take_outbox()) route(c->config().address, o);
+    }
+  }
+  void run(double seconds, const std::function<bool()>& until = nullptr) {
+    SimNanos end = now + from_seconds(seconds);
+    while (now < end) {
+      tick();
+      if (until && until()) return;
+    }
+  }
+  bool all_done(size_t decisions = 1) const {
+    return std::all_of(cores.begin(), cores.end(), [&](const auto& c) {
+      return c->result().decisions.size() >= decisions && c->phase() == AgentPhase::kIdle;
+    });
+  }
+  // The scenario setup of the host: MAP, each robot its LOC, all the targets, then BEGIN.
+  void setup(const std::vector<net::Cell>& starts, const std::vector<net::Cell>& targets) {
+    control_all(net::ControlMap{10, 8});
+    for (size_t i = 0; i < cores.size(); ++i) {
+      control(cores[i]->config().address, net::ControlLoc{starts[i], net::Dir::kN});
+      control(cores[i]->config().address, net::ControlTar{targets});
+    }
+  }
+};
+
+std::string addr(int i) {
+  return "127.0.0." + std::to_string(10 + i);
+}
+
+void expect_agreement(Team& t, int robots, int targets) {
+  const DecisionRecord& first = t.cores[0]->result().decisions.at(0);
+  ASSERT_EQ(static_cast<int>(first.robots.size()), robots);
+  EXPECT_TRUE(alloc::is_valid(first.assignment, robots, targets))
+      << alloc::validity_problem(first.assignment, robots, targets);
+  std::set<int> taken;
+  for (auto& c : t.cores) {
+    const DecisionRecord& d = c->result().decisions.at(0);
+    EXPECT_EQ(d.robots, first.robots);
+    EXPECT_EQ(d.costs, first.costs) << "every robot decides on the same wire values";
+    EXPECT_EQ(d.assignment, first.assignment);
+    EXPECT_EQ(d.own_target, d.assignment.at(static_cast<size_t>(d.self_row)));
+    if (d.own_target >= 0) {
+      EXPECT_EQ(d.outcome, "arrived");
+      EXPECT_EQ(c->own_location()->cell, d.targets.at(static_cast<size_t>(d.own_target)));
+      EXPECT_TRUE(taken.insert(d.own_target).second);
+    } else {
+      EXPECT_EQ(d.outcome, "no-target");
+    }
+  }
+}
+
+TEST(AgentCore, BeaconsAtSeededIntervalsAndCarriesLocOnceKnown) {
+  Team t;
+  AgentConfig cfg;
+  cfg.beacon_min_s = 2;
+  cfg.beacon_max_s = 3;
+  t.add(addr(0), cfg);
+  t.add(addr(1));
+  t.run(10);
+  std::vector<SimNanos> times;
+  int with_loc = 0;
+  for (const auto& m : t.host_seen) {
+    if (m.sender == addr(0) && std::holds_alternative<net::Beacon>(m.body)) {
+      with_loc += std::get<net::Beacon>(m.body).loc.has_value();
+    }
+  }
+  EXPECT_EQ(with_loc, 0);
+  EXPECT_GE(t.cores[0]->result().beacons_sent, 4u);  // t=0 plus one every 2..3 s
+  EXPECT_LE(t.cores[0]->result().beacons_sent, 6u);
+  // Both learned of each other from the beacons.
+  EXPECT_EQ(t.cores[0]->known_robots(), std::vector<std::string>{addr(1)});
+  EXPECT_EQ(t.cores[1]->known_robots(), std::vector<std::string>{addr(0)});
+  t.control(addr(0), net::ControlMap{10, 8});
+  t.control(addr(0), net::ControlLoc{{4, 3}, net::Dir::kE});
+  t.host_seen.clear();
+  t.run(4);
+  bool saw = false;
+  for (const auto& m : t.host_seen) {
+    if (m.sender != addr(0)) continue;
+    auto& b = std::get<net::Beacon>(m.body);
+    ASSERT_TRUE(b.loc.has_value());
+    EXPECT_EQ(b.loc->cell, (net::Cell{4, 3}));
+    EXPECT_EQ(b.loc->dir, net::Dir::kE);
+    saw = true;
+  }
+  EXPECT_TRUE(saw);
+  // The host's LOC placed the body at the cell centre, facing East.
+  EXPECT_EQ(t.bodies[0]->placed(), 1);
+  EXPECT_NEAR(t.bodies[0]->pose().x, 3.5 * 0.5, 1e-12);
+  EXPECT_NEAR(t.bodies[0]->pose().y, -4.5 * 0.5, 1e-12);
+  EXPECT_NEAR(t.bodies[0]->pose().yaw, 0, 1e-12);
+}
+
+TEST(AgentCore, SameSeedSameBeaconTimes) {
+  auto beacon_times = [](std::uint64_t seed) {
+    Team t;
+    t.seed = seed;
+    t.add(addr(0));
+    std::vector<SimNanos> out;
+    for (int i = 0; i < 1000; ++i) {
+      t.tick();
+      if (!t.host_seen.empty()) out.push_back(t.now);
+      t.host_seen.clear();
+    }
+    return out;
+  };
+  EXPECT_EQ(beacon_times(1), beacon_times(1));
+  EXPECT_NE(beacon_times(1), beacon_times(2));
+}
+
+TEST(AgentCore, AnswersWhereAndWhatOnlyWhenItHasAnAnswer) {
+  Team t;
+  AgentCore& a = t.add(addr(0));
+  a.on_message(net::Message{addr(5), net::QueryWhere{}}, Via::kTcp, 0);
+  a.on_message(net::Message{addr(5), net::QueryWhat{}}, Via::kTcp, 0);
+  auto out = a.take_outbox();
+  EXPECT_EQ(out.size(), 1u);  // only the start-up beacon: no LOC, no PREF yet
+  a.on_message(net::Message{kHost, net::ControlLoc{{2, 2}, net::Dir::kN}}, Via::kTcp, 0);
+  a.on_message(net::Message{addr(5), net::QueryWhere{}}, Via::kTcp, 0);
+  out = a.take_outbox();
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].via, Via::kTcp);
+  EXPECT_EQ(out[0].to, addr(5));
+  EXPECT_EQ(out[0].message.body, (net::Body{net::QueryLoc{{2, 2}, net::Dir::kN}}));
+  EXPECT_EQ(a.known_robots(), std::vector<std::string>{addr(5)});  // learned from the query
+}
+
+TEST(AgentCore, ThreeRobotsFourTargetsAgreeAndArrive) {
+  Team t;
+  AgentConfig cfg;
+  cfg.allocator = "column-decided-corrected";
+  for (int i = 0; i < 3; ++i) t.add(addr(i), cfg);
+  t.run(3);  // hear each other's beacons
+  t.setup({{9, 0}, {9, 4}, {9, 7}}, {{0, 0}, {2, 5}, {5, 2}, {1, 7}});
+  t.run(0.1);
+  t.control_all(net::ControlBegin{});
+  t.run(120, [&] { return t.all_done(); });
+  ASSERT_TRUE(t.all_done());
+  expect_agreement(t, 3, 4);
+  for (auto& c : t.cores) {
+    const DecisionRecord& d = c->result().decisions[0];
+    EXPECT_TRUE(d.excluded.empty());
+    EXPECT_EQ(d.robots[static_cast<size_t>(d.self_row)], c->config().address);
+    EXPECT_GE(d.decided_s, d.prefs_sent_s);
+    EXPECT_GE(d.motion_end_s, d.decided_s);
+    EXPECT_FALSE(d.behaviours.empty());
+    for (const auto& b : d.behaviours) EXPECT_EQ(b.status, BehaviorStatus::kNormal);
+    // The thesis-grid planner leaves it facing North.
+    EXPECT_EQ(c->own_location()->dir, net::Dir::kN);
+  }
+}
+
+TEST(AgentCore, FiveRobotsThreeTargetsLeaveTwoWithout) {
+  for (const char* allocator : {"hungarian", "column-decided-corrected", "auction", "greedy"}) {
+    SCOPED_TRACE(allocator);
+    Team t;
+    AgentConfig cfg;
+    cfg.allocator = allocator;
+    cfg.expected_robots = 5;
+    for (int i = 0; i < 5; ++i) t.add(addr(i), cfg);
+    t.setup({{9, 0}, {9, 2}, {9, 4}, {9, 6}, {5, 5}}, {{0, 0}, {0, 4}, {3, 7}});
+    t.control_all(net::ControlBegin{});
+    t.run(120, [&] { return t.all_done(); });
+    ASSERT_TRUE(t.all_done());
+    expect_agreement(t, 5, 3);
+    if (std::string(allocator) == "auction") {
+      EXPECT_TRUE(t.cores[0]->result().decisions[0].distributed);
+      EXPECT_GT(t.cores[0]->result().decisions[0].rounds, 0);
+    }
+  }
+}
+
+TEST(AgentCore, CoupledSelectionRunsInXPrefRounds) {
+  Team t;
+  AgentConfig cfg;
+  cfg.allocator = "coupled-selection";
+  cfg.expected_robots = 3;
+  for (int i = 0; i < 3; ++i) t.add(addr(i), cfg);
+  t.setup({{9, 0}, {9, 4}, {9, 7}}, {{0, 0}, {2, 5}, {5, 2}});
+  t.control_all(net::ControlBegin{});
+  t.run(300, [&] { return t.all_done(); });
+  ASSERT_TRUE(t.all_done());
+  const DecisionRecord& d = t.cores[0]->result().decisions[0];
+  EXPECT_TRUE(d.distributed);
+  EXPECT_GT(d.rounds, 1);
+  EXPECT_GT(d.messages, 0);
+  expect_agreement(t, 3, 3);
+}
+
+TEST(AgentCore, UdpLossStillCompletesTheRound) {
+  Team t;
+  t.udp_loss = 0.2;
+  AgentConfig cfg;
+  cfg.allocator = "hungarian";
+  cfg.expected_robots = 4;
+  for (int i = 0; i < 4; ++i) t.add(addr(i), cfg);
+  t.setup({{9, 0}, {9, 2}, {9, 4}, {9, 6}}, {{0, 0}, {0, 4}, {3, 7}, {4, 4}});
+  for (int i = 0; i < 4; ++i) t.control(addr(i), net::ControlBegin{});  // by TCP
+  t.run(120, [&] { return t.all_done(); });
+  ASSERT_TRUE(t.all_done());
+  expect_agreement(t, 4, 4);
+}
+
+TEST(AgentCore, SilentRobotIsExcludedAfterTheTimeout) {
+  Team t;
+  t.silent = {"127.0.0.99"};
+  AgentConfig cfg;
+  cfg.allocator = "hungarian";
+  cfg.answer_timeout_s = 5;
+  for (int i = 0; i < 3; ++i) t.add(addr(i), cfg);
+  t.run(2);
+  t.setup({{9, 0}, {9, 4}, {9, 7}}, {{0, 0}, {2, 5}, {5, 2}});
+  t.control_all(net::ControlBegin{});
+  t.run(60, [&] { return t.all_done(); });
+  ASSERT_TRUE(t.all_done());
+  expect_agreement(t, 3, 3);
+  for (auto& c : t.cores) {
+    const DecisionRecord& d = c->result().decisions[0];
+    ASSERT_EQ(d.excluded.size(), 1u);
+    EXPECT_EQ(d.excluded[0].address, "127.0.0.99");
+    EXPECT_EQ(d.excluded[0].reason, "no PREF answer");
+    EXPECT_GE(d.decided_s - d.prefs_sent_s, 5.0 - 1e-9);
+  }
+}
+
+TEST(AgentCore, StopWhileMovingFlushesAndWaits) {
+  Team t;
+  AgentConfig cfg;
+  cfg.allocator = "hungarian";
+  t.add(addr(0), cfg);
+  t.setup({{9, 0}}, {{0, 7}});
+  t.control(addr(0), net::ControlBegin{});
+  t.run(5, [&] { return t.cores[0]->phase() == AgentPhase::kMoving; });
+  ASSERT_EQ(t.cores[0]->phase(), AgentPhase::kMoving);
+  t.control(addr(0), net::ControlStop{});
+  t.run(1, [&] { return t.cores[0]->phase() == AgentPhase::kIdle; });
+  ASSERT_EQ(t.cores[0]->phase(), AgentPhase::kIdle);
+  const DecisionRecord& d = t.cores[0]->result().decisions.at(0);
+  EXPECT_EQ(d.outcome, "stopped");
+  bool aborted = std::any_of(d.behaviours.begin(), d.behaviours.end(), [](const auto& b) {
+    return b.status == BehaviorStatus::kAbort || b.status == BehaviorStatus::kWontExecute;
+  });
+  EXPECT_TRUE(aborted);
+  // A second BEGIN starts a new decision from where it stopped.
+  t.control(addr(0), net::ControlBegin{});
+  t.run(30, [&] { return t.all_done(2); });
+  ASSERT_EQ(t.cores[0]->result().decisions.size(), 2u);
+  EXPECT_EQ(t.cores[0]->result().decisions[1].outcome, "arrived");
+  EXPECT_EQ(t.cores[0]->own_location()->cell, (net::Cell{0, 7}));
+}
+
+TEST(AgentCore, QuitEndsTheAgent) {
+  Team t;
+  t.add(addr(0));
+  t.control(addr(0), net::ControlQuit{});
+  t.tick();
+  EXPECT_TRUE(t.cores[0]->finished());
+  EXPECT_TRUE(t.cores[0]->result().quit);
+  auto before = t.cores[0]->result().beacons_sent;
+  t.run(5);
+  EXPECT_EQ(t.cores[0]->result().beacons_sent, before);  // silent once finished
+}
+
+TEST(AgentCore, RejectsBadConfiguration) {
+  alloc::AllocatorRegistry reg;
+  IdealBody body("r0");
+  AgentConfig cfg;
+  cfg.address = "not-an-ip";
+  EXPECT_THROW(AgentCore(cfg, reg, body, Rng(1)), std::invalid_argument);
+  cfg.address = addr(0);
+  cfg.allocator = "nope";
+  EXPECT_THROW(AgentCore(cfg, reg, body, Rng(1)), std::invalid_argument);
+  cfg.allocator = "hungarian";
+  cfg.planner = "nope";
+  EXPECT_THROW(AgentCore(cfg, reg, body, Rng(1)), std::invalid_argument);
+  cfg.planner = "direct";
+  cfg.beacon_min_s = 5;
+  cfg.beacon_max_s = 1;
+  EXPECT_THROW(AgentCore(cfg, reg, body, Rng(1)), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace garcia::agents

@@ -10,3 +10,6 @@ target_link_libraries(arena PRIVATE garcia_physics nlohmann_json::nlohmann_json)
 target_compile_definitions(arena PRIVATE GARCIA_MODELS_DIR="${GARCIA_MODELS_DIR}")
 # The binary sits at the top of the build tree: build/arena.
 set_target_properties(arena PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# Real endpoints: `arena agent` (a standalone robot) and its no-physics body.
+target_sources(arena PRIVATE agent_command.cc agent_report.cc instant_body.cc)
+target_link_libraries(arena PRIVATE garcia_agents)

@@ -30,4 +30,7 @@ CLI::App* add_demo_command(CLI::App& app);
 // `arena bench physics`: physics real-time factor and peak memory (bench_physics.cc).
 CLI::App* add_bench_physics_command(CLI::App& bench);
 
+// `arena agent`: one robot as a standalone process (agent_command.cc).
+CLI::App* add_agent_command(CLI::App& app);
+
 }  // namespace garcia::cli

@@ -1,0 +1,256 @@
+// `arena agent`: one robot as a standalone process, as on a robot's own computer. It speaks
+// PROTOCOL.md on its own address, broadcast address and ports, decides with the allocator and
+// planner given, and moves either a one-robot simulated Garcia of its own (--body sim: a MuJoCo
+// World in realtime) or no body at all (--body none: behaviours complete at once). It joins
+// simulated robots and real hosts as an equal, and ends on QUIT, a signal or --time-limit,
+// then writes --result FILE (JSON) if asked.
+#include <chrono>
+#include <csignal>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "agents/agent_config.h"
+#include "agents/allocators/registry.h"
+#include "agents/robot_agent.h"
+#include "cli/agent_report.h"
+#include "cli/commands.h"
+#include "cli/instant_body.h"
+#include "core/log.h"
+#include "core/rng.h"
+#include "net/address.h"
+#include "net/address_range.h"
+#include "net/allow_list.h"
+#include "physics/scene_builder.h"
+#include "physics/world.h"
+
+namespace garcia::cli {
+namespace {
+
+volatile std::sig_atomic_t g_signal = 0;  // set by SIGINT / SIGTERM
+extern "C" void on_signal(int s) {
+  g_signal = s;
+}
+
+struct AgentOptions {
+  std::string address;                              // own IPv4
+  std::string broadcast = net::kLoopbackBroadcast;  // where broadcasts go
+  int udp_port = net::kDefaultUdpPort;              // UDP port
+  int tcp_port = net::kDefaultTcpPort;              // TCP port
+  std::string name = "r0";                          // body name
+  std::string body = "sim";                         // sim or none
+  std::string arena = "thesis-10x8";         // arena (grid geometry; the world for --body sim)
+  std::string models_dir;                    // empty = default
+  std::vector<int> start = {0, 0};           // start cell ROW COL (the host's LOC moves it)
+  std::string allocator = "column-decided";  // registry name
+  std::vector<std::string> params;           // key=value for the allocator
+  std::vector<std::string> plugins;          // allocator plugins to load
+  std::string planner = "thesis-grid";       // planner
+  double beacon_min_s = 5.0;                 // beacon interval bounds (listing: 5..20 s)
+  double beacon_max_s = 20.0;
+  double query_interval_s = 1.0;   // WHERE / WHAT repeat
+  double answer_timeout_s = 30.0;  // silent robots are left out after this
+  int expected_robots = 0;         // team size to wait for (0: whoever is known)
+  bool tiebreak = true;            // the thesis's random tie-break on distances
+  std::string allow_hosts;         // CIDR list; empty = everyone
+  std::uint64_t seed = 1;          // the run's seed
+  double rtf = 1.0;                // sim seconds per wall second
+  double time_limit_s = 0;         // 0 = until QUIT or a signal
+  std::string result;              // JSON result file; empty = none
+};
+
+alloc::Params parse_params(const std::vector<std::string>& items) {
+  alloc::Params p;
+  for (const std::string& s : items) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw std::invalid_argument("--param '" + s + "': write key=value");
+    }
+    p[s.substr(0, eq)] = s.substr(eq + 1);
+  }
+  return p;
+}
+
+// Check what CLI11 cannot; returns the endpoint config.
+net::EndpointConfig endpoint_config(const AgentOptions& o) {
+  const auto a = net::parse_ipv4(o.address);
+  if (!a || !net::is_bindable_unicast(*a)) {
+    throw std::invalid_argument(
+        "--address '" + o.address +
+        "' is not a unicast IPv4 address of this machine (e.g. 10.77.0.20)");
+  }
+  net::check_broadcast(o.broadcast, {o.address});
+  net::EndpointConfig e;
+  e.address = o.address;
+  e.broadcast_address = o.broadcast;
+  e.udp_port = static_cast<std::uint16_t>(o.udp_port);
+  e.tcp_port = static_cast<std::uint16_t>(o.tcp_port);
+  if (!o.allow_hosts.empty()) e.allow_control = net::AllowList::parse(o.allow_hosts);
+  return e;
+}
+
+// Run the agent until QUIT, a signal or the time limit; `tick` advances the clock (and the
+// world) by about one control period and returns the sim time. Returns how it ended.
+template <typename Tick>
+std::string run_agent(agents::RobotAgent& agent, const AgentOptions& o, Tick tick) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  while (true) {
+    if (agent.finished()) return "quit";
+    if (g_signal != 0) return "signal";
+    const double sim_s = tick();
+    if (o.time_limit_s > 0 && sim_s >= o.time_limit_s) return "time-limit";
+    std::this_thread::sleep_until(wall0 +
+                                  std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                      std::chrono::duration<double>(sim_s / o.rtf)));
+  }
+}
+
+void run(const AgentOptions& o) {
+  net::EndpointConfig ep = endpoint_config(o);
+  if (o.start.size() != 2) throw std::invalid_argument("--start takes ROW COL");
+  alloc::AllocatorRegistry registry;
+  for (const std::string& p : o.plugins) registry.load_plugin(p);
+
+  agents::AgentConfig cfg;
+  cfg.address = o.address;
+  cfg.name = o.name;
+  cfg.allocator = o.allocator;
+  cfg.allocator_params = parse_params(o.params);
+  cfg.planner = o.planner;
+  cfg.beacon_min_s = o.beacon_min_s;
+  cfg.beacon_max_s = o.beacon_max_s;
+  cfg.query_interval_s = o.query_interval_s;
+  cfg.answer_timeout_s = o.answer_timeout_s;
+  cfg.expected_robots = o.expected_robots;
+  cfg.tiebreak = o.tiebreak;
+  const std::string models = o.models_dir.empty() ? default_models_dir() : o.models_dir;
+  Rng rng = Rng(o.seed).fork(*net::parse_ipv4(o.address));
+
+  std::unique_ptr<World> world;
+  std::unique_ptr<SimClock> bare_clock;
+  std::unique_ptr<InstantBody> instant;
+  RobotHardware* body = nullptr;
+  const SimClock* clock = nullptr;
+  if (o.body == "sim") {
+    SceneSpec spec;
+    spec.arena = o.arena;
+    spec.models_dir = models;
+    spec.robots.push_back(RobotPlacement{o.name, Cell{o.start[0], o.start[1]}, kYawNorth, {}});
+    WorldConfig wc;
+    wc.seed = o.seed;
+    wc.trajectory_period = 0;
+    world = std::make_unique<World>(build_scene(spec), wc, nullptr);
+    cfg.grid = world->grid();
+    body = &world->hardware(0);
+    clock = &world->clock();
+  } else {
+    cfg.grid = read_arena_grid(resolve_arena_path(o.arena, models));
+    bare_clock = std::make_unique<SimClock>();
+    instant = std::make_unique<InstantBody>(o.name, *bare_clock);
+    const Point2 c = cfg.grid.cell_center(o.start[0], o.start[1]);
+    instant->place(Pose2{c.x, c.y, kYawNorth});
+    body = instant.get();
+    clock = bare_clock.get();
+  }
+
+  agents::RobotAgent agent(cfg, ep, {}, registry, *body, *clock, nullptr, rng);
+  GARCIA_LOG(kInfo, "agent") << o.address << ": standalone robot '" << o.name << "' body " << o.body
+                             << ", UDP " << o.broadcast << ":" << o.udp_port << ", TCP "
+                             << o.address << ":" << o.tcp_port << ", CONTROL from "
+                             << ep.allow_control.to_string();
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  agent.start();
+  std::string ended;
+  if (world) {
+    ended = run_agent(agent, o, [&] {
+      world->tick();
+      return world->clock().now_s();
+    });
+  } else {
+    const auto wall0 = std::chrono::steady_clock::now();
+    ended = run_agent(agent, o, [&] {
+      const double wall_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      bare_clock->advance_to(from_seconds(wall_s * o.rtf) + from_seconds(0.005 * o.rtf));
+      return bare_clock->now_s();
+    });
+  }
+  agent.stop();
+  GARCIA_LOG(kInfo, "agent") << o.address << ": ended (" << ended << ") at " << clock->now_s()
+                             << " s";
+  if (!o.result.empty()) {
+    nlohmann::json j = agent_result_json(agent.result());
+    j["ended"] = ended;
+    j["body"] = o.body;
+    j["sim_s"] = clock->now_s();
+    j["endpoint"] = endpoint_stats_json(agent.endpoint_stats());
+    j["allow_hosts"] = ep.allow_control.to_string();
+    if (world) {
+      const Pose2 p = world->true_pose(0);
+      j["true_pose"] = {p.x, p.y, p.yaw};
+      j["true_cell"] = {cfg.grid.cell_of(p.x, p.y).row, cfg.grid.cell_of(p.x, p.y).col};
+    }
+    write_json_file(o.result, j);
+  }
+}
+
+}  // namespace
+
+CLI::App* add_agent_command(CLI::App& app) {
+  auto o = std::make_shared<AgentOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "agent", "One robot as a standalone process (own address, ports, allocator, planner, body)");
+  cmd->add_option("--address", o->address, "own IPv4 address (field 1; TCP server)")->required();
+  cmd->add_option("--broadcast", o->broadcast, "broadcast address of its subnet")
+      ->capture_default_str();
+  cmd->add_option("--udp-port", o->udp_port, "UDP port")
+      ->check(CLI::Range(1, 65535))
+      ->capture_default_str();
+  cmd->add_option("--tcp-port", o->tcp_port, "TCP port")
+      ->check(CLI::Range(1, 65535))
+      ->capture_default_str();
+  cmd->add_option("--name", o->name, "body name")->capture_default_str();
+  cmd->add_option("--body", o->body,
+                  "sim: a one-robot simulated Garcia; none: moves complete at once")
+      ->check(CLI::IsMember({"sim", "none"}))
+      ->capture_default_str();
+  cmd->add_option("--arena", o->arena, "arena name or file (grid geometry; the world for sim)")
+      ->capture_default_str();
+  cmd->add_option("--models-dir", o->models_dir, "models directory (default: built-in)");
+  cmd->add_option("--start", o->start, "start cell ROW COL before the host's LOC")->expected(2);
+  cmd->add_option("--allocator", o->allocator, "allocator name")->capture_default_str();
+  cmd->add_option("--param", o->params, "allocator parameter key=value (repeat)");
+  cmd->add_option("--plugin", o->plugins, "allocator plugin shared library to load (repeat)");
+  cmd->add_option("--planner", o->planner, "thesis-grid or direct")->capture_default_str();
+  cmd->add_option("--beacon-min", o->beacon_min_s, "shortest s between beacons")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--beacon-max", o->beacon_max_s, "longest s between beacons")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--query-interval", o->query_interval_s, "s between WHERE/WHAT repeats")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--answer-timeout", o->answer_timeout_s, "s before a silent robot is left out")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--expected-robots", o->expected_robots, "team size to wait for (0: any)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("!--no-tiebreak", o->tiebreak, "no random tie-break on distances");
+  cmd->add_option("--allow-hosts", o->allow_hosts, "CONTROL only from CIDR[,CIDR] (default all)");
+  cmd->add_option("--seed", o->seed, "seed of the robot's random streams")->capture_default_str();
+  cmd->add_option("--rtf", o->rtf, "sim seconds per wall second")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--time-limit", o->time_limit_s, "sim s before ending without QUIT (0: none)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--result", o->result, "write the robot's JSON result here");
+  cmd->callback([o] { run(*o); });
+  return cmd;
+}
+
+}  // namespace garcia::cli

@@ -40,7 +40,7 @@ void OverlayPainter::begin() const {
   glViewport(0, 0, size_.width, size_.height);
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
-  // Row coordinate v grows downwards, as in the image; z = -1 maps to depth 1 (the far plane).
+  // Row coordinate v grows downwards, as in the image.
   glOrtho(0.0, size_.width, size_.height, 0.0, -1.0, 1.0);
   glMatrixMode(GL_MODELVIEW);
   glLoadIdentity();
@@ -106,20 +106,6 @@ void OverlayPainter::polyline(std::span<const PixelPoint> pts, double width) con
   for (std::size_t i = 1; i < pts.size(); ++i) segment(pts[i - 1], pts[i], width);
   // Round joins and caps: a disc at every vertex.
   for (const PixelPoint& p : pts) fill_disc(p, width / 2.0);
-}
-
-void OverlayPainter::fill_empty(Rgb8 c) const {
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_EQUAL);
-  color(c);
-  glBegin(GL_QUADS);
-  glVertex3d(0, 0, -1);
-  glVertex3d(size_.width, 0, -1);
-  glVertex3d(size_.width, size_.height, -1);
-  glVertex3d(0, size_.height, -1);
-  glEnd();
-  glDepthFunc(GL_LESS);
-  glDisable(GL_DEPTH_TEST);
 }
 
 }  // namespace garcia::render

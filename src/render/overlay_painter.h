@@ -1,6 +1,6 @@
 // Flat 2-D drawing in pixel coordinates with plain OpenGL on the current context: no
 // lighting, texture, blending or depth test, so every covered pixel gets exactly the colour
-// asked for. Coordinates as in view_layout.h (u right, v down, continuous).
+// asked for (alpha 1). Coordinates as in view_layout.h (u right, v down, continuous).
 #pragma once
 
 #include <span>
@@ -23,9 +23,6 @@ class OverlayPainter {
   void segment(PixelPoint a, PixelPoint b, double width) const;      // thick straight line
   // Thick polyline with round joins and caps (consecutive duplicate points are fine).
   void polyline(std::span<const PixelPoint> pts, double width) const;
-  // Paints c wherever nothing was drawn since the depth buffer was cleared (the depth there
-  // is still the clear value 1): the page colour around and outside the model's geometry.
-  void fill_empty(Rgb8 c) const;
 
  private:
   ImageSize size_;  // the framebuffer's size in pixels

@@ -8,6 +8,8 @@ namespace garcia::render {
 struct RenderOptions {
   ImageSize size{1280, 960};    // picture size (see render_size.h for the limits)
   int samples = 4;              // multisample anti-aliasing (0, 2, 4 or 8)
+  bool effects = false;         // MuJoCo's shadows, reflections, skybox, fog and haze (a top-down
+                                // view needs none; turning them on costs about twice the time)
   bool draw_model = true;       // draw the MuJoCo model's geoms under the overlays
   bool legend = true;           // legend panel on the right
   bool grid_numbers = true;     // row numbers left, column numbers above the grid

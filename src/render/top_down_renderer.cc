@@ -1,6 +1,8 @@
 #include "render/top_down_renderer.h"
 
+#define GL_GLEXT_PROTOTYPES 1  // glBindFramebuffer, glBlitFramebuffer (exported by OSMesa)
 #include <GL/gl.h>
+#include <GL/glext.h>
 
 #include <algorithm>
 #include <cassert>
@@ -62,6 +64,45 @@ void place_body(const mjModel* m, mjData* d, const std::string& name, const Pose
   q[6] = std::sin(p.yaw / 2.0);
 }
 
+// Resolves the multisampled buffer, reads it as RGBA and composites it over the page colour:
+// MuJoCo clears to transparent black and every drawn pixel gets alpha 1, so alpha is the
+// coverage (fractional on anti-aliased edges). Rows are flipped: GL's first row is the bottom.
+Image read_back(const mjrContext& con, ImageSize size, Rgb8 page) {
+  GLuint src = con.offFBO;
+  if (con.offSamples > 0) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, con.offFBO);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, con.offFBO_r);
+    glBlitFramebuffer(0, 0, size.width, size.height, 0, 0, size.width, size.height,
+                      GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    src = con.offFBO_r;
+  }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, src);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  const std::size_t n =
+      static_cast<std::size_t>(size.width) * static_cast<std::size_t>(size.height);
+  std::vector<std::uint8_t> rgba(n * 4);
+  glReadPixels(0, 0, size.width, size.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  glBindFramebuffer(GL_FRAMEBUFFER, con.offFBO);
+
+  Image img;
+  img.width = size.width;
+  img.height = size.height;
+  img.rgb.resize(n * 3);
+  for (int y = 0; y < size.height; ++y) {
+    const std::uint8_t* in =
+        rgba.data() + static_cast<std::size_t>(size.height - 1 - y) * size.width * 4;
+    std::uint8_t* o = img.rgb.data() + static_cast<std::size_t>(y) * size.width * 3;
+    for (int x = 0; x < size.width; ++x, in += 4, o += 3) {
+      const unsigned empty = 255u - in[3];
+      for (int c = 0; c < 3; ++c) {
+        const unsigned v = in[c] + (empty * page[static_cast<std::size_t>(c)] + 127u) / 255u;
+        o[c] = static_cast<std::uint8_t>(v > 255u ? 255u : v);
+      }
+    }
+  }
+  return img;
+}
+
 }  // namespace
 
 struct TopDownRenderer::Impl {
@@ -98,11 +139,11 @@ TopDownRenderer::TopDownRenderer(const mjModel* model, const RenderOptions& opts
     throw std::invalid_argument("render: camera_height must be above 1 m");
   }
   s.model = model ? mj_copyModel(nullptr, model) : empty_model();
-  // The off-screen buffer is exactly the picture; no shadow map is needed from above.
+  // The off-screen buffer is exactly the picture.
   s.model->vis.global.offwidth = opts.size.width;
   s.model->vis.global.offheight = opts.size.height;
   s.model->vis.quality.offsamples = opts.samples;
-  s.model->vis.quality.shadowsize = 64;
+  if (!opts.effects) s.model->vis.quality.shadowsize = 64;  // no shadow map from above
   s.data = mj_makeData(s.model);
 
   mjr_defaultContext(&s.con);
@@ -177,8 +218,10 @@ RenderedFrame TopDownRenderer::render(const PathScene& scene, const mjData* data
     cam.azimuth = 90.0;
     cam.elevation = -90.0;
     mjv_updateScene(m, s.data, &s.vopt, nullptr, &cam, mjCAT_ALL, &s.scn);
-    for (int f : {mjRND_SHADOW, mjRND_REFLECTION, mjRND_SKYBOX, mjRND_FOG, mjRND_HAZE}) {
-      s.scn.flags[f] = 0;
+    if (!s.opts.effects) {
+      for (int f : {mjRND_SHADOW, mjRND_REFLECTION, mjRND_SKYBOX, mjRND_FOG, mjRND_HAZE}) {
+        s.scn.flags[f] = 0;
+      }
     }
     // Straight down from high above the picture's centre, North up. A plane parallel to the
     // image maps to pixels by a uniform scale, so the floor matches the overlay's mapping.
@@ -202,27 +245,13 @@ RenderedFrame TopDownRenderer::render(const PathScene& scene, const mjData* data
     glDisable(GL_SCISSOR_TEST);
     glDepthMask(GL_TRUE);
     glClearDepth(1.0);
-    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);  // as MuJoCo clears: alpha 0 marks "nothing here"
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   }
 
   const OverlayPainter paint(size);
-  paint.begin();
-  paint.fill_empty(s.opts.page);
   out.legend_swatches = draw_overlays(scene, until, out.layout, s.opts, paint, text);
-
-  // Read back (MuJoCo resolves the multisampled buffer) and flip: GL's first row is the bottom.
-  std::vector<std::uint8_t> bottom_up(static_cast<std::size_t>(size.width) * size.height * 3);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  mjr_readPixels(bottom_up.data(), nullptr, viewport, &s.con);
-  out.image.width = size.width;
-  out.image.height = size.height;
-  out.image.rgb.resize(bottom_up.size());
-  const std::size_t row = static_cast<std::size_t>(size.width) * 3;
-  for (int y = 0; y < size.height; ++y) {
-    std::memcpy(out.image.rgb.data() + static_cast<std::size_t>(y) * row,
-                bottom_up.data() + static_cast<std::size_t>(size.height - 1 - y) * row, row);
-  }
+  out.image = read_back(s.con, size, s.opts.page);
   return out;
 }
 

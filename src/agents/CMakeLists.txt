@@ -5,6 +5,9 @@ add_library(garcia_agents
   agent_distributed.cc
   agent_round.cc
   compass.cc
+  host_console.cc
+  host_controller.cc
+  host_core.cc
   map_drawing.cc
   robot_agent.cc
   planners/planner.cc

@@ -7,3 +7,15 @@ garcia_add_test(agents_core_tests
   SOURCES agent_core_test.cc map_drawing_test.cc
   LIBS garcia_agents)
 add_subdirectory(allocators)
+garcia_add_test(agents_loopback_tests
+  SOURCES robot_agent_test.cc agents_loopback_support.cc
+  LIBS garcia_agents
+  TIMEOUT 600)
+garcia_add_test(agents_console_tests
+  SOURCES host_console_test.cc
+  LIBS garcia_agents
+  TIMEOUT 300)
+# The console test runs the arena binary.
+if(TARGET arena)
+  add_dependencies(agents_console_tests arena)
+endif()

@@ -1,0 +1,91 @@
+// The host's logic (the thesis's AppController), without sockets or threads: it tracks robots
+// from what they send (beacons with LOC), keeps the map and the targets, builds the CONTROL
+// messages the menu or a script asks for, and runs a scenario script on clock ticks:
+//   wait until every scripted robot has been heard (or wait_for_robots_s passes) ->
+//   MAP by UDP broadcast -> LOC to each robot and TAR to every robot by TCP ->
+//   begin_delay_s later BEGIN by UDP broadcast -> done (keeps tracking beacons).
+// With control_over_tcp_too, MAP and BEGIN also go to each robot by TCP (as the menu's
+// 'a' does), so that a lost broadcast cannot leave a robot out. HostController runs it on a
+// thread over a net Endpoint; HostConsole drives it from the menu.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "agents/agent_config.h"
+#include "core/sim_time.h"
+#include "net/message.h"
+
+namespace garcia::agents {
+
+// A robot the host knows, in the order it was first heard (the thesis's robots vector).
+struct TrackedRobot {
+  std::string address;                // its IPv4
+  net::Cell cell;                     // last known cell (9999 = unknown)
+  net::Dir dir = net::Dir::kUnknown;  // last known facing ("u")
+  SimNanos first_heard = 0;           // host time it was first heard
+  SimNanos last_heard = 0;            // host time of its last message
+  int beacons = 0;                    // beacons heard
+};
+
+// One robot's start in a script.
+struct ScriptedRobot {
+  std::string address;          // the robot to send LOC to
+  net::Cell cell;               // its cell
+  net::Dir dir = net::Dir::kN;  // its facing
+};
+
+// What a scripted host does.
+struct HostScript {
+  int rows = 10;                      // MAP rows (1..100)
+  int cols = 8;                       // MAP cols (1..100)
+  std::vector<ScriptedRobot> robots;  // LOC for each
+  std::vector<net::Cell> targets;     // TAR for everyone
+  double wait_for_robots_s = 30;      // give up waiting for beacons after this (host time)
+  double begin_delay_s = 0.5;         // between LOC/TAR and BEGIN
+  bool control_over_tcp_too = false;  // MAP and BEGIN also by TCP to each robot
+};
+
+enum class ScriptPhase { kNone, kWaitRobots, kSettle, kDone };  // where a script is
+
+class HostCore {
+ public:
+  explicit HostCore(std::string address);  // throws std::invalid_argument if not dotted IPv4
+
+  void on_message(const net::Message& m, SimNanos now);  // learns and tracks robots
+  void on_tick(SimNanos now);                            // runs the script
+  std::vector<Outgoing> take_outbox();                   // messages queued since the last call
+
+  // --- commands (the menu's, or a program's) ---
+  // Validate, remember and queue; throw std::invalid_argument on bad input (off-map cells...).
+  void build_map(int rows, int cols);  // 'b': MAP by UDP broadcast
+  void set_robot_location(const std::string& address, net::Cell cell, net::Dir dir);  // LOC TCP
+  void set_targets(const std::vector<net::Cell>& targets);  // TAR by TCP to every known robot
+  void broadcast(net::Body body);                           // 'u': CONTROL by UDP broadcast
+  void send_tcp(const std::string& to, net::Body body);     // 't': CONTROL by TCP to one robot
+  void send_tcp_all(const net::Body& body);                 // 'a': CONTROL by TCP to each robot
+  void run_script(HostScript script, SimNanos now);         // start a script (validated)
+
+  const std::string& address() const { return address_; }              // own IPv4
+  const std::vector<TrackedRobot>& robots() const { return robots_; }  // in discovery order
+  int map_rows() const { return rows_; }                               // 0 until a map is built
+  int map_cols() const { return cols_; }                               // 0 until a map is built
+  const std::vector<net::Cell>& targets() const { return targets_; }   // as last set
+  ScriptPhase script_phase() const { return phase_; }                  // kDone once BEGIN went out
+  std::vector<std::string> missing_robots() const;  // scripted robots never heard
+
+ private:
+  TrackedRobot* find(const std::string& address);
+  void check_cell(net::Cell c, const char* what) const;
+  std::string address_;
+  std::vector<TrackedRobot> robots_;
+  int rows_ = 0, cols_ = 0;
+  std::vector<net::Cell> targets_;
+  std::vector<Outgoing> outbox_;
+  HostScript script_;
+  ScriptPhase phase_ = ScriptPhase::kNone;
+  SimNanos phase_started_ = 0;
+};
+
+}  // namespace garcia::agents

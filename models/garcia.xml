@@ -23,10 +23,13 @@
     <default class="garcia">
       <geom group="0" contype="1" conaffinity="1" condim="3" friction="0.6 0.005 0.0001"/>
       <site group="4" size="0.006" rgba="1 0.2 0.2 1"/>
-      <joint damping="0.0005" armature="0.0002"/>
+      <!-- armature: the gearmotor's reflected rotor inertia (estimate: ~1e-6 kg m^2 x gear ratio^2);
+           it also keeps the velocity servo stable under explicit Euler integration. -->
+      <joint damping="0" armature="0.002"/>
       <!-- Velocity servo standing in for the Garcia's motor + PID board (estimate): torque =
-           kv * (ctrl - qvel), ctrl in rad/s (0.40 m/s max = 7.87 rad/s), limited to 0.35 N m. -->
-      <velocity kv="0.5" ctrllimited="true" ctrlrange="-9 9" forcelimited="true" forcerange="-0.35 0.35"/>
+           kv * (ctrl - qvel), ctrl in rad/s (0.40 m/s max = 7.87 rad/s), limited to 0.35 N m;
+           kv * timestep / inertia stays below 1 up to a 5 ms step. -->
+      <velocity kv="0.4" ctrllimited="true" ctrlrange="-9 9" forcelimited="true" forcerange="-0.35 0.35"/>
       <default class="garcia_wheel">
         <!-- Collision wheel: a sphere of the wheel radius (analytic, smooth contact with planes
              and boxes). Stiff contact so that the rolling radius stays within ~0.1 mm of the

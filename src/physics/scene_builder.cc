@@ -273,7 +273,9 @@ std::string compose_scene_xml(const SceneSpec& spec, GridSpec* grid_out) {
   // Physics options and the constraint budget sized for N robots.
   XMLElement* option = child(arena, root, "option", true);
   option->SetAttribute("timestep", fmt(spec.timestep).c_str());
-  option->SetAttribute("integrator", "implicit");
+  // Semi-implicit Euler: MuJoCo 2.2.2's implicit integrator uses dense nv x nv derivatives and
+  // costs O(N^2) per step; the wheel servo is kept stable by the motor armature instead.
+  option->SetAttribute("integrator", "Euler");
   option->SetAttribute("cone", "elliptic");
   const int n = static_cast<int>(robots.size());
   const int extra = std::max(0, spec.extra_contacts_per_robot);

@@ -29,7 +29,7 @@ struct SceneSpec {
   std::string arena = "thesis-10x8";   // arena name (models/arenas/<name>.xml) or a file path
   std::vector<RobotPlacement> robots;  // one per robot
   std::string models_dir;              // empty = default_models_dir()
-  double timestep = 0.002;             // physics step, seconds (written into <option>)
+  double timestep = 0.005;             // physics step, seconds (written into <option>)
   int extra_contacts_per_robot = 6;    // nconmax/njmax budget beyond the 3 ground contacts
 };
 

@@ -29,6 +29,8 @@ CLI::App* add_bench_command(CLI::App& app);
 CLI::App* add_demo_command(CLI::App& app);
 // `arena bench physics`: physics real-time factor and peak memory (bench_physics.cc).
 CLI::App* add_bench_physics_command(CLI::App& bench);
+// `arena bench render`: ms per top-down frame at given sizes (bench_render.cc).
+CLI::App* add_bench_render_command(CLI::App& bench);
 
 // `arena agent`: one robot as a standalone process (agent_command.cc).
 CLI::App* add_agent_command(CLI::App& app);

@@ -7,7 +7,8 @@ namespace garcia::render {
 
 struct RenderOptions {
   ImageSize size{1280, 960};    // picture size (see render_size.h for the limits)
-  int samples = 4;              // multisample anti-aliasing (0, 2, 4 or 8)
+  int samples = 0;              // multisample anti-aliasing: 0, 2, 4 or 8 (4 smooths diagonals
+                                // and circles at ~3x the time on llvmpipe)
   bool effects = false;         // MuJoCo's shadows, reflections, skybox, fog and haze (a top-down
                                 // view needs none; turning them on costs about twice the time)
   bool draw_model = true;       // draw the MuJoCo model's geoms under the overlays

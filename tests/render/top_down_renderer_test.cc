@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "render/path_overlay.h"
 #include "render/png_io.h"
@@ -89,8 +90,12 @@ TEST_F(TopDownRendererTest, WritesAValidPngOfTheRequestedSize) {
 }
 
 TEST_F(TopDownRendererTest, PixelsAlongEachPathHaveItsColour) {
-  for (ImageSize size : {ImageSize{640, 480}, ImageSize{1280, 960}}) {
-    TopDownRenderer r(model_, opts(size.width, size.height));
+  for (auto [size, samples] :
+       {std::pair{ImageSize{640, 480}, 0}, std::pair{ImageSize{1280, 960}, 0},
+        std::pair{ImageSize{640, 480}, 4}, std::pair{ImageSize{1280, 960}, 4}}) {
+    RenderOptions o = opts(size.width, size.height);
+    o.samples = samples;
+    TopDownRenderer r(model_, o);
     const PathScene scene = testing::test_scene();
     const RenderedFrame f = r.render(scene, data_);
     const ViewMapping& v = f.layout.view;
@@ -108,7 +113,7 @@ TEST_F(TopDownRendererTest, PixelsAlongEachPathHaveItsColour) {
           const PixelPoint p = v.world_to_pixel(x0 + s * (x1 - x0), y0 + s * (y1 - y0));
           EXPECT_EQ(pixel_at(f.image, p), want)
               << "robot " << i << " leg " << k << " at s=" << s << " (" << p.u << ", " << p.v
-              << ") size " << size.width << "x" << size.height;
+              << ") size " << size.width << "x" << size.height << " samples " << samples;
           ++checked;
         }
       }
@@ -118,7 +123,9 @@ TEST_F(TopDownRendererTest, PixelsAlongEachPathHaveItsColour) {
 }
 
 TEST_F(TopDownRendererTest, BackgroundFarFromPathsHasNoPathColour) {
-  TopDownRenderer r(model_, opts(640, 480));
+  RenderOptions o = opts(640, 480);
+  o.samples = 4;  // anti-aliased edges must not bleed path colours either
+  TopDownRenderer r(model_, o);
   const PathScene scene = testing::test_scene();
   const RenderedFrame f = r.render(scene, data_);
   const ViewLayout& L = f.layout;

@@ -2,6 +2,7 @@ garcia_add_test(render_tests
   SOURCES
     render_test_scene.cc
     frame_sequence_test.cc
+    gl_context_test.cc
     path_scene_test.cc
     png_io_test.cc
     render_size_test.cc

@@ -1,4 +1,7 @@
 # Benchmarks: one Google Benchmark program per layer, plus arena bench subcommands.
+# Allocators: solve time for n = 10, 100, 1000 (`arena bench alloc` compares with scipy).
+add_executable(alloc_bench alloc_bench.cc)
+target_link_libraries(alloc_bench PRIVATE garcia_alloc benchmark::benchmark garcia_warnings)
 # Net: codec throughput, one-shot TCP, all-to-all PREF exchange (10/50/100 endpoints).
 add_executable(net_bench net_bench.cc)
 target_link_libraries(net_bench PRIVATE garcia_net benchmark::benchmark garcia_warnings)
@@ -6,3 +9,7 @@ target_link_libraries(net_bench PRIVATE garcia_net benchmark::benchmark garcia_w
 add_executable(render_bench render_bench.cc)
 target_link_libraries(render_bench PRIVATE garcia_render garcia_physics benchmark::benchmark
                                            garcia_warnings)
+# Physics: real-time factor and peak memory, 4/20/100/400 robots, broad phase vs mj_ray
+# (`arena bench physics --robots N` prints the same for one N).
+add_executable(physics_bench physics_bench.cc)
+target_link_libraries(physics_bench PRIVATE garcia_physics benchmark::benchmark garcia_warnings)

@@ -5,6 +5,7 @@ add_library(garcia_physics
   contact_monitor.cc
   demo_drive.cc
   garcia_body.cc
+  physics_bench.cc
   ray_caster.cc
   robot_hardware.cc
   scene_builder.cc

@@ -308,6 +308,8 @@ void GarciaBody::post_step(const mjData* d, RayCaster& rays, bool rangers_due, S
     finish(*failure, now);
     fail_queue(BehaviorStatus::kWontExecute, now);
   } else if (done) {
+    // A move/pivot profile ends at rest: command rest at once so the next one starts next tick.
+    if (*done == BehaviorStatus::kNormal && running_->kind != BehaviorKind::kWheels) cmd_ = {0, 0};
     finish(*done, now);
     if (*done != BehaviorStatus::kNormal) fail_queue(BehaviorStatus::kWontExecute, now);
   }

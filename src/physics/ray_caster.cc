@@ -132,7 +132,7 @@ double RayCaster::cast(const mjData* d, const mjtNum pnt[3], const mjtNum dir[3]
   }
   double best = -1;
   auto consider = [&](int g) {
-    if (stamp_[g] == query_ || geom_robot_[g] == exclude_robot) return;
+    if (stamp_[g] == query_ || (exclude_robot >= 0 && geom_robot_[g] == exclude_robot)) return;
     stamp_[g] = query_;
     ++tests_;
     const double x = test_geom(d, g, pnt, dir);

@@ -1,0 +1,72 @@
+#include "physics/physics_bench.h"
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <ctime>
+#include <stdexcept>
+#include <vector>
+
+#include "physics/demo_drive.h"
+#include "physics/world.h"
+
+namespace garcia {
+namespace {
+
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+double peak_rss_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+}  // namespace
+
+PhysicsBenchResult run_physics_bench(const PhysicsBenchOptions& o) {
+  if (o.robots < 1) throw std::invalid_argument("robot count must be >= 1");
+  if (!(o.seconds > 0)) throw std::invalid_argument("benchmark seconds must be > 0");
+  SceneSpec spec;
+  spec.arena = o.arena;
+  spec.models_dir = o.models_dir.empty() ? default_models_dir() : o.models_dir;
+  spec.robots =
+      spread_placements(read_arena_grid(resolve_arena_path(o.arena, spec.models_dir)), o.robots);
+  WorldConfig cfg;
+  cfg.ray_mode = o.rays;
+  cfg.ranger_every = o.ranger_every;
+  cfg.trajectory_period = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  World world(build_scene(spec), cfg);
+  PhysicsBenchResult r;
+  r.build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::vector<SquarePatrol> patrols(static_cast<size_t>(o.robots));
+  const SimNanos end = from_seconds(o.seconds);
+  const auto w0 = std::chrono::steady_clock::now();
+  const double c0 = cpu_seconds();
+  while (world.clock().now() < end) {
+    for (int i = 0; i < o.robots; ++i) patrols[static_cast<size_t>(i)].update(world.body(i));
+    world.tick();
+  }
+  r.cpu_s = cpu_seconds() - c0;
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+  const WorldStats st = world.stats();
+  r.sim_s = st.sim_s;
+  r.rtf = r.sim_s / r.wall_s;
+  r.rtf_cpu = r.sim_s / r.cpu_s;
+  r.peak_rss_mb = peak_rss_mb();
+  r.nv = world.model()->nv;
+  r.ngeom = world.model()->ngeom;
+  r.nconmax = world.model()->nconmax;
+  r.njmax = world.model()->njmax;
+  r.ray_casts = st.ray_casts;
+  r.ray_geom_tests = st.ray_geom_tests;
+  r.collisions = world.collisions().size();
+  r.mujoco_warnings = st.mujoco_warnings;
+  return r;
+}
+
+}  // namespace garcia

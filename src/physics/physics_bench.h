@@ -1,0 +1,40 @@
+// The physics benchmark shared by `arena bench physics` and bench/physics_bench: N robots
+// driving squares on an arena with all sensors on (edge detectors every tick, IR rangers at
+// their rate), timed in wall and CPU seconds.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "physics/ray_caster.h"
+
+namespace garcia {
+
+struct PhysicsBenchOptions {
+  int robots = 4;                    // how many
+  double seconds = 10;               // simulated seconds measured
+  std::string arena = "open-40x40";  // arena name or file
+  RayMode rays = RayMode::kGrid;     // broad phase or mj_ray
+  int ranger_every = 4;              // IR ranger refresh, control ticks
+  std::string models_dir;            // empty = default_models_dir()
+};
+
+struct PhysicsBenchResult {
+  double sim_s = 0;                  // simulated seconds
+  double wall_s = 0;                 // wall seconds stepping
+  double cpu_s = 0;                  // CPU seconds stepping (this process)
+  double build_s = 0;                // wall seconds composing, compiling and allocating
+  double rtf = 0;                    // sim_s / wall_s
+  double rtf_cpu = 0;                // sim_s / cpu_s (= rtf on an idle machine)
+  double peak_rss_mb = 0;            // peak resident memory of the process, MB
+  int nv = 0, ngeom = 0;             // model size
+  int nconmax = 0, njmax = 0;        // constraint budget
+  std::uint64_t ray_casts = 0;       // rays cast
+  std::uint64_t ray_geom_tests = 0;  // narrow-phase ray tests
+  std::size_t collisions = 0;        // collision episodes recorded
+  int mujoco_warnings = 0;           // should be 0
+};
+
+PhysicsBenchResult run_physics_bench(const PhysicsBenchOptions& o);  // builds, runs, measures
+
+}  // namespace garcia

@@ -36,3 +36,13 @@ garcia_add_test(net_realnet_address_tests
   SOURCES ../net/allow_list_test.cc ../net/address_range_test.cc ../net/endpoint_allow_test.cc
   LIBS garcia_net)
 target_include_directories(net_realnet_address_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/net)
+
+# The issue's exchanges across namespaces: standalone robots (arena agent), the test host,
+# the thesis's default ports, a stray host outside --allow-hosts, 1,000 + 1,000 stray messages.
+garcia_add_test(realnet_endpoint_tests
+  SOURCES real_endpoints_test.cc team_exchange.cc netns_lab.cc
+  LIBS realnet_wire nlohmann_json::nlohmann_json
+  LABELS realnet
+  TIMEOUT 400)
+target_compile_definitions(realnet_endpoint_tests PRIVATE ${REALNET_DEFS})
+add_dependencies(realnet_endpoint_tests thesis_host stray_host arena)

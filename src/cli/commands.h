@@ -35,4 +35,15 @@ CLI::App* add_bench_render_command(CLI::App& bench);
 // `arena agent`: one robot as a standalone process (agent_command.cc).
 CLI::App* add_agent_command(CLI::App& app);
 
+// `arena run [SCENARIO.json]`: one episode, result files out (run_command.cc).
+CLI::App* add_run_command(CLI::App& app);
+// `arena sweep SPEC.json`: parallel episodes, summary.csv (sweep_command.cc).
+CLI::App* add_sweep_command(CLI::App& app);
+// `arena render DIR`: paths.png / frames from a result directory (render_command.cc).
+CLI::App* add_render_command(CLI::App& app);
+// `arena list`: arenas, allocators, planners (list_command.cc).
+CLI::App* add_list_command(CLI::App& app);
+// `arena bench episode`: episode wall time and real-time factor (bench_episode.cc).
+CLI::App* add_bench_episode_command(CLI::App& bench);
+
 }  // namespace garcia::cli

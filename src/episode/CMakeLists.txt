@@ -1,7 +1,12 @@
 # garcia_episode: scenarios, one episode (world + agents + host), result files, sweeps.
 add_library(garcia_episode
+  assignment_cost.cc
+  catalog.cc
   default_scenario.cc
+  episode.cc
   json_fields.cc
+  paths_image.cc
+  progress_line.cc
   result_json.cc
   scenario_json.cc
   sweep_runner.cc
@@ -10,6 +15,8 @@ add_library(garcia_episode
   trajectory_csv.cc
 )
 target_include_directories(garcia_episode PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(garcia_episode PUBLIC garcia_core nlohmann_json::nlohmann_json
-                      PRIVATE garcia_warnings)
+target_link_libraries(garcia_episode
+  PUBLIC garcia_agents garcia_alloc garcia_net garcia_physics garcia_render garcia_core
+         nlohmann_json::nlohmann_json
+  PRIVATE garcia_warnings)
 target_compile_definitions(garcia_episode PRIVATE GARCIA_MODELS_DIR="${GARCIA_MODELS_DIR}")

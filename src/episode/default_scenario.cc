@@ -12,8 +12,8 @@ namespace garcia::episode {
 Scenario default_scenario() {
   Scenario s;
   s.name = "thesis-figure-24";
-  s.robots = {{{9, 0}, "N"}, {{9, 2}, "N"}, {{9, 4}, "N"}};
-  s.targets = {{1, 0}, {5, 5}, {3, 6}, {6, 0}};
+  s.robots = {{{9, 1}, "N"}, {{9, 4}, "N"}, {{9, 6}, "N"}};
+  s.targets = {{1, 2}, {3, 7}, {5, 4}, {6, 1}};
   return s;
 }
 

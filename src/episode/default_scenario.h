@@ -10,7 +10,8 @@ namespace garcia::episode {
 
 // The thesis's Figure 24 setup: the 10x8 map, 3 robots on the bottom row facing North, 4 targets,
 // column-decided, thesis-grid, lockstep. The figure's cells are not in the text; these cells are
-// chosen so that the faithful column-decided listing needs eight iterations, as in the figure.
+// chosen so that the faithful column-decided listing needs eight iterations, as in the figure,
+// and so that the thesis-grid paths of the resulting assignment do not cross.
 Scenario default_scenario();
 
 // Replace the robots with `count` robots at distinct random cells of `grid`, facing North,

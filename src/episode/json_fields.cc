@@ -100,6 +100,8 @@ void ObjectReader::get(const std::string& key, std::uint64_t* out, bool required
   const json& v = j_.at(key);
   if (v.is_number_unsigned()) {
     *out = v.get<std::uint64_t>();
+  } else if (v.is_number_integer() && v.get<std::int64_t>() >= 0) {
+    *out = static_cast<std::uint64_t>(v.get<std::int64_t>());
   } else if (v.is_number_integer()) {
     fail(key, "expected a non-negative integer, got " + std::to_string(v.get<std::int64_t>()));
   } else {

@@ -17,11 +17,11 @@ namespace garcia::episode {
 enum class Outcome {
   kCompleted,    // every robot idle after the decision (exit 0)
   kTimeLimit,    // the time limit passed first (exit 3)
-  kNoAgreement,  // the robots derived different assignments (exit 4)
+  kNoAgreement,  // every robot finished but they derived different assignments (exit 4)
   kFailed,       // the episode could not run (exit 5)
 };
 const char* to_string(Outcome o);  // "completed", "time_limit", "no_agreement", "failed"
-int exit_code(Outcome o);          // 0, 3, 4, 5 (2 is reserved for an invalid scenario)
+int exit_code(Outcome o);          // 0, 3, 4, 5 (a bad scenario or option exits 1)
 
 struct PoseOut {
   double x = 0;    // metres East
@@ -70,10 +70,9 @@ struct MessagesOut {
 };
 
 struct CollisionOut {
-  double time_s = 0;    // sim time contact began
-  std::string a;        // first body ("r0")
-  std::string b;        // second body ("r1" or "wall")
-  double x = 0, y = 0;  // contact point, metres
+  double time_s = 0;  // sim time contact began
+  std::string a;      // robot ("r0"; the lower index of two robots)
+  std::string b;      // the other robot ("r1") or the geom it hit ("wall_north")
 };
 
 struct FallOut {
@@ -89,9 +88,9 @@ struct CostOut {
 };
 
 struct EpisodeResult {
-  Scenario scenario;                           // as run (after command-line overrides)
-  Outcome outcome = Outcome::kFailed;          // how it ended
-  std::string reason;                          // human-readable why (empty when completed)
+  Scenario scenario;                   // as run (after command-line overrides)
+  Outcome outcome = Outcome::kFailed;  // how it ended
+  std::string reason;  // why it did not complete, or what went wrong in a completed one
   std::vector<std::optional<int>> assignment;  // per robot: target index or null (robot 0's view)
   bool agreement = false;                      // every robot derived the same assignment
   bool valid = false;                          // no target is held by two robots

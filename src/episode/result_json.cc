@@ -91,7 +91,7 @@ json to_json(const EpisodeResult& r) {
   }
   json collisions = json::array();
   for (const auto& c : r.collisions) {
-    collisions.push_back({{"time_s", c.time_s}, {"a", c.a}, {"b", c.b}, {"x", c.x}, {"y", c.y}});
+    collisions.push_back({{"time_s", c.time_s}, {"a", c.a}, {"b", c.b}});
   }
   json falls = json::array();
   for (const auto& f : r.falls) falls.push_back({{"time_s", f.time_s}, {"robot", f.robot}});

@@ -163,8 +163,9 @@ void check_scenario(const Scenario& s) {
   }
   const OutputSpec& o = s.outputs;
   if (o.dir.empty()) bad("outputs.dir", "must not be empty");
-  if (o.image_width < 64 || o.image_width > 8192) bad("outputs.image_width", "must be 64..8192");
-  if (o.image_height < 64 || o.image_height > 8192) bad("outputs.image_height", "must be 64..8192");
+  if (o.image_width < 160 || o.image_width > 8192) bad("outputs.image_width", "must be 160..8192");
+  if (o.image_height < 120 || o.image_height > 8192)
+    bad("outputs.image_height", "must be 120..8192");
   if (!(o.sample_period_s >= 0.002 && o.sample_period_s <= 10)) {
     bad("outputs.sample_period_s", "must be in [0.002, 10] seconds");
   }

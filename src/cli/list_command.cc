@@ -1,0 +1,55 @@
+// `arena list [arenas|allocators|planners]`: what a scenario may name.
+#include <cstdio>
+#include <string>
+
+#include "agents/allocators/registry.h"
+#include "agents/planners/planner.h"
+#include "cli/commands.h"
+#include "episode/catalog.h"
+#include "physics/scene_builder.h"
+
+namespace garcia::cli {
+
+namespace {
+
+void print_arenas(const std::string& models_dir) {
+  const episode::Catalog c = episode::builtin_catalog(models_dir);
+  std::printf("arenas (%s/arenas):\n", models_dir.c_str());
+  for (const auto& a : c.arenas) {
+    std::printf("  %-18s %s, %.1f x %.1f m\n", a.name.c_str(), a.grid.describe().c_str(),
+                a.grid.width(), a.grid.height());
+  }
+}
+
+void print_allocators() {
+  std::printf("allocators:\n");
+  for (const auto& a : alloc::registered_allocators()) {
+    std::printf("  %-26s %s%s\n", a.name.c_str(), a.description.c_str(),
+                a.distributed ? " [distributed]" : "");
+  }
+}
+
+void print_planners() {
+  std::printf("planners:\n");
+  for (const auto& p : agents::planner_names()) std::printf("  %s\n", p.c_str());
+}
+
+}  // namespace
+
+CLI::App* add_list_command(CLI::App& app) {
+  CLI::App* cmd =
+      app.add_subcommand("list", "List the arenas, allocators and planners a scenario may name");
+  auto what = std::make_shared<std::string>("all");
+  cmd->add_option("what", *what, "arenas, allocators, planners or all")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"arenas", "allocators", "planners", "all"}));
+  cmd->callback([what] {
+    const std::string models = default_models_dir();
+    if (*what == "arenas" || *what == "all") print_arenas(models);
+    if (*what == "allocators" || *what == "all") print_allocators();
+    if (*what == "planners" || *what == "all") print_planners();
+  });
+  return cmd;
+}
+
+}  // namespace garcia::cli

@@ -1,0 +1,116 @@
+// `arena sweep SPEC.json`: the cartesian product allocators x robots x targets x seeds x loss,
+// each episode an `arena run` child process with its own ports and loopback block, up to the
+// number of cores at a time. Writes summary.csv (one row per episode, failures with their
+// reason) and aggregate.csv (per allocator) and prints the aggregate table.
+#include <unistd.h>
+
+#include <climits>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "cli/commands.h"
+#include "core/log.h"
+#include "episode/catalog.h"
+#include "episode/progress_line.h"
+#include "episode/sweep_runner.h"
+#include "episode/sweep_spec.h"
+#include "episode/sweep_summary.h"
+#include "physics/scene_builder.h"
+
+namespace garcia::cli {
+
+namespace {
+
+struct SweepArgs {
+  std::string spec;                // file
+  std::optional<int> jobs;         // override
+  std::optional<std::string> out;  // override
+  std::optional<int> base_port;    // override
+  double wall_limit_s = 900;       // per episode
+  bool quiet = false;
+};
+
+std::string self_exe() {
+  char buf[PATH_MAX];
+  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
+  if (n <= 0) throw std::runtime_error("sweep: cannot find the arena binary (/proc/self/exe)");
+  return std::string(buf, static_cast<std::size_t>(n));
+}
+
+void sweep(const SweepArgs& a) {
+  episode::SweepSpec spec = episode::load_sweep_spec_file(a.spec);
+  if (a.jobs) spec.jobs = *a.jobs;
+  if (a.out) spec.out = *a.out;
+  if (a.base_port) spec.base_port = *a.base_port;
+  const auto episodes = episode::expand_sweep(spec, episode::builtin_catalog(default_models_dir()));
+  std::filesystem::create_directories(spec.out);
+
+  episode::SweepRunOptions ro;
+  ro.arena_exe = self_exe();
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  ro.jobs = spec.jobs > 0 ? spec.jobs : static_cast<int>(cores);
+  ro.episode_wall_limit_s = a.wall_limit_s;
+  ro.extra_args = {"--log-level", "warn"};
+  std::printf("sweep: %zu episodes, %d at a time, into %s/\n", episodes.size(), ro.jobs,
+              spec.out.c_str());
+  std::fflush(stdout);
+
+  episode::ProgressLine progress(!a.quiet);
+  const auto start = std::chrono::steady_clock::now();
+  const auto rows = episode::run_sweep(
+      episodes, ro, [&](const std::vector<episode::SweepRow>& done, std::size_t total) {
+        std::size_t failed = 0;
+        for (const auto& r : done) failed += r.reason.empty() ? 0 : 1;
+        const double el =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        char line[160];
+        std::snprintf(line, sizeof line, "episodes %zu/%zu done, %zu not completed, %.1f s",
+                      done.size(), total, failed, el);
+        progress.update(line);
+      });
+  progress.finish();
+  const std::string summary = (std::filesystem::path(spec.out) / "summary.csv").string();
+  const std::string agg_path = (std::filesystem::path(spec.out) / "aggregate.csv").string();
+  episode::write_summary_csv(rows, summary);
+  const auto agg = episode::aggregate(rows);
+  episode::write_aggregate_csv(agg, agg_path);
+  std::printf("%s", episode::format_aggregate_table(agg).c_str());
+  std::size_t failed = 0;
+  for (const auto& r : rows) failed += r.reason.empty() ? 0 : 1;
+  const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf(
+      "sweep: %zu episodes, %zu completed cleanly, %zu with a reason, %.1f s wall; %s, %s\n",
+      rows.size(), rows.size() - failed, failed, el, summary.c_str(), agg_path.c_str());
+}
+
+}  // namespace
+
+CLI::App* add_sweep_command(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand(
+      "sweep",
+      "Run the cartesian product allocators x robots x targets x seeds x loss of a sweep spec "
+      "(schemas/sweep.schema.json) as parallel `arena run` processes; write summary.csv (one "
+      "row per episode, a failed one with its reason) and aggregate.csv (per allocator)");
+  auto a = std::make_shared<SweepArgs>();
+  cmd->add_option("spec", a->spec, "Sweep spec JSON file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--jobs,-j", a->jobs,
+                  "Parallel episodes; default: the spec's jobs, 0 = number of cores")
+      ->check(CLI::Range(0, 256));
+  cmd->add_option("--out", a->out, "Output directory; default: the spec's out, sweep-out");
+  cmd->add_option("--base-port", a->base_port,
+                  "Episode k uses UDP base+2k, TCP base+2k+1; default: the spec's, 30000")
+      ->check(CLI::Range(1024, 65000));
+  cmd->add_option("--episode-wall-limit", a->wall_limit_s,
+                  "Kill an episode after this many wall seconds")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--quiet,-q", a->quiet, "No progress line");
+  cmd->callback([a] { sweep(*a); });
+  return cmd;
+}
+
+}  // namespace garcia::cli

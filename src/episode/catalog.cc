@@ -1,0 +1,30 @@
+#include "episode/catalog.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "agents/allocators/registry.h"
+#include "agents/planners/planner.h"
+#include "physics/scene_builder.h"
+
+namespace garcia::episode {
+
+Catalog builtin_catalog(const std::string& models_dir) {
+  Catalog c;
+  for (const alloc::AllocatorInfo& a : alloc::registered_allocators())
+    c.allocators.push_back(a.name);
+  c.planners = agents::planner_names();
+  const std::filesystem::path dir = std::filesystem::path(models_dir) / "arenas";
+  std::vector<std::filesystem::path> files;
+  if (std::filesystem::is_directory(dir)) {
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+      if (entry.is_regular_file() && entry.path().extension() == ".xml")
+        files.push_back(entry.path());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  for (const auto& f : files) c.arenas.push_back({f.stem().string(), read_arena_grid(f.string())});
+  return c;
+}
+
+}  // namespace garcia::episode

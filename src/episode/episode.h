@@ -1,0 +1,59 @@
+// One episode: the World (MuJoCo, lockstep or realtime through the clock gate), one RobotAgent
+// thread per robot and the HostController, all over loopback UDP/TCP on the scenario's ports
+// and addresses. The host announces MAP, LOC and TAR, then BEGIN; the robots decide and drive.
+// The episode ends when every robot is idle after its decision, or at the time limit.
+//
+//   EpisodeRun run = run_episode(scenario, {});
+//   write_episode_outputs(run, {});   // result.json, trajectories.csv, paths.png
+//   return exit_code(run.result.outcome);
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "episode/paths_image.h"
+#include "episode/result.h"
+#include "episode/scenario.h"
+#include "episode/trajectory_csv.h"
+
+namespace garcia::episode {
+
+// A progress report, for a terminal progress line.
+struct EpisodeProgress {
+  double sim_s = 0;   // simulated time so far
+  double wall_s = 0;  // wall time so far
+  int robots = 0;     // team size
+  int decided = 0;    // robots that have decided
+  int arrived = 0;    // robots idle after their decision
+};
+
+struct EpisodeOptions {
+  std::string models_dir;  // empty: the default models directory
+  // Called on the World thread about every `progress_every` of wall time (may be empty).
+  std::function<void(const EpisodeProgress&)> on_progress;
+  std::chrono::milliseconds progress_every{250};  // wall time between progress reports
+  std::chrono::milliseconds watchdog{2000};       // lockstep gate watchdog (wall time)
+};
+
+// What run_episode() produced: the result and the sampled ground-truth/odometry trajectories.
+struct EpisodeRun {
+  EpisodeResult result;                      // for result.json
+  std::vector<TrajectorySample> trajectory;  // for trajectories.csv and paths.png
+};
+
+// Runs the scenario (checked against the built-in catalog first: throws std::invalid_argument
+// naming the field). Writes <outputs.dir>/messages.jsonl while it runs when outputs.messages.
+// Throws std::runtime_error when sockets cannot be bound (e.g. the ports are taken).
+EpisodeRun run_episode(const Scenario& scenario, const EpisodeOptions& options = {});
+
+// Writes result.json and, as the scenario's outputs ask, trajectories.csv and paths.png into
+// the scenario's outputs.dir.
+void write_episode_outputs(const EpisodeRun& run, const PathsImageOptions& image = {});
+
+// "completed: 3 robots, agreement yes, valid yes, cost 7.21 m (optimal 7.21 m), 31.2 s sim in
+// 0.9 s wall (34.7x), 145 messages, 0 collisions" -- the line printed at the end of a run.
+std::string one_line_summary(const EpisodeResult& r);
+
+}  // namespace garcia::episode

@@ -1,0 +1,91 @@
+#include "episode/paths_image.h"
+
+#include <numbers>
+
+#include "episode/scenario_json.h"
+#include "physics/mujoco_ptr.h"
+#include "physics/scene_builder.h"
+#include "render/png_io.h"
+#include "render/top_down_renderer.h"
+
+namespace garcia::episode {
+
+render::PathScene make_path_scene(const Scenario& s, const GridSpec& grid,
+                                  const std::vector<TrajectorySample>& samples) {
+  render::PathScene scene;
+  scene.grid = grid;
+  for (std::size_t j = 0; j < s.targets.size(); ++j) {
+    scene.targets.push_back({s.targets[j].row, s.targets[j].col, "t" + std::to_string(j)});
+  }
+  for (std::size_t i = 0; i < s.robots.size(); ++i) {
+    render::RobotTrack t;
+    t.name = "r" + std::to_string(i) + " " + robot_address(s.network, static_cast<int>(i));
+    scene.robots.push_back(std::move(t));
+  }
+  for (const TrajectorySample& p : samples) {
+    if (p.robot < 0 || static_cast<std::size_t>(p.robot) >= scene.robots.size()) continue;
+    scene.robots[static_cast<std::size_t>(p.robot)].samples.push_back({p.t, p.x, p.y, p.yaw});
+  }
+  scene.title = s.name + " - " + s.allocator.name + ", " + s.planner;
+  return scene;
+}
+
+namespace {
+
+// The scenario's scene at the start cells: the model the renderer draws.
+Scene compose(const Scenario& s, const std::string& models_dir) {
+  SceneSpec spec;
+  spec.arena = s.arena;
+  spec.models_dir = models_dir;
+  for (std::size_t i = 0; i < s.robots.size(); ++i) {
+    RobotPlacement p;
+    p.name = "r" + std::to_string(i);
+    p.cell = s.robots[i].cell;
+    yaw_of_direction(s.robots[i].facing, &p.yaw);
+    spec.robots.push_back(p);
+  }
+  return build_scene(spec);
+}
+
+// Each track moves its robot's chassis body (the model's name for robots[i].body).
+render::PathScene with_bodies(render::PathScene ps, const Scene& scene) {
+  for (std::size_t i = 0; i < ps.robots.size() && i < scene.robots.size(); ++i) {
+    const char* name = mj_id2name(scene.model.get(), mjOBJ_BODY, scene.robots[i].body);
+    if (name != nullptr) ps.robots[i].body = name;
+  }
+  return ps;
+}
+
+render::RenderOptions render_options(const Scenario& s, const PathsImageOptions& o) {
+  render::RenderOptions ro;
+  ro.size = {o.width > 0 ? o.width : s.outputs.image_width,
+             o.height > 0 ? o.height : s.outputs.image_height};
+  return ro;
+}
+
+}  // namespace
+
+void write_paths_png(const Scenario& s, const std::vector<TrajectorySample>& samples,
+                     const std::string& png_path, const PathsImageOptions& o) {
+  Scene scene = compose(s, o.models_dir);
+  MjDataPtr data(mj_makeData(scene.model.get()));
+  mj_forward(scene.model.get(), data.get());
+  render::TopDownRenderer renderer(scene.model.get(), render_options(s, o));
+  const render::RenderedFrame f =
+      renderer.render(with_bodies(make_path_scene(s, scene.grid, samples), scene), data.get());
+  render::write_png(png_path, f.image);
+}
+
+render::FrameSequenceReport write_frames(const Scenario& s,
+                                         const std::vector<TrajectorySample>& samples,
+                                         const render::FrameSequenceOptions& frames,
+                                         const PathsImageOptions& o) {
+  Scene scene = compose(s, o.models_dir);
+  MjDataPtr data(mj_makeData(scene.model.get()));
+  mj_forward(scene.model.get(), data.get());
+  render::TopDownRenderer renderer(scene.model.get(), render_options(s, o));
+  return render::render_frame_sequence(
+      renderer, with_bodies(make_path_scene(s, scene.grid, samples), scene), data.get(), frames);
+}
+
+}  // namespace garcia::episode

@@ -1,0 +1,38 @@
+// paths.png and frame sequences of an episode (Figure 27 style): the arena model seen from
+// above with the grid, numbered targets and each robot's ground-truth path in its own colour,
+// start and end markers and a legend. Built on render/ (OSMesa, no display).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "episode/scenario.h"
+#include "episode/trajectory_csv.h"
+#include "physics/grid.h"
+#include "render/frame_sequence.h"
+#include "render/path_scene.h"
+
+namespace garcia::episode {
+
+// The overlay description: grid of `grid`, the scenario's targets, one track per robot from
+// `samples` (legend "r<i> <address>"). write_paths_png() also lets each track move its body.
+render::PathScene make_path_scene(const Scenario& s, const GridSpec& grid,
+                                  const std::vector<TrajectorySample>& samples);
+
+struct PathsImageOptions {
+  int width = 0;           // 0: the scenario's outputs.image_width
+  int height = 0;          // 0: the scenario's outputs.image_height
+  std::string models_dir;  // empty: the default models directory
+};
+
+// Composes the scenario's scene (for the model), renders the final picture, writes `png_path`.
+void write_paths_png(const Scenario& s, const std::vector<TrajectorySample>& samples,
+                     const std::string& png_path, const PathsImageOptions& o = {});
+
+// Renders a frame sequence (PNG files, and an MP4 when opts.mp4 is set and ffmpeg exists).
+render::FrameSequenceReport write_frames(const Scenario& s,
+                                         const std::vector<TrajectorySample>& samples,
+                                         const render::FrameSequenceOptions& frames,
+                                         const PathsImageOptions& o = {});
+
+}  // namespace garcia::episode

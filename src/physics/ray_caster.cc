@@ -27,7 +27,7 @@ void half_extents(const mjModel* m, const mjData* d, int g, double out[2]) {
 
 }  // namespace
 
-RayCaster::RayCaster(const mjModel* m, const std::vector<RobotIds>& robots, RayMode mode,
+RayCaster::RayCaster(const mjModel* m, mjData* d, const std::vector<RobotIds>& robots, RayMode mode,
                      double cell_size)
     : m_(m), mode_(mode), geom_robot_(m->ngeom, -1), stamp_(m->ngeom, 0) {
   assert(cell_size > 0);
@@ -38,8 +38,7 @@ RayCaster::RayCaster(const mjModel* m, const std::vector<RobotIds>& robots, RayM
       geom_robot_[g] = static_cast<int>(i);
     }
   }
-  // Static geoms' boxes need their world poses: compute them on a scratch mjData.
-  mjData* d = mj_makeData(m);
+  // Static geoms' boxes need their world poses.
   mj_kinematics(m, d);
   double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
   std::vector<int> statics;
@@ -78,7 +77,6 @@ RayCaster::RayCaster(const mjModel* m, const std::vector<RobotIds>& robots, RayM
       }
     }
   }
-  mj_deleteData(d);
 }
 
 int RayCaster::clamp_x(double x) const {

@@ -21,8 +21,9 @@ enum class RayMode { kGrid, kMujoco };  // broad phase, or MuJoCo's test-every-g
 
 class RayCaster {
  public:
-  // `robots` gives each robot's geom range (a ray from robot i ignores robot i's geoms).
-  RayCaster(const mjModel* m, const std::vector<RobotIds>& robots, RayMode mode,
+  // `robots` gives each robot's geom range (a ray from robot i ignores robot i's geoms); `d`
+  // holds the initial state (its kinematics are recomputed here to bin the static geoms).
+  RayCaster(const mjModel* m, mjData* d, const std::vector<RobotIds>& robots, RayMode mode,
             double cell_size = 0.5);
   void update(const mjData* d);  // re-bin moving geoms at their current poses (kGrid)
   // Distance from `pnt` along unit `dir` to the nearest ray-visible geom not of robot

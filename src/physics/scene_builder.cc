@@ -277,6 +277,8 @@ std::string compose_scene_xml(const SceneSpec& spec, GridSpec* grid_out) {
   // costs O(N^2) per step; the wheel servo is kept stable by the motor armature instead.
   option->SetAttribute("integrator", "Euler");
   option->SetAttribute("cone", "elliptic");
+  // CG: MuJoCo 2.2.2's Newton solver factors a dense nv x nv Hessian (O(N^2) memory, O(N^3)).
+  option->SetAttribute("solver", "CG");
   const int n = static_cast<int>(robots.size());
   const int extra = std::max(0, spec.extra_contacts_per_robot);
   const int nconmax = 64 + n * (3 + extra);
@@ -284,6 +286,9 @@ std::string compose_scene_xml(const SceneSpec& spec, GridSpec* grid_out) {
   XMLElement* size = child(arena, root, "size", true);
   size->SetAttribute("nconmax", nconmax);
   size->SetAttribute("njmax", njmax);
+  // MuJoCo's automatic stack is ~5 (njmax + nv)^2 numbers (GBs at 400 robots); CG needs ~70 per
+  // constraint row (measured with mjData::maxuse_stack), so allow 200 per row.
+  size->SetAttribute("nstack", 100000 + 200 * njmax);
 
   // Defaults and assets of the template, once.
   if (XMLElement* tdef = troot->FirstChildElement("default")) {

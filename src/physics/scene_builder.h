@@ -30,7 +30,8 @@ struct SceneSpec {
   std::vector<RobotPlacement> robots;  // one per robot
   std::string models_dir;              // empty = default_models_dir()
   double timestep = 0.005;             // physics step, seconds (written into <option>)
-  int extra_contacts_per_robot = 6;    // nconmax/njmax budget beyond the 3 ground contacts
+  int extra_contacts_per_robot = 2;    // average contacts per robot beyond its 3 ground ones
+                                       // (walls, other robots): sizes nconmax and njmax
 };
 
 // Ids of one robot's parts in the compiled model.

@@ -27,7 +27,7 @@ World::World(Scene scene, WorldConfig config, LockstepGate* gate)
       config_(config),
       gate_(gate),
       data_(make_data(scene_.model.get())),
-      rays_(scene_.model.get(), scene_.robots, config.ray_mode),
+      rays_(scene_.model.get(), data_.get(), scene_.robots, config.ray_mode),
       contacts_(scene_.model.get(), scene_.robots, config.collision_gap, config.fall_drop) {
   const mjModel* m = scene_.model.get();
   const double ratio = config_.control_period / m->opt.timestep;

@@ -21,7 +21,7 @@ TEST_F(RayCasterTest, GridAgreesWithMjRayOnRandomRays) {
   const mjModel* m = scene.model.get();
   mjData* d = mj_makeData(m);
   mj_forward(m, d);
-  RayCaster grid(m, scene.robots, RayMode::kGrid), ref(m, scene.robots, RayMode::kMujoco);
+  RayCaster grid(m, d, scene.robots, RayMode::kGrid), ref(m, d, scene.robots, RayMode::kMujoco);
   grid.update(d);
   Rng rng(42);
   int hits = 0;

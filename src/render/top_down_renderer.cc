@@ -67,7 +67,7 @@ void place_body(const mjModel* m, mjData* d, const std::string& name, const Pose
 // Resolves the multisampled buffer, reads it as RGBA and composites it over the page colour:
 // MuJoCo clears to transparent black and every drawn pixel gets alpha 1, so alpha is the
 // coverage (fractional on anti-aliased edges). Rows are flipped: GL's first row is the bottom.
-Image read_back(const mjrContext& con, ImageSize size, Rgb8 page) {
+Image read_back(const mjrContext& con, ImageSize size, Rgb8 page, std::vector<std::uint8_t>& rgba) {
   GLuint src = con.offFBO;
   if (con.offSamples > 0) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, con.offFBO);
@@ -80,7 +80,7 @@ Image read_back(const mjrContext& con, ImageSize size, Rgb8 page) {
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   const std::size_t n =
       static_cast<std::size_t>(size.width) * static_cast<std::size_t>(size.height);
-  std::vector<std::uint8_t> rgba(n * 4);
+  rgba.resize(n * 4);  // kept between frames: no fresh pages per frame
   glReadPixels(0, 0, size.width, size.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
   glBindFramebuffer(GL_FRAMEBUFFER, con.offFBO);
 
@@ -93,10 +93,16 @@ Image read_back(const mjrContext& con, ImageSize size, Rgb8 page) {
         rgba.data() + static_cast<std::size_t>(size.height - 1 - y) * size.width * 4;
     std::uint8_t* o = img.rgb.data() + static_cast<std::size_t>(y) * size.width * 3;
     for (int x = 0; x < size.width; ++x, in += 4, o += 3) {
-      const unsigned empty = 255u - in[3];
-      for (int c = 0; c < 3; ++c) {
-        const unsigned v = in[c] + (empty * page[static_cast<std::size_t>(c)] + 127u) / 255u;
-        o[c] = static_cast<std::uint8_t>(v > 255u ? 255u : v);
+      if (in[3] == 255) {  // drawn: most pixels
+        o[0] = in[0], o[1] = in[1], o[2] = in[2];
+      } else if (in[3] == 0) {  // nothing drawn
+        o[0] = page[0], o[1] = page[1], o[2] = page[2];
+      } else {  // an anti-aliased edge over nothing
+        const unsigned empty = 255u - in[3];
+        for (std::size_t c = 0; c < 3; ++c) {
+          const unsigned v = in[c] + (empty * page[c] + 127u) / 255u;
+          o[c] = static_cast<std::uint8_t>(v > 255u ? 255u : v);
+        }
       }
     }
   }
@@ -106,14 +112,15 @@ Image read_back(const mjrContext& con, ImageSize size, Rgb8 page) {
 }  // namespace
 
 struct TopDownRenderer::Impl {
-  RenderOptions opts;        // validated
-  OsmesaContext gl;          // made first, destroyed last
-  mjModel* model = nullptr;  // private copy with the off-screen size set
-  mjData* data = nullptr;    // poses for the model pass
-  mjrContext con;            // MuJoCo's GL resources
-  mjvScene scn;              // abstract scene
-  mjvOption vopt;            // what is visualised
-  bool has_scene = false;    // draw_model and a model given
+  RenderOptions opts;              // validated
+  OsmesaContext gl;                // made first, destroyed last
+  mjModel* model = nullptr;        // private copy with the off-screen size set
+  mjData* data = nullptr;          // poses for the model pass
+  mjrContext con;                  // MuJoCo's GL resources
+  mjvScene scn;                    // abstract scene
+  mjvOption vopt;                  // what is visualised
+  bool has_scene = false;          // draw_model and a model given
+  std::vector<std::uint8_t> rgba;  // read-back buffer, reused between frames
 
   ~Impl() {
     gl.make_current();
@@ -251,7 +258,7 @@ RenderedFrame TopDownRenderer::render(const PathScene& scene, const mjData* data
 
   const OverlayPainter paint(size);
   out.legend_swatches = draw_overlays(scene, until, out.layout, s.opts, paint, text);
-  out.image = read_back(s.con, size, s.opts.page);
+  out.image = read_back(s.con, size, s.opts.page, s.rgba);
   return out;
 }
 

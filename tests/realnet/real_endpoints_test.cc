@@ -150,9 +150,13 @@ TEST(RealEndpointsTest, StrayHostOutsideAllowHostsCannotStopTheTeam) {
     quit.push_back("--robot");
     quit.push_back(lab->address(r.host));
   }
-  std::this_thread::sleep_for(seconds(1));  // robots up
+  ASSERT_TRUE(wait_robots_listening(*lab, robots, seconds(60))) << logs_of(*lab, robots);
   LabProcess plain = lab->spawn("stray", "stray_quit", quit);
   ASSERT_EQ(lab->wait(plain, seconds(20)), 0) << lab->log(plain);
+  // Every robot took both TCP messages (STOP, QUIT): the refusals below are real ones.
+  EXPECT_NE(lab->log(plain).find("\"tcp_delivered\": " + std::to_string(2 * robots.size())),
+            std::string::npos)
+      << lab->log(plain);
   quit.push_back("--spoof");  // field 1 claims to be the allowed host
   quit.push_back(lab->address(2));
   LabProcess spoofed = lab->spawn("stray", "stray_quit_spoofed", quit);

@@ -2,6 +2,7 @@
 
 #include <fstream>
 #include <stdexcept>
+#include <thread>
 
 #include "realnet_paths.h"
 
@@ -92,6 +93,19 @@ nlohmann::json read_json(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot read " + path);
   return nlohmann::json::parse(in);
+}
+
+bool wait_robots_listening(NetnsLab& lab, std::vector<LabProcess>& robots,
+                           std::chrono::milliseconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  for (LabProcess& p : robots) {
+    // arena agent logs this line once its UDP socket and TCP server are bound.
+    while (lab.log(p).find("standalone robot") == std::string::npos) {
+      if (!lab.running(p) || std::chrono::steady_clock::now() >= until) return false;
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  }
+  return true;
 }
 
 }  // namespace realnet

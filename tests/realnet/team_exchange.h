@@ -3,6 +3,7 @@
 // targets, new LOC seen in beacons, QUIT ends every process).
 #pragma once
 
+#include <chrono>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -34,5 +35,8 @@ std::vector<LabProcess> start_robots(NetnsLab& lab, const ExchangeSpec& spec,
 std::vector<std::string> host_argv(const NetnsLab& lab, const ExchangeSpec& spec,
                                    const std::string& report_path, bool quit);
 nlohmann::json read_json(const std::string& path);  // parse a JSON file; throws if unreadable
+// Wait until every robot logged that its endpoint is bound (sockets open); false on timeout.
+bool wait_robots_listening(NetnsLab& lab, std::vector<LabProcess>& robots,
+                           std::chrono::milliseconds timeout);
 
 }  // namespace realnet

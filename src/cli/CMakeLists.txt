@@ -3,11 +3,14 @@ add_executable(arena
   main.cc
   bench_command.cc
   bench_physics.cc
+  allocate_command.cc
+  bench_alloc.cc
   bench_render.cc
   demo_command.cc
 )
 target_link_libraries(arena PRIVATE garcia_core CLI11::CLI11 garcia_warnings)
 target_link_libraries(arena PRIVATE garcia_physics nlohmann_json::nlohmann_json)
+target_link_libraries(arena PRIVATE garcia_alloc)
 target_link_libraries(arena PRIVATE garcia_render)
 target_compile_definitions(arena PRIVATE GARCIA_MODELS_DIR="${GARCIA_MODELS_DIR}")
 # The binary sits at the top of the build tree: build/arena.

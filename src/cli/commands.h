@@ -46,4 +46,9 @@ CLI::App* add_list_command(CLI::App& app);
 // `arena bench episode`: episode wall time and real-time factor (bench_episode.cc).
 CLI::App* add_bench_episode_command(CLI::App& bench);
 
+// `arena allocate`: one allocator on a CSV cost matrix, JSON out (allocate_command.cc).
+CLI::App* add_allocate_command(CLI::App& app);
+// `arena bench alloc`: allocator solve times, hungarian vs scipy (bench_alloc.cc).
+CLI::App* add_bench_alloc_command(CLI::App& bench);
+
 }  // namespace garcia::cli

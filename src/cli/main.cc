@@ -26,6 +26,8 @@ int main(int argc, char** argv) {
   [[maybe_unused]] CLI::App* bench = garcia::cli::add_bench_command(app);
   garcia::cli::add_demo_command(app);
   garcia::cli::add_bench_physics_command(*bench);
+  garcia::cli::add_allocate_command(app);
+  garcia::cli::add_bench_alloc_command(*bench);
   garcia::cli::add_bench_render_command(*bench);
   garcia::cli::add_agent_command(app);
   garcia::cli::add_run_command(app);

@@ -25,6 +25,7 @@ CoupledSelectionConfig coupled_selection_config_from(const Params& params) {
   r.get("max_iterations", &c.max_iterations, 1, 100000000);
   r.get("tolerance", &c.tolerance, 1e-12, 0.49);
   r.get("floor", &c.floor, 1e-30, 0.1);
+  r.get("max_shrink", &c.max_shrink, 1e-3, 1e3);
   r.get("init_low", &c.init_low, 0, 1);
   r.get("init_high", &c.init_high, 0, 1);
   r.get("jitter", &c.jitter, 0, 0.5);
@@ -146,7 +147,8 @@ Step CoupledSelectionRobot::advance(int round, const std::vector<std::vector<dou
   for (int j = 0; j < cols_; ++j) {
     const double xij = x[at(self_) * at(cols_) + at(j)];
     const double g = selection_growth(x, rows_, cols_, self_, j, config_.beta);
-    s.outgoing[at(j)] = std::max(config_.floor, xij * std::exp(step * g));
+    const double log_change = std::max(step * g, -config_.max_shrink);
+    s.outgoing[at(j)] = std::max(config_.floor, xij * std::exp(log_change));
   }
   return s;
 }

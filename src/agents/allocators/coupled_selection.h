@@ -10,7 +10,11 @@
 //  - Step: exponential Euler, x <- x exp(kappa dt g) with g the bracket above, which is the
 //    equation's exact solution over dt with g frozen: x stays positive, same fixed points.
 //    kappa*dt must be in (0, 1); at the 1 entries the step contracts by (1 - 2 kappa dt).
-//    Values never drop below `floor`, so float rounding on the wire cannot pin one at 0.
+//    Values never drop below `floor`, so float rounding on the wire cannot pin one at 0, and
+//    shrink by at most a factor exp(max_shrink) per step: with many robots the inhibition
+//    terms start large (every entry ~0.5) and would otherwise flatten the whole matrix to the
+//    floor in one step, erasing who led. Near the fixed points |kappa dt g| is small and the
+//    limit is inactive, so fixed points and their stability are the equation's.
 //  - Start: the thesis's 1 - d/d_max (d_max = the robot's farthest target), mapped into
 //    [init_low, init_high] so that no entry starts at the fixed point 0, plus a deterministic
 //    jitter below `jitter` from hash_draw(seed, row, target) that breaks exact symmetry.
@@ -35,6 +39,7 @@ struct CoupledSelectionConfig {
   int max_iterations = 5000;  // rounds before giving up
   double tolerance = 1e-3;    // distance to 0 or 1 that counts as converged
   double floor = 1e-6;        // smallest value an entry may take
+  double max_shrink = 1.0;    // largest decrease of log(x) in one step
   double init_low = 0.1;      // initial value of the farthest target
   double init_high = 0.9;     // initial value of a target at distance 0
   double jitter = 1e-3;       // size of the deterministic symmetry-breaking perturbation

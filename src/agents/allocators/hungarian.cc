@@ -63,7 +63,9 @@ std::vector<int> solve_square(const double* c, int n) {
   // 3. Augmenting row reduction, twice: a free row takes its cheapest column j1, lowering v_j1
   // so that j1 ties with its second cheapest; a row it displaces continues at once (or, when
   // the two were already tied, in the next pass).
-  const long long step_limit = 64LL * n + 1024;
+  // The chains of displaced rows can be long (Euclidean costs: hundreds of steps per row);
+  // past ~4 steps per row a shortest augmenting path settles a row more cheaply.
+  const long long step_limit = 4LL * n;
   for (int pass = 0; pass < 2 && !free_rows.empty(); ++pass) {
     std::vector<int> next;
     long long steps = 0;

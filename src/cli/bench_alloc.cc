@@ -1,0 +1,222 @@
+// `arena bench alloc`: allocator solve times on square problems with Euclidean costs between
+// random points (n = 10, 100, 1000 by default), rounds and messages of the distributed ones,
+// and hungarian side by side with scipy.optimize.linear_sum_assignment on the same matrices
+// (written to a temporary file that a python3 child process times).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "agents/allocators/registry.h"
+#include "cli/commands.h"
+#include "core/rng.h"
+
+namespace garcia::cli {
+namespace {
+
+struct BenchAllocOptions {
+  std::vector<int> sizes = {10, 100, 1000};  // n (square problems)
+  int reps = 5;                              // matrices per size
+  std::uint64_t seed = 1;                    // point RNG seed
+  double side = 100.0;                       // points uniform in [0, side)^2 (cell units)
+  int scipy_n = 1000;                        // size compared with scipy (0: skip)
+  std::string python;                        // interpreter; "" = python3, then /usr/bin/python3
+  int coupled_max_n = 100;                   // coupled selection only up to this n
+};
+
+// Euclidean distances between n random robots and n random targets.
+alloc::CostMatrix random_points_costs(int n, double side, Rng& rng) {
+  std::vector<double> p(static_cast<std::size_t>(4 * n));
+  for (double& v : p) v = rng.uniform(0.0, side);
+  alloc::CostMatrix c(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const double dx =
+          p[static_cast<std::size_t>(2 * i)] - p[static_cast<std::size_t>(2 * (n + j))];
+      const double dy =
+          p[static_cast<std::size_t>(2 * i + 1)] - p[static_cast<std::size_t>(2 * (n + j) + 1)];
+      c.at(i, j) = std::sqrt(dx * dx + dy * dy);
+    }
+  return c;
+}
+
+double cpu_ms() {  // this process's CPU time: fairer than wall time on a busy machine
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t k = v.size() / 2;
+  return v.size() % 2 ? v[k] : 0.5 * (v[k - 1] + v[k]);
+}
+
+// Times linear_sum_assignment on each matrix of a raw float64 file; prints JSON.
+constexpr const char* kScipyScript = R"PY(
+import json, sys, time
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+path, n, reps = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
+data = np.fromfile(path, dtype=np.float64).reshape(reps, n, n)
+out = {"scipy": __import__("scipy").__version__, "ms": [], "cpu_ms": [], "cost": []}
+for k in range(reps):
+    c = np.ascontiguousarray(data[k])
+    t0, p0 = time.perf_counter(), time.process_time()
+    r, col = linear_sum_assignment(c)
+    out["cpu_ms"].append((time.process_time() - p0) * 1000.0)
+    out["ms"].append((time.perf_counter() - t0) * 1000.0)
+    out["cost"].append(float(c[r, col].sum()))
+print(json.dumps(out))
+)PY";
+
+std::string run_capture(const std::string& cmd) {
+  FILE* f = popen(cmd.c_str(), "r");
+  if (f == nullptr) return "";
+  std::string out;
+  char buf[4096];
+  while (std::size_t k = std::fread(buf, 1, sizeof buf, f)) out.append(buf, k);
+  pclose(f);
+  return out;
+}
+
+std::string quote(const std::string& s) {  // single-quoted for /bin/sh
+  std::string q = "'";
+  for (char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return q + "'";
+}
+
+std::string find_python(const std::string& wanted) {
+  std::vector<std::string> candidates;
+  if (!wanted.empty())
+    candidates.push_back(wanted);
+  else
+    candidates = {"python3", "/usr/bin/python3"};  // Debian's python3-scipy lives with the latter
+  for (const std::string& p : candidates)
+    if (run_capture(quote(p) + " -c 'import scipy.optimize; print(1)' 2>/dev/null") == "1\n")
+      return p;
+  return "";
+}
+
+void run_bench(const BenchAllocOptions& o) {
+  if (o.reps < 1) throw CommandError(2, "--reps must be >= 1");
+  alloc::AllocatorRegistry reg;
+  const std::vector<std::string> names = {
+      "hungarian",        "auction", "greedy", "column-decided", "column-decided-corrected",
+      "coupled-selection"};
+  std::vector<int> sizes = o.sizes;
+  if (o.scipy_n > 0 && std::find(sizes.begin(), sizes.end(), o.scipy_n) == sizes.end())
+    sizes.push_back(o.scipy_n);
+  for (int n : sizes) {
+    if (n < 1) throw CommandError(2, "--sizes must be >= 1");
+    Rng rng(hash_tuple({o.seed, static_cast<std::uint64_t>(n)}));
+    std::vector<alloc::CostMatrix> mats;
+    for (int r = 0; r < o.reps; ++r) mats.push_back(random_points_costs(n, o.side, rng));
+    std::vector<double> hung_ms, hung_cpu, hung_cost;
+    for (const std::string& name : names) {
+      if (name == "coupled-selection" && n > o.coupled_max_n) continue;
+      auto solver = reg.make(name);
+      std::vector<double> ms, cpu;
+      double cost = 0;
+      long long rounds = 0, messages = 0;
+      int valid = 0;
+      for (const alloc::CostMatrix& c : mats) {
+        const double c0 = cpu_ms();
+        const auto t0 = std::chrono::steady_clock::now();
+        const alloc::Solution s = solver->solve(c);
+        cpu.push_back(cpu_ms() - c0);
+        ms.push_back(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count());
+        const double tc = alloc::total_cost(c, s.assignment);
+        cost += tc;
+        rounds += s.rounds;
+        messages += s.messages;
+        valid += alloc::is_valid(s.assignment, n, n);
+        if (name == "hungarian") hung_cost.push_back(tc);
+      }
+      if (name == "hungarian") {
+        hung_ms = ms;
+        hung_cpu = cpu;
+      }
+      std::printf(
+          "alloc=%s n=%d reps=%d median_ms=%.3f median_cpu_ms=%.3f min_ms=%.3f mean_cost=%.4f "
+          "valid=%d/%d",
+          name.c_str(), n, o.reps, median(ms), median(cpu), *std::min_element(ms.begin(), ms.end()),
+          cost / o.reps, valid, o.reps);
+      if (reg.find(name)->distributed)
+        std::printf(" mean_rounds=%.1f mean_messages=%.0f", static_cast<double>(rounds) / o.reps,
+                    static_cast<double>(messages) / o.reps);
+      std::printf("\n");
+      std::fflush(stdout);
+    }
+    if (n != o.scipy_n) continue;
+    const std::string python = find_python(o.python);
+    if (python.empty()) {
+      std::printf("scipy: not available (install python3-scipy or pass --python)\n");
+      continue;
+    }
+    const std::filesystem::path file =
+        std::filesystem::temp_directory_path() /
+        ("arena_bench_alloc_" + std::to_string(n) + "_" + std::to_string(o.seed) + ".f64");
+    {
+      std::ofstream out(file, std::ios::binary);
+      for (const alloc::CostMatrix& c : mats)
+        out.write(reinterpret_cast<const char*>(c.data().data()),
+                  static_cast<std::streamsize>(c.data().size() * sizeof(double)));
+    }
+    const std::string reply =
+        run_capture(quote(python) + " -c " + quote(kScipyScript) + " " + quote(file.string()) +
+                    " " + std::to_string(n) + " " + std::to_string(o.reps));
+    std::filesystem::remove(file);
+    const nlohmann::json j = nlohmann::json::parse(reply, nullptr, false);
+    if (j.is_discarded() || !j.contains("ms")) {
+      std::printf("scipy: the python child failed: %s\n", reply.c_str());
+      continue;
+    }
+    const std::vector<double> sp_ms = j["ms"].get<std::vector<double>>();
+    const std::vector<double> sp_cpu = j["cpu_ms"].get<std::vector<double>>();
+    const std::vector<double> sp_cost = j["cost"].get<std::vector<double>>();
+    double worst_gap = 0;
+    for (std::size_t k = 0; k < sp_cost.size() && k < hung_cost.size(); ++k)
+      worst_gap = std::max(worst_gap, std::fabs(sp_cost[k] - hung_cost[k]));
+    std::printf(
+        "scipy_compare n=%d reps=%d scipy=%s hungarian_median_ms=%.3f scipy_median_ms=%.3f "
+        "speedup_wall=%.2f hungarian_median_cpu_ms=%.3f scipy_median_cpu_ms=%.3f "
+        "speedup_cpu=%.2f same_optimum=%s max_cost_gap=%.3g\n",
+        n, o.reps, j.value("scipy", std::string("?")).c_str(), median(hung_ms), median(sp_ms),
+        median(sp_ms) / median(hung_ms), median(hung_cpu), median(sp_cpu),
+        median(sp_cpu) / median(hung_cpu), worst_gap < 1e-6 ? "yes" : "NO", worst_gap);
+  }
+}
+
+}  // namespace
+
+CLI::App* add_bench_alloc_command(CLI::App& bench) {
+  auto o = std::make_shared<BenchAllocOptions>();
+  CLI::App* cmd = bench.add_subcommand(
+      "alloc",
+      "Allocator solve times (square, Euclidean costs of random points), rounds and "
+      "messages of distributed ones, hungarian vs scipy's linear_sum_assignment");
+  cmd->add_option("--sizes", o->sizes, "problem sizes n")->delimiter(',')->capture_default_str();
+  cmd->add_option("--reps", o->reps, "matrices per size")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "seed of the random points")->capture_default_str();
+  cmd->add_option("--side", o->side, "points uniform in [0, side)^2")->capture_default_str();
+  cmd->add_option("--scipy-n", o->scipy_n, "size compared with scipy (0: skip)")
+      ->capture_default_str();
+  cmd->add_option("--python", o->python, "python interpreter with scipy");
+  cmd->add_option("--coupled-max-n", o->coupled_max_n,
+                  "run coupled-selection (every robot's instance) only up to this n")
+      ->capture_default_str();
+  cmd->callback([o] { run_bench(*o); });
+  return cmd;
+}
+
+}  // namespace garcia::cli

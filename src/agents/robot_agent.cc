@@ -66,7 +66,7 @@ AgentResult RobotAgent::result() const {
 
 net::EndpointStats RobotAgent::endpoint_stats() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return endpoint_->stats();
+  return endpoint_ ? endpoint_->stats() : final_stats_;
 }
 
 void RobotAgent::pump(SimNanos now) {
@@ -122,6 +122,14 @@ void RobotAgent::run() {
     pump(now);                    // replies are counted in flight ...
     endpoint_->mark_handled(in);  // ... before what caused them is marked handled
     if (core_->finished()) break;
+  }
+  {
+    // Close the sockets now: senders stop counting messages to us (DESIGN.md, lockstep), and
+    // whatever is still unread is un-counted by the endpoint, so the clock never waits for a
+    // robot that is gone.
+    std::lock_guard<std::mutex> lock(mutex_);
+    final_stats_ = endpoint_->stats();
+    endpoint_.reset();
   }
   if (gate_) gate_->leave(gate_id_);
   finished_ = true;

@@ -5,7 +5,7 @@
 // Per wake-up: consume the tick (if any), drain the endpoint at the current sim time, hand each
 // message to the core, run the core's timers on a tick, send what the core queued, mark the
 // messages handled (after their replies are counted in flight), then park on the gate.
-// QUIT (from the host) or stop() ends the thread; the process lives on.
+// QUIT (from the host) or stop() ends the thread and closes the endpoint; the process lives on.
 #pragma once
 
 #include <sys/types.h>
@@ -49,7 +49,8 @@ class RobotAgent {
 
   std::string address_;
   std::unique_ptr<AgentCore> core_;  // guarded by mutex_ (the thread holds it while working)
-  std::unique_ptr<net::Endpoint> endpoint_;
+  std::unique_ptr<net::Endpoint> endpoint_;  // closed when the thread ends
+  net::EndpointStats final_stats_;           // its counters at that moment
   const SimClock& clock_;
   LockstepGate* gate_;
   LockstepGate::ParticipantId gate_id_ = -1;

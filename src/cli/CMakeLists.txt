@@ -22,3 +22,5 @@ target_link_libraries(arena PRIVATE garcia_agents)
 target_sources(arena PRIVATE run_command.cc sweep_command.cc render_command.cc list_command.cc
                              bench_episode.cc)
 target_link_libraries(arena PRIVATE garcia_episode)
+# The interactive host: `arena controller`.
+target_sources(arena PRIVATE controller_command.cc)

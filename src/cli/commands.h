@@ -51,4 +51,7 @@ CLI::App* add_allocate_command(CLI::App& app);
 // `arena bench alloc`: allocator solve times, hungarian vs scipy (bench_alloc.cc).
 CLI::App* add_bench_alloc_command(CLI::App& bench);
 
+// `arena controller`: the host's interactive menu (controller_command.cc).
+CLI::App* add_controller_command(CLI::App& app);
+
 }  // namespace garcia::cli

@@ -8,6 +8,8 @@ PKGS=(
   nlohmann-json3-dev libtinyxml2-dev libpng-dev
   clang-14 libclang-rt-14-dev
   iproute2 python3 python3-scipy
+  # tests validate result.json and the scenarios against schemas/ with it
+  python3-jsonschema
   # libmujoco-dev's CMake target lists /usr/include/libqhull_r, which only this package makes.
   libqhull-dev
 )

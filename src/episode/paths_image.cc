@@ -65,8 +65,8 @@ render::RenderOptions render_options(const Scenario& s, const PathsImageOptions&
 
 }  // namespace
 
-void write_paths_png(const Scenario& s, const std::vector<TrajectorySample>& samples,
-                     const std::string& png_path, const PathsImageOptions& o) {
+render::ViewLayout write_paths_png(const Scenario& s, const std::vector<TrajectorySample>& samples,
+                                   const std::string& png_path, const PathsImageOptions& o) {
   Scene scene = compose(s, o.models_dir);
   MjDataPtr data(mj_makeData(scene.model.get()));
   mj_forward(scene.model.get(), data.get());
@@ -74,6 +74,7 @@ void write_paths_png(const Scenario& s, const std::vector<TrajectorySample>& sam
   const render::RenderedFrame f =
       renderer.render(with_bodies(make_path_scene(s, scene.grid, samples), scene), data.get());
   render::write_png(png_path, f.image);
+  return f.layout;
 }
 
 render::FrameSequenceReport write_frames(const Scenario& s,

@@ -11,6 +11,7 @@
 #include "physics/grid.h"
 #include "render/frame_sequence.h"
 #include "render/path_scene.h"
+#include "render/view_layout.h"
 
 namespace garcia::episode {
 
@@ -25,9 +26,10 @@ struct PathsImageOptions {
   std::string models_dir;  // empty: the default models directory
 };
 
-// Composes the scenario's scene (for the model), renders the final picture, writes `png_path`.
-void write_paths_png(const Scenario& s, const std::vector<TrajectorySample>& samples,
-                     const std::string& png_path, const PathsImageOptions& o = {});
+// Composes the scenario's scene (for the model), renders the final picture, writes `png_path`;
+// returns where the world landed in the picture.
+render::ViewLayout write_paths_png(const Scenario& s, const std::vector<TrajectorySample>& samples,
+                                   const std::string& png_path, const PathsImageOptions& o = {});
 
 // Renders a frame sequence (PNG files, and an MP4 when opts.mp4 is set and ffmpeg exists).
 render::FrameSequenceReport write_frames(const Scenario& s,

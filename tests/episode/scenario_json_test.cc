@@ -200,7 +200,7 @@ TEST(DefaultScenario, RandomPlacementIsSeededAndFree) {
   place_random_targets(&a, grid, 9);
   place_random_robots(&b, grid, 6);
   place_random_targets(&b, grid, 9);
-  EXPECT_EQ(to_json(a), to_json(b));  // same seed, same cells
+  EXPECT_EQ(to_json(a), to_json(b));   // same seed, same cells
   EXPECT_NO_THROW(check_scenario(a));  // distinct robots, distinct targets
   for (const auto& r : a.robots) {
     for (const auto& t : a.targets) EXPECT_FALSE(r.cell == t) << "robot placed on a target";

@@ -1,0 +1,170 @@
+// Tests of src/episode/episode.*: whole episodes with real MuJoCo physics, agent threads, the
+// host and loopback sockets. Ports 22000-22099, distinct per TEST.
+#include "episode/episode.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "episode/default_scenario.h"
+#include "episode/result_json.h"
+#include "episode/scenario_json.h"
+#include "test_support.h"
+
+namespace garcia::episode {
+namespace {
+
+using testing::TempDir;
+
+class EpisodeTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    testing::install_warning_recorder();
+    warnings_before_ = testing::g_mujoco_warnings.load();
+  }
+  void TearDown() override {
+    EXPECT_EQ(testing::g_mujoco_warnings.load(), warnings_before_) << "MuJoCo warned";
+  }
+  int warnings_before_ = 0;
+};
+
+Scenario on_ports(Scenario s, int udp, const std::string& dir) {
+  s.network.udp_port = udp;
+  s.network.tcp_port = udp + 1;
+  s.outputs.dir = dir;
+  return s;
+}
+
+TEST_F(EpisodeTest, DefaultEpisodeEndToEnd) {
+  TempDir tmp("default");
+  const Scenario s = on_ports(default_scenario(), 22000, tmp.str());
+  const EpisodeRun run = run_episode(s);
+  write_episode_outputs(run);
+  const EpisodeResult& r = run.result;
+  EXPECT_EQ(r.outcome, Outcome::kCompleted) << r.reason;
+  EXPECT_TRUE(r.agreement);
+  EXPECT_TRUE(r.valid);
+  EXPECT_EQ(r.reason, "");
+  ASSERT_EQ(r.robots.size(), 3u);
+  int assigned = 0;
+  for (const RobotOut& ro : r.robots) {
+    ASSERT_TRUE(ro.target.has_value())
+        << "robot " << ro.index << " has no target (3 robots, 4 targets)";
+    ++assigned;
+    ASSERT_TRUE(ro.distance_to_target_m.has_value());
+    EXPECT_LT(*ro.distance_to_target_m, 0.05) << "robot " << ro.index << " ended off its target";
+    EXPECT_TRUE(ro.arrival_s.has_value());
+    EXPECT_GT(ro.path_length_m, 0.4);
+    ASSERT_FALSE(ro.behaviours.empty());
+    for (const BehaviourOut& b : ro.behaviours) EXPECT_EQ(b.status, "NORMAL");
+  }
+  EXPECT_EQ(assigned, 3);
+  EXPECT_EQ(r.decision.iterations, 8);  // Figure 24: eight iterations
+  EXPECT_TRUE(r.collisions.empty());
+  EXPECT_TRUE(r.falls.empty());
+  EXPECT_EQ(r.watchdog_fires, 0u);
+  EXPECT_GT(r.messages.total, 0u);
+  EXPECT_GT(r.messages.by_type.at("Q.PREF"), 0u);
+  EXPECT_EQ(r.messages.by_type.at("CONTROL.BEGIN"), 1u);
+  EXPECT_EQ(r.messages.dropped, 0u);
+  EXPECT_GE(r.cost.gap_m, -1e-9);
+  EXPECT_NEAR(r.cost.gap_m, r.cost.chosen_m - r.cost.optimal_m, 1e-9);
+  // The files.
+  for (const char* f : {"result.json", "trajectories.csv", "messages.jsonl", "paths.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(tmp.file(f))) << f;
+  }
+  EXPECT_EQ(testing::schema_errors("result.schema.json", tmp.file("result.json")), "");
+  const auto samples = read_trajectories_csv(tmp.file("trajectories.csv"));
+  EXPECT_GT(samples.size(), 3u * 100);
+  const auto len = path_lengths(samples, 3);
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(len[static_cast<std::size_t>(i)],
+                r.robots[static_cast<std::size_t>(i)].path_length_m, 0.1);
+}
+
+TEST_F(EpisodeTest, LockstepIsDeterministic) {
+  TempDir a("det-a"), b("det-b");
+  Scenario s = default_scenario();
+  s.outputs.image = false;
+  s.seed = 7;
+  const EpisodeRun ra = run_episode(on_ports(s, 22010, a.str()));
+  const EpisodeRun rb = run_episode(on_ports(s, 22010, b.str()));
+  write_episode_outputs(ra);
+  write_episode_outputs(rb);
+  nlohmann::json ja = without_run_dependent(to_json(ra.result));
+  nlohmann::json jb = without_run_dependent(to_json(rb.result));
+  EXPECT_EQ(ja.dump(1), jb.dump(1));
+  EXPECT_EQ(testing::read_file(a.file("trajectories.csv")),
+            testing::read_file(b.file("trajectories.csv")));
+  EXPECT_EQ(ra.result.outcome, Outcome::kCompleted);
+}
+
+TEST_F(EpisodeTest, RealtimeClockIsPaced) {
+  TempDir tmp("realtime");
+  Scenario s = on_ports(default_scenario(), 22030, tmp.str());
+  s.clock.mode = ClockKind::kRealtime;
+  s.clock.rtf = 40;
+  s.outputs.image = false;
+  const EpisodeRun run = run_episode(s);
+  EXPECT_EQ(run.result.outcome, Outcome::kCompleted) << run.result.reason;
+  EXPECT_TRUE(run.result.valid);
+  // Paced at 40x: the wall time is at least sim/40 (minus scheduling slack), never far faster.
+  EXPECT_GT(run.result.wall_time_s, run.result.sim_time_s / 40 * 0.9);
+  EXPECT_LT(run.result.rtf, 44);
+}
+
+TEST_F(EpisodeTest, MoreRobotsThanTargetsShowsTheListingFlaw) {
+  TempDir tmp("flaw");
+  Scenario s =
+      on_ports(load_scenario_file(
+                   (testing::source_dir() / "scenarios/more-robots-than-targets.json").string()),
+               22020, tmp.str());
+  s.outputs.image = false;
+  const EpisodeRun run = run_episode(s);
+  const EpisodeResult& r = run.result;
+  EXPECT_EQ(r.outcome, Outcome::kCompleted) << r.reason;
+  EXPECT_TRUE(r.agreement);  // every robot ran the same faulty listing on the same matrix
+  EXPECT_FALSE(r.valid);     // ... and it gave two robots one target
+  ASSERT_EQ(r.robots.size(), 4u);
+  ASSERT_TRUE(r.robots[1].target && r.robots[3].target);
+  EXPECT_EQ(*r.robots[1].target, *r.robots[3].target);
+  EXPECT_NE(r.reason.find("held by robots 1 and 3"), std::string::npos) << r.reason;
+  // The physical run records what happened: they meet at the target.
+  bool met = false;
+  for (const CollisionOut& c : r.collisions) met = met || (c.a == "r1" && c.b == "r3");
+  EXPECT_TRUE(met) << "no r1-r3 collision recorded";
+  // The corrected allocator on the same scenario is valid and drives nobody into anybody.
+  TempDir tmp2("flaw-fixed");
+  Scenario fixed = on_ports(s, 22022, tmp2.str());
+  fixed.allocator.name = "column-decided-corrected";
+  const EpisodeRun run2 = run_episode(fixed);
+  EXPECT_TRUE(run2.result.valid);
+  EXPECT_EQ(run2.result.outcome, Outcome::kCompleted) << run2.result.reason;
+}
+
+TEST_F(EpisodeTest, TimeLimitIsReported) {
+  TempDir tmp("limit");
+  Scenario s = on_ports(default_scenario(), 22040, tmp.str());
+  s.time_limit_s = 3;  // the far robot needs ~20 s
+  s.outputs.image = false;
+  const EpisodeRun run = run_episode(s);
+  EXPECT_EQ(run.result.outcome, Outcome::kTimeLimit);
+  EXPECT_EQ(exit_code(run.result.outcome), 3);
+  EXPECT_NE(run.result.reason.find("time limit"), std::string::npos);
+  EXPECT_NEAR(run.result.sim_time_s, 3.0, 0.05);
+}
+
+TEST_F(EpisodeTest, InvalidScenarioThrowsNamingTheField) {
+  Scenario s = default_scenario();
+  s.targets[2] = {12, 3};
+  try {
+    run_episode(s);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("targets[2].row"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace garcia::episode

@@ -10,6 +10,7 @@ add_library(garcia_agents
   host_core.cc
   map_drawing.cc
   robot_agent.cc
+  tick_batch.cc
   planners/planner.cc
   planners/thesis_grid_planner.cc
   planners/direct_planner.cc

@@ -138,7 +138,9 @@ void AgentCore::enter_locations(SimNanos now) {
   }
   phase_ = AgentPhase::kWaitLocations;
   r.phase_started = now;
-  r.next_query = now;
+  // First WHERE at the next tick, not now: in lockstep every message sent during this tick is
+  // handled before the next one, so whom we ask cannot depend on thread timing.
+  r.next_query = now + 1;
 }
 
 void AgentCore::enter_prefs(SimNanos now) {
@@ -171,7 +173,9 @@ void AgentCore::enter_prefs(SimNanos now) {
   r.rec.prefs_sent_s = to_seconds(now);
   phase_ = AgentPhase::kWaitPrefs;
   r.phase_started = now;
-  r.next_query = now;  // asks WHAT at once of those whose PREF is not in yet
+  // WHAT at the next tick of those whose PREF is not in by then (not now: which PREFs of this
+  // tick have arrived yet depends on thread timing; by the next tick all of them have).
+  r.next_query = now + 1;
 }
 
 bool AgentCore::prefs_complete(SimNanos now) {

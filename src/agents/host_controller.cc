@@ -1,4 +1,5 @@
 #include "agents/host_controller.h"
+#include "agents/tick_batch.h"
 
 #include <poll.h>
 #include <sys/eventfd.h>
@@ -81,6 +82,7 @@ void HostController::pump() {
 void HostController::run() {
   const int tick_fd = gate_ ? gate_->tick_fd(gate_id_) : -1;
   const bool ticks = gate_ != nullptr;
+  TickBatch batch(gate_ && gate_->options().mode == ClockMode::kLockstep, now());
   while (!stop_) {
     if (gate_) gate_->park(gate_id_);
     pollfd fds[3] = {
@@ -104,11 +106,23 @@ void HostController::run() {
     }
     std::lock_guard<std::mutex> lock(mutex_);
     const SimNanos t = now();
-    std::vector<net::Incoming> in = endpoint_->drain(t);
-    for (const net::Incoming& m : in) core_.on_message(m.message, t);
-    if (ticked) core_.on_tick(t);
-    pump();
-    endpoint_->mark_handled(in);
+    if (batch.lockstep()) {
+      // Bulk-synchronous (tick_batch.h): at a new tick, first what arrived during the last one.
+      if (batch.new_tick(t)) {
+        for (const net::Incoming& m : batch.take()) core_.on_message(m.message, t);
+        core_.on_tick(t);
+      }
+      pump();  // also what with_core() queued from another thread
+      std::vector<net::Incoming> in = endpoint_->drain(t);
+      batch.hold(in);
+      endpoint_->mark_handled(in);  // delivered: the clock may advance; handled next tick
+    } else {
+      std::vector<net::Incoming> in = endpoint_->drain(t);
+      for (const net::Incoming& m : in) core_.on_message(m.message, t);
+      if (ticked) core_.on_tick(t);
+      pump();
+      endpoint_->mark_handled(in);
+    }
     net::ParseContext ctx;
     ctx.map_rows = core_.map_rows();
     ctx.map_cols = core_.map_cols();

@@ -1,4 +1,5 @@
 #include "agents/robot_agent.h"
+#include "agents/tick_batch.h"
 
 #include <poll.h>
 #include <sys/eventfd.h>
@@ -93,6 +94,7 @@ void RobotAgent::run() {
     pump(clock_.now());
   }
   const int tick_fd = gate_ ? gate_->tick_fd(gate_id_) : -1;
+  TickBatch batch(gate_ && gate_->options().mode == ClockMode::kLockstep, clock_.now());
   while (!stop_) {
     if (gate_) gate_->park(gate_id_);
     pollfd fds[3] = {
@@ -113,14 +115,29 @@ void RobotAgent::run() {
     }
     std::lock_guard<std::mutex> lock(mutex_);
     const SimNanos now = clock_.now();
-    std::vector<net::Incoming> in = endpoint_->drain(now);
-    for (const net::Incoming& m : in) {
-      core_->on_message(m.message, m.transport == net::Transport::kUdp ? Via::kUdp : Via::kTcp,
-                        now);
+    if (batch.lockstep()) {
+      // Bulk-synchronous (tick_batch.h): at a new tick, first what arrived during the last one.
+      if (batch.new_tick(now)) {
+        for (const net::Incoming& m : batch.take()) {
+          core_->on_message(m.message,
+                            m.transport == net::Transport::kUdp ? Via::kUdp : Via::kTcp, now);
+        }
+        core_->on_tick(now);
+        pump(now);
+      }
+      std::vector<net::Incoming> in = endpoint_->drain(now);
+      batch.hold(in);
+      endpoint_->mark_handled(in);  // delivered: the clock may advance; handled next tick
+    } else {
+      std::vector<net::Incoming> in = endpoint_->drain(now);
+      for (const net::Incoming& m : in) {
+        core_->on_message(m.message, m.transport == net::Transport::kUdp ? Via::kUdp : Via::kTcp,
+                          now);
+      }
+      if (ticked) core_->on_tick(now);
+      pump(now);                    // replies are counted in flight ...
+      endpoint_->mark_handled(in);  // ... before what caused them is marked handled
     }
-    if (ticked) core_->on_tick(now);
-    pump(now);                    // replies are counted in flight ...
-    endpoint_->mark_handled(in);  // ... before what caused them is marked handled
     if (core_->finished()) break;
   }
   {

@@ -35,6 +35,22 @@ net::Cell to_net(const Cell& c) {
   return net::Cell{c.row, c.col};
 }
 
+std::vector<Cell> cells_of(const std::vector<net::Cell>& cells) {
+  std::vector<Cell> out;
+  for (const net::Cell& c : cells) out.push_back(Cell{c.row, c.col});
+  return out;
+}
+
+// The cell robot `robot` stood in at sim time `at_s` (the first sample from then on), or
+// `fallback` when nothing was sampled.
+Cell cell_at(const std::vector<garcia::TrajectorySample>& samples, const GridSpec& grid, int robot,
+             double at_s, Cell fallback) {
+  for (const garcia::TrajectorySample& t : samples) {
+    if (t.robot == robot && to_seconds(t.time) >= at_s) return grid.cell_of(t.truth.x, t.truth.y);
+  }
+  return fallback;
+}
+
 net::Dir facing_of(const std::string& f) {
   const auto d = net::parse_dir(f);
   if (!d) throw std::invalid_argument("scenario: facing '" + f + "' is not a heading");
@@ -131,6 +147,12 @@ EpisodeRun run_episode(const Scenario& scenario, const EpisodeOptions& options) 
   check_scenario(scenario);
   check_against(scenario, builtin_catalog(models));
   const Scenario& s = scenario;
+  const bool external = options.host.external;
+  if (external && s.clock.mode == ClockKind::kLockstep) {
+    throw std::invalid_argument(
+        "clock.mode: an external host needs the realtime clock (lockstep cannot wait for a "
+        "process outside the run); use --clock realtime or leave --clock out");
+  }
   const int n = static_cast<int>(s.robots.size());
   std::vector<std::string> addresses;
   for (int i = 0; i < n; ++i) addresses.push_back(robot_address(s.network, i));
@@ -180,11 +202,14 @@ EpisodeRun run_episode(const Scenario& scenario, const EpisodeOptions& options) 
     e.udp_port = static_cast<std::uint16_t>(s.network.udp_port);
     e.tcp_port = static_cast<std::uint16_t>(s.network.tcp_port);
     e.faults = faults;
+    e.allow_control = options.host.allow_control;
     return e;
   };
 
-  rig.host = std::make_unique<agents::HostController>(endpoint(s.network.host_address), services,
-                                                      &world.clock(), &rig.gate);
+  if (!external) {
+    rig.host = std::make_unique<agents::HostController>(endpoint(s.network.host_address), services,
+                                                        &world.clock(), &rig.gate);
+  }
   const Rng root(s.seed);
   for (int i = 0; i < n; ++i) {
     agents::AgentConfig ac;
@@ -194,7 +219,7 @@ EpisodeRun run_episode(const Scenario& scenario, const EpisodeOptions& options) 
     ac.allocator = s.allocator.name;
     ac.allocator_params = to_params(s.allocator.params);
     ac.planner = s.planner;
-    ac.expected_robots = n;
+    ac.expected_robots = external ? options.host.expected_robots : n;
     rig.agents.push_back(std::make_unique<agents::RobotAgent>(
         ac, endpoint(ac.address), services, rig.registry, world.hardware(i), world.clock(),
         &rig.gate, root.fork(hash_tuple({kAgentRngTag, static_cast<std::uint64_t>(i)}))));
@@ -211,17 +236,21 @@ EpisodeRun run_episode(const Scenario& scenario, const EpisodeOptions& options) 
   for (const Cell& t : s.targets) script.targets.push_back(to_net(t));
 
   const auto wall_start = std::chrono::steady_clock::now();
-  rig.host->start();
+  if (rig.host) rig.host->start();
   for (auto& a : rig.agents) a->start();
-  rig.host->with_core([&](agents::HostCore& h, SimNanos now) { h.run_script(script, now); });
+  if (rig.host) {
+    rig.host->with_core([&](agents::HostCore& h, SimNanos now) { h.run_script(script, now); });
+  }
 
-  // Done = every robot idle after a decision. Checked in the tick callback, which runs after
-  // the gate saw every agent parked (lockstep), so the check does not race the agents.
+  // Done = every robot idle after a decision (external host: every robot quit). Checked in the tick
+  // callback, which runs after the gate saw every agent parked (lockstep), so the check does not
+  // race the agents.
   bool done = false;
   auto last_report = wall_start;
   world.set_tick_callback([&](const World& w) {
-    int decided = 0, arrived = 0;
+    int decided = 0, arrived = 0, quit = 0;
     for (auto& a : rig.agents) {
+      quit += a->finished() ? 1 : 0;
       const agents::AgentPhase ph = a->phase();
       if (ph == agents::AgentPhase::kIdle || ph == agents::AgentPhase::kMoving) {
         const agents::AgentResult r = a->result();
@@ -231,7 +260,7 @@ EpisodeRun run_episode(const Scenario& scenario, const EpisodeOptions& options) 
         }
       }
     }
-    done = arrived == n;
+    done = external ? quit == n : arrived == n;
     if (options.on_progress) {
       const auto now = std::chrono::steady_clock::now();
       if (done || now - last_report >= options.progress_every) {
@@ -250,7 +279,7 @@ EpisodeRun run_episode(const Scenario& scenario, const EpisodeOptions& options) 
   // Stop the threads before reading their results.
   rig.gate.shutdown();
   for (auto& a : rig.agents) a->stop();
-  rig.host->stop();
+  if (rig.host) rig.host->stop();
   rig.tap->flush();
 
   EpisodeRun run;
@@ -280,8 +309,9 @@ EpisodeRun run_episode(const Scenario& scenario, const EpisodeOptions& options) 
       const agents::DecisionRecord& d = ar.decisions.back();
       if (d.own_target >= 0) {
         ro.target = d.own_target;
-        if (static_cast<std::size_t>(d.own_target) < s.targets.size()) {
-          ro.target_cell = s.targets[static_cast<std::size_t>(d.own_target)];
+        const std::vector<Cell> targets = external ? cells_of(d.targets) : s.targets;
+        if (static_cast<std::size_t>(d.own_target) < targets.size()) {
+          ro.target_cell = targets[static_cast<std::size_t>(d.own_target)];
           const Point2 c = grid.cell_center(ro.target_cell->row, ro.target_cell->col);
           ro.distance_to_target_m = std::hypot(p.x - c.x, p.y - c.y);
         }
@@ -295,6 +325,15 @@ EpisodeRun run_episode(const Scenario& scenario, const EpisodeOptions& options) 
                                  to_seconds(b.ended)});
       }
       if (d.begin_s >= 0 && (first_begin < 0 || d.begin_s < first_begin)) first_begin = d.begin_s;
+      if (external) {
+        // The host's LOC placed the robot: its start is where it stood at BEGIN, and the
+        // targets are the host's TAR list (cost and paths.png use them).
+        ro.start = cell_at(world.trajectory(), grid, i, d.begin_s, ro.start);
+        if (res.scenario.targets != cells_of(d.targets) && !d.targets.empty()) {
+          res.scenario.targets = cells_of(d.targets);
+        }
+        res.scenario.robots[static_cast<std::size_t>(i)].cell = ro.start;
+      }
       last_decided = std::max(last_decided, d.decided_s);
       decide_wall = std::max(decide_wall, d.decide_wall_ms / 1000.0);
       iterations = std::max(iterations, decision_iterations(d));
@@ -310,7 +349,7 @@ EpisodeRun run_episode(const Scenario& scenario, const EpisodeOptions& options) 
   res.decision.sim_time_s =
       first_begin >= 0 && last_decided >= first_begin ? last_decided - first_begin : 0;
   res.decision.wall_time_s = decide_wall;
-  res.cost = assignment_cost(s, grid, res.assignment);
+  res.cost = assignment_cost(res.scenario, grid, res.assignment);
 
   const net::TapCounters tc = rig.tap->counters();
   auto count = [&](const std::map<std::string, net::TapCount>& m, const char* k) {
@@ -336,17 +375,27 @@ EpisodeRun run_episode(const Scenario& scenario, const EpisodeOptions& options) 
 
   if (!completed) {
     res.outcome = Outcome::kTimeLimit;
-    int arrived = 0;
+    int arrived = 0, quit = 0;
     for (const RobotOut& r : res.robots) arrived += r.arrival_s ? 1 : 0;
+    for (auto& a : rig.agents) quit += a->result().quit ? 1 : 0;
     res.reason = "time limit of " + std::to_string(s.time_limit_s) + " s reached with " +
                  std::to_string(arrived) + " of " + std::to_string(n) +
-                 " robots idle after a decision";
+                 " robots idle after a decision" +
+                 (external ? ", " + std::to_string(quit) + " quit by the external host" : "");
+  } else if (external && static_cast<int>(views.size()) < n) {
+    res.outcome = Outcome::kNoAgreement;
+    res.reason = "the external host sent QUIT before every robot decided (" +
+                 std::to_string(views.size()) + " of " + std::to_string(n) + ")";
   } else if (!res.agreement) {
     res.outcome = Outcome::kNoAgreement;
     res.reason = "the robots derived different assignments (see robots[].view)";
   } else {
     res.outcome = Outcome::kCompleted;
     res.reason = describe_sharing(res.assignment);
+    if (external) {
+      res.reason = "ended by QUIT from the external host" +
+                   (res.reason.empty() ? std::string() : "; " + res.reason);
+    }
   }
   if (res.watchdog_fires > 0) {
     GARCIA_LOG(kWarn, "episode") << "the lockstep watchdog fired " << res.watchdog_fires

@@ -73,7 +73,7 @@ AddressRange parse_address_range(std::string_view text) {
 
 int broadcast_prefix_length(std::uint32_t broadcast, const std::vector<std::uint32_t>& bound) {
   if (broadcast == kLimitedBroadcast) return 0;
-  for (int p = 30; p >= 1; --p) {
+  for (int p = 30; p >= 8; --p) {
     const std::uint32_t hosts = host_mask(p);
     if ((broadcast & hosts) != hosts) continue;  // not all host bits set: not this prefix
     const std::uint32_t network = broadcast & ~hosts;

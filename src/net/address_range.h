@@ -33,10 +33,11 @@ AddressRange parse_address_range(std::string_view text);
 // Whether `address` (host order) can be an interface's own unicast address.
 bool is_bindable_unicast(std::uint32_t address);
 
-// The longest prefix length p (1..30) for which `broadcast` is the directed broadcast of a
-// /p network holding every address of `bound` as a host (neither network nor broadcast
-// address); 0 for the limited broadcast 255.255.255.255 (reaches every directly attached host);
-// -1 when `broadcast` reaches none of these prefixes.
+// The longest prefix length p (8..30; shorter networks are not configured, and 127.255.255.255
+// would otherwise pass as the broadcast of 0.0.0.0/1) for which `broadcast` is the directed
+// broadcast of a /p network holding every address of `bound` as a host (neither network nor
+// broadcast address); 0 for the limited broadcast 255.255.255.255 (reaches every directly attached
+// host); -1 when `broadcast` reaches none of these prefixes.
 int broadcast_prefix_length(std::uint32_t broadcast, const std::vector<std::uint32_t>& bound);
 
 // Parse `broadcast` and require broadcast_prefix_length >= 0 for `bound` (dotted quads).

@@ -4,3 +4,13 @@ garcia_add_test(cli_tests
   LIBS garcia_core nlohmann_json::nlohmann_json mujoco::mujoco
   TIMEOUT 600)
 add_dependencies(cli_tests arena)
+
+# The real-endpoint options of arena run (--host external, --bind, --broadcast, --allow-hosts):
+# refusals, and a loopback run driven by the realnet tests' thesis_host. Ports 23500-23599.
+garcia_add_test(cli_endpoint_tests
+  SOURCES run_endpoints_test.cc
+  LIBS garcia_core nlohmann_json::nlohmann_json mujoco::mujoco
+  TIMEOUT 300)
+target_compile_definitions(cli_endpoint_tests PRIVATE
+                           CLI_THESIS_HOST="$<TARGET_FILE:thesis_host>")
+add_dependencies(cli_endpoint_tests arena thesis_host)

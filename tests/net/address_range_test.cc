@@ -77,6 +77,8 @@ TEST(AddressRangeTest, BroadcastThatMissesAnAddressIsRejected) {
   // A bound address equal to the broadcast or network address is no host of that subnet.
   EXPECT_EQ(broadcast_prefix_length(ip("10.77.0.255"), {ip("10.77.0.255")}), -1);
   EXPECT_EQ(broadcast_prefix_length(ip("10.77.0.3"), {ip("10.77.0.0")}), -1);
+  // The loopback broadcast is 0.0.0.0/1's too, but no network is shorter than /8.
+  EXPECT_EQ(broadcast_prefix_length(ip("127.255.255.255"), {ip("10.77.0.10")}), -1);
 }
 
 TEST(AddressRangeTest, CheckBroadcastExplainsWhatWouldWork) {

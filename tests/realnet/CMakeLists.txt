@@ -46,3 +46,13 @@ garcia_add_test(realnet_endpoint_tests
   TIMEOUT 400)
 target_compile_definitions(realnet_endpoint_tests PRIVATE ${REALNET_DEFS})
 add_dependencies(realnet_endpoint_tests thesis_host stray_host arena)
+
+# arena run --host external across namespaces: the test host drives 3 simulated robots of one
+# arena run (--bind, --broadcast, --allow-hosts) and a standalone arena agent.
+garcia_add_test(realnet_external_host_tests
+  SOURCES external_host_test.cc team_exchange.cc netns_lab.cc
+  LIBS realnet_wire nlohmann_json::nlohmann_json
+  LABELS realnet
+  TIMEOUT 400)
+target_compile_definitions(realnet_external_host_tests PRIVATE ${REALNET_DEFS})
+add_dependencies(realnet_external_host_tests thesis_host arena)

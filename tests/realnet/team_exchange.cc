@@ -14,6 +14,9 @@ std::vector<LabProcess> start_robots(NetnsLab& lab, const ExchangeSpec& spec,
   int i = 0;
   for (const RobotSpec& r : spec.robots) {
     const std::string name = "agent" + std::to_string(i);
+    const std::size_t team = spec.expected_robots > 0
+                                 ? static_cast<std::size_t>(spec.expected_robots)
+                                 : spec.robots.size();
     std::vector<std::string> argv = {arena_bin(),
                                      "agent",
                                      "--address",
@@ -36,7 +39,7 @@ std::vector<LabProcess> start_robots(NetnsLab& lab, const ExchangeSpec& spec,
                                      "--beacon-max",
                                      "0.8",
                                      "--expected-robots",
-                                     std::to_string(spec.robots.size()),
+                                     std::to_string(team),
                                      "--seed",
                                      "7",
                                      "--time-limit",

@@ -26,6 +26,7 @@ struct ExchangeSpec {
   int host = 2;                              // host address 10.77.<subnet>.<host>
   std::string allow_hosts;                   // --allow-hosts of the robots ("" = all)
   double host_timeout_s = 90;                // thesis_host --timeout
+  int expected_robots = 0;                   // --expected-robots (0: robots.size())
 };
 
 // Launch the robots of `spec` (arena agent, results under the lab's log dir).

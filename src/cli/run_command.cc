@@ -146,6 +146,12 @@ void run(const RunArgs& a) {
   episode::EpisodeOptions options;
   options.models_dir = models;
   options.host = host_options(a);
+  if (!options.host.external && !options.host.allow_control.allows(s.network.host_address)) {
+    throw std::invalid_argument("--allow-hosts " + options.host.allow_control.to_string() +
+                                " leaves out the built-in host (" + s.network.host_address +
+                                "), so nothing could command the robots; add it or use "
+                                "--host external");
+  }
   if (progress.active()) {
     options.on_progress = [&progress](const episode::EpisodeProgress& p) {
       char line[160];

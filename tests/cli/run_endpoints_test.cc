@@ -88,6 +88,8 @@ TEST(RunEndpoints, BadAllowHostsIsRefused) {
   TempDir tmp("cli-ep-allow");
   expect_refused(tmp, "--allow-hosts 10.77.0.1/24", "did you mean 10.77.0.0/24?");
   expect_refused(tmp, "--allow-hosts 10.77.0.0/33", "10.77.0.0/33");
+  expect_refused(tmp, "--allow-hosts 10.77.0.0/24",
+                 "--allow-hosts 10.77.0.0/24 leaves out the built-in host (127.0.0.2)");
 }
 
 // An external host on loopback: 3 simulated robots beacon, thesis_host (a separate process

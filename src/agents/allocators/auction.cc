@@ -5,16 +5,10 @@
 #include <limits>
 #include <stdexcept>
 
+#include "agents/allocators/index.h"
 #include "agents/allocators/params.h"
 
 namespace garcia::alloc {
-
-namespace {
-using Index = std::size_t;
-Index at(int i) {
-  return static_cast<Index>(i);
-}
-}  // namespace
 
 AuctionConfig auction_config_from(const Params& params) {
   AuctionConfig c;

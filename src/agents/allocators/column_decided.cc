@@ -5,14 +5,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "agents/allocators/index.h"
+
 namespace garcia::alloc {
 
 namespace {
-
-using Index = std::size_t;
-Index at(int i) {
-  return static_cast<Index>(i);
-}
 
 // Robot i's targets from nearest to farthest: the thesis sorts pair<distance, key> so equal
 // distances fall back to the key string "t<j>".

@@ -4,17 +4,11 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "agents/allocators/index.h"
 #include "agents/allocators/params.h"
 #include "core/rng.h"
 
 namespace garcia::alloc {
-
-namespace {
-using Index = std::size_t;
-Index at(int i) {
-  return static_cast<Index>(i);
-}
-}  // namespace
 
 CoupledSelectionConfig coupled_selection_config_from(const Params& params) {
   CoupledSelectionConfig c;

@@ -4,16 +4,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "agents/allocators/index.h"
 #include "agents/allocators/params.h"
 
 namespace garcia::alloc {
-
-namespace {
-using Index = std::size_t;
-Index at(int i) {
-  return static_cast<Index>(i);
-}
-}  // namespace
 
 ThesisSelectionConfig thesis_selection_config_from(const Params& params) {
   ThesisSelectionConfig c;

@@ -9,14 +9,12 @@
 #include <cassert>
 #include <limits>
 
+#include "agents/allocators/index.h"
+
 namespace garcia::alloc {
 
 namespace {
 
-using Index = std::size_t;
-Index at(int i) {
-  return static_cast<Index>(i);
-}
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Square n x n problem, row-major costs. Returns the column of every row.

@@ -6,6 +6,8 @@
 // then writes --result FILE (JSON) if asked.
 #include <chrono>
 #include <csignal>
+#include <filesystem>
+#include <fstream>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -60,7 +62,20 @@ struct AgentOptions {
   double rtf = 1.0;                // sim seconds per wall second
   double time_limit_s = 0;         // 0 = until QUIT or a signal
   std::string result;              // JSON result file; empty = none
+  std::string ready_file;          // written once the sockets are bound; empty = none
 };
+
+// Writes `path` whole or not at all (a temporary file renamed into place), so a reader that
+// sees the file sees its content: the robot's address, once its sockets are bound.
+void write_ready_file(const std::string& path, const std::string& address) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::trunc);
+    if (!f) throw std::runtime_error("--ready-file " + path + ": cannot write " + tmp);
+    f << address << "\n";
+  }
+  std::filesystem::rename(tmp, path);
+}
 
 alloc::Params parse_params(const std::vector<std::string>& items) {
   alloc::Params p;
@@ -164,6 +179,7 @@ void run(const AgentOptions& o) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   agent.start();
+  if (!o.ready_file.empty()) write_ready_file(o.ready_file, o.address);
   std::string ended;
   if (world) {
     ended = run_agent(agent, o, [&] {
@@ -249,6 +265,9 @@ CLI::App* add_agent_command(CLI::App& app) {
   cmd->add_option("--time-limit", o->time_limit_s, "sim s before ending without QUIT (0: none)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--result", o->result, "write the robot's JSON result here");
+  cmd->add_option("--ready-file", o->ready_file,
+                  "write the robot's address to this file once its UDP and TCP sockets are "
+                  "bound (for scripts that start robots and must know when they listen)");
   cmd->callback([o] { run(*o); });
   return cmd;
 }

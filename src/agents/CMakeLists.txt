@@ -10,12 +10,15 @@ add_library(garcia_agents
   host_core.cc
   map_drawing.cc
   robot_agent.cc
+  participant_loop.cc
   tick_batch.cc
   planners/planner.cc
   planners/thesis_grid_planner.cc
   planners/direct_planner.cc
 )
 target_include_directories(garcia_agents PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(garcia_agents PUBLIC garcia_alloc garcia_net garcia_physics garcia_core
+# garcia_hardware, not garcia_physics: agents reach their body only through RobotHardware and
+# must link without MuJoCo (agents_core_tests links nothing else, so a MuJoCo call here fails).
+target_link_libraries(garcia_agents PUBLIC garcia_alloc garcia_net garcia_hardware garcia_core
                       PRIVATE garcia_warnings)
 add_subdirectory(allocators)

@@ -8,6 +8,7 @@
 #include "agents/allocators/allocator.h"
 #include "net/codec.h"
 #include "net/message.h"
+#include "net/transport.h"
 #include "physics/grid.h"
 
 namespace garcia::agents {
@@ -28,12 +29,9 @@ struct AgentConfig {
   net::FormatOptions format;       // how its messages are written (the endpoint uses the same)
 };
 
-// How a message reaches or leaves the agent.
-enum class Via { kUdp, kTcp };
-
 // A message the agent wants sent: broadcast by UDP, or by TCP to one robot (`to`).
 struct Outgoing {
-  Via via = Via::kTcp;   // transport
+  net::Transport via = net::Transport::kTcp;  // transport
   std::string to;        // TCP: destination address; UDP: empty (broadcast)
   net::Message message;  // what to send (sender = own address)
 };

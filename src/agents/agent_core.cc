@@ -95,11 +95,11 @@ std::vector<std::string> AgentCore::known_robots() const {
 }
 
 void AgentCore::send_tcp(const std::string& to, net::Body body) {
-  outbox_.push_back(Outgoing{Via::kTcp, to, net::Message{config_.address, std::move(body)}});
+  outbox_.push_back(Outgoing{net::Transport::kTcp, to, net::Message{config_.address, std::move(body)}});
 }
 
 void AgentCore::send_udp(net::Body body) {
-  outbox_.push_back(Outgoing{Via::kUdp, "", net::Message{config_.address, std::move(body)}});
+  outbox_.push_back(Outgoing{net::Transport::kUdp, "", net::Message{config_.address, std::move(body)}});
 }
 
 void AgentCore::beacon(SimNanos now) {
@@ -122,7 +122,7 @@ void AgentCore::learn(const std::string& address, SimNanos now) {
   if (round_ && phase_ == AgentPhase::kWaitPrefs && own_pref_) send_tcp(address, *own_pref_);
 }
 
-void AgentCore::on_message(const net::Message& m, Via via, SimNanos now) {
+void AgentCore::on_message(const net::Message& m, net::Transport via, SimNanos now) {
   if (finished()) return;
   if (m.sender == config_.address) return;  // our own broadcast coming back
   ++result_.messages_handled;
@@ -216,6 +216,28 @@ void AgentCore::stop(SimNanos now) {
     return;
   }
   if (phase_ != AgentPhase::kStopping) end_round("stopped", "STOP before moving", now);
+}
+
+net::ParseContext AgentCore::parse_context() const {
+  // Limits follow the host's MAP. No target-count limit: the auction's BID may name a dummy
+  // target beyond the real ones, and the round checks PREF / XPREF rows itself.
+  net::ParseContext ctx;
+  ctx.map_rows = map_rows_;
+  ctx.map_cols = map_cols_;
+  return ctx;
+}
+
+void AgentCore::on_failure(const std::string& what, SimNanos now) noexcept {
+  try {
+    body_.flush();  // whatever the failed step queued must not run
+    if (round_) {
+      end_round("failed", what, now);  // back to idle (kQuit stays): waits for the next BEGIN
+    } else {
+      GARCIA_LOG(kError, "agent") << config_.address << ": outside a round: " << what;
+    }
+  } catch (...) {
+    // Nothing more can be recorded; the thread goes on answering queries.
+  }
 }
 
 void AgentCore::on_tick(SimNanos now) {

@@ -28,6 +28,7 @@
 #include "agents/agent_config.h"
 #include "agents/agent_result.h"
 #include "agents/allocators/registry.h"
+#include "agents/participant.h"
 #include "agents/planners/planner.h"
 #include "core/rng.h"
 #include "core/sim_time.h"
@@ -48,21 +49,25 @@ enum class AgentPhase {
 };
 const char* phase_name(AgentPhase p);  // "idle", "wait-setup", ...
 
-class AgentCore {
+class AgentCore final : public Participant {
  public:
   // `registry` and `body` must outlive the core. Throws std::invalid_argument on a bad config
   // (no address, unknown allocator or planner, beacon bounds out of order).
   AgentCore(AgentConfig config, const alloc::AllocatorRegistry& registry, RobotHardware& body,
             Rng rng);
-  ~AgentCore();
+  ~AgentCore() override;
 
-  void start(SimNanos now);                                       // first beacon, timers from `now`
-  void on_message(const net::Message& m, Via via, SimNanos now);  // one received message
-  void on_tick(SimNanos now);                                     // timers, body completion
-  std::vector<Outgoing> take_outbox();  // messages queued since the last call
+  void start(SimNanos now) override;  // first beacon, timers from `now`
+  void on_message(const net::Message& m, net::Transport via, SimNanos now) override;  // one
+  void on_tick(SimNanos now) override;             // timers, body completion
+  std::vector<Outgoing> take_outbox() override;    // messages queued since the last call
+  net::ParseContext parse_context() const override;  // limits from the last MAP
+  // An allocator, plugin or planner threw: the round (if any) ends "failed" with `what`, the
+  // body's queue is flushed, and the robot waits for the next BEGIN.
+  void on_failure(const std::string& what, SimNanos now) noexcept override;
 
   AgentPhase phase() const { return phase_; }                    // where the round is
-  bool finished() const { return phase_ == AgentPhase::kQuit; }  // QUIT seen
+  bool finished() const override { return phase_ == AgentPhase::kQuit; }  // QUIT seen
   const AgentResult& result() const { return result_; }          // what it did so far
   const AgentConfig& config() const { return config_; }          // as constructed
   int map_rows() const { return map_rows_; }                     // from the last MAP (0: none yet)

@@ -6,6 +6,7 @@
 // (or after it is done) answers with its own round-k vector (its final vector for later rounds).
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "agents/agent_core_internal.h"
 #include "core/log.h"
@@ -44,9 +45,8 @@ std::vector<double> AgentCore::wire_round_trip(int round, const std::vector<doub
   net::Body body = vector_body(wire_, round, v);
   net::ParseResult r =
       net::parse_message(net::format_message(net::Message{config_.address, body}, config_.format));
-  if (!r.ok()) {  // our own formatter produced something our parser rejects: a bug
-    GARCIA_LOG(kError, "agent") << "own round vector does not parse back: " << r.reason;
-    std::abort();
+  if (!r.ok()) {  // e.g. a vector longer than the 512-byte limit: this round cannot go on
+    throw std::runtime_error("own round vector does not parse back: " + r.reason);
   }
   if (auto* bid = std::get_if<net::QueryBid>(&r.message.body)) {
     return {static_cast<double>(bid->target), bid->amount};

@@ -2,6 +2,7 @@
 // the matrix in canonical order, the allocator (centralized or in synchronous rounds).
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "agents/agent_core_internal.h"
 #include "agents/allocators/costs.h"
@@ -37,9 +38,8 @@ namespace {
 net::Body round_trip(const std::string& self, const net::Body& body,
                      const net::FormatOptions& format) {
   net::ParseResult r = net::parse_message(net::format_message(net::Message{self, body}, format));
-  if (!r.ok()) {  // our own formatter produced something our parser rejects: a bug
-    GARCIA_LOG(kError, "agent") << "own message does not parse back: " << r.reason;
-    std::abort();
+  if (!r.ok()) {  // e.g. a PREF longer than the 512-byte limit: this round cannot go on
+    throw std::runtime_error("own message does not parse back: " + r.reason);
   }
   return r.message.body;
 }

@@ -1,20 +1,20 @@
-// The host (AppController) on its own thread: a HostCore driven by a poll loop over its net
-// Endpoint and, in a simulated run, the lockstep gate's tick eventfd (it is a gate participant
-// like every agent). Other threads (the console, the episode) call its commands; they take
-// effect at once in the core and are sent by the host thread.
+// The host (AppController) on its own thread: a HostCore run by the participant loop
+// (agents/participant_loop.h) over its net Endpoint and, in a simulated run, the lockstep gate
+// (it is a gate participant like every agent). Other threads (the console, the episode) call
+// its commands; they take effect at once in the core and are sent by the host thread.
 //
 // Time: with a SimClock the host reads simulated time (and wakes on ticks if there is a gate);
 // without one (the interactive console against real endpoints) it reads the wall clock since
 // construction and wakes every 10 ms.
 #pragma once
 
-#include <atomic>
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <mutex>
-#include <thread>
 
 #include "agents/host_core.h"
+#include "agents/participant_loop.h"
 #include "core/lockstep_gate.h"
 #include "core/sim_clock.h"
 #include "net/endpoint.h"
@@ -42,24 +42,16 @@ class HostController {
   HostCore snapshot() const;
   SimNanos now() const;                                    // the host's current time
   const std::string& address() const { return address_; }  // own IPv4
-  const net::EndpointConfig& endpoint_config() const { return endpoint_->config(); }  // ports
+  const net::EndpointConfig& endpoint_config() const { return loop_->endpoint_config(); }
+  net::EndpointStats endpoint_stats() const { return loop_->endpoint_stats(); }  // counters
 
  private:
-  void run();
-  void pump();
-  void wake();
-
   std::string address_;
-  HostCore core_;  // guarded by mutex_
-  std::unique_ptr<net::Endpoint> endpoint_;
   const SimClock* clock_;
-  LockstepGate* gate_;
-  LockstepGate::ParticipantId gate_id_ = -1;
   std::chrono::steady_clock::time_point wall_start_;
-  int wake_fd_ = -1;
-  std::atomic<bool> stop_{false};
-  mutable std::mutex mutex_;
-  std::thread thread_;
+  mutable std::mutex mutex_;  // guards core_
+  HostCore core_;
+  std::unique_ptr<ParticipantLoop> loop_;  // the thread, the endpoint, the gate
 };
 
 }  // namespace garcia::agents

@@ -22,7 +22,7 @@ TrackedRobot* HostCore::find(const std::string& address) {
   return nullptr;
 }
 
-void HostCore::on_message(const net::Message& m, SimNanos now) {
+void HostCore::on_message(const net::Message& m, net::Transport, SimNanos now) {
   if (m.sender == address_ || net::is_control(m.body)) return;  // IGNORE_SELF_BC; other hosts
   TrackedRobot* r = find(m.sender);
   if (r == nullptr) {  // UDPMsgHandler(): a robot heard for the first time
@@ -84,11 +84,11 @@ void HostCore::set_targets(const std::vector<net::Cell>& targets) {
 }
 
 void HostCore::broadcast(net::Body body) {
-  outbox_.push_back(Outgoing{Via::kUdp, "", net::Message{address_, std::move(body)}});
+  outbox_.push_back(Outgoing{net::Transport::kUdp, "", net::Message{address_, std::move(body)}});
 }
 
 void HostCore::send_tcp(const std::string& to, net::Body body) {
-  outbox_.push_back(Outgoing{Via::kTcp, to, net::Message{address_, std::move(body)}});
+  outbox_.push_back(Outgoing{net::Transport::kTcp, to, net::Message{address_, std::move(body)}});
 }
 
 void HostCore::send_tcp_all(const net::Body& body) {
@@ -128,6 +128,22 @@ void HostCore::run_script(HostScript script, SimNanos now) {
   script_ = std::move(script);
   phase_ = ScriptPhase::kWaitRobots;
   phase_started_ = now;
+}
+
+net::ParseContext HostCore::parse_context() const {
+  net::ParseContext ctx;
+  ctx.map_rows = rows_;
+  ctx.map_cols = cols_;
+  return ctx;
+}
+
+void HostCore::on_failure(const std::string& what, SimNanos) noexcept {
+  try {
+    GARCIA_LOG(kError, "host") << "script abandoned: " << what;
+    phase_ = ScriptPhase::kNone;
+  } catch (...) {
+    // Logging failed too; the host goes on tracking robots.
+  }
 }
 
 void HostCore::on_tick(SimNanos now) {

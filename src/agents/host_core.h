@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "agents/agent_config.h"
+#include "agents/participant.h"
 #include "core/sim_time.h"
 #include "net/message.h"
 
@@ -49,13 +50,18 @@ struct HostScript {
 
 enum class ScriptPhase { kNone, kWaitRobots, kSettle, kDone };  // where a script is
 
-class HostCore {
+class HostCore final : public Participant {
  public:
   explicit HostCore(std::string address);  // throws std::invalid_argument if not dotted IPv4
 
-  void on_message(const net::Message& m, SimNanos now);  // learns and tracks robots
-  void on_tick(SimNanos now);                            // runs the script
-  std::vector<Outgoing> take_outbox();                   // messages queued since the last call
+  void start(SimNanos) override {}  // nothing until a command or a script
+  void on_message(const net::Message& m, net::Transport via, SimNanos now) override;  // tracks
+  void on_tick(SimNanos now) override;           // runs the script
+  std::vector<Outgoing> take_outbox() override;  // messages queued since the last call
+  net::ParseContext parse_context() const override;  // limits from the map it built
+  bool finished() const override { return false; }   // the host runs until stopped
+  // A command or the script threw inside the host thread: logged, the script is abandoned.
+  void on_failure(const std::string& what, SimNanos now) noexcept override;
 
   // --- commands (the menu's, or a program's) ---
   // Validate, remember and queue; throw std::invalid_argument on bad input (off-map cells...).

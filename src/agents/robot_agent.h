@@ -1,21 +1,15 @@
-// One simulated robot's mind on its own thread: an AgentCore driven by a poll loop over its
-// net Endpoint (UDP socket + TCP server) and the lockstep gate's tick eventfd (DESIGN.md, "A
-// workable shape"). It talks only through the endpoint and moves only through RobotHardware.
-//
-// Per wake-up: consume the tick (if any), drain the endpoint at the current sim time, hand each
-// message to the core, run the core's timers on a tick, send what the core queued, mark the
-// messages handled (after their replies are counted in flight), then park on the gate.
-// QUIT (from the host) or stop() ends the thread and closes the endpoint; the process lives on.
+// One simulated robot's mind on its own thread: an AgentCore run by the participant loop
+// (agents/participant_loop.h) over its net Endpoint and the lockstep gate. It talks only
+// through the endpoint and moves only through RobotHardware. QUIT (from the host) or stop()
+// ends the thread and closes the endpoint; the process lives on.
 #pragma once
 
-#include <sys/types.h>
-
-#include <atomic>
 #include <memory>
 #include <mutex>
-#include <thread>
+#include <string>
 
 #include "agents/agent_core.h"
+#include "agents/participant_loop.h"
 #include "core/lockstep_gate.h"
 #include "core/sim_clock.h"
 #include "net/endpoint.h"
@@ -42,23 +36,13 @@ class RobotAgent {
   AgentResult result() const;  // what it did so far (a snapshot)
   const std::string& address() const { return address_; }  // own IPv4
   net::EndpointStats endpoint_stats() const;               // its endpoint's counters
+  std::uint64_t failures() const;  // exceptions its core threw (each ended a round "failed")
 
  private:
-  void run();               // the thread body
-  void pump(SimNanos now);  // send the core's outbox
-
   std::string address_;
-  std::unique_ptr<AgentCore> core_;  // guarded by mutex_ (the thread holds it while working)
-  std::unique_ptr<net::Endpoint> endpoint_;  // closed when the thread ends
-  net::EndpointStats final_stats_;           // its counters at that moment
-  const SimClock& clock_;
-  LockstepGate* gate_;
-  LockstepGate::ParticipantId gate_id_ = -1;
-  int wake_fd_ = -1;  // eventfd: stop() wakes the poll loop
-  std::atomic<bool> stop_{false};
-  std::atomic<bool> finished_{false};
-  mutable std::mutex mutex_;
-  std::thread thread_;
+  mutable std::mutex mutex_;               // guards core_ (the loop holds it while the core works)
+  std::unique_ptr<AgentCore> core_;        // the decision logic
+  std::unique_ptr<ParticipantLoop> loop_;  // the thread, the endpoint, the gate
 };
 
 }  // namespace garcia::agents

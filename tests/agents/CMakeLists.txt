@@ -8,12 +8,12 @@ garcia_add_test(agents_core_tests
   LIBS garcia_agents)
 add_subdirectory(allocators)
 garcia_add_test(agents_loopback_tests
-  SOURCES robot_agent_test.cc agents_loopback_support.cc
-  LIBS garcia_agents
+  SOURCES robot_agent_test.cc participant_loop_test.cc agents_loopback_support.cc
+  LIBS garcia_agents garcia_physics
   TIMEOUT 600)
 garcia_add_test(agents_console_tests
   SOURCES host_console_test.cc
-  LIBS garcia_agents
+  LIBS garcia_agents garcia_physics
   TIMEOUT 300)
 # The console test runs the arena binary.
 if(TARGET arena)

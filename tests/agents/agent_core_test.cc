@@ -32,7 +32,7 @@ struct Team {
   std::uint64_t seed = 1000;
   std::uint64_t seq = 0;
   SimNanos now = 0;
-  std::map<std::string, std::vector<std::pair<net::Message, Via>>> inbox;
+  std::map<std::string, std::vector<std::pair<net::Message, net::Transport>>> inbox;
   std::vector<net::Message> host_seen;  // what reached the host (beacons)
 
   AgentCore& add(const std::string& address, AgentConfig cfg = {}) {
@@ -64,23 +64,23 @@ struct Team {
   }
   void route(const std::string& from, const Outgoing& o) {
     net::Message m = wire(o.message);
-    if (o.via == Via::kUdp) {
+    if (o.via == net::Transport::kUdp) {
       host_seen.push_back(m);
       for (auto& c : cores) {
         const std::string& to = c->config().address;
         if (to == from) continue;
         if (hash_draw({7, seq++}) < udp_loss) continue;
-        inbox[to].push_back({m, Via::kUdp});
+        inbox[to].push_back({m, net::Transport::kUdp});
       }
     } else {
-      inbox[o.to].push_back({m, Via::kTcp});
+      inbox[o.to].push_back({m, net::Transport::kTcp});
     }
   }
-  void control(const std::string& to, net::Body body, Via via = Via::kTcp) {
+  void control(const std::string& to, net::Body body, net::Transport via = net::Transport::kTcp) {
     inbox[to].push_back({net::Message{kHost, std::move(body)}, via});
   }
   void control_all(net::Body body) {
-    for (auto& c : cores) control(c->config().address, body, Via::kUdp);
+    for (auto& c : cores) control(c->config().address, body, net::Transport::kUdp);
   }
   // Silent robots: beacon with LOC every second, answer nothing.
   void silent_beacons() {
@@ -88,7 +88,7 @@ struct Team {
     for (const auto& s : silent) {
       for (auto& c : cores) {
         inbox[c->config().address].push_back(
-            {net::Message{s, net::Beacon{net::ControlLoc{{0, 0}, net::Dir::kN}}}, Via::kUdp});
+            {net::Message{s, net::Beacon{net::ControlLoc{{0, 0}, net::Dir::kN}}}, net::Transport::kUdp});
       }
     }
   }
@@ -217,15 +217,15 @@ TEST(AgentCore, SameSeedSameBeaconTimes) {
 TEST(AgentCore, AnswersWhereAndWhatOnlyWhenItHasAnAnswer) {
   Team t;
   AgentCore& a = t.add(addr(0));
-  a.on_message(net::Message{addr(5), net::QueryWhere{}}, Via::kTcp, 0);
-  a.on_message(net::Message{addr(5), net::QueryWhat{}}, Via::kTcp, 0);
+  a.on_message(net::Message{addr(5), net::QueryWhere{}}, net::Transport::kTcp, 0);
+  a.on_message(net::Message{addr(5), net::QueryWhat{}}, net::Transport::kTcp, 0);
   auto out = a.take_outbox();
   EXPECT_EQ(out.size(), 1u);  // only the start-up beacon: no LOC, no PREF yet
-  a.on_message(net::Message{kHost, net::ControlLoc{{2, 2}, net::Dir::kN}}, Via::kTcp, 0);
-  a.on_message(net::Message{addr(5), net::QueryWhere{}}, Via::kTcp, 0);
+  a.on_message(net::Message{kHost, net::ControlLoc{{2, 2}, net::Dir::kN}}, net::Transport::kTcp, 0);
+  a.on_message(net::Message{addr(5), net::QueryWhere{}}, net::Transport::kTcp, 0);
   out = a.take_outbox();
   ASSERT_EQ(out.size(), 1u);
-  EXPECT_EQ(out[0].via, Via::kTcp);
+  EXPECT_EQ(out[0].via, net::Transport::kTcp);
   EXPECT_EQ(out[0].to, addr(5));
   EXPECT_EQ(out[0].message.body, (net::Body{net::QueryLoc{{2, 2}, net::Dir::kN}}));
   EXPECT_EQ(a.known_robots(), std::vector<std::string>{addr(5)});  // learned from the query

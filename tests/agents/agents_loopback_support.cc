@@ -22,6 +22,7 @@ LoopbackTeam::LoopbackTeam(const TeamSpec& spec) : spec_(spec) {
   }
   world_ = std::make_unique<World>(build_scene(scene), WorldConfig{}, gate_.get());
   net::EndpointServices services{directory_.get(), nullptr, &world_->clock()};
+  if (spec.registry_setup) spec.registry_setup(registry_);
   for (size_t i = 0; i < spec.starts.size(); ++i) {
     AgentConfig a = spec.agent;
     a.address = robot_address(static_cast<int>(i));

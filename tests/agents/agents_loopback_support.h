@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -37,6 +38,7 @@ struct TeamSpec {
   double udp_drop = 0;                // fault injection at every receiver
   bool control_over_tcp_too = false;  // the host's MAP and BEGIN also by TCP
   std::vector<std::string> silent;    // extra addresses that only beacon (never answer)
+  std::function<void(alloc::AllocatorRegistry&)> registry_setup;  // e.g. add a test allocator
 };
 
 class LoopbackTeam {

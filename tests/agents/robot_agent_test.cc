@@ -157,5 +157,43 @@ TEST(RobotAgentLoopback, RobotThatNeverAnswersWhatIsExcluded) {
   }
 }
 
+// An allocator that throws inside solve(), as a buggy plugin or a broken matrix would.
+class ThrowingAllocator final : public alloc::Allocator {
+ public:
+  alloc::Solution solve(const alloc::CostMatrix&) override {
+    throw std::runtime_error("test allocator refuses to solve");
+  }
+};
+
+TEST(RobotAgentLoopback, AnAllocatorThatThrowsEndsEachRoundWithARecordedFailure) {
+  TeamSpec s;
+  s.block = 7;
+  s.udp_port = 21050;
+  s.tcp_port = 21051;
+  s.starts = {{9, 0}, {9, 3}, {9, 6}};
+  s.targets = {{3, 0}, {5, 3}, {2, 6}};
+  s.agent = fast_agent("throws");
+  s.registry_setup = [](alloc::AllocatorRegistry& r) {
+    r.add("throws", "throws in solve()", [](const alloc::Params&) {
+      return std::make_unique<ThrowingAllocator>();
+    });
+  };
+  LoopbackTeam team(s);
+  ASSERT_TRUE(team.run_round(120));
+  for (auto& a : team.agents()) {
+    const AgentResult r = a->result();
+    ASSERT_EQ(r.decisions.size(), 1u) << r.address;
+    EXPECT_EQ(r.decisions[0].outcome, "failed");
+    EXPECT_EQ(r.decisions[0].detail, "test allocator refuses to solve");
+    EXPECT_TRUE(r.decisions[0].behaviours.empty()) << "a failed round moves nothing";
+    EXPECT_EQ(a->failures(), 1u);
+    EXPECT_FALSE(a->finished()) << "the thread survived the exception";
+  }
+  // The robots still answer: QUIT reaches every thread and ends it.
+  team.quit_all();
+  ASSERT_TRUE(team.run_until_finished(10));
+  for (auto& a : team.agents()) EXPECT_TRUE(a->result().quit);
+}
+
 }  // namespace
 }  // namespace garcia::agents

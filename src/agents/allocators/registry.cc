@@ -52,6 +52,18 @@ std::string AllocatorRegistry::load_plugin(const std::string& path) {
   return name;
 }
 
+void AllocatorRegistry::add(const std::string& name, const std::string& description,
+                            Factory make) {
+  if (name.empty() || !make) throw std::invalid_argument("allocator: a name and a factory");
+  if (find(name) != nullptr) {
+    throw std::invalid_argument("allocator '" + name + "' is already registered; rename it");
+  }
+  auto e = std::make_unique<Entry>();
+  e->info = {name, description, false, WireFormat::kXPref, "in-process"};
+  e->make = std::move(make);
+  entries_.push_back(std::move(e));
+}
+
 bool AllocatorRegistry::unload_plugin(const std::string& name) {
   for (auto it = entries_.begin(); it != entries_.end(); ++it) {
     if ((*it)->info.name == name && (*it)->plugin) {

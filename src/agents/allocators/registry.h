@@ -2,6 +2,7 @@
 // from shared libraries at run time (plugin_api.h describes the C entry point).
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -35,6 +36,12 @@ class AllocatorRegistry {
   // the file cannot be loaded, lacks the entry point, has another ABI version or a name clash.
   // Returns the plugin allocator's name.
   std::string load_plugin(const std::string& path);
+  // Registers a centralized allocator made in this process (a test's, a language binding's).
+  // `make` builds one instance per robot and round; what it or its solve() throws ends that
+  // robot's round with a recorded failure. Throws std::invalid_argument on a name clash or an
+  // empty name.
+  using Factory = std::function<std::unique_ptr<Allocator>(const Params&)>;
+  void add(const std::string& name, const std::string& description, Factory make);
   // Forgets a plugin; its library is closed once no allocator made from it is alive.
   // Returns false if no plugin has that name.
   bool unload_plugin(const std::string& name);

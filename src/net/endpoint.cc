@@ -338,7 +338,12 @@ SendResult Endpoint::send_tcp_bytes(std::uint32_t to, std::uint16_t port, const 
   } else {
     bool counted = gate_ && services_.directory->has_tcp(to, port);
     if (counted) gate_->message_sent(1);
-    TcpSendOutcome o = tcp_send_one_shot(address_, to, port, bytes, config_.tcp_client);
+    // Lockstep: never a wall-clock backoff inside a tick. A refused connect to an in-process
+    // endpoint means it is closing; the protocol's own repeats (WHERE / WHAT every query
+    // interval of simulated time) are the retry.
+    TcpClientOptions client = config_.tcp_client;
+    if (gate_ && gate_->options().mode == ClockMode::kLockstep) client.connect_attempts = 1;
+    TcpSendOutcome o = tcp_send_one_shot(address_, to, port, bytes, client);
     r.attempts = o.attempts;
     r.error = o.error;
     if (!o.connected) uncount(counted);  // never reached the receiver's accept queue

@@ -80,11 +80,12 @@ TEST(EndpointLockstep, TcpCountsOneAndAFailedConnectUncounts) {
   b.mark_handled(got);
   EXPECT_EQ(gate.stats().in_flight, 0);
 
-  // An in-process address whose server is gone: counted, refused three times, un-counted.
+  // An in-process address whose server is gone: counted, refused once (lockstep never sleeps
+  // on the wall clock for a retry, whatever connect_attempts says), un-counted.
   dir.add(0x7f00000c /* 127.0.0.12 */, 0, 20511);
   SendResult r = a.send_tcp("127.0.0.12", QueryWhat{});
   EXPECT_FALSE(r.ok);
-  EXPECT_EQ(r.attempts, 3);
+  EXPECT_EQ(r.attempts, 1);
   EXPECT_NE(r.error.find("refused"), std::string::npos) << r.error;
   EXPECT_EQ(gate.stats().in_flight, 0);
   // Outside the process (not in the directory): never counted.

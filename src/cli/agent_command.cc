@@ -4,7 +4,6 @@
 // World in realtime) or no body at all (--body none: behaviours complete at once). It joins
 // simulated robots and real hosts as an equal, and ends on QUIT, a signal or --time-limit,
 // then writes --result FILE (JSON) if asked.
-#include <chrono>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -12,15 +11,16 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "agents/agent_config.h"
+#include "agents/agent_rng.h"
 #include "agents/allocators/registry.h"
 #include "agents/robot_agent.h"
 #include "cli/agent_report.h"
 #include "cli/commands.h"
 #include "cli/instant_body.h"
+#include "core/lockstep_gate.h"
 #include "core/log.h"
 #include "core/rng.h"
 #include "net/address.h"
@@ -59,6 +59,7 @@ struct AgentOptions {
   bool tiebreak = true;            // the thesis's random tie-break on distances
   std::string allow_hosts;         // CIDR list; empty = everyone
   std::uint64_t seed = 1;          // the run's seed
+  int index = 0;                   // robot index in the run (its random stream)
   double rtf = 1.0;                // sim seconds per wall second
   double time_limit_s = 0;         // 0 = until QUIT or a signal
   std::string result;              // JSON result file; empty = none
@@ -107,19 +108,28 @@ net::EndpointConfig endpoint_config(const AgentOptions& o) {
   return e;
 }
 
-// Run the agent until QUIT, a signal or the time limit; `tick` advances the clock (and the
-// world) by about one control period and returns the sim time. Returns how it ended.
-template <typename Tick>
-std::string run_agent(agents::RobotAgent& agent, const AgentOptions& o, Tick tick) {
-  const auto wall0 = std::chrono::steady_clock::now();
-  while (true) {
-    if (agent.finished()) return "quit";
-    if (g_signal != 0) return "signal";
-    const double sim_s = tick();
-    if (o.time_limit_s > 0 && sim_s >= o.time_limit_s) return "time-limit";
-    std::this_thread::sleep_until(wall0 +
-                                  std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                      std::chrono::duration<double>(sim_s / o.rtf)));
+// Sim seconds `run` may last: the time limit, or (0) until QUIT or a signal.
+double run_span_s(const AgentOptions& o) {
+  return o.time_limit_s > 0 ? o.time_limit_s : 1e12;
+}
+
+// How the run ended, once the clock stopped.
+std::string ended_by(const agents::RobotAgent& agent) {
+  if (agent.finished()) return "quit";
+  if (g_signal != 0) return "signal";
+  return "time-limit";
+}
+
+// --body none: no World, so this drives the clock itself, one control tick at a time through
+// the gate (realtime: the gate sleeps until the wall clock reaches each tick).
+void run_bare_clock(SimClock& clock, LockstepGate& gate, const agents::RobotAgent& agent,
+                    double span_s) {
+  const SimNanos end = clock.now() + from_seconds(span_s);
+  while (!agent.finished() && g_signal == 0 && clock.now() < end) {
+    gate.await_quiescence();
+    const SimNanos next = clock.now() + from_seconds(WorldConfig{}.control_period);
+    clock.advance_to(next);
+    gate.release_tick(next);
   }
 }
 
@@ -142,7 +152,13 @@ void run(const AgentOptions& o) {
   cfg.expected_robots = o.expected_robots;
   cfg.tiebreak = o.tiebreak;
   const std::string models = o.models_dir.empty() ? default_models_dir() : o.models_dir;
-  Rng rng = Rng(o.seed).fork(*net::parse_ipv4(o.address));
+  // The same stream as robot `index` of an in-process run with this seed.
+  Rng rng = agents::agent_rng(o.seed, o.index);
+  // The gate's realtime mode paces the clock (the World's ticks, or the bare clock's).
+  LockstepGate::Options go;
+  go.mode = ClockMode::kRealtime;
+  go.rtf = o.rtf;
+  LockstepGate gate(go);
 
   std::unique_ptr<World> world;
   std::unique_ptr<SimClock> bare_clock;
@@ -157,7 +173,7 @@ void run(const AgentOptions& o) {
     WorldConfig wc;
     wc.seed = o.seed;
     wc.trajectory_period = 0;
-    world = std::make_unique<World>(build_scene(spec), wc, nullptr);
+    world = std::make_unique<World>(build_scene(spec), wc, &gate);
     cfg.grid = world->grid();
     body = &world->hardware(0);
     clock = &world->clock();
@@ -171,7 +187,7 @@ void run(const AgentOptions& o) {
     clock = bare_clock.get();
   }
 
-  agents::RobotAgent agent(cfg, ep, {}, registry, *body, *clock, nullptr, rng);
+  agents::RobotAgent agent(cfg, ep, {}, registry, *body, *clock, &gate, rng);
   GARCIA_LOG(kInfo, "agent") << o.address << ": standalone robot '" << o.name << "' body " << o.body
                              << ", UDP " << o.broadcast << ":" << o.udp_port << ", TCP "
                              << o.address << ":" << o.tcp_port << ", CONTROL from "
@@ -180,21 +196,13 @@ void run(const AgentOptions& o) {
   std::signal(SIGTERM, on_signal);
   agent.start();
   if (!o.ready_file.empty()) write_ready_file(o.ready_file, o.address);
-  std::string ended;
   if (world) {
-    ended = run_agent(agent, o, [&] {
-      world->tick();
-      return world->clock().now_s();
-    });
+    world->run_until([&] { return agent.finished() || g_signal != 0; }, run_span_s(o));
   } else {
-    const auto wall0 = std::chrono::steady_clock::now();
-    ended = run_agent(agent, o, [&] {
-      const double wall_s =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-      bare_clock->advance_to(from_seconds(wall_s * o.rtf) + from_seconds(0.005 * o.rtf));
-      return bare_clock->now_s();
-    });
+    run_bare_clock(*bare_clock, gate, agent, run_span_s(o));
   }
+  const std::string ended = ended_by(agent);
+  gate.shutdown();
   agent.stop();
   GARCIA_LOG(kInfo, "agent") << o.address << ": ended (" << ended << ") at " << clock->now_s()
                              << " s";
@@ -259,6 +267,11 @@ CLI::App* add_agent_command(CLI::App& app) {
   cmd->add_flag("!--no-tiebreak", o->tiebreak, "no random tie-break on distances");
   cmd->add_option("--allow-hosts", o->allow_hosts, "CONTROL only from CIDR[,CIDR] (default all)");
   cmd->add_option("--seed", o->seed, "seed of the robot's random streams")->capture_default_str();
+  cmd->add_option("--index", o->index,
+                  "robot index in the run: with --seed, the same random streams (beacons, "
+                  "tie-breaks) as robot INDEX of `arena run` with that seed")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--rtf", o->rtf, "sim seconds per wall second")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "agents/allocators/column_decided.h"
+#include "agents/agent_rng.h"
 #include "agents/allocators/registry.h"
 #include "agents/host_controller.h"
 #include "agents/robot_agent.h"
@@ -28,7 +29,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr std::uint64_t kAgentRngTag = 0x6167656e74ULL;  // "agent"
 constexpr std::uint64_t kFaultTag = 0x6661756c74ULL;     // "fault"
 
 net::Cell to_net(const Cell& c) {
@@ -210,7 +210,6 @@ EpisodeRun run_episode(const Scenario& scenario, const EpisodeOptions& options) 
     rig.host = std::make_unique<agents::HostController>(endpoint(s.network.host_address), services,
                                                         &world.clock(), &rig.gate);
   }
-  const Rng root(s.seed);
   for (int i = 0; i < n; ++i) {
     agents::AgentConfig ac;
     ac.address = addresses[static_cast<std::size_t>(i)];
@@ -222,7 +221,7 @@ EpisodeRun run_episode(const Scenario& scenario, const EpisodeOptions& options) 
     ac.expected_robots = external ? options.host.expected_robots : n;
     rig.agents.push_back(std::make_unique<agents::RobotAgent>(
         ac, endpoint(ac.address), services, rig.registry, world.hardware(i), world.clock(),
-        &rig.gate, root.fork(hash_tuple({kAgentRngTag, static_cast<std::uint64_t>(i)}))));
+        &rig.gate, agents::agent_rng(s.seed, i)));
   }
 
   agents::HostScript script;

@@ -17,4 +17,4 @@ add_library(garcia_alloc
   round_runner.cc
 )
 target_include_directories(garcia_alloc PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(garcia_alloc PUBLIC garcia_core PRIVATE ${CMAKE_DL_LIBS} garcia_warnings)
+target_link_libraries(garcia_alloc PUBLIC garcia_core Eigen3::Eigen PRIVATE ${CMAKE_DL_LIBS} garcia_warnings)

@@ -7,9 +7,9 @@
 
 namespace garcia::alloc {
 
-CostMatrix::CostMatrix(int rows, int cols, double fill) : rows_(rows), cols_(cols) {
+CostMatrix::CostMatrix(int rows, int cols, double fill) {
   if (rows < 0 || cols < 0) throw std::invalid_argument("cost matrix size must not be negative");
-  data_.assign(static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols), fill);
+  m_ = Matrix::Constant(rows, cols, fill);
 }
 
 CostMatrix CostMatrix::from_rows(const std::vector<std::vector<double>>& rows) {
@@ -27,34 +27,26 @@ CostMatrix CostMatrix::from_rows(const std::vector<std::vector<double>>& rows) {
   return c;
 }
 
-std::size_t CostMatrix::index(int i, int j) const {
-  assert(i >= 0 && i < rows_ && j >= 0 && j < cols_);
-  return static_cast<std::size_t>(i) * static_cast<std::size_t>(cols_) +
-         static_cast<std::size_t>(j);
-}
-
 std::span<const double> CostMatrix::row(int i) const {
-  assert(i >= 0 && i < rows_);
-  return {data_.data() + static_cast<std::size_t>(i) * static_cast<std::size_t>(cols_),
-          static_cast<std::size_t>(cols_)};
+  assert(i >= 0 && i < rows());
+  return {m_.data() + static_cast<std::size_t>(i) * static_cast<std::size_t>(m_.cols()),
+          static_cast<std::size_t>(m_.cols())};
 }
 
 std::span<double> CostMatrix::row(int i) {
-  assert(i >= 0 && i < rows_);
-  return {data_.data() + static_cast<std::size_t>(i) * static_cast<std::size_t>(cols_),
-          static_cast<std::size_t>(cols_)};
+  assert(i >= 0 && i < rows());
+  return {m_.data() + static_cast<std::size_t>(i) * static_cast<std::size_t>(m_.cols()),
+          static_cast<std::size_t>(m_.cols())};
 }
 
 CostMatrix CostMatrix::transposed() const {
-  CostMatrix t(cols_, rows_);
-  for (int i = 0; i < rows_; ++i)
-    for (int j = 0; j < cols_; ++j) t.at(j, i) = at(i, j);
-  return t;
+  return CostMatrix(Matrix(m_.transpose()));
 }
 
 void CostMatrix::check_finite() const {
-  for (int i = 0; i < rows_; ++i)
-    for (int j = 0; j < cols_; ++j)
+  if (m_.allFinite()) return;
+  for (int i = 0; i < rows(); ++i)
+    for (int j = 0; j < cols(); ++j)
       if (!std::isfinite(at(i, j)))
         throw std::invalid_argument("cost of robot " + std::to_string(i) + " to target " +
                                     std::to_string(j) + " is not a finite number");

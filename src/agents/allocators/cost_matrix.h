@@ -2,6 +2,7 @@
 // column j = target j) and an assignment (per robot, a target index or -1).
 #pragma once
 
+#include <Eigen/Core>
 #include <span>
 #include <string>
 #include <vector>
@@ -11,27 +12,32 @@ namespace garcia::alloc {
 // Per robot (row), the target (column) it is given, or -1 for none.
 using Assignment = std::vector<int>;
 
-// A dense row-major matrix of costs (double). Rows = robots, columns = targets.
+// A dense row-major matrix of costs (double). Rows = robots, columns = targets. Stored as an
+// Eigen matrix, so numeric code (and language bindings: NumPy's default layout is row-major
+// too) can use it in place without a copy.
 class CostMatrix {
  public:
+  using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
   CostMatrix() = default;                             // 0 x 0
   CostMatrix(int rows, int cols, double fill = 0.0);  // rows x cols, every entry `fill`
   static CostMatrix from_rows(const std::vector<std::vector<double>>& rows);  // throws if ragged
-  int rows() const { return rows_; }                                          // number of robots n
-  int cols() const { return cols_; }                                          // number of targets m
-  double at(int i, int j) const { return data_[index(i, j)]; }  // cost of robot i to target j
-  double& at(int i, int j) { return data_[index(i, j)]; }       // mutable entry
-  std::span<const double> row(int i) const;                     // robot i's costs, in target order
-  std::span<double> row(int i);                                 // mutable row
-  const std::vector<double>& data() const { return data_; }     // all entries, row-major
-  CostMatrix transposed() const;                                // m x n
+  explicit CostMatrix(Matrix m) : m_(std::move(m)) {}       // takes an Eigen matrix as it is
+  int rows() const { return static_cast<int>(m_.rows()); }  // number of robots n
+  int cols() const { return static_cast<int>(m_.cols()); }  // number of targets m
+  double at(int i, int j) const { return m_(i, j); }        // cost of robot i to target j
+  double& at(int i, int j) { return m_(i, j); }             // mutable entry
+  std::span<const double> row(int i) const;                 // robot i's costs, in target order
+  std::span<double> row(int i);                             // mutable row
+  std::span<const double> data() const {                    // all entries, row-major
+    return {m_.data(), static_cast<std::size_t>(m_.size())};
+  }
+  const Matrix& matrix() const { return m_; }  // the Eigen matrix itself
+  CostMatrix transposed() const;               // m x n
   void check_finite() const;  // throws std::invalid_argument naming the first NaN/inf entry
 
  private:
-  std::size_t index(int i, int j) const;  // asserts bounds
-  int rows_ = 0;                          // n
-  int cols_ = 0;                          // m
-  std::vector<double> data_;              // rows_ * cols_ entries
+  Matrix m_;  // rows x cols, row-major
 };
 
 // True when no target appears twice, every entry is -1 or a column index, the size is `rows`

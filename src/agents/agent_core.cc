@@ -249,7 +249,7 @@ void AgentCore::on_tick(SimNanos now) {
 void AgentCore::start_motion(int target, SimNanos now) {
   Round& r = *round_;
   r.target = target;
-  PlanRequest req{PlannerGrid{r.map_rows, r.map_cols, config_.grid.square}, r.own.cell, r.own.dir,
+  PlanRequest req{GridSpec{r.map_rows, r.map_cols, config_.grid.square}, r.own.cell, r.own.dir,
                   r.targets.at(static_cast<size_t>(target))};
   Plan plan = planner_->plan(req);
   for (const MotionStep& s : plan.steps) {
@@ -289,7 +289,7 @@ void AgentCore::finish_motion(SimNanos now) {
                                << odo.x << ", " << odo.y << "); location now unknown";
     loc_.reset();
   }
-  r.rec.end_cell = loc_ ? loc_->cell : net::Cell{};
+  r.rec.end_cell = loc_ ? loc_->cell : kUnsetLocation;
   r.rec.end_dir = loc_ ? loc_->dir : net::Dir::kUnknown;
   result_.final_cell = r.rec.end_cell;
   result_.final_dir = r.rec.end_dir;

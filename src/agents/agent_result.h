@@ -43,7 +43,7 @@ struct DecisionRecord {
   double motion_end_s = -1;                // robot idle again after its behaviours
   double decide_wall_ms = -1;              // wall time from BEGIN to the assignment
   std::vector<BehaviorResult> behaviours;  // each queued behaviour and how it ended
-  net::Cell end_cell;                      // LOC set from odometry after moving (9999: lost)
+  net::Cell end_cell = kUnsetLocation;     // LOC set from odometry after moving (9999: lost)
   net::Dir end_dir = net::Dir::kUnknown;   // facing set from odometry after moving
 };
 
@@ -52,7 +52,7 @@ struct AgentResult {
   std::string address;                      // own IPv4
   std::string name;                         // body name
   std::vector<DecisionRecord> decisions;    // in order
-  net::Cell final_cell;                     // last own LOC (9999 = unknown)
+  net::Cell final_cell = kUnsetLocation;    // last own LOC (9999 = unknown)
   net::Dir final_dir = net::Dir::kUnknown;  // last own facing
   std::vector<std::string> known_robots;    // every robot heard of, ascending
   std::uint64_t beacons_sent = 0;           // UDP beacons

@@ -150,9 +150,8 @@ void AgentCore::enter_prefs(SimNanos now) {
   const int m = static_cast<int>(r.targets.size());
   std::vector<double> row(static_cast<size_t>(m));
   for (int j = 0; j < m; ++j) {
-    row[static_cast<size_t>(j)] = alloc::cell_distance(
-        {r.own.cell.row, r.own.cell.col},
-        {r.targets[static_cast<size_t>(j)].row, r.targets[static_cast<size_t>(j)].col});
+    row[static_cast<size_t>(j)] =
+        alloc::cell_distance(r.own.cell, r.targets[static_cast<size_t>(j)]);
   }
   if (config_.tiebreak) alloc::add_tiebreak(row, tiebreak_rng_);
   net::QueryPref pref;

@@ -26,7 +26,7 @@ void HostCore::on_message(const net::Message& m, net::Transport, SimNanos now) {
   if (m.sender == address_ || net::is_control(m.body)) return;  // IGNORE_SELF_BC; other hosts
   TrackedRobot* r = find(m.sender);
   if (r == nullptr) {  // UDPMsgHandler(): a robot heard for the first time
-    robots_.push_back(TrackedRobot{m.sender, net::Cell{}, net::Dir::kUnknown, now, now, 0});
+    robots_.push_back(TrackedRobot{m.sender, kUnsetLocation, net::Dir::kUnknown, now, now, 0});
     r = &robots_.back();
     GARCIA_LOG(kInfo, "host") << "robot " << m.sender << " heard";
   }

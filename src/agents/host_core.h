@@ -23,7 +23,7 @@ namespace garcia::agents {
 // A robot the host knows, in the order it was first heard (the thesis's robots vector).
 struct TrackedRobot {
   std::string address;                // its IPv4
-  net::Cell cell;                     // last known cell (9999 = unknown)
+  net::Cell cell = kUnsetLocation;    // last known cell (9999 = unknown)
   net::Dir dir = net::Dir::kUnknown;  // last known facing ("u")
   SimNanos first_heard = 0;           // host time it was first heard
   SimNanos last_heard = 0;            // host time of its last message

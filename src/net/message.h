@@ -10,18 +10,17 @@
 #include <variant>
 #include <vector>
 
+#include "core/cell.h"
+
 namespace garcia::net {
 
 // Facing as the host types it, upper-cased (PROTOCOL.md); kUnknown is "u".
 enum class Dir { kN, kNE, kE, kSE, kS, kSW, kW, kNW, kUnknown };
 
-// A grid cell: row grows downward (South), col grows right (East). 9999 = unset (listings).
-struct Cell {
-  int row = 9999;  // 0-based row
-  int col = 9999;  // 0-based column
-  bool operator==(const Cell&) const = default;
-};
-inline constexpr int kUnsetCell = 9999;               // the listings' "location unknown"
+// A grid cell (core/cell.h); kUnsetCell (9999) in both fields = unknown, as in the listings.
+using garcia::Cell;
+using garcia::kUnsetCell;
+using garcia::kUnsetLocation;
 inline constexpr int kMaxRowsCols = 100;              // MAX_ROWS_COLS
 inline constexpr std::size_t kMaxMessageBytes = 512;  // BUFFER_SIZE
 
@@ -40,7 +39,7 @@ struct ControlMap {
   bool operator==(const ControlMap&) const = default;
 };
 struct ControlLoc {
-  Cell cell;
+  Cell cell = kUnsetLocation;
   Dir dir = Dir::kUnknown;
   bool operator==(const ControlLoc&) const = default;
 };
@@ -71,7 +70,7 @@ struct QueryWhat {
   bool operator==(const QueryWhat&) const = default;
 };  // Q|ip|WHAT
 struct QueryLoc {
-  Cell cell;
+  Cell cell = kUnsetLocation;
   Dir dir = Dir::kUnknown;
   bool operator==(const QueryLoc&) const = default;
 };  // Q|ip|LOC|r|c|d

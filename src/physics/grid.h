@@ -14,18 +14,14 @@
 #include <numbers>
 #include <string>
 
+#include "core/cell.h"
+
 namespace garcia {
 
 inline constexpr double kYawEast = 0.0;                     // heading E (col increasing)
 inline constexpr double kYawNorth = std::numbers::pi / 2;   // heading N (row decreasing)
 inline constexpr double kYawWest = std::numbers::pi;        // heading W (col decreasing)
 inline constexpr double kYawSouth = -std::numbers::pi / 2;  // heading S (row increasing)
-
-struct Cell {
-  int row = 0;                                                 // 0 = northmost row
-  int col = 0;                                                 // 0 = westmost column
-  friend bool operator==(const Cell&, const Cell&) = default;  // same cell
-};
 
 struct Point2 {
   double x = 0;  // metres, East

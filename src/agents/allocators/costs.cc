@@ -4,14 +4,14 @@
 
 namespace garcia::alloc {
 
-double cell_distance(GridPoint a, GridPoint b) {
+double cell_distance(Cell a, Cell b) {
   const double dr = static_cast<double>(a.row) - static_cast<double>(b.row);
   const double dc = static_cast<double>(a.col) - static_cast<double>(b.col);
   return std::sqrt(dr * dr + dc * dc);
 }
 
-CostMatrix distance_costs(const std::vector<GridPoint>& robots,
-                          const std::vector<GridPoint>& targets) {
+CostMatrix distance_costs(const std::vector<Cell>& robots,
+                          const std::vector<Cell>& targets) {
   CostMatrix c(static_cast<int>(robots.size()), static_cast<int>(targets.size()));
   for (int i = 0; i < c.rows(); ++i)
     for (int j = 0; j < c.cols(); ++j)

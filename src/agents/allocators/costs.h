@@ -6,22 +6,17 @@
 #include <vector>
 
 #include "agents/allocators/cost_matrix.h"
+#include "core/cell.h"
 #include "core/rng.h"
 
 namespace garcia::alloc {
 
 inline constexpr double kTieBreakRange = 0.01;  // the thesis adds rand()/RAND_MAX * .01
 
-struct GridPoint {  // a cell (row grows South, col grows East); kept free of the net layer
-  int row = 0;      // 0-based row
-  int col = 0;      // 0-based column
-};
-
 // sqrt((r1-r2)^2 + (c1-c2)^2): distance between two cells in cell units.
-double cell_distance(GridPoint a, GridPoint b);
+double cell_distance(Cell a, Cell b);
 // Robots x targets matrix of cell distances, no tie-break.
-CostMatrix distance_costs(const std::vector<GridPoint>& robots,
-                          const std::vector<GridPoint>& targets);
+CostMatrix distance_costs(const std::vector<Cell>& robots, const std::vector<Cell>& targets);
 // One tie-break amount, uniform in [0, 0.01), drawn from `rng`.
 double tiebreak_amount(Rng& rng);
 // Adds a tie-break amount to every entry of `row`, in target order (what one robot does).

@@ -19,7 +19,7 @@ Plan DirectPlanner::plan(const PlanRequest& r) const {
   const double bearing = std::atan2(-static_cast<double>(drow), static_cast<double>(dcol));
   const double turn = wrap_angle(bearing - start_yaw);
   if (std::abs(turn) > 1e-12) out.steps.push_back({BehaviorKind::kPivot, turn});
-  out.steps.push_back({BehaviorKind::kMove, std::hypot(drow, dcol) * r.grid.square_m});
+  out.steps.push_back({BehaviorKind::kMove, std::hypot(drow, dcol) * r.grid.square});
   out.cells.push_back(r.target);
   out.end_yaw = bearing;
   return out;

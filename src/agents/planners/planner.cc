@@ -8,7 +8,7 @@
 namespace garcia::agents {
 
 namespace {
-bool on_grid(const PlannerGrid& g, const net::Cell& c) {
+bool on_grid(const GridSpec& g, const net::Cell& c) {
   return c.row >= 0 && c.row < g.rows && c.col >= 0 && c.col < g.cols;
 }
 std::string cell_text(const net::Cell& c) {
@@ -30,13 +30,13 @@ std::unique_ptr<Planner> make_planner(std::string_view name) {
 }
 
 void validate_request(const PlanRequest& r) {
-  const PlannerGrid& g = r.grid;
+  const GridSpec& g = r.grid;
   if (g.rows < 1 || g.cols < 1 || g.rows > net::kMaxRowsCols || g.cols > net::kMaxRowsCols) {
     throw std::invalid_argument("planner: the map must be 1..100 x 1..100 (got " +
                                 std::to_string(g.rows) + " x " + std::to_string(g.cols) +
                                 "); send a MAP first");
   }
-  if (!(g.square_m > 0)) {
+  if (!(g.square > 0)) {
     throw std::invalid_argument("planner: the square size must be > 0 m");
   }
   if (!on_grid(g, r.start)) {

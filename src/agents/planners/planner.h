@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "net/message.h"
+#include "physics/grid.h"
 #include "physics/robot_hardware.h"
 
 namespace garcia::agents {
@@ -21,16 +22,9 @@ struct MotionStep {
   bool operator==(const MotionStep&) const = default;
 };
 
-// The grid the planner works on: rows grow South, cols grow East (PROTOCOL.md).
-struct PlannerGrid {
-  int rows = 0;           // number of rows (1..100)
-  int cols = 0;           // number of columns (1..100)
-  double square_m = 0.5;  // side of one square in metres (the listing's squareSize)
-};
-
 // What to plan: from `start` facing `facing` to `target`, on `grid`.
 struct PlanRequest {
-  PlannerGrid grid;                // the map
+  GridSpec grid;                   // the map: rows, cols and square (metres) are used
   net::Cell start;                 // the robot's cell
   net::Dir facing = net::Dir::kN;  // its facing (kUnknown = assume North)
   net::Cell target;                // where to go

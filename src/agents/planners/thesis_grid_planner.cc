@@ -36,13 +36,13 @@ class Builder {
   // Turn to face `heading` (eighths from North) the shorter way (+4 when it is a half turn).
   void face(int heading) { pivot(wrap_eighths(heading - heading_)); }
   void diagonal_step(int drow, int dcol) {
-    out_->steps.push_back({BehaviorKind::kMove, std::sqrt(2.0) * r_.grid.square_m});
+    out_->steps.push_back({BehaviorKind::kMove, std::sqrt(2.0) * r_.grid.square});
     row_ += drow;
     col_ += dcol;
     out_->cells.push_back({row_, col_});
   }
   void straight(int drow, int dcol, int squares) {
-    out_->steps.push_back({BehaviorKind::kMove, squares * r_.grid.square_m});
+    out_->steps.push_back({BehaviorKind::kMove, squares * r_.grid.square});
     for (int i = 0; i < squares; ++i) {
       row_ += drow;
       col_ += dcol;

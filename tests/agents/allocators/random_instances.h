@@ -20,7 +20,7 @@ inline Instance random_instance(Rng& rng, int min_size = 1, int max_size = 8, in
   Instance in;
   in.n = static_cast<int>(rng.uniform_int(min_size, max_size));
   in.m = static_cast<int>(rng.uniform_int(min_size, max_size));
-  std::vector<GridPoint> robots, targets;
+  std::vector<Cell> robots, targets;
   for (int i = 0; i < in.n; ++i)
     robots.push_back({static_cast<int>(rng.uniform_int(0, grid - 1)),
                       static_cast<int>(rng.uniform_int(0, grid - 1))});

@@ -13,7 +13,7 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 TEST(DirectPlanner, TurnsTowardTheTargetAndDrivesStraight) {
-  PlanRequest r{PlannerGrid{10, 8, 0.5}, {5, 2}, net::Dir::kN, {2, 6}};
+  PlanRequest r{GridSpec{10, 8, 0.5}, {5, 2}, net::Dir::kN, {2, 6}};
   Plan p = DirectPlanner().plan(r);
   ASSERT_EQ(p.steps.size(), 2u);
   EXPECT_EQ(p.steps[0].kind, BehaviorKind::kPivot);
@@ -24,7 +24,7 @@ TEST(DirectPlanner, TurnsTowardTheTargetAndDrivesStraight) {
 }
 
 TEST(DirectPlanner, StraightAheadNeedsNoPivot) {
-  PlanRequest r{PlannerGrid{10, 8, 0.5}, {5, 2}, net::Dir::kW, {5, 0}};
+  PlanRequest r{GridSpec{10, 8, 0.5}, {5, 2}, net::Dir::kW, {5, 0}};
   Plan p = DirectPlanner().plan(r);
   ASSERT_EQ(p.steps.size(), 1u);
   EXPECT_EQ(p.steps[0].kind, BehaviorKind::kMove);
@@ -37,7 +37,7 @@ TEST(DirectPlanner, TakesTheShorterTurnFromAnyFacing) {
     net::Cell s{static_cast<int>(rng.uniform_int(0, 9)), static_cast<int>(rng.uniform_int(0, 7))};
     net::Cell t{static_cast<int>(rng.uniform_int(0, 9)), static_cast<int>(rng.uniform_int(0, 7))};
     auto facing = static_cast<net::Dir>(rng.uniform_int(0, 7));
-    Plan p = DirectPlanner().plan({PlannerGrid{10, 8, 0.5}, s, facing, t});
+    Plan p = DirectPlanner().plan({GridSpec{10, 8, 0.5}, s, facing, t});
     // Replay in cell units.
     double yaw = 0;
     switch (facing) {
@@ -86,7 +86,7 @@ TEST(DirectPlanner, TakesTheShorterTurnFromAnyFacing) {
 }
 
 TEST(DirectPlanner, RejectsCellsOffTheMap) {
-  EXPECT_THROW(DirectPlanner().plan({PlannerGrid{4, 4, 0.5}, {0, 0}, net::Dir::kN, {4, 0}}),
+  EXPECT_THROW(DirectPlanner().plan({GridSpec{4, 4, 0.5}, {0, 0}, net::Dir::kN, {4, 0}}),
                std::invalid_argument);
 }
 

@@ -24,7 +24,7 @@ MotionStep move(double m) {
 
 PlanRequest request(net::Cell start, net::Cell target, int rows = 10, int cols = 8,
                     net::Dir facing = net::Dir::kN) {
-  return PlanRequest{PlannerGrid{rows, cols, kSq}, start, facing, target};
+  return PlanRequest{GridSpec{rows, cols, kSq}, start, facing, target};
 }
 
 void expect_steps(const std::vector<MotionStep>& got, const std::vector<MotionStep>& want) {

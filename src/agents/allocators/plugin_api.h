@@ -24,9 +24,11 @@ typedef struct garcia_alloc_plugin {
   const char* name;        /* registry name: letters, digits, '-' and '_' only */
   const char* description; /* one line for `arena list` */
   /* Solves one problem. costs: rows x cols, row-major (row = robot). params: nparams
-   * key/value strings (--param key=value). Writes rows entries (target index or -1) to
-   * assignment. Returns 0 on success; otherwise non-zero with a message in err (err_size
-   * bytes, NUL-terminated), e.g. for an unknown parameter. Must be reentrant. */
+   * key/value strings (--param key=value). Writes exactly rows entries (target index
+   * 0..cols-1, or -1 for none) to assignment. Returns 0 on success; otherwise non-zero with a
+   * message in err (err_size bytes, NUL-terminated), e.g. for an unknown parameter. Must be
+   * reentrant. The loader refuses (std::runtime_error naming the plugin) a result with an
+   * entry left unwritten, a target out of range, or a write past the rows entries. */
   int (*solve)(const double* costs, int rows, int cols, const char* const* param_keys,
                const char* const* param_values, int nparams, int* assignment, char* err,
                size_t err_size);

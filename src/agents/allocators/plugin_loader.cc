@@ -2,7 +2,9 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 
 namespace garcia::alloc {
@@ -74,21 +76,41 @@ Assignment PluginLibrary::solve(const CostMatrix& costs, const Params& params) c
     keys.push_back(k.c_str());
     values.push_back(v.c_str());
   }
-  std::vector<int> out(static_cast<std::size_t>(costs.rows()), -2);
+  // The plugin gets exactly rows entries to write; sentinels show entries it left unwritten,
+  // and guard entries after them show a write past the end (caught here, not as heap damage).
+  constexpr int kUnwritten = std::numeric_limits<int>::min();
+  constexpr int kGuard = std::numeric_limits<int>::min() + 1;
+  constexpr std::size_t kGuards = 16;
+  const auto rows = static_cast<std::size_t>(costs.rows());
+  std::vector<int> out(rows + kGuards, kGuard);
+  std::fill(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(rows), kUnwritten);
   char err[512] = {0};
   const int rc =
       plugin_->solve(costs.data().data(), costs.rows(), costs.cols(), keys.data(), values.data(),
                      static_cast<int>(keys.size()), out.data(), err, sizeof err);
   err[sizeof err - 1] = '\0';
-  if (rc != 0)
-    throw std::runtime_error("allocator plugin " + name() +
-                             " failed: " + (err[0] ? err : "no message"));
-  for (std::size_t i = 0; i < out.size(); ++i)
-    if (out[i] < -1 || out[i] >= costs.cols())
-      throw std::runtime_error("allocator plugin " + name() + " gave robot " + std::to_string(i) +
-                               " target " + std::to_string(out[i]) + ", outside -1.." +
-                               std::to_string(costs.cols() - 1));
+  const std::string who = "allocator plugin " + name() + " (" + path_ + ")";
+  if (rc != 0) throw std::runtime_error(who + " failed: " + (err[0] ? err : "no message"));
+  for (std::size_t g = rows; g < out.size(); ++g)
+    if (out[g] != kGuard)
+      throw std::runtime_error(who + " wrote past the " + std::to_string(rows) +
+                               " assignment entries it was given (one per robot)");
+  out.resize(rows);
+  const std::string problem = output_problem(out, costs.cols());
+  if (!problem.empty()) throw std::runtime_error(who + " " + problem);
   return out;
+}
+
+std::string output_problem(const std::vector<int>& assignment, int cols) {
+  constexpr int kUnwritten = std::numeric_limits<int>::min();
+  for (std::size_t i = 0; i < assignment.size(); ++i) {
+    if (assignment[i] == kUnwritten)
+      return "left robot " + std::to_string(i) + "'s assignment entry unwritten";
+    if (assignment[i] < -1 || assignment[i] >= cols)
+      return "gave robot " + std::to_string(i) + " target " + std::to_string(assignment[i]) +
+             ", outside -1.." + std::to_string(cols - 1);
+  }
+  return "";
 }
 
 }  // namespace garcia::alloc

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "agents/allocators/allocator.h"
 #include "agents/allocators/plugin_api.h"
@@ -22,8 +23,10 @@ class PluginLibrary {
   const std::string& path() const { return path_; }   // as given
   std::string name() const { return plugin_->name; }  // the plugin's registry name
   std::string description() const;                    // "" if the plugin gave none
-  // Calls the plugin's solve(); throws std::runtime_error with the plugin's message on
-  // failure, or if it returns an out-of-range target.
+  // Calls the plugin's solve() and checks what it wrote. Throws std::runtime_error naming the
+  // plugin (name and path) when solve() returns non-zero (with its message), leaves an entry
+  // unwritten, writes past its rows entries, or gives a target outside -1..cols-1. Two robots
+  // on one target is passed through (validity is the caller's to judge, as for built-ins).
   Assignment solve(const CostMatrix& costs, const Params& params) const;
 
  private:
@@ -31,5 +34,9 @@ class PluginLibrary {
   void* handle_ = nullptr;                       // from dlopen
   const garcia_alloc_plugin* plugin_ = nullptr;  // its descriptor
 };
+
+// Why a plugin's output is unusable ("" when it is not): an entry left at INT_MIN (unwritten)
+// or a target outside -1..cols-1. Duplicates are not a problem here.
+std::string output_problem(const std::vector<int>& assignment, int cols);
 
 }  // namespace garcia::alloc

@@ -13,12 +13,29 @@ foreach(lib garcia_test_wrong_abi_plugin garcia_test_no_entry_plugin)
   target_include_directories(${lib} PRIVATE ${CMAKE_SOURCE_DIR}/src)
   target_link_libraries(${lib} PRIVATE garcia_warnings)
 endforeach()
+# Plugins whose solve() output breaks the contract one way each (bad_output_plugin.cc).
+set(bad_output_modes out_of_range below_minus_one unwritten overrun duplicates null_solve
+    null_descriptor)
+set(bad_output_defs "")
+set(mode_number 1)
+foreach(mode ${bad_output_modes})
+  set(lib garcia_test_bad_${mode}_plugin)
+  add_library(${lib} MODULE bad_output_plugin.cc)
+  target_include_directories(${lib} PRIVATE ${CMAKE_SOURCE_DIR}/src)
+  target_link_libraries(${lib} PRIVATE garcia_warnings)
+  target_compile_definitions(${lib} PRIVATE BAD_OUTPUT_MODE=${mode_number})
+  string(TOUPPER ${mode} upper)
+  list(APPEND bad_output_defs "GARCIA_BAD_${upper}_PLUGIN=\"$<TARGET_FILE:${lib}>\"")
+  list(APPEND bad_output_libs ${lib})
+  math(EXPR mode_number "${mode_number} + 1")
+endforeach()
 garcia_add_test(agents_allocator_plugin_tests
-  SOURCES plugin_loader_test.cc
+  SOURCES plugin_loader_test.cc plugin_output_test.cc
   LIBS garcia_alloc ${CMAKE_DL_LIBS})
 add_dependencies(agents_allocator_plugin_tests garcia_example_allocator
-                 garcia_test_wrong_abi_plugin garcia_test_no_entry_plugin)
+                 garcia_test_wrong_abi_plugin garcia_test_no_entry_plugin ${bad_output_libs})
 target_compile_definitions(agents_allocator_plugin_tests PRIVATE
   GARCIA_EXAMPLE_PLUGIN="$<TARGET_FILE:garcia_example_allocator>"
   GARCIA_WRONG_ABI_PLUGIN="$<TARGET_FILE:garcia_test_wrong_abi_plugin>"
-  GARCIA_NO_ENTRY_PLUGIN="$<TARGET_FILE:garcia_test_no_entry_plugin>")
+  GARCIA_NO_ENTRY_PLUGIN="$<TARGET_FILE:garcia_test_no_entry_plugin>"
+  ${bad_output_defs})

@@ -4,5 +4,5 @@ garcia_add_test(net_codec_tests
   SOURCES codec_test.cc
   LIBS garcia_net)
 garcia_add_test(net_endpoint_tests
-  SOURCES endpoint_test.cc endpoint_lockstep_test.cc fault_test.cc
+  SOURCES endpoint_test.cc endpoint_lockstep_test.cc fault_test.cc endpoint_oversize_test.cc
   LIBS garcia_net)

@@ -1,6 +1,8 @@
 #include "physics/garcia_body.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "physics_test_support.h"
@@ -66,23 +68,54 @@ using testing::run_until_idle;
 
 class GarciaHardwareTest : public testing::PhysicsTest {};
 
-TEST_F(GarciaHardwareTest, OneWheelRevolutionIs3648Ticks) {
+// The encoders against the wheels' true hinge angles (mjData qpos), not against the
+// encoder's own tick formula: after every control tick of a one-revolution move and a pivot,
+// each wheel's tick count since the start equals its true turned angle times 3648 / 2 pi
+// to within one tick of quantization, and the move turns each wheel once to within three ticks
+// (the move ends within done_tolerance, ~1.2 ticks, of its goal, plus one tick of quantization
+// and the stop).
+TEST_F(GarciaHardwareTest, EncoderTicksFollowTheTrueWheelAngle) {
   auto w = make_world("thesis-10x8", {at(0, -1.5, kYawNorth)});
   w->run_for(0.2);
-  const auto e0 = w->body(0).encoders();
-  w->body(0).queue_move(std::numbers::pi * 0.1016);  // one revolution of a 4 in wheel
-  run_until_idle(*w, 0);
-  const auto e1 = w->body(0).encoders();
-  std::printf("one revolution: left %lld ticks, right %lld ticks\n",
-              static_cast<long long>(e1[0] - e0[0]), static_cast<long long>(e1[1] - e0[1]));
-  EXPECT_NEAR(static_cast<double>(e1[0] - e0[0]), 3648, 1);
-  EXPECT_NEAR(static_cast<double>(e1[1] - e0[1]), 3648, 1);
-  // Against the wheel's true angle: ticks per revolution over the whole run.
+  const RobotIds& ids = w->scene().robots[0];
   const mjData* d = w->data();
-  const double turns = d->qpos[w->scene().robots[0].wheel_qpos[0]] / (2 * std::numbers::pi);
-  const double per_rev = static_cast<double>(e1[0]) / turns;
-  std::printf("true wheel turns %.6f, ticks per revolution %.2f\n", turns, per_rev);
-  EXPECT_NEAR(per_rev, 3648, 1);
+  const auto e0 = w->body(0).encoders();
+  const double q0[2] = {d->qpos[ids.wheel_qpos[0]], d->qpos[ids.wheel_qpos[1]]};
+  const double per_rad = 3648 / (2 * std::numbers::pi);
+  double worst = 0;
+  int ticks = 0;
+  auto check_tick = [&] {
+    const auto e = w->body(0).encoders();
+    for (int s = 0; s < 2; ++s) {
+      const double true_ticks = (d->qpos[ids.wheel_qpos[s]] - q0[s]) * per_rad;
+      const double off = std::abs(static_cast<double>(e[s] - e0[s]) - true_ticks);
+      worst = std::max(worst, off);
+      ASSERT_LE(off, 1.0 + 1e-9) << "wheel " << s << " at tick " << ticks;
+    }
+    ++ticks;
+  };
+  w->body(0).queue_move(std::numbers::pi * 0.1016);  // one revolution of a 4 in wheel
+  while (ticks < 5000 && (ticks < 2 || !w->body(0).idle())) {
+    w->tick();
+    check_tick();
+  }
+  for (int s = 0; s < 2; ++s) {
+    const double turns = (d->qpos[ids.wheel_qpos[s]] - q0[s]) / (2 * std::numbers::pi);
+    std::printf("wheel %d: true turns %.6f, ticks %lld\n", s, turns,
+                static_cast<long long>(w->body(0).encoders()[s] - e0[s]));
+    EXPECT_NEAR(turns * 3648, 3648, 3) << "wheel " << s;
+  }
+  // A pivot turns the wheels opposite ways; the ticks still follow each wheel's angle.
+  w->body(0).queue_pivot(std::numbers::pi / 2);
+  const int before = ticks;
+  while (ticks < before + 5000 && (ticks < before + 2 || !w->body(0).idle())) {
+    w->tick();
+    check_tick();
+  }
+  const double dl = d->qpos[ids.wheel_qpos[0]] - q0[0], dr = d->qpos[ids.wheel_qpos[1]] - q0[1];
+  EXPECT_GT(std::abs(dl - dr), 1.0) << "the pivot did not turn the wheels against each other";
+  std::printf("worst tick-vs-angle offset %.3f ticks over %d ticks\n", worst, ticks);
+  EXPECT_GT(ticks, 50);
 }
 
 TEST_F(GarciaHardwareTest, OdometryAfterTwoMetreSquareIsWithinFiveCentimetres) {

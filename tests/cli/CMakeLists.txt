@@ -14,3 +14,11 @@ garcia_add_test(cli_endpoint_tests
 target_compile_definitions(cli_endpoint_tests PRIVATE
                            CLI_THESIS_HOST="$<TARGET_FILE:thesis_host>")
 add_dependencies(cli_endpoint_tests arena thesis_host)
+
+# arena allocate and arena agent through the binary: errors, exit codes, a correct run's JSON.
+# The agent cases that bind use 127.0.71.x, ports 24400-24409.
+garcia_add_test(cli_command_error_tests
+  SOURCES allocate_command_test.cc agent_command_test.cc
+  LIBS garcia_core nlohmann_json::nlohmann_json mujoco::mujoco
+  TIMEOUT 300)
+add_dependencies(cli_command_error_tests arena)

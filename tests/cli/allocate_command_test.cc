@@ -1,0 +1,149 @@
+// `arena allocate` through the binary (src/cli/allocate_command.cc): a correct run's JSON,
+// and each error's exit status and message (bad CSV with file:line:col, unknown allocator,
+// missing file, missing options, bad --param). No sockets.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "../episode/test_support.h"
+
+namespace garcia::episode {
+namespace {
+
+using testing::TempDir;
+
+std::string arena() {
+  return std::string(GARCIA_BINARY_DIR) + "/arena";
+}
+
+// Runs `arena allocate <args>`; returns the exit status, fills *out with stdout+stderr.
+int allocate(const std::string& args, std::string* out) {
+  return testing::run_command("timeout 60 '" + arena() + "' allocate " + args, out);
+}
+
+bool has(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
+
+TEST(AllocateCommand, CorrectRunPrintsTheOptimalAssignmentAsJson) {
+  TempDir tmp("alloc-ok");
+  const std::string csv = tmp.file("c.csv");
+  // Hungarian's optimum is 0->1, 1->0, 2->2 (cost 1+2+1 = 4); greedy takes 0->0 first (cost 5).
+  std::ofstream(csv) << "# robots x targets\n0.5, 1, 9\n2, 0.6, 9\n\n9, 9, 1\n";
+  std::string out;
+  ASSERT_EQ(allocate("--allocator hungarian --costs '" + csv + "' --no-tiebreak", &out), 0) << out;
+  const auto j = nlohmann::json::parse(out);
+  EXPECT_EQ(j.at("allocator"), "hungarian");
+  EXPECT_EQ(j.at("assignment"), nlohmann::json::parse("[0, 1, 2]"));
+  EXPECT_EQ(j.at("valid"), true);
+  EXPECT_DOUBLE_EQ(j.at("cost").get<double>(), 0.5 + 0.6 + 1);
+  EXPECT_EQ(j.at("robots"), 3);
+  EXPECT_EQ(j.at("targets"), 3);
+  EXPECT_EQ(j.at("tiebreak"), false);
+  EXPECT_GE(j.at("solve_ms").get<double>(), 0);
+  EXPECT_FALSE(j.contains("invalid_because"));
+
+  // A matrix where greedy and the optimum differ: the output follows the allocator named.
+  const std::string csv2 = tmp.file("d.csv");
+  std::ofstream(csv2) << "1, 2\n2, 100\n";
+  ASSERT_EQ(allocate("--allocator hungarian --costs '" + csv2 + "' --no-tiebreak", &out), 0);
+  EXPECT_EQ(nlohmann::json::parse(out).at("assignment"), nlohmann::json::parse("[1, 0]"));
+  EXPECT_DOUBLE_EQ(nlohmann::json::parse(out).at("cost").get<double>(), 4);
+  ASSERT_EQ(allocate("--allocator greedy --costs '" + csv2 + "' --no-tiebreak", &out), 0);
+  EXPECT_EQ(nlohmann::json::parse(out).at("assignment"), nlohmann::json::parse("[0, 1]"));
+
+  // A distributed allocator reports its rounds; the tie-break is on by default.
+  ASSERT_EQ(allocate("--allocator auction --costs '" + csv + "'", &out), 0) << out;
+  const auto a = nlohmann::json::parse(out);
+  EXPECT_EQ(a.at("tiebreak"), true);
+  EXPECT_TRUE(a.contains("rounds") && a.contains("agreed")) << out;
+  EXPECT_EQ(a.at("valid"), true);
+}
+
+// scenarios/more-robots-than-targets.json as a matrix (cell distances): the listing of
+// Appendix H gives robots 1 and 3 one target, and the JSON says so; hungarian leaves one out.
+TEST(AllocateCommand, TheListingsSharedTargetIsReportedInvalid) {
+  TempDir tmp("alloc-flaw");
+  const std::string csv = tmp.file("c.csv");
+  std::ofstream(csv) << "4.123106, 1.000000, 7.280110\n2.000000, 5.656854, 5.830952\n"
+                        "6.082763, 9.433981, 9.219544\n3.605551, 2.236068, 5.000000\n";
+  std::string out;
+  ASSERT_EQ(allocate("--allocator column-decided --costs '" + csv + "' --no-tiebreak", &out), 0);
+  auto j = nlohmann::json::parse(out);
+  EXPECT_EQ(j.at("assignment"), nlohmann::json::parse("[1, 0, 2, 0]"));
+  EXPECT_EQ(j.at("valid"), false);
+  EXPECT_EQ(j.at("invalid_because"), "target 0 given to robots 1 and 3");
+  ASSERT_EQ(allocate("--allocator hungarian --costs '" + csv + "' --no-tiebreak", &out), 0);
+  j = nlohmann::json::parse(out);
+  EXPECT_EQ(j.at("valid"), true);
+  int none = 0;
+  for (const auto& t : j.at("assignment")) none += t == -1;
+  EXPECT_EQ(none, 1);
+}
+
+TEST(AllocateCommand, BadCsvNamesFileLineAndColumn) {
+  TempDir tmp("alloc-csv");
+  const std::string csv = tmp.file("bad.csv");
+  std::ofstream(csv) << "1, 2, 3\n4, x5, 6\n";
+  std::string out;
+  EXPECT_EQ(allocate("--allocator hungarian --costs '" + csv + "'", &out), 2);
+  EXPECT_TRUE(has(out, csv + ":2:4:")) << out;
+  EXPECT_TRUE(has(out, "arena: ")) << out;
+
+  std::ofstream(csv, std::ios::trunc) << "1, 2, 3\n4, 5\n";
+  EXPECT_EQ(allocate("--allocator hungarian --costs '" + csv + "'", &out), 2);
+  EXPECT_TRUE(has(out, csv + ":2:")) << out;
+
+  std::ofstream(csv, std::ios::trunc) << "# only a comment\n\n";
+  EXPECT_EQ(allocate("--allocator hungarian --costs '" + csv + "'", &out), 2);
+  EXPECT_TRUE(has(out, csv + ":")) << out;
+  EXPECT_FALSE(has(out, "\"assignment\"")) << out;
+}
+
+TEST(AllocateCommand, UnknownAllocatorListsTheKnownOnes) {
+  TempDir tmp("alloc-unknown");
+  const std::string csv = tmp.file("c.csv");
+  std::ofstream(csv) << "1,2\n3,4\n";
+  std::string out;
+  EXPECT_EQ(allocate("--allocator telepathy --costs '" + csv + "'", &out), 2);
+  EXPECT_TRUE(has(out, "telepathy")) << out;
+  EXPECT_TRUE(has(out, "hungarian")) << out;  // the known names are listed
+}
+
+TEST(AllocateCommand, MissingFileAndMissingOptionsFail) {
+  std::string out;
+  EXPECT_EQ(allocate("--allocator hungarian --costs /nonexistent/dir/costs.csv", &out), 2);
+  EXPECT_TRUE(has(out, "/nonexistent/dir/costs.csv")) << out;
+  EXPECT_EQ(allocate("--allocator hungarian", &out), 2);
+  EXPECT_TRUE(has(out, "--allocator and --costs are required")) << out;
+  EXPECT_NE(allocate("--allocator hungarian --costs", &out), 0);  // CLI11: value missing
+}
+
+TEST(AllocateCommand, BadParamsAndPluginsFail) {
+  TempDir tmp("alloc-param");
+  const std::string csv = tmp.file("c.csv");
+  std::ofstream(csv) << "1,2\n3,4\n";
+  std::string out;
+  EXPECT_EQ(allocate("--allocator hungarian --costs '" + csv + "' --param novalue", &out), 2);
+  EXPECT_TRUE(has(out, "novalue")) << out;
+  EXPECT_EQ(allocate("--allocator hungarian --costs '" + csv + "' --param beta=2", &out), 2);
+  EXPECT_TRUE(has(out, "beta")) << out;
+  EXPECT_EQ(allocate("--allocator hungarian --costs '" + csv +
+                         "' --allocator-plugin /nonexistent/plugin.so",
+                     &out),
+            2);
+  EXPECT_TRUE(has(out, "cannot load allocator plugin")) << out;
+}
+
+TEST(AllocateCommand, ListNamesEveryBuiltIn) {
+  std::string out;
+  ASSERT_EQ(allocate("--list", &out), 0);
+  for (const char* n : {"column-decided", "column-decided-corrected", "hungarian", "greedy",
+                        "auction", "coupled-selection", "coupled-selection-thesis"})
+    EXPECT_TRUE(has(out, n)) << n;
+}
+
+}  // namespace
+}  // namespace garcia::episode

@@ -11,6 +11,11 @@ garcia_add_test(agents_loopback_tests
   SOURCES robot_agent_test.cc agents_loopback_support.cc
   LIBS garcia_agents
   TIMEOUT 600)
+# Each robot's assignment against its allocator re-run on the matrix it recorded.
+garcia_add_test(agents_team_assignment_tests
+  SOURCES team_assignment_test.cc agents_loopback_support.cc
+  LIBS garcia_agents
+  TIMEOUT 300)
 garcia_add_test(agents_console_tests
   SOURCES host_console_test.cc
   LIBS garcia_agents

@@ -3,7 +3,8 @@
 // cost O(N^2). kGrid keeps a uniform grid over the arena: static geoms are binned once by
 // their bounding box, moving geoms (robots, loose objects) by their bounding sphere at each
 // update(); a ray tests only the geoms binned in the cells its segment's box overlaps, with
-// mju_rayGeom. kMujoco calls mj_ray (the O(N^2) baseline, for benchmarks and cross-checks).
+// mju_rayGeom. kMujoco calls mj_ray (the O(N^2) baseline, for benchmarks and cross-checks);
+// its bodyexclude drops only a robot's root body, so that robot's wheels stay in its rays' way.
 // Ray-visible geoms: groups 0 and 1 (group 2 = floor decoration, 3+ = collision only).
 // Not thread-safe: the World thread owns it.
 #pragma once

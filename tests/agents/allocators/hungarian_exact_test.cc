@@ -10,6 +10,7 @@
 #include <limits>
 #include <vector>
 
+#include "agents/allocators/greedy.h"
 #include "agents/allocators/hungarian.h"
 #include "core/rng.h"
 
@@ -137,6 +138,10 @@ TEST(HungarianExact, ReferenceSolverFindsAPlantedOptimum) {
   const FlowResult r = min_cost_flow_assignment(c);
   EXPECT_NEAR(r.cost, 0.5 * n, 1e-12);
   for (int i = 0; i < n; ++i) EXPECT_EQ(r.assignment[static_cast<std::size_t>(i)], (i * 7) % n);
+  // And it tells a merely good answer from the optimum: greedy is beaten at n = 200.
+  const CostMatrix u = uniform_costs(rng, 200, 200);
+  const double greedy = total_cost(u, greedy_assignment(u));
+  EXPECT_GT(greedy, min_cost_flow_assignment(u).cost + 1.0);
 }
 
 TEST(HungarianExact, RandomSquare250And400) {

@@ -63,7 +63,12 @@ void run_allocate(const AllocateOptions& o) {
     alloc::add_tiebreak(used, rng);
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const alloc::Solution s = solver->solve(used);
+  alloc::Solution s;
+  try {
+    s = solver->solve(used);
+  } catch (const std::exception& e) {  // e.g. a plugin's refused output: exit 2 as at load
+    throw CommandError(2, e.what());
+  }
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   const alloc::AllocatorInfo* info = reg.find(o.allocator);

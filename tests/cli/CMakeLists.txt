@@ -21,4 +21,6 @@ garcia_add_test(cli_command_error_tests
   SOURCES allocate_command_test.cc agent_command_test.cc
   LIBS garcia_core nlohmann_json::nlohmann_json mujoco::mujoco
   TIMEOUT 300)
-add_dependencies(cli_command_error_tests arena)
+add_dependencies(cli_command_error_tests arena garcia_test_bad_out_of_range_plugin)
+target_compile_definitions(cli_command_error_tests PRIVATE
+  GARCIA_BAD_OUT_OF_RANGE_PLUGIN="$<TARGET_FILE:garcia_test_bad_out_of_range_plugin>")

@@ -145,5 +145,21 @@ TEST(AllocateCommand, ListNamesEveryBuiltIn) {
     EXPECT_TRUE(has(out, n)) << n;
 }
 
+// A plugin whose output the loader refuses: exit 2 with the loader's message naming it, the same
+// status as a plugin that cannot be loaded.
+TEST(AllocateCommand, RefusedPluginOutputExitsTwoNamingThePlugin) {
+  TempDir tmp("alloc-plugin");
+  const std::string csv = tmp.file("c.csv");
+  std::ofstream(csv) << "1,2\n3,4\n";
+  std::string out;
+  EXPECT_EQ(allocate("--allocator-plugin '" GARCIA_BAD_OUT_OF_RANGE_PLUGIN
+                     "' --allocator bad-output --costs '" + csv + "'",
+                     &out),
+            2);
+  EXPECT_TRUE(has(out, "arena: allocator plugin bad-output")) << out;
+  EXPECT_TRUE(has(out, "gave robot 0 target 2, outside -1..1")) << out;
+  EXPECT_FALSE(has(out, "\"assignment\"")) << out;
+}
+
 }  // namespace
 }  // namespace garcia::episode

@@ -4,12 +4,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
 BUILD_DIR=${BUILD_DIR:-build}
-# A failed test is run once more (--repeat until-pass:2) and ctest prints every failure, so a
-# flaky test shows in the log without failing the run; a test that fails twice fails the suite.
-# Known flaky: RealEndpointsTest.StrayHostOutsideAllowHostsCannotStopTheTeam (about 1 run in 6
-# under ctest -j2; cause not found yet).
-(cd "$BUILD_DIR" && ctest --output-on-failure -j "${JOBS:-$(nproc)}" --timeout 600 \
-  --repeat until-pass:2)
+# Every test runs once: a failure fails the suite (no retries, so a flaky test cannot hide).
+(cd "$BUILD_DIR" && ctest --output-on-failure -j "${JOBS:-$(nproc)}" --timeout 600)
 if [ -x scripts/fuzz.sh ]; then
   bash scripts/fuzz.sh
 fi

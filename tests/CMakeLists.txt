@@ -1,10 +1,12 @@
 # GoogleTest suite under ctest. One test program per layer directory; tests mirror sources
 # (tests/net/codec_test.cc tests src/net/codec.*).
 
-# garcia_add_test(<name> SOURCES <files...> LIBS <targets...> [LABELS <labels...>] [TIMEOUT s])
-# builds <name> and registers each TEST() with ctest through gtest_discover_tests.
+# garcia_add_test(<name> SOURCES <files...> LIBS <targets...> [LABELS <labels...>] [TIMEOUT s]
+#                 [RESOURCE_LOCK <locks...>])
+# builds <name> and registers each TEST() with ctest through gtest_discover_tests. Tests that
+# share a RESOURCE_LOCK never run at the same time under ctest -j.
 function(garcia_add_test name)
-  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS;RESOURCE_LOCK" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main garcia_warnings)
   target_compile_definitions(${name} PRIVATE GARCIA_MODELS_DIR="${GARCIA_MODELS_DIR}"
@@ -12,8 +14,14 @@ function(garcia_add_test name)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-                       PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS "${T_LABELS}")
+  if(T_RESOURCE_LOCK)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                         PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS "${T_LABELS}"
+                                    RESOURCE_LOCK "${T_RESOURCE_LOCK}")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                         PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS "${T_LABELS}")
+  endif()
 endfunction()
 
 add_subdirectory(core)

@@ -17,6 +17,8 @@ add_executable(stray_host stray_host.cc)
 target_link_libraries(stray_host PRIVATE realnet_wire CLI11::CLI11 nlohmann_json::nlohmann_json
                       garcia_warnings)
 
+# Every namespace test starts several MuJoCo processes and paces them in real time: they run one
+# at a time (RESOURCE_LOCK realnet_lab), not side by side under ctest -j.
 set(REALNET_DEFS REALNET_THESIS_HOST="$<TARGET_FILE:thesis_host>"
                  REALNET_STRAY_HOST="$<TARGET_FILE:stray_host>"
                  REALNET_ARENA="$<TARGET_FILE:arena>"
@@ -27,6 +29,7 @@ garcia_add_test(realnet_netns_lab_tests
   SOURCES netns_lab_test.cc netns_lab.cc
   LIBS realnet_wire
   LABELS realnet
+  RESOURCE_LOCK realnet_lab
   TIMEOUT 120)
 target_compile_definitions(realnet_netns_lab_tests PRIVATE ${REALNET_DEFS})
 
@@ -43,6 +46,7 @@ garcia_add_test(realnet_endpoint_tests
   SOURCES real_endpoints_test.cc team_exchange.cc netns_lab.cc
   LIBS realnet_wire nlohmann_json::nlohmann_json
   LABELS realnet
+  RESOURCE_LOCK realnet_lab
   TIMEOUT 400)
 target_compile_definitions(realnet_endpoint_tests PRIVATE ${REALNET_DEFS})
 add_dependencies(realnet_endpoint_tests thesis_host stray_host arena)
@@ -53,6 +57,7 @@ garcia_add_test(realnet_external_host_tests
   SOURCES external_host_test.cc team_exchange.cc netns_lab.cc
   LIBS realnet_wire nlohmann_json::nlohmann_json
   LABELS realnet
+  RESOURCE_LOCK realnet_lab
   TIMEOUT 400)
 target_compile_definitions(realnet_external_host_tests PRIVATE ${REALNET_DEFS})
 add_dependencies(realnet_external_host_tests thesis_host arena)

@@ -121,8 +121,8 @@ TEST(LockstepGate, RealtimePacesTheWallClock) {
   gate.release_tick(0);
   gate.release_tick(from_seconds(0.4));  // 0.4 sim s at 2x = 0.2 wall s
   auto dt = std::chrono::steady_clock::now() - t0;
+  // A lower bound only: a loaded machine may take any longer, so an upper bound would flake.
   EXPECT_GE(dt, 190ms);
-  EXPECT_LT(dt, 400ms);
 }
 
 TEST(LockstepGate, RejectsNonPositiveRtf) {

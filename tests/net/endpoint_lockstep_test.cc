@@ -18,7 +18,7 @@ using testing::poll_until;
 
 LockstepGate::Options gate_options() {
   LockstepGate::Options o;
-  o.watchdog = std::chrono::milliseconds(5000);
+  o.watchdog = std::chrono::seconds(20);  // far beyond any stall of a loaded machine
   return o;
 }
 

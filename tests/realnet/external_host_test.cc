@@ -65,7 +65,7 @@ TEST(ExternalHostTest, SimulatedTeamOfArenaRunJoinsAStandaloneRobotUnderAnOutsid
     FAIL() << e.what();
   }
   const ExchangeSpec spec = team_spec();
-  const std::string dir = lab_log_dir("ext-host");
+  const std::string dir = lab->log_dir();
   const std::string out = dir + "/run";
   std::filesystem::remove_all(out);
   std::vector<std::string> run_argv = {arena_bin(),
@@ -93,16 +93,22 @@ TEST(ExternalHostTest, SimulatedTeamOfArenaRunJoinsAStandaloneRobotUnderAnOutsid
   ExchangeSpec agent_only = spec;
   agent_only.robots = {spec.robots[3]};
   std::vector<LabProcess> agents = start_robots(*lab, agent_only, dir);
-  ASSERT_TRUE(wait_robots_listening(*lab, agents, seconds(60))) << lab->log(agents[0]);
+  const std::string ready = wait_robots_ready(*lab, agent_only, agents, dir, seconds(60));
+  ASSERT_EQ(ready, "") << lab->log(agents[0]);
+  // arena run has no ready file: its robots are up once the host's namespace hears their
+  // beacons (sent only after their sockets are bound).
+  const std::string heard =
+      wait_beacons(*lab, "host", spec.udp_port,
+                   {lab->address(10), lab->address(11), lab->address(12)}, seconds(90));
+  ASSERT_EQ(heard, "") << lab->log(sim);
 
-  LabProcess host =
-      lab->spawn("host", "thesis_host", host_argv(*lab, spec, dir + "/host.json", true));
+  LabProcess host = spawn_host(*lab, spec, dir + "/host.json", true);
   ASSERT_EQ(lab->wait(host, seconds(240)), 0) << lab->log(host) << "--- arena run\n"
                                               << lab->log(sim) << "--- agent\n"
                                               << lab->log(agents[0]);
   // QUIT ended every process: arena run completed (exit 0), the agent quit (exit 0).
-  EXPECT_EQ(lab->wait(sim, std::chrono::milliseconds(20000)), 0) << lab->log(sim);
-  EXPECT_EQ(lab->wait(agents[0], std::chrono::milliseconds(15000)), 0) << lab->log(agents[0]);
+  ASSERT_EQ(lab->wait(sim, std::chrono::milliseconds(20000)), 0) << lab->log(sim);
+  ASSERT_EQ(lab->wait(agents[0], std::chrono::milliseconds(15000)), 0) << lab->log(agents[0]);
 
   const json result = read_json(out + "/result.json");
   const json agent = read_json(dir + "/agent0.json");

@@ -56,6 +56,7 @@ NetnsLab::NetnsLab(const std::string& tag, int subnet, std::string log_dir)
       subnet_(subnet),
       log_dir_(std::move(log_dir)) {
   if (subnet < 0 || subnet > 255) throw std::invalid_argument("lab subnet octet outside 0..255");
+  std::filesystem::remove_all(log_dir_);  // a fresh directory per run: no stale logs or results
   std::filesystem::create_directories(log_dir_);
   remove_stale_labs();
   const std::string br = prefix_ + "-br";
@@ -126,18 +127,23 @@ LabProcess NetnsLab::spawn(const std::string& role, const std::string& name,
   std::vector<char*> args;
   for (std::string& s : full) args.push_back(s.data());
   args.push_back(nullptr);
+  // Opened (and truncated) here, not in the child: when spawn() returns, the log holds only
+  // this process's output, never an earlier one's.
+  const int fd = open(p.log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error("open " + p.log_path + ": " + std::strerror(errno));
   const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+  if (pid < 0) {
+    close(fd);
+    throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+  }
   if (pid == 0) {
     setpgid(0, 0);
-    const int fd = open(p.log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (fd >= 0) {
-      dup2(fd, 1);
-      dup2(fd, 2);
-    }
+    dup2(fd, 1);
+    dup2(fd, 2);
     execvp(args[0], args.data());
     _exit(127);
   }
+  close(fd);
   p.pid = pid;
   processes_.push_back(p);
   return p;

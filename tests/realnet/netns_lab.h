@@ -26,6 +26,7 @@ struct LabProcess {
 class NetnsLab {
  public:
   // `tag`: short test name (letters, digits, '-'); `subnet`: third octet of 10.77.<subnet>.0/24.
+  // `log_dir` is emptied (made anew): nothing of an earlier run can be read as this run's.
   // Throws std::runtime_error with an explanation when namespaces cannot be made (not root,
   // no CAP_SYS_ADMIN, no iproute2, no veth/bridge support).
   NetnsLab(const std::string& tag, int subnet, std::string log_dir);
@@ -39,7 +40,9 @@ class NetnsLab {
   void add_node(const std::string& role, const std::vector<int>& hosts);
   std::string netns(const std::string& role) const;  // the namespace's name
 
-  // Start argv inside `role`'s namespace; stdout and stderr go to <log_dir>/<name>.log.
+  const std::string& log_dir() const { return log_dir_; }  // logs and results of this run
+  // Start argv inside `role`'s namespace; stdout and stderr go to <log_dir>/<name>.log, which
+  // is created empty before spawn() returns.
   LabProcess spawn(const std::string& role, const std::string& name,
                    const std::vector<std::string>& argv);
   // Wait for the process to end; its exit code (128+signal if killed), or -1 on timeout.

@@ -43,13 +43,17 @@ std::string logs_of(NetnsLab& lab, const std::vector<LabProcess>& ps) {
   return out;
 }
 
-// QUIT ends every robot process, each with exit 0 and a result saying "quit".
-void expect_all_quit(NetnsLab& lab, std::vector<LabProcess>& robots) {
+// QUIT ends every robot process with exit 0 (checked before anyone reads their results).
+::testing::AssertionResult all_quit(NetnsLab& lab, std::vector<LabProcess>& robots) {
   for (LabProcess& p : robots) {
-    EXPECT_EQ(lab.wait(p, std::chrono::milliseconds(15000)), 0)
-        << p.name << " did not end with 0 after QUIT\n"
-        << lab.log(p);
+    const int rc = lab.wait(p, std::chrono::milliseconds(15000));
+    if (rc != 0) {
+      return ::testing::AssertionFailure() << p.name << " ended with " << rc << " (-1: still "
+                                           << "running) after QUIT, not 0\n"
+                                           << lab.log(p);
+    }
   }
+  return ::testing::AssertionSuccess();
 }
 
 // The checks of a completed exchange: one assignment, valid, everyone at its target, and the
@@ -115,13 +119,14 @@ void run_exchange(const std::string& tag, int subnet, int udp_port, int tcp_port
     FAIL() << e.what();
   }
   const ExchangeSpec spec = four_robot_spec(udp_port, tcp_port);
-  const std::string dir = lab_log_dir(tag);
+  const std::string dir = lab->log_dir();
   std::vector<LabProcess> robots = start_robots(*lab, spec, dir);
-  LabProcess host =
-      lab->spawn("host", "thesis_host", host_argv(*lab, spec, dir + "/host.json", true));
+  const std::string ready = wait_robots_ready(*lab, spec, robots, dir, seconds(60));
+  ASSERT_EQ(ready, "") << logs_of(*lab, robots);
+  LabProcess host = spawn_host(*lab, spec, dir + "/host.json", true);
   const int rc = lab->wait(host, seconds(150));
   ASSERT_EQ(rc, 0) << lab->log(host) << logs_of(*lab, robots);
-  expect_all_quit(*lab, robots);
+  ASSERT_TRUE(all_quit(*lab, robots));
   expect_exchange_succeeded(*lab, spec, read_json(dir + "/host.json"), dir);
 }
 
@@ -142,7 +147,7 @@ TEST(RealEndpointsTest, StrayHostOutsideAllowHostsCannotStopTheTeam) {
   }
   ExchangeSpec spec = four_robot_spec(8025, 8100);
   spec.allow_hosts = lab->address(2) + "/32";
-  const std::string dir = lab_log_dir("stray");
+  const std::string dir = lab->log_dir();
   std::vector<LabProcess> robots = start_robots(*lab, spec, dir);
   std::vector<std::string> quit = {stray_host_bin(), "quit",        "--ip",
                                    lab->address(66), "--broadcast", lab->broadcast()};
@@ -150,31 +155,33 @@ TEST(RealEndpointsTest, StrayHostOutsideAllowHostsCannotStopTheTeam) {
     quit.push_back("--robot");
     quit.push_back(lab->address(r.host));
   }
-  ASSERT_TRUE(wait_robots_listening(*lab, robots, seconds(60))) << logs_of(*lab, robots);
+  // Only robots whose sockets are bound can refuse anything: wait for their ready files.
+  const std::string ready = wait_robots_ready(*lab, spec, robots, dir, seconds(60));
+  ASSERT_EQ(ready, "") << logs_of(*lab, robots);
+  const int tcp_messages = static_cast<int>(2 * robots.size());  // STOP and QUIT to each robot
   LabProcess plain = lab->spawn("stray", "stray_quit", quit);
   ASSERT_EQ(lab->wait(plain, seconds(20)), 0) << lab->log(plain);
   // Every robot took both TCP messages (STOP, QUIT): the refusals below are real ones.
-  EXPECT_NE(lab->log(plain).find("\"tcp_delivered\": " + std::to_string(2 * robots.size())),
-            std::string::npos)
-      << lab->log(plain);
+  EXPECT_EQ(output_json(*lab, plain)["tcp_delivered"], tcp_messages) << lab->log(plain);
   quit.push_back("--spoof");  // field 1 claims to be the allowed host
   quit.push_back(lab->address(2));
   LabProcess spoofed = lab->spawn("stray", "stray_quit_spoofed", quit);
   ASSERT_EQ(lab->wait(spoofed, seconds(20)), 0) << lab->log(spoofed);
+  EXPECT_EQ(output_json(*lab, spoofed)["tcp_delivered"], tcp_messages) << lab->log(spoofed);
   std::this_thread::sleep_for(seconds(1));
   for (LabProcess& p : robots) {
     EXPECT_TRUE(lab->running(p)) << p.name << " stopped after a stray QUIT\n" << lab->log(p);
   }
   // The allowed host still runs the whole exchange, and its QUIT ends everyone.
-  LabProcess host =
-      lab->spawn("host", "thesis_host", host_argv(*lab, spec, dir + "/host.json", true));
+  LabProcess host = spawn_host(*lab, spec, dir + "/host.json", true);
   ASSERT_EQ(lab->wait(host, seconds(150)), 0) << lab->log(host) << logs_of(*lab, robots);
-  expect_all_quit(*lab, robots);
+  ASSERT_TRUE(all_quit(*lab, robots));
   expect_exchange_succeeded(*lab, spec, read_json(dir + "/host.json"), dir);
   for (std::size_t i = 0; i < robots.size(); ++i) {
     const json r = read_json(dir + "/agent" + std::to_string(i) + ".json");
-    // STOP and QUIT, by broadcast and by TCP, plain and spoofed: 8 refusals per robot.
-    EXPECT_GE(r["endpoint"]["refused"].get<int>(), 8) << r["endpoint"].dump();
+    // STOP and QUIT, by broadcast and by TCP, plain and spoofed: exactly 8 refusals per robot
+    // (the allowed host's CONTROL is never refused).
+    EXPECT_EQ(r["endpoint"]["refused"].get<int>(), 8) << r["endpoint"].dump();
   }
 }
 
@@ -189,28 +196,31 @@ TEST(RealEndpointsTest, ThousandStrayDatagramsAndTcpMessagesLeaveTheRobotAnsweri
   spec.robots = {{"robot", 20, 9, 6}};
   spec.targets = {{7, 5}};
   spec.allow_hosts = lab->address(2) + "/32";
-  const std::string dir = lab_log_dir("fuzz");
+  const std::string dir = lab->log_dir();
   std::vector<LabProcess> robots = start_robots(*lab, spec, dir);
+  const std::string ready = wait_robots_ready(*lab, spec, robots, dir, seconds(60));
+  ASSERT_EQ(ready, "") << logs_of(*lab, robots);
   // The host places the robot and sends it to its target; no QUIT yet.
-  LabProcess host =
-      lab->spawn("host", "thesis_host", host_argv(*lab, spec, dir + "/host.json", false));
+  LabProcess host = spawn_host(*lab, spec, dir + "/host.json", false);
   ASSERT_EQ(lab->wait(host, seconds(120)), 0) << lab->log(host) << logs_of(*lab, robots);
   LabProcess fuzz =
       lab->spawn("stray", "stray_fuzz",
                  {stray_host_bin(), "fuzz", "--ip", lab->address(66), "--robot", lab->address(20),
                   "--broadcast", lab->broadcast(), "--seed", "20080501", "--datagrams", "1000",
                   "--tcp", "1000", "--expect", "7,5", "--timeout", "20"});
-  EXPECT_EQ(lab->wait(fuzz, seconds(180)), 0) << lab->log(fuzz) << logs_of(*lab, robots);
-  const std::string fuzz_log = lab->log(fuzz);
-  EXPECT_NE(fuzz_log.find("\"udp_sent\": 1000"), std::string::npos) << fuzz_log;
-  EXPECT_NE(fuzz_log.find("\"tcp_sent\": 1000"), std::string::npos) << fuzz_log;
+  ASSERT_EQ(lab->wait(fuzz, seconds(180)), 0) << lab->log(fuzz) << logs_of(*lab, robots);
+  const json sent = output_json(*lab, fuzz);
+  EXPECT_EQ(sent["udp_sent"], 1000) << sent.dump(2);
+  EXPECT_EQ(sent["udp_failed"], 0) << sent.dump(2);
+  EXPECT_EQ(sent["tcp_sent"], 1000) << sent.dump(2);
+  EXPECT_EQ(sent["tcp_failed"], 0) << sent.dump(2);
   ASSERT_TRUE(lab->running(robots[0])) << lab->log(robots[0]);
   // Only the allowed host's QUIT ends it.
   LabProcess quit = lab->spawn("host", "host_quit",
                                {stray_host_bin(), "quit", "--ip", lab->address(2), "--broadcast",
                                 lab->broadcast(), "--robot", lab->address(20)});
-  EXPECT_EQ(lab->wait(quit, seconds(20)), 0) << lab->log(quit);
-  expect_all_quit(*lab, robots);
+  ASSERT_EQ(lab->wait(quit, seconds(20)), 0) << lab->log(quit);
+  ASSERT_TRUE(all_quit(*lab, robots));
   const json r = read_json(dir + "/agent0.json");
   EXPECT_EQ(r["ended"], "quit");
   EXPECT_EQ(r["final_cell"], json::array({7, 5}));

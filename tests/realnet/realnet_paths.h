@@ -14,7 +14,8 @@ inline std::string stray_host_bin() {
 inline std::string arena_bin() {
   return REALNET_ARENA;
 }  // the arena executable
-// Per-test log directory under the build tree: <build>/tests/realnet/logs/<tag>.
+// Per-test log directory under the build tree: <build>/tests/realnet/logs/<tag>; the NetnsLab
+// given it empties it, so it holds one run's logs and results only (NetnsLab::log_dir()).
 inline std::string lab_log_dir(const std::string& tag) {
   return std::string(REALNET_LOG_ROOT) + "/" + tag;
 }

@@ -29,15 +29,28 @@ struct ExchangeSpec {
   int expected_robots = 0;                   // --expected-robots (0: robots.size())
 };
 
-// Launch the robots of `spec` (arena agent, results under the lab's log dir).
+// Launch the robots of `spec` (arena agent): robot i is process "agent<i>", its result goes to
+// <log_dir>/agent<i>.json and its --ready-file to <log_dir>/agent<i>.ready (both deleted first).
 std::vector<LabProcess> start_robots(NetnsLab& lab, const ExchangeSpec& spec,
                                      const std::string& log_dir);
 // thesis_host argv for `spec` (report to `report_path`).
 std::vector<std::string> host_argv(const NetnsLab& lab, const ExchangeSpec& spec,
                                    const std::string& report_path, bool quit);
+// Start thesis_host for `spec` in "host" (process "thesis_host"), its report deleted first.
+LabProcess spawn_host(NetnsLab& lab, const ExchangeSpec& spec, const std::string& report_path,
+                      bool quit);
 nlohmann::json read_json(const std::string& path);  // parse a JSON file; throws if unreadable
-// Wait until every robot logged that its endpoint is bound (sockets open); false on timeout.
-bool wait_robots_listening(NetnsLab& lab, std::vector<LabProcess>& robots,
-                           std::chrono::milliseconds timeout);
+// The JSON summary a test program (stray_host) printed as its whole output; throws otherwise.
+nlohmann::json output_json(const NetnsLab& lab, const LabProcess& p);
+// Wait until every robot of start_robots() wrote its ready file with its own address (its UDP
+// and TCP sockets are bound, its thread runs). "" when all are ready, else what went wrong.
+std::string wait_robots_ready(NetnsLab& lab, const ExchangeSpec& spec,
+                              std::vector<LabProcess>& robots, const std::string& log_dir,
+                              std::chrono::milliseconds timeout);
+// Listen in `role`'s namespace on UDP `port` until a BEACON from each of `addresses` arrived
+// (field 1 and packet source both that address). "" when all were heard, else who was not.
+std::string wait_beacons(const NetnsLab& lab, const std::string& role, int port,
+                         const std::vector<std::string>& addresses,
+                         std::chrono::milliseconds timeout);
 
 }  // namespace realnet

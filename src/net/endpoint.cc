@@ -249,6 +249,19 @@ std::vector<Incoming> Endpoint::drain(SimNanos now) {
     }
     arm_timer();
   }
+  return deliver(arrivals, now);
+}
+
+std::vector<Incoming> Endpoint::receive(std::string_view bytes, std::size_t size, bool truncated,
+                                        Transport t, std::uint32_t source, const std::string& cut,
+                                        SimNanos now) {
+  last_now_ = now;
+  std::vector<Arrival> arrivals;
+  handle_bytes(bytes, size, truncated, t, source, false, cut, now, &arrivals);
+  return deliver(arrivals, now);
+}
+
+std::vector<Incoming> Endpoint::deliver(std::vector<Arrival>& arrivals, SimNanos now) {
   // Held messages now due (delivered uncounted: they were un-counted when put on hold).
   for (auto it = held_.begin(); it != held_.end();) {
     if ((*it)->due <= now) {

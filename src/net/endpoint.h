@@ -127,9 +127,18 @@ class Endpoint {
 
  private:
   struct Arrival;
+  // Test seam: fuzz/endpoint_receive_fuzzer.cc calls receive() through this friend only.
+  friend struct EndpointReceiveProbe;
+  // What drain() does with one message read from a socket (`size`: its size on the wire,
+  // `truncated`: cut to the buffer, `cut`: why a TCP read ended early), without the socket.
+  std::vector<Incoming> receive(std::string_view bytes, std::size_t size, bool truncated,
+                                Transport t, std::uint32_t source, const std::string& cut,
+                                SimNanos now);
   void handle_bytes(std::string_view bytes, std::size_t size, bool truncated, Transport t,
                     std::uint32_t source, bool counted, const std::string& cut, SimNanos now,
                     std::vector<Arrival>* out);
+  // Release held messages due at `now`, sort, count and tap: the delivering half of drain().
+  std::vector<Incoming> deliver(std::vector<Arrival>& arrivals, SimNanos now);
   void release(Arrival a, bool counted, SimNanos now, std::vector<Arrival>* out);
   SendResult send_udp_bytes(const std::string& bytes, const std::string& type);
   SendResult send_tcp_bytes(std::uint32_t to, std::uint16_t port, const std::string& bytes,

@@ -1,35 +1,67 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with clang-14 (ASan + UBSan) and runs each for FUZZ_SECONDS
-# (default 60). Fails on any crash, sanitizer report or broken invariant.
+# (default 30 each, two fuzzers): net_parse_fuzzer (the wire parser) and
+# endpoint_receive_fuzzer (the endpoint's receive path). Each run starts from the committed
+# corpus fuzz/corpus/<fuzzer>/ and merges what it found back into it (-merge=1: only inputs
+# that add coverage), so runs build on each other; commit the grown corpus. Fails on any
+# crash, sanitizer report or broken invariant. ctest replays the corpus with the normal build.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR=${BUILD_DIR:-build}
-FUZZ_SECONDS=${FUZZ_SECONDS:-60}
+FUZZ_SECONDS=${FUZZ_SECONDS:-30}
 CXX_FUZZ=${CXX_FUZZ:-clang++-14}
 OUT="$BUILD_DIR/fuzz"
-mkdir -p "$OUT"
+mkdir -p "$OUT/obj"
+LAUNCHER=$(command -v ccache || true)  # rebuilds of unchanged sources come from the cache
+FLAGS=(-std=c++20 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined
+  -fno-sanitize-recover=all -Isrc)
+NET=(src/net/codec_parse.cc src/net/codec_format.cc src/net/message.cc src/net/address.cc)
+ENDPOINT=(src/net/endpoint.cc src/net/directory.cc src/net/tap.cc src/net/fault.cc
+  src/net/tcp_server.cc src/net/tcp_client.cc src/net/udp_socket.cc src/net/allow_list.cc
+  src/core/log.cc src/core/lockstep_gate.cc)
 
-echo "fuzz: building net_parse_fuzzer with $CXX_FUZZ"
-"$CXX_FUZZ" -std=c++20 -O1 -g -fno-omit-frame-pointer \
-  -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
-  -Isrc fuzz/net_parse_fuzzer.cc \
-  src/net/codec_parse.cc src/net/codec_format.cc src/net/message.cc src/net/address.cc \
-  -o "$OUT/net_parse_fuzzer"
-
-# A fresh working corpus each run, seeded from the committed examples.
-rm -rf "$OUT/net_parse_corpus"
-mkdir -p "$OUT/net_parse_corpus"
-cp fuzz/seeds/* "$OUT/net_parse_corpus/"
-
-echo "fuzz: running net_parse_fuzzer for ${FUZZ_SECONDS}s"
-UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=abort_on_error=1 \
-  "$OUT/net_parse_fuzzer" -max_total_time="$FUZZ_SECONDS" -max_len=1024 -timeout=10 \
-  -print_final_stats=1 -artifact_prefix="$OUT/" "$OUT/net_parse_corpus" \
-  > "$OUT/net_parse_fuzzer.log" 2>&1 || {
-  status=$?
-  tail -n 60 "$OUT/net_parse_fuzzer.log"
-  echo "fuzz: net_parse_fuzzer FAILED (exit $status); artifacts in $OUT" >&2
-  exit 1
+# build <fuzzer> <sources...>: one object per source (cached), linked to $OUT/<fuzzer>.
+build() {
+  local name=$1 objs=() src obj
+  shift
+  echo "fuzz: building $name with $CXX_FUZZ"
+  for src in "$@"; do
+    obj="$OUT/obj/$(echo "$src" | tr / _).o"
+    $LAUNCHER "$CXX_FUZZ" "${FLAGS[@]}" -c "$src" -o "$obj"
+    objs+=("$obj")
+  done
+  "$CXX_FUZZ" "${FLAGS[@]}" "${objs[@]}" -o "$OUT/$name"
 }
-grep -E "^stat::number_of_executed_units|^Done" "$OUT/net_parse_fuzzer.log" || true
-echo "fuzz: net_parse_fuzzer passed"
+
+# run <fuzzer> [more seed dirs...]: fuzz from the corpus, then merge new finds into it.
+run() {
+  local name=$1 corpus="fuzz/corpus/$1" fresh="$OUT/$1.new" before after
+  shift
+  mkdir -p "$corpus"
+  rm -rf "$fresh"
+  mkdir -p "$fresh"
+  echo "fuzz: running $name for ${FUZZ_SECONDS}s"
+  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=abort_on_error=1 \
+    "$OUT/$name" -max_total_time="$FUZZ_SECONDS" -max_len=1024 -timeout=10 \
+    -print_final_stats=1 -artifact_prefix="$OUT/$name-" "$fresh" "$corpus" "$@" \
+    > "$OUT/$name.log" 2>&1 || {
+    status=$?
+    tail -n 60 "$OUT/$name.log"
+    echo "fuzz: $name FAILED (exit $status); the input is in $OUT/$name-*" >&2
+    exit 1
+  }
+  grep -E "^stat::number_of_executed_units|^Done" "$OUT/$name.log" || true
+  before=$(find "$corpus" -type f | wc -l)
+  "$OUT/$name" -merge=1 -max_len=1024 "$corpus" "$fresh" > "$OUT/$name.merge.log" 2>&1 || {
+    tail -n 30 "$OUT/$name.merge.log"
+    echo "fuzz: merging $name's finds into $corpus failed" >&2
+    exit 1
+  }
+  after=$(find "$corpus" -type f | wc -l)
+  echo "fuzz: $name passed; corpus $corpus: $before -> $after files"
+}
+
+build net_parse_fuzzer fuzz/net_parse_fuzzer.cc "${NET[@]}"
+build endpoint_receive_fuzzer fuzz/endpoint_receive_fuzzer.cc "${NET[@]}" "${ENDPOINT[@]}"
+run net_parse_fuzzer fuzz/seeds
+run endpoint_receive_fuzzer

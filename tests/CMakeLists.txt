@@ -30,6 +30,8 @@ foreach(layer physics net agents render episode cli)
     add_subdirectory(${layer})
   endif()
 endforeach()
+# The committed fuzz corpus, replayed with the normal build (tests/fuzz).
+add_subdirectory(fuzz)
 # Real endpoints across network namespaces (root).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/realnet/CMakeLists.txt)
   add_subdirectory(realnet)

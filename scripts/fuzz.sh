@@ -2,8 +2,8 @@
 # Builds the libFuzzer targets with clang-14 (ASan + UBSan) and runs each for FUZZ_SECONDS
 # (default 30 each, two fuzzers): net_parse_fuzzer (the wire parser) and
 # endpoint_receive_fuzzer (the endpoint's receive path). Each run starts from the committed
-# corpus fuzz/corpus/<fuzzer>/ and merges what it found back into it (-merge=1: only inputs
-# that add coverage), so runs build on each other; commit the grown corpus. Fails on any
+# corpus fuzz/corpus/<fuzzer>/ and merges what it found back into it (-merge=1, minimized:
+# only inputs that add coverage), so runs build on each other; commit the grown corpus. Fails on any
 # crash, sanitizer report or broken invariant. ctest replays the corpus with the normal build.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -51,12 +51,18 @@ run() {
     exit 1
   }
   grep -E "^stat::number_of_executed_units|^Done" "$OUT/$name.log" || true
+  # Corpus and finds merged into a fresh directory: the smallest set with all their coverage.
   before=$(find "$corpus" -type f | wc -l)
-  "$OUT/$name" -merge=1 -max_len=1024 "$corpus" "$fresh" > "$OUT/$name.merge.log" 2>&1 || {
+  rm -rf "$OUT/$name.min"
+  mkdir -p "$OUT/$name.min"
+  "$OUT/$name" -merge=1 -max_len=1024 "$OUT/$name.min" "$corpus" "$fresh" \
+    > "$OUT/$name.merge.log" 2>&1 || {
     tail -n 30 "$OUT/$name.merge.log"
-    echo "fuzz: merging $name's finds into $corpus failed" >&2
+    echo "fuzz: merging $name's finds into $corpus failed; $corpus is unchanged" >&2
     exit 1
   }
+  rm -rf "$corpus"
+  mv "$OUT/$name.min" "$corpus"
   after=$(find "$corpus" -type f | wc -l)
   echo "fuzz: $name passed; corpus $corpus: $before -> $after files"
 }

@@ -105,6 +105,7 @@ void AgentCore::try_advance_rounds(SimNanos now) {
     if (!missing.empty()) {
       if (now >= r.phase_started + from_seconds(config_.answer_timeout_s)) {
         r.rec.rounds = k;
+        r.rec.iterations = k;
         end_round("failed", "round " + std::to_string(k) + ": no vector from " + missing.front(),
                   now);
         return;
@@ -119,6 +120,7 @@ void AgentCore::try_advance_rounds(SimNanos now) {
     }
     alloc::Step step = r.dist->advance(k, received);
     r.rec.rounds = k + 1;
+    r.rec.iterations = k + 1;
     if (step.done) {
       r.done = true;
       r.final_outgoing = step.outgoing;

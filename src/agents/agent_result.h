@@ -35,6 +35,8 @@ struct DecisionRecord {
   alloc::Assignment assignment;            // per row: target index or -1 (this robot's view)
   int own_target = -1;                     // the target this robot went to, -1 none
   int rounds = 0;                          // synchronous rounds (distributed), else 0
+  int iterations = 0;                      // the allocator's own count (alloc::Solution::
+                                           // iterations); distributed: the rounds run
   long long messages = 0;                  // robot-to-robot messages the allocator counted
   bool converged = true;                   // false: stopped at an iteration limit
   double begin_s = -1;                     // BEGIN acted on

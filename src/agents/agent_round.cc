@@ -221,6 +221,7 @@ void AgentCore::decide(SimNanos now) {
     alloc::Solution s = solver->solve(costs);
     r.rec.assignment = s.assignment;
     r.rec.rounds = s.rounds;
+    r.rec.iterations = s.iterations;
     r.rec.messages = s.messages;
     r.rec.converged = s.converged;
     r.rec.own_target = s.assignment.at(static_cast<size_t>(r.rec.self_row));

@@ -27,6 +27,9 @@ using Params = std::map<std::string, std::string>;
 struct Solution {
   Assignment assignment;   // per robot: target index or -1
   int rounds = 0;          // synchronous message rounds used (0 for centralized solvers)
+  int iterations = 0;      // the solver's own count: column visits (column-decided*), rounds
+                           // (auction, round-run distributed ones); 0 for one-pass solvers
+                           // (hungarian, greedy, plugins)
   long long messages = 0;  // robot-to-robot messages of those rounds (n*(n-1) per round)
   bool converged = true;   // false: a distributed allocator stopped at its iteration limit
   bool agreed = true;      // false: the robots' own views of the assignment differ

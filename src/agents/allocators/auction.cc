@@ -179,6 +179,7 @@ Solution AuctionAllocator::solve(const CostMatrix& costs) {
     state.apply(bids);
     sol.messages += per_round;
     sol.rounds = round + 1;
+    sol.iterations = sol.rounds;
     const bool finished = state.settle();
     if (finished || round + 1 >= config_.max_rounds) {
       sol.converged = finished;

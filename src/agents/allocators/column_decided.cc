@@ -159,7 +159,10 @@ Assignment column_decided_corrected(const CostMatrix& costs, long long* column_v
 
 Solution ColumnDecidedAllocator::solve(const CostMatrix& costs) {
   Solution s;
-  s.assignment = corrected_ ? column_decided_corrected(costs) : column_decided_thesis(costs);
+  long long visits = 0;
+  s.assignment = corrected_ ? column_decided_corrected(costs, &visits)
+                            : column_decided_thesis(costs, &visits);
+  s.iterations = static_cast<int>(visits);
   return s;
 }
 

@@ -57,6 +57,7 @@ Solution run_rounds(const CostMatrix& costs, const InstanceFactory& make,
       }
     }
     sol.rounds = round + 1;
+    sol.iterations = sol.rounds;
     if (remaining > 0) sol.messages += per_round;
   }
   for (std::size_t i = 0; i < final_steps.size(); ++i) {

@@ -57,6 +57,8 @@ TEST(Auction, DistributedRobotsAgreeWithTheCentralizedRun) {
     EXPECT_TRUE(dist.converged);
     EXPECT_EQ(dist.assignment, central.assignment);
     EXPECT_EQ(dist.rounds, central.rounds);
+    EXPECT_EQ(central.iterations, central.rounds);
+    EXPECT_EQ(dist.iterations, dist.rounds);
     EXPECT_EQ(dist.messages, static_cast<long long>(dist.rounds) * in.n * (in.n - 1));
   }
 }

@@ -152,6 +152,28 @@ TEST(ColumnDecidedThesis, ReproducesTheFlawOnAGrid) {
   EXPECT_EQ(std::count(a.begin(), a.end(), 0), 2);  // robot 0 and a loser share t0
 }
 
+// The registry adapter reports the live column visits in Solution::iterations: the count the
+// episode used to replay from the matrix after the fact.
+TEST(ColumnDecided, SolutionReportsTheColumnVisits) {
+  const CostMatrix two = CostMatrix::from_rows(
+      {{1.0, 5.0, 9.0}, {3.0, 2.0, 9.0}, {5.0, 1.0, 9.0}, {9.0, 9.0, 1.0}});
+  const Solution s = ColumnDecidedAllocator(false).solve(two);
+  EXPECT_EQ(s.iterations, 3);  // columns 0, 1, 2: decided reaches 3 in the first pass
+  EXPECT_EQ(s.rounds, 0);
+  CostMatrix grid = distance_costs({{0, 0}, {0, 3}, {0, 5}, {9, 9}}, {{0, 1}, {0, 4}, {9, 8}});
+  Rng rng(1);
+  add_tiebreak(grid, rng);
+  for (bool corrected : {false, true}) {
+    long long visits = 0;
+    const Assignment a = corrected ? column_decided_corrected(grid, &visits)
+                                   : column_decided_thesis(grid, &visits);
+    const Solution live = ColumnDecidedAllocator(corrected).solve(grid);
+    EXPECT_EQ(live.assignment, a) << "corrected " << corrected;
+    EXPECT_GT(visits, 0);
+    EXPECT_EQ(live.iterations, visits) << "corrected " << corrected;
+  }
+}
+
 TEST(ColumnDecidedThesis, OftenInvalidWhenRobotsOutnumberTargets) {
   Rng rng(13);
   int invalid = 0, cases = 0;

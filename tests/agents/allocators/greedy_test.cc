@@ -23,5 +23,11 @@ TEST(Greedy, AlwaysValid) {
   }
 }
 
+TEST(Greedy, OnePassSolverReportsNoIterations) {  // documented in Solution::iterations
+  const Solution s = GreedyAllocator().solve(CostMatrix::from_rows({{1.0, 2.0}, {1.5, 10.0}}));
+  EXPECT_EQ(s.assignment, (Assignment{0, 1}));
+  EXPECT_EQ(s.iterations, 0);
+}
+
 }  // namespace
 }  // namespace garcia::alloc

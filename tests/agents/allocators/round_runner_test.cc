@@ -52,6 +52,7 @@ TEST(RunRounds, CountsRoundsAndMessagesAndRoundsValues) {
   const CostMatrix c(3, 3, 1.0);
   const Solution s = run_rounds(c, [] { return std::make_unique<Echo>(4); });
   EXPECT_EQ(s.rounds, 4);
+  EXPECT_EQ(s.iterations, 4);  // a distributed allocator's iterations are its rounds
   EXPECT_EQ(s.messages, 4 * 3 * 2);
   EXPECT_EQ(s.assignment, (Assignment{0, 1, 2}));
   EXPECT_TRUE(s.agreed);
@@ -66,6 +67,7 @@ TEST(RunRounds, StopsAtTheLimit) {
   EXPECT_FALSE(s.converged);
   EXPECT_FALSE(s.agreed);
   EXPECT_EQ(s.rounds, 5);
+  EXPECT_EQ(s.iterations, 5);
 }
 
 TEST(RunRounds, EveryRobotSeesRoundedValuesItsOwnIncluded) {

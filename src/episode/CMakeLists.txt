@@ -5,6 +5,8 @@ add_library(garcia_episode
   default_scenario.cc
   episode.cc
   json_fields.cc
+  network_check.cc
+  overrides.cc
   paths_image.cc
   progress_line.cc
   result_json.cc

@@ -7,7 +7,6 @@
 #include <memory>
 #include <stdexcept>
 
-#include "agents/allocators/column_decided.h"
 #include "agents/allocators/registry.h"
 #include "agents/host_controller.h"
 #include "agents/robot_agent.h"
@@ -15,6 +14,7 @@
 #include "core/log.h"
 #include "episode/assignment_cost.h"
 #include "episode/catalog.h"
+#include "episode/network_check.h"
 #include "episode/result_json.h"
 #include "episode/scenario_json.h"
 #include "net/directory.h"
@@ -97,23 +97,6 @@ struct Rig {
   }
 };
 
-// Iterations of the decision: column visits for column-decided (replayed on the matrix the
-// robot used), else the synchronous rounds the allocator ran.
-int decision_iterations(const agents::DecisionRecord& d) {
-  if ((d.allocator == "column-decided" || d.allocator == "column-decided-corrected") &&
-      !d.costs.empty()) {
-    long long visits = 0;
-    const auto m = alloc::CostMatrix::from_rows(d.costs);
-    if (d.allocator == "column-decided") {
-      alloc::column_decided_thesis(m, &visits);
-    } else {
-      alloc::column_decided_corrected(m, &visits);
-    }
-    return static_cast<int>(visits);
-  }
-  return d.rounds;
-}
-
 // The whole assignment as one robot derived it, indexed by scenario robot index.
 std::vector<TargetChoice> view_of(const agents::DecisionRecord& d,
                                   const std::vector<std::string>& addresses) {
@@ -146,13 +129,10 @@ EpisodeRun run_episode(const Scenario& scenario, const EpisodeOptions& options) 
   const std::string models = options.models_dir.empty() ? default_models_dir() : options.models_dir;
   check_scenario(scenario);
   check_against(scenario, builtin_catalog(models));
+  check_network(scenario);
   const Scenario& s = scenario;
-  const bool external = options.host.external;
-  if (external && s.clock.mode == ClockKind::kLockstep) {
-    throw std::invalid_argument(
-        "clock.mode: an external host needs the realtime clock (lockstep cannot wait for a "
-        "process outside the run); use --clock realtime or leave --clock out");
-  }
+  const HostOptions host = host_options(s.network);
+  const bool external = host.external;
   const int n = static_cast<int>(s.robots.size());
   std::vector<std::string> addresses;
   for (int i = 0; i < n; ++i) addresses.push_back(robot_address(s.network, i));
@@ -202,7 +182,7 @@ EpisodeRun run_episode(const Scenario& scenario, const EpisodeOptions& options) 
     e.udp_port = static_cast<std::uint16_t>(s.network.udp_port);
     e.tcp_port = static_cast<std::uint16_t>(s.network.tcp_port);
     e.faults = faults;
-    e.allow_control = options.host.allow_control;
+    e.allow_control = host.allow_control;
     return e;
   };
 
@@ -219,7 +199,7 @@ EpisodeRun run_episode(const Scenario& scenario, const EpisodeOptions& options) 
     ac.allocator = s.allocator.name;
     ac.allocator_params = to_params(s.allocator.params);
     ac.planner = s.planner;
-    ac.expected_robots = external ? options.host.expected_robots : n;
+    ac.expected_robots = external ? host.expected_robots : n;
     rig.agents.push_back(std::make_unique<agents::RobotAgent>(
         ac, endpoint(ac.address), services, rig.registry, world.hardware(i), world.clock(),
         &rig.gate, root.fork(hash_tuple({kAgentRngTag, static_cast<std::uint64_t>(i)}))));
@@ -336,7 +316,7 @@ EpisodeRun run_episode(const Scenario& scenario, const EpisodeOptions& options) 
       }
       last_decided = std::max(last_decided, d.decided_s);
       decide_wall = std::max(decide_wall, d.decide_wall_ms / 1000.0);
-      iterations = std::max(iterations, decision_iterations(d));
+      iterations = std::max(iterations, d.iterations);
     }
     res.assignment.push_back(ro.target);
     res.robots.push_back(std::move(ro));

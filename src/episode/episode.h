@@ -17,7 +17,6 @@
 #include "episode/result.h"
 #include "episode/scenario.h"
 #include "episode/trajectory_csv.h"
-#include "net/allow_list.h"
 
 namespace garcia::episode {
 
@@ -30,22 +29,12 @@ struct EpisodeProgress {
   int arrived = 0;    // robots idle after their decision
 };
 
-// Who drives the robots and who may command them (`arena run --host`, `--allow-hosts`).
-struct HostOptions {
-  bool external = false;         // true: no built-in host; a program outside the process (any that
-                                 // speaks PROTOCOL.md) sends MAP/LOC/TAR/BEGIN/STOP/QUIT; the run
-                                 // ends when every robot quit or at the time limit; realtime only
-  int expected_robots = 0;       // external: team size each robot waits for (0: whoever is known)
-  net::AllowList allow_control;  // CONTROL only from these senders (default: everyone)
-};
-
 struct EpisodeOptions {
   std::string models_dir;  // empty: the default models directory
   // Called on the World thread about every `progress_every` of wall time (may be empty).
   std::function<void(const EpisodeProgress&)> on_progress;
   std::chrono::milliseconds progress_every{250};  // wall time between progress reports
   std::chrono::milliseconds watchdog{2000};       // lockstep gate watchdog (wall time)
-  HostOptions host;                               // built-in or external host, allow-list
 };
 
 // What run_episode() produced: the result and the sampled ground-truth/odometry trajectories.
@@ -54,8 +43,10 @@ struct EpisodeRun {
   std::vector<TrajectorySample> trajectory;  // for trajectories.csv and paths.png
 };
 
-// Runs the scenario (checked against the built-in catalog first: throws std::invalid_argument
-// naming the field; also for an external host with the lockstep clock). Writes
+// Runs the scenario (checked first, check_scenario, check_against the built-in catalog and
+// check_network: throws std::invalid_argument naming the field or option, e.g. for an external
+// host with the lockstep clock or a broadcast address that misses a robot). The scenario's
+// network block says who hosts (network.host) and who may command the robots. Writes
 // <outputs.dir>/messages.jsonl while it runs when outputs.messages. Throws std::runtime_error when
 // sockets cannot be bound (e.g. the ports are taken).
 EpisodeRun run_episode(const Scenario& scenario, const EpisodeOptions& options = {});

@@ -34,8 +34,11 @@ struct ClockSpec {
   double rtf = 1.0;                       // realtime: simulated seconds per wall second (>0)
 };
 
-// Loopback network of the episode. Robot i has address robot_base + i; every endpoint binds
-// its own address, the UDP port is shared per episode (broadcast reaches every socket on it).
+enum class HostKind { kBuiltIn, kExternal };  // who sends MAP/LOC/TAR/BEGIN
+
+// Network of the episode. Robot i has address robot_base + i; every endpoint binds its own
+// address, the UDP port is shared per episode (broadcast reaches every socket on it). The
+// consistency of these fields with each other is checked by check_network (network_check.h).
 struct NetworkSpec {
   int udp_port = 8025;                        // UDP_PORT of the thesis
   int tcp_port = 8100;                        // TCP_PORT of the thesis
@@ -43,6 +46,13 @@ struct NetworkSpec {
   std::string robot_base = "127.0.0.10";      // address of robot 0; robot i = base + i
   std::string broadcast = "127.255.255.255";  // UDP broadcast address
   double loss = 0.0;                          // probability a datagram / connection is dropped
+  HostKind host = HostKind::kBuiltIn;         // external: no built-in host, a program outside
+                                              // the process drives the robots (realtime only)
+  std::string bind;                           // "A-B" or "A": robot addresses on any interface,
+                                              // robot_base = A ("" = the loopback layout)
+  std::string allow_hosts;                    // CONTROL only from "CIDR[,CIDR]" ("" = everyone)
+  int expected_robots = 0;                    // external host: team size each robot waits for
+                                              // (0: whoever is known at BEGIN)
 };
 
 // What files the episode writes and how.

@@ -9,6 +9,8 @@
 #include <stdexcept>
 
 #include "episode/json_fields.h"
+#include "net/address.h"
+#include "net/address_range.h"
 
 namespace garcia::episode {
 
@@ -98,6 +100,10 @@ const char* to_string(ClockKind k) {
   return k == ClockKind::kLockstep ? "lockstep" : "realtime";
 }
 
+const char* to_string(HostKind k) {
+  return k == HostKind::kBuiltIn ? "built-in" : "external";
+}
+
 std::string robot_address(const NetworkSpec& net, int i) {
   std::array<int, 4> q{};
   if (!parse_ipv4(net.robot_base, &q)) {
@@ -155,6 +161,10 @@ void check_scenario(const Scenario& s) {
                                       std::to_string(i) + "; move host_address or robot_base");
     }
   }
+  if (n.expected_robots < 0 || n.expected_robots > 1000) {
+    bad("network.expected_robots", "must be a team size in 0..1000, got " +
+                                       std::to_string(n.expected_robots));
+  }
   if (!std::isfinite(n.loss) || n.loss < 0 || n.loss >= 1) {
     bad("network.loss", "a loss rate is a probability in [0, 1), got " + std::to_string(n.loss));
   }
@@ -203,8 +213,10 @@ Scenario parse_scenario(const json& j) {
   }
   r.get("planner", &s.planner);
   r.get("seed", &s.seed);
+  bool clock_mode_given = false;  // an external host defaults to the realtime clock
   if (r.has("clock")) {
     ObjectReader c = r.object("clock");
+    clock_mode_given = c.has("mode");
     std::string mode = to_string(s.clock.mode);
     c.get("mode", &mode);
     if (mode == "lockstep") {
@@ -225,6 +237,26 @@ Scenario parse_scenario(const json& j) {
     n.get("robot_base", &s.network.robot_base);
     n.get("broadcast", &s.network.broadcast);
     n.get("loss", &s.network.loss);
+    std::string host = to_string(s.network.host);
+    n.get("host", &host);
+    if (host == "built-in") {
+      s.network.host = HostKind::kBuiltIn;
+    } else if (host == "external") {
+      s.network.host = HostKind::kExternal;
+      if (!clock_mode_given) s.clock.mode = ClockKind::kRealtime;
+    } else {
+      n.fail("host", "'" + host + "' is not a host; use built-in or external");
+    }
+    n.get("bind", &s.network.bind);
+    if (!s.network.bind.empty() && !n.has("robot_base")) {
+      try {  // robot 0 gets the range's first address; check_network checks the rest
+        s.network.robot_base = net::format_ipv4(net::parse_address_range(s.network.bind).first);
+      } catch (const std::invalid_argument& e) {
+        n.fail("bind", e.what());
+      }
+    }
+    n.get("allow_hosts", &s.network.allow_hosts);
+    n.get("expected_robots", &s.network.expected_robots);
     n.reject_unknown();
   }
   r.get("time_limit_s", &s.time_limit_s);
@@ -316,7 +348,11 @@ json to_json(const Scenario& s) {
         {"host_address", s.network.host_address},
         {"robot_base", s.network.robot_base},
         {"broadcast", s.network.broadcast},
-        {"loss", s.network.loss}}},
+        {"loss", s.network.loss},
+        {"host", to_string(s.network.host)},
+        {"bind", s.network.bind},
+        {"allow_hosts", s.network.allow_hosts},
+        {"expected_robots", s.network.expected_robots}}},
       {"time_limit_s", s.time_limit_s},
       {"outputs",
        {{"dir", s.outputs.dir},

@@ -8,6 +8,7 @@
 
 #include "episode/default_scenario.h"
 #include "episode/json_fields.h"
+#include "episode/overrides.h"
 #include "episode/scenario_json.h"
 
 namespace garcia::episode {
@@ -124,7 +125,6 @@ SweepSpec load_sweep_spec_file(const std::string& path) {
 std::vector<SweepEpisode> expand_sweep(const SweepSpec& spec, const Catalog& catalog) {
   const Scenario& b = spec.base;
   check_against(b, catalog);
-  const GridSpec grid = catalog.find_arena(b.arena)->grid;
   const std::vector<std::string> allocators =
       spec.allocators.empty() ? std::vector<std::string>{b.allocator.name} : spec.allocators;
   const std::vector<int> robots =
@@ -143,13 +143,18 @@ std::vector<SweepEpisode> expand_sweep(const SweepSpec& spec, const Catalog& cat
           for (double loss : losses) {
             SweepEpisode e;
             e.index = static_cast<int>(out.size());
-            Scenario s = b;
-            if (alloc != s.allocator.name) s.allocator = AllocatorSpec{alloc, json::object()};
-            s.seed = seed;
-            s.network.loss = loss;
-            if (nr > 0) place_random_robots(&s, grid, nr);
-            if (nt > 0) place_random_targets(&s, grid, nt);
-            // Own ports and own loopback block 127.<a>.<b>.x per episode.
+            e.allocator = alloc;
+            e.robots = nr > 0 ? nr : static_cast<int>(b.robots.size());
+            e.targets = nt > 0 ? nt : static_cast<int>(b.targets.size());
+            e.seed = seed;
+            e.loss = loss;
+            char id[64];
+            std::snprintf(id, sizeof id, "%04d", e.index);
+            e.id = std::string(id) + "-" + alloc + "-r" + std::to_string(e.robots) + "-t" +
+                   std::to_string(e.targets) + "-s" + std::to_string(seed) + "-l" +
+                   format_loss(loss);
+            // The point's axis values, its own ports and loopback block 127.<a>.<b>.x, applied
+            // as `arena run` applies its options.
             const int k = e.index;
             const int udp = spec.base_port + 2 * k;
             if (udp + 1 > 65535) {
@@ -158,27 +163,24 @@ std::vector<SweepEpisode> expand_sweep(const SweepSpec& spec, const Catalog& cat
                   " episodes need ports up to " + std::to_string(udp + 1) +
                   " (> 65535); lower base_port or shrink the sweep");
             }
-            s.network.udp_port = udp;
-            s.network.tcp_port = udp + 1;
+            Scenario point = b;
+            point.name = b.name + " / " + e.id;
             const std::string block =
                 "127." + std::to_string(1 + k / 256) + "." + std::to_string(k % 256) + ".";
-            s.network.host_address = block + "2";
-            s.network.robot_base = block + "10";
-            e.allocator = alloc;
-            e.robots = static_cast<int>(s.robots.size());
-            e.targets = static_cast<int>(s.targets.size());
-            e.seed = seed;
-            e.loss = loss;
-            char id[64];
-            std::snprintf(id, sizeof id, "%04d", k);
-            e.id = std::string(id) + "-" + alloc + "-r" + std::to_string(e.robots) + "-t" +
-                   std::to_string(e.targets) + "-s" + std::to_string(seed) + "-l" +
-                   format_loss(loss);
-            s.name = b.name + " / " + e.id;
-            s.outputs.dir = (std::filesystem::path(spec.out) / e.id).string();
-            check_scenario(s);
+            point.network.robot_base = block + "10";
+            ScenarioOverrides o;
+            if (alloc != b.allocator.name) o.allocator = alloc;
+            o.seed = seed;
+            o.loss = loss;
+            if (nr > 0) o.robots = nr;
+            if (nt > 0) o.targets = nt;
+            o.udp_port = udp;
+            o.tcp_port = udp + 1;
+            o.host_address = block + "2";
+            o.out = (std::filesystem::path(spec.out) / e.id).string();
+            Scenario s;
             try {
-              check_against(s, catalog);
+              s = apply_overrides(std::move(point), o, catalog);
             } catch (const std::invalid_argument& err) {
               throw std::invalid_argument(std::string(err.what()) + " (sweep point " + e.id + ")");
             }

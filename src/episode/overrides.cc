@@ -1,0 +1,79 @@
+#include "episode/overrides.h"
+
+#include <stdexcept>
+
+#include "episode/default_scenario.h"
+#include "episode/network_check.h"
+#include "episode/scenario_json.h"
+#include "net/address.h"
+#include "net/address_range.h"
+
+namespace garcia::episode {
+
+namespace {
+
+// The clock and host options, which depend on each other.
+void apply_clock_and_host(const ScenarioOverrides& o, Scenario* s) {
+  if (o.rtf) {
+    s->clock.rtf = *o.rtf;
+    s->clock.mode = ClockKind::kRealtime;  // --rtf means paced, unless --clock says
+  }
+  if (o.clock) s->clock.mode = *o.clock;
+  if (o.host) s->network.host = *o.host;
+  if (o.host == HostKind::kExternal) {
+    if (o.clock == ClockKind::kLockstep) {
+      throw std::invalid_argument(
+          "--host external needs --clock realtime: the lockstep clock cannot wait for a host "
+          "outside this process (leave --clock out; --rtf sets the pace, default 1)");
+    }
+    s->clock.mode = ClockKind::kRealtime;
+  }
+  if (o.expected_robots) {
+    if (s->network.host != HostKind::kExternal) {
+      throw std::invalid_argument(
+          "--expected-robots is for --host external (the built-in host "
+          "knows the team); leave it out or add --host external");
+    }
+    s->network.expected_robots = *o.expected_robots;
+  }
+}
+
+// --bind / --broadcast / --host-address / --allow-hosts; check_network checks them together.
+void apply_addresses(const ScenarioOverrides& o, NetworkSpec* n) {
+  if (o.broadcast) n->broadcast = *o.broadcast;
+  if (o.host_address) n->host_address = *o.host_address;
+  if (o.allow_hosts) n->allow_hosts = *o.allow_hosts;
+  if (o.bind) {
+    n->bind = *o.bind;
+    n->robot_base = net::format_ipv4(net::parse_address_range(*o.bind).first);
+  }
+}
+
+}  // namespace
+
+Scenario apply_overrides(Scenario s, const ScenarioOverrides& o, const Catalog& catalog) {
+  if (o.allocator) s.allocator = {*o.allocator, nlohmann::json::object()};
+  if (o.planner) s.planner = *o.planner;
+  if (o.seed) s.seed = *o.seed;
+  if (o.out) s.outputs.dir = *o.out;
+  if (o.time_limit) s.time_limit_s = *o.time_limit;
+  if (o.loss) s.network.loss = *o.loss;
+  if (o.udp_port) s.network.udp_port = *o.udp_port;
+  if (o.tcp_port) s.network.tcp_port = *o.tcp_port;
+  if (o.no_image) s.outputs.image = false;
+  apply_clock_and_host(o, &s);
+  if (o.robots || o.targets) {
+    // Random free cells need the arena's grid; an unknown arena is reported by check_against.
+    const ArenaInfo* arena = catalog.find_arena(s.arena);
+    if (arena == nullptr) check_against(s, catalog);
+    if (o.robots) place_random_robots(&s, arena->grid, *o.robots);
+    if (o.targets) place_random_targets(&s, arena->grid, *o.targets);
+  }
+  apply_addresses(o, &s.network);
+  check_network(s);
+  check_scenario(s);
+  check_against(s, catalog);
+  return s;
+}
+
+}  // namespace garcia::episode

@@ -4,6 +4,8 @@ add_library(garcia_episode
   catalog.cc
   default_scenario.cc
   episode.cc
+  episode_collect.cc
+  episode_rig.cc
   json_fields.cc
   network_check.cc
   overrides.cc

@@ -1,0 +1,203 @@
+#include "episode/episode_collect.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/log.h"
+#include "episode/assignment_cost.h"
+
+namespace garcia::episode {
+
+namespace {
+
+std::vector<Cell> cells_of(const std::vector<net::Cell>& cells) {
+  std::vector<Cell> out;
+  for (const net::Cell& c : cells) out.push_back(Cell{c.row, c.col});
+  return out;
+}
+
+// The cell robot `robot` stood in at sim time `at_s` (the first sample from then on), or
+// `fallback` when nothing was sampled.
+Cell cell_at(const std::vector<garcia::TrajectorySample>& samples, const GridSpec& grid, int robot,
+             double at_s, Cell fallback) {
+  for (const garcia::TrajectorySample& t : samples) {
+    if (t.robot == robot && to_seconds(t.time) >= at_s) return grid.cell_of(t.truth.x, t.truth.y);
+  }
+  return fallback;
+}
+
+const char* kind_name(BehaviorKind k) {
+  switch (k) {
+    case BehaviorKind::kMove:
+      return "move";
+    case BehaviorKind::kPivot:
+      return "pivot";
+    case BehaviorKind::kWheels:
+      return "wheels";
+  }
+  return "move";
+}
+
+// The whole assignment as one robot derived it, indexed by scenario robot index.
+std::vector<TargetChoice> view_of(const agents::DecisionRecord& d,
+                                  const std::vector<std::string>& addresses) {
+  std::vector<TargetChoice> view(addresses.size());
+  for (std::size_t row = 0; row < d.robots.size() && row < d.assignment.size(); ++row) {
+    const auto it = std::find(addresses.begin(), addresses.end(), d.robots[row]);
+    if (it == addresses.end()) continue;
+    const int t = d.assignment[row];
+    view[static_cast<std::size_t>(it - addresses.begin())] =
+        t >= 0 ? TargetChoice(t) : std::nullopt;
+  }
+  return view;
+}
+
+std::string describe_sharing(const std::vector<TargetChoice>& a) {
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    for (std::size_t k = i + 1; k < a.size(); ++k) {
+      if (a[i] && a[k] && *a[i] == *a[k]) {
+        return "assignment invalid: target " + std::to_string(*a[i]) + " held by robots " +
+               std::to_string(i) + " and " + std::to_string(k);
+      }
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
+EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
+  World& world = *rig.world;
+  const GridSpec grid = world.grid();
+  const int n = static_cast<int>(rig.agents.size());
+  const bool external = rig.host_options.external;
+  const std::vector<std::string>& addresses = rig.addresses;
+  const bool completed = ran.completed;
+  const double wall_s = ran.wall_s;
+
+  EpisodeRun run;
+  EpisodeResult& res = run.result;
+  res.scenario = s;
+  res.sim_time_s = world.clock().now_s();
+  res.wall_time_s = wall_s;
+  res.rtf = wall_s > 0 ? res.sim_time_s / wall_s : 0;
+  res.watchdog_fires = rig.gate.stats().watchdog_fires;
+
+  std::vector<std::vector<TargetChoice>> views;
+  double first_begin = -1, last_decided = -1, decide_wall = 0;
+  int iterations = 0;
+  for (int i = 0; i < n; ++i) {
+    const agents::AgentResult ar = rig.agents[static_cast<std::size_t>(i)]->result();
+    RobotOut ro;
+    ro.index = i;
+    ro.address = addresses[static_cast<std::size_t>(i)];
+    ro.start = s.robots[static_cast<std::size_t>(i)].cell;
+    ro.facing = s.robots[static_cast<std::size_t>(i)].facing;
+    const Pose2 p = world.true_pose(i);
+    ro.final_pose = {p.x, p.y, p.yaw};
+    const Pose2 o = world.hardware(i).odometry();
+    ro.final_odometry = {o.x, o.y, o.yaw};
+    ro.path_length_m = world.path_length(i);
+    if (!ar.decisions.empty()) {
+      const agents::DecisionRecord& d = ar.decisions.back();
+      if (d.own_target >= 0) {
+        ro.target = d.own_target;
+        const std::vector<Cell> targets = external ? cells_of(d.targets) : s.targets;
+        if (static_cast<std::size_t>(d.own_target) < targets.size()) {
+          ro.target_cell = targets[static_cast<std::size_t>(d.own_target)];
+          const Point2 c = grid.cell_center(ro.target_cell->row, ro.target_cell->col);
+          ro.distance_to_target_m = std::hypot(p.x - c.x, p.y - c.y);
+        }
+      }
+      ro.view = view_of(d, addresses);
+      views.push_back(ro.view);
+      if (d.motion_end_s >= 0) ro.arrival_s = d.motion_end_s;
+      for (const BehaviorResult& b : d.behaviours) {
+        ro.behaviours.push_back({kind_name(b.kind), b.param, to_string(b.status),
+                                 b.started >= 0 ? to_seconds(b.started) : -1.0,
+                                 to_seconds(b.ended)});
+      }
+      if (d.begin_s >= 0 && (first_begin < 0 || d.begin_s < first_begin)) first_begin = d.begin_s;
+      if (external) {
+        // The host's LOC placed the robot: its start is where it stood at BEGIN, and the
+        // targets are the host's TAR list (cost and paths.png use them).
+        ro.start = cell_at(world.trajectory(), grid, i, d.begin_s, ro.start);
+        if (res.scenario.targets != cells_of(d.targets) && !d.targets.empty()) {
+          res.scenario.targets = cells_of(d.targets);
+        }
+        res.scenario.robots[static_cast<std::size_t>(i)].cell = ro.start;
+      }
+      last_decided = std::max(last_decided, d.decided_s);
+      decide_wall = std::max(decide_wall, d.decide_wall_ms / 1000.0);
+      iterations = std::max(iterations, d.iterations);
+    }
+    res.assignment.push_back(ro.target);
+    res.robots.push_back(std::move(ro));
+  }
+  res.agreement =
+      static_cast<int>(views.size()) == n &&
+      std::all_of(views.begin(), views.end(), [&](const auto& v) { return v == views[0]; });
+  res.valid = static_cast<int>(views.size()) == n && no_target_twice(res.assignment);
+  res.decision.iterations = iterations;
+  res.decision.sim_time_s =
+      first_begin >= 0 && last_decided >= first_begin ? last_decided - first_begin : 0;
+  res.decision.wall_time_s = decide_wall;
+  res.cost = assignment_cost(res.scenario, grid, res.assignment);
+
+  const net::TapCounters tc = rig.tap->counters();
+  auto count = [&](const std::map<std::string, net::TapCount>& m, const char* k) {
+    const auto it = m.find(k);
+    return it == m.end() ? net::TapCount{} : it->second;
+  };
+  res.messages.total = count(tc.by_verdict, "sent").messages;
+  res.messages.bytes = count(tc.by_verdict, "sent").bytes;
+  res.messages.dropped = count(tc.by_verdict, "dropped").messages;
+  res.messages.rejected = count(tc.by_verdict, "rejected").messages;
+  for (const auto& [k, v] : tc.by_type) res.messages.by_type[k] = v.messages;
+  for (const auto& [k, v] : tc.by_transport) res.messages.by_transport[k] = v.messages;
+
+  for (const CollisionEvent& c : world.collisions()) {
+    res.collisions.push_back({to_seconds(c.time), c.robot_name, c.other});
+  }
+  for (const FallEvent& f : world.falls()) res.falls.push_back({to_seconds(f.time), f.robot_name});
+
+  for (const auto& t : world.trajectory()) {
+    run.trajectory.push_back({to_seconds(t.time), t.robot, t.truth.x, t.truth.y, t.truth.yaw,
+                              t.odometry.x, t.odometry.y, t.odometry.yaw});
+  }
+
+  if (!completed) {
+    res.outcome = Outcome::kTimeLimit;
+    int arrived = 0, quit = 0;
+    for (const RobotOut& r : res.robots) arrived += r.arrival_s ? 1 : 0;
+    for (auto& a : rig.agents) quit += a->result().quit ? 1 : 0;
+    res.reason = "time limit of " + std::to_string(s.time_limit_s) + " s reached with " +
+                 std::to_string(arrived) + " of " + std::to_string(n) +
+                 " robots idle after a decision" +
+                 (external ? ", " + std::to_string(quit) + " quit by the external host" : "");
+  } else if (external && static_cast<int>(views.size()) < n) {
+    res.outcome = Outcome::kNoAgreement;
+    res.reason = "the external host sent QUIT before every robot decided (" +
+                 std::to_string(views.size()) + " of " + std::to_string(n) + ")";
+  } else if (!res.agreement) {
+    res.outcome = Outcome::kNoAgreement;
+    res.reason = "the robots derived different assignments (see robots[].view)";
+  } else {
+    res.outcome = Outcome::kCompleted;
+    res.reason = describe_sharing(res.assignment);
+    if (external) {
+      res.reason = "ended by QUIT from the external host" +
+                   (res.reason.empty() ? std::string() : "; " + res.reason);
+    }
+  }
+  if (res.watchdog_fires > 0) {
+    GARCIA_LOG(kWarn, "episode") << "the lockstep watchdog fired " << res.watchdog_fires
+                                 << " times: this run may not be reproducible";
+  }
+  return run;
+}
+
+}  // namespace garcia::episode

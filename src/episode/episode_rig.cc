@@ -1,0 +1,188 @@
+#include "episode/episode_rig.h"
+
+#include <chrono>
+#include <filesystem>
+#include <stdexcept>
+
+#include "core/rng.h"
+#include "episode/scenario_json.h"
+#include "physics/scene_builder.h"
+
+namespace garcia::episode {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr std::uint64_t kAgentRngTag = 0x6167656e74ULL;  // "agent"
+constexpr std::uint64_t kFaultTag = 0x6661756c74ULL;     // "fault"
+
+net::Cell to_net(const Cell& c) {
+  return net::Cell{c.row, c.col};
+}
+
+net::Dir facing_of(const std::string& f) {
+  const auto d = net::parse_dir(f);
+  if (!d) throw std::invalid_argument("scenario: facing '" + f + "' is not a heading");
+  return *d;
+}
+
+// Allocator parameters as the registry takes them (key=value strings).
+alloc::Params to_params(const nlohmann::json& p) {
+  alloc::Params out;
+  for (auto it = p.begin(); it != p.end(); ++it) {
+    out[it.key()] = it.value().is_string() ? it.value().get<std::string>() : it.value().dump();
+  }
+  return out;
+}
+
+LockstepGate::Options gate_options(const Scenario& s, const EpisodeOptions& options) {
+  LockstepGate::Options o;
+  o.mode = s.clock.mode == ClockKind::kLockstep ? ClockMode::kLockstep : ClockMode::kRealtime;
+  o.rtf = s.clock.rtf;
+  o.watchdog = options.watchdog;
+  return o;
+}
+
+// Scene: the arena and the robots at their start cells and headings.
+SceneSpec scene_of(const Scenario& s, const std::string& models_dir) {
+  SceneSpec spec;
+  spec.arena = s.arena;
+  spec.models_dir = models_dir;
+  for (std::size_t i = 0; i < s.robots.size(); ++i) {
+    RobotPlacement p;
+    p.name = "r" + std::to_string(i);
+    p.cell = s.robots[i].cell;
+    yaw_of_direction(s.robots[i].facing, &p.yaw);
+    spec.robots.push_back(p);
+  }
+  return spec;
+}
+
+}  // namespace
+
+Rig::Rig(const Scenario& s, const EpisodeOptions& options, const std::string& models_dir)
+    : gate(gate_options(s, options)), directory(&gate), host_options(episode::host_options(s.network)) {
+  const int n = static_cast<int>(s.robots.size());
+  for (int i = 0; i < n; ++i) addresses.push_back(robot_address(s.network, i));
+
+  WorldConfig wc;
+  wc.seed = s.seed;
+  wc.trajectory_period = s.outputs.sample_period_s;
+  world = std::make_unique<World>(build_scene(scene_of(s, models_dir)), wc, &gate);
+  const GridSpec grid = world->grid();
+
+  net::MessageTap::Options tap_options;
+  if (s.outputs.messages) {
+    fs::create_directories(s.outputs.dir);
+    tap_options.jsonl_path = (fs::path(s.outputs.dir) / "messages.jsonl").string();
+  }
+  tap = std::make_unique<net::MessageTap>(tap_options);
+  net::EndpointServices services{&directory, tap.get(), &world->clock()};
+
+  net::FaultConfig faults;
+  faults.seed = hash_tuple({s.seed, kFaultTag});
+  faults.all.udp_drop = s.network.loss;
+  faults.all.tcp_drop = s.network.loss;
+  auto endpoint = [&](const std::string& address) {
+    net::EndpointConfig e;
+    e.address = address;
+    e.broadcast_address = s.network.broadcast;
+    e.udp_port = static_cast<std::uint16_t>(s.network.udp_port);
+    e.tcp_port = static_cast<std::uint16_t>(s.network.tcp_port);
+    e.faults = faults;
+    e.allow_control = host_options.allow_control;
+    return e;
+  };
+
+  const bool external = host_options.external;
+  if (!external) {
+    host = std::make_unique<agents::HostController>(endpoint(s.network.host_address), services,
+                                                    &world->clock(), &gate);
+  }
+  const Rng root(s.seed);
+  for (int i = 0; i < n; ++i) {
+    agents::AgentConfig ac;
+    ac.address = addresses[static_cast<std::size_t>(i)];
+    ac.name = "r" + std::to_string(i);
+    ac.grid = grid;
+    ac.allocator = s.allocator.name;
+    ac.allocator_params = to_params(s.allocator.params);
+    ac.planner = s.planner;
+    ac.expected_robots = external ? host_options.expected_robots : n;
+    agents.push_back(std::make_unique<agents::RobotAgent>(
+        ac, endpoint(ac.address), services, registry, world->hardware(i), world->clock(), &gate,
+        root.fork(hash_tuple({kAgentRngTag, static_cast<std::uint64_t>(i)}))));
+  }
+
+  script.rows = grid.rows;
+  script.cols = grid.cols;
+  for (int i = 0; i < n; ++i) {
+    const RobotSpec& r = s.robots[static_cast<std::size_t>(i)];
+    script.robots.push_back(
+        {addresses[static_cast<std::size_t>(i)], to_net(r.cell), facing_of(r.facing)});
+  }
+  for (const Cell& t : s.targets) script.targets.push_back(to_net(t));
+}
+
+Rig::~Rig() {
+  // Threads first (they use the world's bodies and the gate), then the rest.
+  gate.shutdown();
+  for (auto& a : agents) a->stop();
+  if (host) host->stop();
+}
+
+RigRun run_rig(Rig& rig, const Scenario& s, const EpisodeOptions& options) {
+  World& world = *rig.world;
+  const int n = static_cast<int>(rig.agents.size());
+  const bool external = rig.host_options.external;
+  const auto wall_start = std::chrono::steady_clock::now();
+  if (rig.host) rig.host->start();
+  for (auto& a : rig.agents) a->start();
+  if (rig.host) {
+    rig.host->with_core([&](agents::HostCore& h, SimNanos now) { h.run_script(rig.script, now); });
+  }
+
+  // Done = every robot idle after a decision (external host: every robot quit). Checked in the
+  // tick callback, which runs after the gate saw every agent parked (lockstep), so the check
+  // does not race the agents.
+  bool done = false;
+  auto last_report = wall_start;
+  world.set_tick_callback([&](const World& w) {
+    int decided = 0, arrived = 0, quit = 0;
+    for (auto& a : rig.agents) {
+      quit += a->finished() ? 1 : 0;
+      const agents::AgentPhase ph = a->phase();
+      if (ph == agents::AgentPhase::kIdle || ph == agents::AgentPhase::kMoving) {
+        const agents::AgentResult r = a->result();
+        if (!r.decisions.empty()) {
+          ++decided;
+          if (ph == agents::AgentPhase::kIdle) ++arrived;
+        }
+      }
+    }
+    done = external ? quit == n : arrived == n;
+    if (options.on_progress) {
+      const auto now = std::chrono::steady_clock::now();
+      if (done || now - last_report >= options.progress_every) {
+        last_report = now;
+        options.on_progress({w.clock().now_s(),
+                             std::chrono::duration<double>(now - wall_start).count(), n, decided,
+                             arrived});
+      }
+    }
+  });
+  RigRun run;
+  run.completed = world.run_until([&] { return done; }, s.time_limit_s);
+  run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  world.set_tick_callback(nullptr);
+
+  // Stop the threads before anyone reads their results.
+  rig.gate.shutdown();
+  for (auto& a : rig.agents) a->stop();
+  if (rig.host) rig.host->stop();
+  rig.tap->flush();
+  return run;
+}
+
+}  // namespace garcia::episode

@@ -2,13 +2,13 @@
 // --frames also writes a PNG sequence (DIR/frames/) and, when ffmpeg is installed, an MP4.
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <optional>
 #include <string>
 
 #include "cli/commands.h"
 #include "episode/paths_image.h"
+#include "episode/records_json.h"
 #include "episode/scenario_json.h"
 #include "episode/trajectory_csv.h"
 #include "render/mp4_encoder.h"
@@ -31,17 +31,8 @@ struct RenderArgs {
 void render_dir(const RenderArgs& a) {
   const fs::path dir = a.dir;
   const fs::path result_path = dir / "result.json";
-  std::ifstream in(result_path);
-  if (!in) {
-    throw std::runtime_error("render: " + result_path.string() +
-                             " not found; give the --out directory of an `arena run`");
-  }
-  nlohmann::json result;
-  try {
-    result = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw std::runtime_error("render: " + result_path.string() + " is not valid JSON: " + e.what());
-  }
+  const nlohmann::json result = episode::read_json_file(
+      result_path.string(), "render", "; give the --out directory of an `arena run`");
   if (!result.is_object() || !result.contains("scenario")) {
     throw std::runtime_error("render: " + result_path.string() + " has no \"scenario\" field");
   }

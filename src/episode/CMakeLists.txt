@@ -11,6 +11,7 @@ add_library(garcia_episode
   overrides.cc
   paths_image.cc
   progress_line.cc
+  records_json.cc
   result_json.cc
   scenario_json.cc
   sweep_runner.cc

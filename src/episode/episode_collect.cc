@@ -8,6 +8,7 @@
 
 #include "core/log.h"
 #include "episode/assignment_cost.h"
+#include "episode/records_json.h"
 
 namespace garcia::episode {
 
@@ -27,18 +28,6 @@ Cell cell_at(const std::vector<garcia::TrajectorySample>& samples, const GridSpe
     if (t.robot == robot && to_seconds(t.time) >= at_s) return grid.cell_of(t.truth.x, t.truth.y);
   }
   return fallback;
-}
-
-const char* kind_name(BehaviorKind k) {
-  switch (k) {
-    case BehaviorKind::kMove:
-      return "move";
-    case BehaviorKind::kPivot:
-      return "pivot";
-    case BehaviorKind::kWheels:
-      return "wheels";
-  }
-  return "move";
 }
 
 // The whole assignment as one robot derived it, indexed by scenario robot index.
@@ -115,11 +104,7 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
       ro.view = view_of(d, addresses);
       views.push_back(ro.view);
       if (d.motion_end_s >= 0) ro.arrival_s = d.motion_end_s;
-      for (const BehaviorResult& b : d.behaviours) {
-        ro.behaviours.push_back({kind_name(b.kind), b.param, to_string(b.status),
-                                 b.started >= 0 ? to_seconds(b.started) : -1.0,
-                                 to_seconds(b.ended)});
-      }
+      for (const BehaviorResult& b : d.behaviours) ro.behaviours.push_back(behaviour_out(b));
       if (d.begin_s >= 0 && (first_begin < 0 || d.begin_s < first_begin)) first_begin = d.begin_s;
       if (external) {
         // The host's LOC placed the robot: its start is where it stood at BEGIN, and the

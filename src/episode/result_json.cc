@@ -4,6 +4,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "episode/records_json.h"
 #include "episode/scenario_json.h"
 
 namespace garcia::episode {
@@ -68,13 +69,7 @@ json to_json(const EpisodeResult& r) {
     assignment.push_back(
         {{"robot", ro.index}, {"address", ro.address}, {"target", opt(ro.target)}});
     json behaviours = json::array();
-    for (const BehaviourOut& b : ro.behaviours) {
-      behaviours.push_back({{"kind", b.kind},
-                            {"param", b.param},
-                            {"status", b.status},
-                            {"started_s", b.started_s},
-                            {"ended_s", b.ended_s}});
-    }
+    for (const BehaviourOut& b : ro.behaviours) behaviours.push_back(to_json(b));
     robots.push_back({{"index", ro.index},
                       {"address", ro.address},
                       {"start", to_json(ro.start)},
@@ -90,11 +85,9 @@ json to_json(const EpisodeResult& r) {
                       {"behaviours", behaviours}});
   }
   json collisions = json::array();
-  for (const auto& c : r.collisions) {
-    collisions.push_back({{"time_s", c.time_s}, {"a", c.a}, {"b", c.b}});
-  }
+  for (const CollisionOut& c : r.collisions) collisions.push_back(to_json(c));
   json falls = json::array();
-  for (const auto& f : r.falls) falls.push_back({{"time_s", f.time_s}, {"robot", f.robot}});
+  for (const FallOut& f : r.falls) falls.push_back(to_json(f));
   return json{
       {"format", "garcia-arena result 1"},
       {"scenario", to_json(r.scenario)},
@@ -131,11 +124,7 @@ json to_json(const EpisodeResult& r) {
 
 void write_result_json(const EpisodeResult& r, const std::string& dir) {
   std::filesystem::create_directories(dir);
-  const std::string path = (std::filesystem::path(dir) / "result.json").string();
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path);
-  out << to_json(r).dump(2) << "\n";
-  if (!out) throw std::runtime_error("error writing " + path);
+  write_json_file((std::filesystem::path(dir) / "result.json").string(), to_json(r));
 }
 
 const std::vector<std::string>& run_dependent_fields() {

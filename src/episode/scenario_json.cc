@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "episode/json_fields.h"
+#include "episode/records_json.h"
 #include "net/address.h"
 #include "net/address_range.h"
 
@@ -277,14 +278,7 @@ Scenario parse_scenario(const json& j) {
 }
 
 Scenario load_scenario_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("scenario: cannot open '" + path + "'");
-  json j;
-  try {
-    j = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw std::invalid_argument("scenario: " + path + " is not valid JSON: " + e.what());
-  }
+  const json j = read_json_file(path, "scenario");
   try {
     return parse_scenario(j);
   } catch (const std::invalid_argument& e) {
@@ -320,10 +314,6 @@ void check_against(const Scenario& s, const Catalog& catalog) {
   for (std::size_t j = 0; j < s.targets.size(); ++j) {
     check_cell_in(s.targets[j], g, s.arena, index_path("targets", j));
   }
-}
-
-json to_json(const Cell& c) {
-  return json{{"row", c.row}, {"col", c.col}};
 }
 
 json to_json(const Scenario& s) {

@@ -22,7 +22,7 @@ void check_scenario(const Scenario& s);
 void check_against(const Scenario& s, const Catalog& catalog);
 
 nlohmann::json to_json(const Scenario& s);  // full form, every field written out
-nlohmann::json to_json(const Cell& c);      // {"row": r, "col": c}
+nlohmann::json to_json(const Cell& c);      // {"row": r, "col": c} (records_json.cc)
 
 const char* to_string(ClockKind k);  // "lockstep" / "realtime"
 const char* to_string(HostKind k);   // "built-in" / "external"

@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "core/log.h"
+#include "episode/records_json.h"
 #include "episode/scenario_json.h"
 
 namespace garcia::episode {
@@ -83,11 +84,10 @@ SweepRow finish(const SweepEpisode& e, int status, bool killed, double wall_limi
   const std::string dir = e.scenario.outputs.dir;
   const fs::path result = fs::path(dir) / "result.json";
   if (fs::exists(result)) {
-    std::ifstream in(result);
     try {
-      row.result = json::parse(in);
-    } catch (const json::parse_error&) {
-      row.result = nullptr;
+      row.result = read_json_file(result.string(), "sweep");
+    } catch (const std::exception&) {
+      row.result = nullptr;  // a child killed while writing; its reason comes from the log
     }
   }
   if (killed) {
@@ -121,9 +121,8 @@ std::vector<SweepRow> run_sweep(const std::vector<SweepEpisode>& episodes,
   }
   for (const SweepEpisode& e : episodes) {
     fs::create_directories(e.scenario.outputs.dir);
-    std::ofstream out(fs::path(e.scenario.outputs.dir) / "scenario.json");
-    out << to_json(e.scenario).dump(2) << "\n";
-    if (!out) throw std::runtime_error("sweep: cannot write " + e.scenario.outputs.dir);
+    write_json_file((fs::path(e.scenario.outputs.dir) / "scenario.json").string(),
+                    to_json(e.scenario));
     fs::remove(fs::path(e.scenario.outputs.dir) / "result.json");
   }
   std::vector<SweepRow> rows(episodes.size());

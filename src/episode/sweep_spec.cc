@@ -9,6 +9,7 @@
 #include "episode/default_scenario.h"
 #include "episode/json_fields.h"
 #include "episode/overrides.h"
+#include "episode/records_json.h"
 #include "episode/scenario_json.h"
 
 namespace garcia::episode {
@@ -110,14 +111,7 @@ SweepSpec parse_sweep_spec(const json& j, const std::string& spec_dir) {
 }
 
 SweepSpec load_sweep_spec_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("sweep spec: cannot open '" + path + "'");
-  json j;
-  try {
-    j = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw std::invalid_argument("sweep spec: " + path + " is not valid JSON: " + e.what());
-  }
+  const json j = read_json_file(path, "sweep spec");
   const std::string dir = std::filesystem::path(path).parent_path().string();
   return parse_sweep_spec(j, dir.empty() ? "." : dir);
 }

@@ -1,6 +1,6 @@
 # Episode layer tests. Network tests use ports 22000-22199 on loopback, distinct per TEST case.
 garcia_add_test(episode_tests
-  SOURCES scenario_json_test.cc overrides_test.cc episode_test.cc paths_image_test.cc sweep_test.cc
+  SOURCES scenario_json_test.cc overrides_test.cc records_json_test.cc episode_test.cc paths_image_test.cc sweep_test.cc
   LIBS garcia_episode
   TIMEOUT 600)
 # The sweep tests exec the arena binary.

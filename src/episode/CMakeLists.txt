@@ -4,9 +4,14 @@ add_library(garcia_episode
   catalog.cc
   default_scenario.cc
   episode.cc
+  episode_collect.cc
+  episode_rig.cc
   json_fields.cc
+  network_check.cc
+  overrides.cc
   paths_image.cc
   progress_line.cc
+  records_json.cc
   result_json.cc
   scenario_json.cc
   sweep_runner.cc

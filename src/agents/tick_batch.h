@@ -1,4 +1,4 @@
-// Bulk-synchronous message delivery for lockstep runs (DESIGN.md, Time).
+// Bulk-synchronous message delivery for lockstep runs (docs/architecture.md, "Time").
 //
 // A message that arrives during tick t is acknowledged to the clock at once (so the World may
 // advance) but handed to the agent only at the start of tick t+1, together with everything

@@ -12,7 +12,7 @@ namespace garcia::episode {
 // Who drives the robots and who may command them, as the rig takes it.
 struct HostOptions {
   bool external = false;         // no built-in host: a program outside the process (any that
-                                 // speaks PROTOCOL.md) sends MAP/LOC/TAR/BEGIN/STOP/QUIT
+                                 // speaks docs/protocol.md) sends MAP/LOC/TAR/BEGIN/STOP/QUIT
   int expected_robots = 0;       // external: team size each robot waits for (0: whoever is known)
   net::AllowList allow_control;  // CONTROL only from these senders (default: everyone)
 };

@@ -1,4 +1,4 @@
-// The wire codec of the Garcia team protocol (PROTOCOL.md): typed Message <-> exact bytes.
+// The wire codec of the Garcia team protocol (docs/protocol.md): typed Message <-> exact bytes.
 // Pure: no sockets, no clocks, no allocation beyond the result. Safe on any input.
 //
 // Wire formats (fields joined by '|', ASCII; n = entry count):

@@ -1,5 +1,6 @@
 // parse_message: a strict parser for the protocol. Every check that the thesis handlers skip
-// (PROTOCOL.md, known defects) is made here, and every failure names the offending field.
+// (docs/protocol.md, "Thesis defects this implementation does not copy") is made here, and every
+// failure names the offending field.
 #include <algorithm>
 #include <array>
 #include <charconv>

@@ -30,7 +30,8 @@
 
 namespace garcia {
 
-// Parameters of the simulated hardware (defaults: DESIGN.md facts and marked estimates).
+// Parameters of the simulated hardware (defaults: the Garcia facts of README.md, "The Garcia
+// model", and marked estimates).
 struct BodyConfig {
   double wheel_diameter = 0.1016;  // m (4 in); also used by odometry
   double track = 0.1778;           // m between the wheel contact points

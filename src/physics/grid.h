@@ -1,5 +1,5 @@
 // The map grid of an arena: rows x cols square cells, row growing South (down the map), col
-// growing East, as in the thesis's host map (PROTOCOL.md). Physics-free on purpose: agents,
+// growing East, as in the thesis's host map (docs/protocol.md). Physics-free on purpose: agents,
 // planners, episodes and the renderer use it without MuJoCo.
 //
 // World frame: x East, y North, z up; yaw counter-clockwise from East (robot_hardware.h).

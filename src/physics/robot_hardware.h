@@ -83,7 +83,7 @@ class RobotHardware {
   virtual void reset_odometry(const Pose2& pose) = 0;        // e.g. after the host says LOC
 
   // --- simulation only ---
-  // Put the body at `pose` (the host's LOC places a simulated robot, DESIGN.md); also resets
+  // Put the body at `pose` (the host's LOC places a simulated robot, docs/protocol.md); also resets
   // odometry to it. A real Garcia cannot be moved by software: returns false.
   virtual bool place(const Pose2& pose) = 0;
   virtual std::string name() const = 0;  // e.g. "r0"

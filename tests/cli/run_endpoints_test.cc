@@ -1,7 +1,7 @@
 // Tests of the real-endpoint options of `arena run` (src/cli/run_command.cc, the external-host
 // branch of src/episode/episode.cc): --host, --bind, --broadcast, --allow-hosts refuse bad input
 // with a message saying what to do, and an external host program (the realnet tests'
-// thesis_host, speaking only PROTOCOL.md) drives a loopback run to QUIT. Ports 23500-23599.
+// thesis_host, speaking only docs/protocol.md) drives a loopback run to QUIT. Ports 23500-23599.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -93,7 +93,7 @@ TEST(RunEndpoints, BadAllowHostsIsRefused) {
 }
 
 // An external host on loopback: 3 simulated robots beacon, thesis_host (a separate process
-// written against PROTOCOL.md only) sends MAP, LOC, TAR, BEGIN, watches the beacons and QUITs.
+// written against docs/protocol.md only) sends MAP, LOC, TAR, BEGIN, watches the beacons and QUITs.
 TEST(RunEndpoints, ExternalHostDrivesALoopbackRunToQuit) {
   TempDir tmp("cli-ep-external");
   const std::string host_bin = CLI_THESIS_HOST;

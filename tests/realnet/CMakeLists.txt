@@ -1,5 +1,5 @@
 # Real endpoints across real interfaces: network-namespace tests (root, as CI runs them) with a
-# host program and a stray-traffic program written for the tests. Both speak PROTOCOL.md over
+# host program and a stray-traffic program written for the tests. Both speak docs/protocol.md over
 # raw POSIX sockets, independently of the project's net library.
 
 # Raw sockets and seeded stray traffic shared by the two test programs.

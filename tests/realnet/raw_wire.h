@@ -1,5 +1,5 @@
 // Raw POSIX sockets for the real-network test programs (thesis_host, stray_host). They speak
-// PROTOCOL.md on their own, NOT through the project's net library, so that they are an
+// docs/protocol.md on their own, NOT through the project's net library, so that they are an
 // independent implementation of the other end, as the thesis's AppController is.
 #pragma once
 

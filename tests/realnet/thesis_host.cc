@@ -1,5 +1,5 @@
 // thesis_host: a host (controller) program written for the real-network tests, in the manner
-// of the thesis's AppController (Appendix A): it speaks only PROTOCOL.md over raw POSIX
+// of the thesis's AppController (Appendix A): it speaks only docs/protocol.md over raw POSIX
 // sockets, independently of the project's net library.
 //
 //   MAP by UDP broadcast, LOC and TAR to each robot by one-shot TCP, BEGIN by broadcast, then
@@ -223,7 +223,7 @@ json cell_json(const Cell& c) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"thesis_host: a PROTOCOL.md host for the real-network tests"};
+  CLI::App app{"thesis_host: a docs/protocol.md host for the real-network tests"};
   std::string ip, broadcast, report_path;
   int udp_port = 8025, tcp_port = 8100, rows = 0, cols = 0;
   std::vector<std::string> robot_specs, target_specs;

@@ -26,14 +26,18 @@ struct AgentConfig {
   double answer_timeout_s = 30.0;  // sim s after which a silent robot is left out of a round
   int expected_robots = 0;         // team size (self included) to wait for; 0: whoever is known
   bool tiebreak = true;            // add the thesis's random amount below 0.01 to each distance
-  net::FormatOptions format;       // how its messages are written (the endpoint uses the same)
+  // A BEGIN within this many sim seconds of the last one acted on, with MAP, LOC and TAR as
+  // they were then and that round run to its end, is a re-send of it (a host repeating its
+  // setup under loss): ignored. After STOP or a failed round a BEGIN always decides again.
+  double repeat_begin_window_s = 30.0;
+  net::FormatOptions format;  // how its messages are written (the endpoint uses the same)
 };
 
 // A message the agent wants sent: broadcast by UDP, or by TCP to one robot (`to`).
 struct Outgoing {
   net::Transport via = net::Transport::kTcp;  // transport
-  std::string to;        // TCP: destination address; UDP: empty (broadcast)
-  net::Message message;  // what to send (sender = own address)
+  std::string to;                             // TCP: destination address; UDP: empty (broadcast)
+  net::Message message;                       // what to send (sender = own address)
 };
 
 }  // namespace garcia::agents

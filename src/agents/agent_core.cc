@@ -95,11 +95,13 @@ std::vector<std::string> AgentCore::known_robots() const {
 }
 
 void AgentCore::send_tcp(const std::string& to, net::Body body) {
-  outbox_.push_back(Outgoing{net::Transport::kTcp, to, net::Message{config_.address, std::move(body)}});
+  outbox_.push_back(
+      Outgoing{net::Transport::kTcp, to, net::Message{config_.address, std::move(body)}});
 }
 
 void AgentCore::send_udp(net::Body body) {
-  outbox_.push_back(Outgoing{net::Transport::kUdp, "", net::Message{config_.address, std::move(body)}});
+  outbox_.push_back(
+      Outgoing{net::Transport::kUdp, "", net::Message{config_.address, std::move(body)}});
 }
 
 void AgentCore::beacon(SimNanos now) {
@@ -117,7 +119,7 @@ void AgentCore::learn(const std::string& address, SimNanos now) {
   it->second.first_heard = now;
   result_.known_robots = known_robots();
   GARCIA_LOG(kDebug, "agent") << config_.address << ": learned of robot " << address;
-  // A robot heard of while waiting for PREFs gets ours too, so it can count us (PROTOCOL.md:
+  // A robot heard of while waiting for PREFs gets ours too, so it can count us (docs/protocol.md:
   // PREF goes to every known robot).
   if (round_ && phase_ == AgentPhase::kWaitPrefs && own_pref_) send_tcp(address, *own_pref_);
 }
@@ -137,10 +139,15 @@ void AgentCore::on_message(const net::Message& m, net::Transport via, SimNanos n
 }
 
 void AgentCore::handle_control(const net::Message& m, SimNanos now) {
+  // A host repeating its setup under loss sends the same MAP, LOC and TAR again: those copies
+  // change nothing (a LOC equal to the last one is not applied again, so a moving robot is not
+  // put back on its start cell) and do not make the next BEGIN a new decision.
   if (auto* map = std::get_if<net::ControlMap>(&m.body)) {
     map_rows_ = map->rows;
     map_cols_ = map->cols;
   } else if (auto* loc = std::get_if<net::ControlLoc>(&m.body)) {
+    if (host_loc_ && *host_loc_ == *loc) return;
+    host_loc_ = *loc;
     apply_host_location(*loc);
   } else if (auto* tar = std::get_if<net::ControlTar>(&m.body)) {
     targets_ = tar->targets;
@@ -150,15 +157,11 @@ void AgentCore::handle_control(const net::Message& m, SimNanos now) {
                                   << phase_name(phase_);
       return;
     }
-    round_ = std::make_unique<Round>();
-    round_->rec.index = decisions_++;
-    round_->rec.allocator = config_.allocator;
-    round_->rec.distributed = distributed_;
-    round_->rec.begin_s = to_seconds(now);
-    round_->wall_begin = std::chrono::steady_clock::now();
-    round_->phase_started = now;
-    last_round_.reset();
-    phase_ = AgentPhase::kWaitSetup;
+    if (is_repeated_begin(now)) {
+      GARCIA_LOG(kDebug, "agent") << config_.address << ": repeated BEGIN ignored";
+      return;
+    }
+    begin_round(now, false);
   } else if (std::holds_alternative<net::ControlStop>(m.body)) {
     stop(now);
   } else if (std::holds_alternative<net::ControlQuit>(m.body)) {
@@ -169,7 +172,47 @@ void AgentCore::handle_control(const net::Message& m, SimNanos now) {
   }
 }
 
+AgentCore::Setup AgentCore::current_setup() const {
+  return Setup{map_rows_, map_cols_, targets_, host_loc_};
+}
+
+bool AgentCore::is_repeated_begin(SimNanos now) const {
+  // Only a round that ran to its end (arrived, no target) is repeated by a copy: after STOP or
+  // a failure, a BEGIN means "decide again".
+  if (result_.decisions.empty()) return false;
+  const std::string& last = result_.decisions.back().outcome;
+  if (last != "arrived" && last != "no-target" && last != "off-target") return false;
+  return last_begin_ >= 0 && last_setup_ && *last_setup_ == current_setup() &&
+         now - last_begin_ <= from_seconds(config_.repeat_begin_window_s);
+}
+
+void AgentCore::begin_round(SimNanos now, bool pulled_in) {
+  round_ = std::make_unique<Round>();
+  round_->rec.index = decisions_++;
+  round_->rec.allocator = config_.allocator;
+  round_->rec.distributed = distributed_;
+  round_->rec.begin_s = to_seconds(now);
+  round_->rec.pulled_in = pulled_in;
+  round_->wall_begin = std::chrono::steady_clock::now();
+  round_->phase_started = now;
+  last_round_.reset();
+  last_begin_ = now;
+  phase_ = AgentPhase::kWaitSetup;
+}
+
 void AgentCore::handle_robot(const net::Message& m, SimNanos now) {
+  // A robot that missed BEGIN (lost) learns that the first round has begun when a peer asks
+  // for its preferences or sends its own: it joins as if BEGIN had come. Only before its first
+  // decision: later, a late query belongs to a round it has already finished.
+  const bool round_traffic = std::holds_alternative<net::QueryWhat>(m.body) ||
+                             std::holds_alternative<net::QueryPref>(m.body) ||
+                             std::holds_alternative<net::QueryIterPref>(m.body) ||
+                             std::holds_alternative<net::QueryBid>(m.body);
+  if (round_traffic && phase_ == AgentPhase::kIdle && decisions_ == 0) {
+    GARCIA_LOG(kInfo, "agent") << config_.address << ": " << net::type_name(m.body) << " from "
+                               << m.sender << " before any BEGIN: joining the round";
+    begin_round(now, true);
+  }
   Peer& peer = peers_.at(m.sender);
   if (auto* b = std::get_if<net::Beacon>(&m.body)) {
     if (b->loc) peer.loc = *b->loc;

@@ -1,7 +1,7 @@
-// The decision logic of one robot (the thesis's AppServer, PROTOCOL.md "The decision round"),
-// as a state machine without sockets or threads: fed typed messages and clock ticks, it queues
-// messages in an outbox and drives its body through RobotHardware. RobotAgent runs it on a
-// thread over a net Endpoint; tests feed it directly.
+// The decision logic of one robot (the thesis's AppServer, docs/protocol.md, "The decision round as
+// this project runs it"), as a state machine without sockets or threads: fed typed messages and
+// clock ticks, it queues messages in an outbox and drives its body through RobotHardware.
+// RobotAgent runs it on a thread over a net Endpoint; tests feed it directly.
 //
 // Round: BEGIN -> wait for own LOC, map and targets -> WHERE (every query_interval_s) of robots
 // whose location is unknown -> own PREF (distances + tie-break, sorted ascending as Appendix H)
@@ -59,27 +59,29 @@ class AgentCore final : public Participant {
 
   void start(SimNanos now) override;  // first beacon, timers from `now`
   void on_message(const net::Message& m, net::Transport via, SimNanos now) override;  // one
-  void on_tick(SimNanos now) override;             // timers, body completion
-  std::vector<Outgoing> take_outbox() override;    // messages queued since the last call
+  void on_tick(SimNanos now) override;               // timers, body completion
+  std::vector<Outgoing> take_outbox() override;      // messages queued since the last call
   net::ParseContext parse_context() const override;  // limits from the last MAP
   // An allocator, plugin or planner threw: the round (if any) ends "failed" with `what`, the
   // body's queue is flushed, and the robot waits for the next BEGIN.
   void on_failure(const std::string& what, SimNanos now) noexcept override;
 
-  AgentPhase phase() const { return phase_; }                    // where the round is
+  AgentPhase phase() const { return phase_; }                             // where the round is
   bool finished() const override { return phase_ == AgentPhase::kQuit; }  // QUIT seen
-  const AgentResult& result() const { return result_; }          // what it did so far
-  const AgentConfig& config() const { return config_; }          // as constructed
-  int map_rows() const { return map_rows_; }                     // from the last MAP (0: none yet)
-  int map_cols() const { return map_cols_; }                     // from the last MAP (0: none yet)
-  std::optional<net::ControlLoc> own_location() const;           // LOC if known
-  std::vector<std::string> known_robots() const;                 // addresses heard of, ascending
+  const AgentResult& result() const { return result_; }                   // what it did so far
+  const AgentConfig& config() const { return config_; }                   // as constructed
+  int map_rows() const { return map_rows_; }            // from the last MAP (0: none yet)
+  int map_cols() const { return map_cols_; }            // from the last MAP (0: none yet)
+  std::optional<net::ControlLoc> own_location() const;  // LOC if known
+  std::vector<std::string> known_robots() const;        // addresses heard of, ascending
 
  private:
   struct Peer;   // what it knows of another robot
   struct Round;  // the state of the current decision
   void learn(const std::string& address, SimNanos now);
   void handle_control(const net::Message& m, SimNanos now);
+  void begin_round(SimNanos now, bool pulled_in);  // BEGIN, or a peer's round reached us first
+  bool is_repeated_begin(SimNanos now) const;      // a re-sent BEGIN of the round just run
   void handle_robot(const net::Message& m, SimNanos now);
   void send_tcp(const std::string& to, net::Body body);
   void send_udp(net::Body body);
@@ -114,7 +116,17 @@ class AgentCore final : public Participant {
   std::vector<net::Cell> targets_;
   std::optional<net::ControlLoc> loc_;
   std::optional<net::ControlLoc> pending_loc_;  // LOC that came while moving: applied after
-  std::optional<net::QueryPref> own_pref_;      // the PREF it answers WHAT with (this round)
+  std::optional<net::ControlLoc> host_loc_;     // the last LOC the host sent (re-sends ignored)
+  struct Setup {                                // what a round decided on: MAP, TAR, host LOC
+    int rows = 0, cols = 0;
+    std::vector<net::Cell> targets;
+    std::optional<net::ControlLoc> loc;
+    bool operator==(const Setup&) const = default;
+  };
+  std::optional<Setup> last_setup_;         // taken when the last round read its setup
+  SimNanos last_begin_ = -1;                // when the last round began (-1: never)
+  Setup current_setup() const;              // as the host's messages left it now
+  std::optional<net::QueryPref> own_pref_;  // the PREF it answers WHAT with (this round)
   SimNanos next_beacon_ = 0;
   std::unique_ptr<Round> round_;       // the current decision, if any
   std::unique_ptr<Round> last_round_;  // the previous one: answers late round queries

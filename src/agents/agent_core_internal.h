@@ -31,6 +31,7 @@ struct AgentCore::Round {
   net::ControlLoc own;                               // snapshot of own LOC
   std::vector<double> own_row;                       // own PREF values as on the wire, by target
   std::set<std::string> excluded;                    // left out of this decision
+  std::set<std::string> asked_where, asked_what;     // asked at least once (repeats counted)
   std::vector<std::string> rows;                     // matrix row order (self included)
   // distributed allocators
   std::unique_ptr<alloc::DistributedAllocator> dist;

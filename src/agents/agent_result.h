@@ -40,6 +40,9 @@ struct DecisionRecord {
   long long messages = 0;                  // robot-to-robot messages the allocator counted
   bool converged = true;                   // false: stopped at an iteration limit
   double begin_s = -1;                     // BEGIN acted on
+  bool pulled_in = false;                  // BEGIN was lost: a peer's WHAT/PREF started it
+  int where_repeats = 0;                   // WHERE queries sent after the first (loss)
+  int what_repeats = 0;                    // WHAT queries sent after the first (loss)
   double prefs_sent_s = -1;                // own PREF computed and sent
   double decided_s = -1;                   // assignment known
   double motion_end_s = -1;                // robot idle again after its behaviours

@@ -1,5 +1,6 @@
-// AgentCore: the decision round (PROTOCOL.md "The decision round"): locations, preferences,
-// the matrix in canonical order, the allocator (centralized or in synchronous rounds).
+// AgentCore: the decision round (docs/protocol.md, "The decision round as this project runs it"):
+// locations, preferences, the matrix in canonical order, the allocator (centralized or in
+// synchronous rounds).
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -82,7 +83,11 @@ void AgentCore::advance(SimNanos now) {
         return;
       }
       if (now >= r.next_query) {
-        for (const auto& addr : missing) send_tcp(addr, net::QueryWhere{});
+        for (const auto& addr : missing) {
+          if (r.asked_where.count(addr)) ++r.rec.where_repeats;
+          r.asked_where.insert(addr);
+          send_tcp(addr, net::QueryWhere{});
+        }
         r.next_query = now + interval;
       }
       return;
@@ -97,6 +102,8 @@ void AgentCore::advance(SimNanos now) {
           if (!r.excluded.count(addr) &&
               !row_by_target(peer.pref.value_or(std::vector<net::PrefEntry>{}),
                              static_cast<int>(r.targets.size()))) {
+            if (r.asked_what.count(addr)) ++r.rec.what_repeats;
+            r.asked_what.insert(addr);
             send_tcp(addr, net::QueryWhat{});  // CheckRobotsPrefs()
           }
         }
@@ -119,6 +126,7 @@ void AgentCore::advance(SimNanos now) {
 void AgentCore::enter_locations(SimNanos now) {
   Round& r = *round_;
   // Data are copied at the start of a decision; changes count at the next one.
+  last_setup_ = current_setup();  // a BEGIN repeating this setup soon is a re-send
   r.map_rows = map_rows_;
   r.map_cols = map_cols_;
   r.targets = targets_;

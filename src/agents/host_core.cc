@@ -130,6 +130,17 @@ void HostCore::run_script(HostScript script, SimNanos now) {
   phase_started_ = now;
 }
 
+void HostCore::send_setup_and_begin() {
+  broadcast(net::ControlMap{rows_, cols_});
+  for (const auto& r : script_.robots) {
+    send_tcp(r.address, net::ControlMap{rows_, cols_});
+    send_tcp(r.address, net::ControlLoc{r.cell, r.dir});
+    if (!script_.targets.empty()) send_tcp(r.address, net::ControlTar{script_.targets});
+    send_tcp(r.address, net::ControlBegin{});
+  }
+  broadcast(net::ControlBegin{});
+}
+
 net::ParseContext HostCore::parse_context() const {
   net::ParseContext ctx;
   ctx.map_rows = rows_;
@@ -177,8 +188,20 @@ void HostCore::on_tick(SimNanos now) {
       if (script_.control_over_tcp_too) {
         for (const auto& r : script_.robots) send_tcp(r.address, net::ControlBegin{});
       }
-      phase_ = ScriptPhase::kDone;
       GARCIA_LOG(kInfo, "host") << "BEGIN sent at " << to_seconds(now) << " s";
+      phase_ = script_.resend_for_s > 0 ? ScriptPhase::kResend : ScriptPhase::kDone;
+      phase_started_ = now;
+      next_resend_ = now + from_seconds(script_.resend_interval_s);
+      return;
+    case ScriptPhase::kResend:
+      if (now >= phase_started_ + from_seconds(script_.resend_for_s)) {
+        phase_ = ScriptPhase::kDone;
+        return;
+      }
+      if (now < next_resend_) return;
+      send_setup_and_begin();
+      ++resends_;
+      next_resend_ = now + from_seconds(script_.resend_interval_s);
       return;
   }
 }

@@ -3,7 +3,9 @@
 // messages the menu or a script asks for, and runs a scenario script on clock ticks:
 //   wait until every scripted robot has been heard (or wait_for_robots_s passes) ->
 //   MAP by UDP broadcast -> LOC to each robot and TAR to every robot by TCP ->
-//   begin_delay_s later BEGIN by UDP broadcast -> done (keeps tracking beacons).
+//   begin_delay_s later BEGIN by UDP broadcast -> (resend_for_s > 0: every resend_interval_s
+//   for resend_for_s, MAP, LOC, TAR and BEGIN again, by UDP and TCP, so a robot that lost
+//   one of them gets it; robots ignore the copies: docs/protocol.md, "Loss") -> done.
 // With control_over_tcp_too, MAP and BEGIN also go to each robot by TCP (as the menu's
 // 'a' does), so that a lost broadcast cannot leave a robot out. HostController runs it on a
 // thread over a net Endpoint; HostConsole drives it from the menu.
@@ -46,9 +48,11 @@ struct HostScript {
   double wait_for_robots_s = 30;      // give up waiting for beacons after this (host time)
   double begin_delay_s = 0.5;         // between LOC/TAR and BEGIN
   bool control_over_tcp_too = false;  // MAP and BEGIN also by TCP to each robot
+  double resend_for_s = 0;            // repeat the setup and BEGIN this long (0: once, thesis)
+  double resend_interval_s = 1.0;     // between repeats
 };
 
-enum class ScriptPhase { kNone, kWaitRobots, kSettle, kDone };  // where a script is
+enum class ScriptPhase { kNone, kWaitRobots, kSettle, kResend, kDone };  // where a script is
 
 class HostCore final : public Participant {
  public:
@@ -56,8 +60,8 @@ class HostCore final : public Participant {
 
   void start(SimNanos) override {}  // nothing until a command or a script
   void on_message(const net::Message& m, net::Transport via, SimNanos now) override;  // tracks
-  void on_tick(SimNanos now) override;           // runs the script
-  std::vector<Outgoing> take_outbox() override;  // messages queued since the last call
+  void on_tick(SimNanos now) override;               // runs the script
+  std::vector<Outgoing> take_outbox() override;      // messages queued since the last call
   net::ParseContext parse_context() const override;  // limits from the map it built
   bool finished() const override { return false; }   // the host runs until stopped
   // A command or the script threw inside the host thread: logged, the script is abandoned.
@@ -80,6 +84,7 @@ class HostCore final : public Participant {
   const std::vector<net::Cell>& targets() const { return targets_; }   // as last set
   ScriptPhase script_phase() const { return phase_; }                  // kDone once BEGIN went out
   std::vector<std::string> missing_robots() const;  // scripted robots never heard
+  int resends() const { return resends_; }          // setup + BEGIN repeats sent by the script
 
  private:
   TrackedRobot* find(const std::string& address);
@@ -92,6 +97,9 @@ class HostCore final : public Participant {
   HostScript script_;
   ScriptPhase phase_ = ScriptPhase::kNone;
   SimNanos phase_started_ = 0;
+  SimNanos next_resend_ = 0;    // kResend: when to repeat next
+  int resends_ = 0;             // repeats sent
+  void send_setup_and_begin();  // one round of the script's messages, UDP and TCP
 };
 
 }  // namespace garcia::agents

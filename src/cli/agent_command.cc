@@ -1,5 +1,5 @@
 // `arena agent`: one robot as a standalone process, as on a robot's own computer. It speaks
-// PROTOCOL.md on its own address, broadcast address and ports, decides with the allocator and
+// docs/protocol.md on its own address, broadcast address and ports, decides with the allocator and
 // planner given, and moves either a one-robot simulated Garcia of its own (--body sim: a MuJoCo
 // World in realtime) or no body at all (--body none: behaviours complete at once). It joins
 // simulated robots and real hosts as an equal, and ends on QUIT, a signal or --time-limit,

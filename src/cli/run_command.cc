@@ -26,17 +26,16 @@ namespace {
 
 // What the command line said: the scenario file and its overrides (applied by the episode).
 struct RunArgs {
-  std::string scenario;                 // file; empty = built-in default
+  std::string scenario;                  // file; empty = built-in default
   episode::ScenarioOverrides overrides;  // every option that changes the scenario
-  std::optional<std::string> clock;     // lockstep or realtime (into overrides.clock)
-  std::string host = "built-in";        // built-in or external (into overrides.host)
-  bool quiet = false;                   // no progress line
+  std::optional<std::string> clock;      // lockstep or realtime (into overrides.clock)
+  std::string host = "built-in";         // built-in or external (into overrides.host)
+  bool quiet = false;                    // no progress line
 };
 
 void run(RunArgs a) {
   if (a.clock) {
-    a.overrides.clock =
-        *a.clock == "realtime" ? episode::ClockKind::kRealtime : episode::ClockKind::kLockstep;
+    a.overrides.clock = *a.clock == "realtime" ? ClockMode::kRealtime : ClockMode::kLockstep;
   }
   if (a.host == "external") a.overrides.host = episode::HostKind::kExternal;
   const std::string models = default_models_dir();
@@ -77,7 +76,8 @@ CLI::App* add_run_command(CLI::App& app) {
       "robots decide and drive in MuJoCo. Without SCENARIO, the built-in default: the thesis's "
       "10x8 map, 3 robots, 4 targets (Figure 24), column-decided, thesis-grid, lockstep. Writes "
       "result.json, trajectories.csv, messages.jsonl and paths.png. Exit status: 0 completed, "
-      "3 time limit, 4 no agreement, 1 bad scenario or option");
+      "3 time limit, 4 no agreement, 5 could not run, 6 a robot's decision failed (an "
+      "allocator, plugin or planner threw), 1 bad scenario or option");
   auto a = std::make_shared<RunArgs>();
   cmd->add_option("scenario", a->scenario, "Scenario JSON file (schemas/scenario.schema.json)")
       ->check(CLI::ExistingFile);
@@ -86,7 +86,8 @@ CLI::App* add_run_command(CLI::App& app) {
                   "column-decided");
   cmd->add_option("--planner", a->overrides.planner,
                   "thesis-grid or direct; default: the scenario's, thesis-grid");
-  cmd->add_option("--seed", a->overrides.seed, "Seed of every random draw; default: the scenario's, 1");
+  cmd->add_option("--seed", a->overrides.seed,
+                  "Seed of every random draw; default: the scenario's, 1");
   cmd->add_option("--robots", a->overrides.robots,
                   "Place this many robots at random free cells (from the seed)")
       ->check(CLI::Range(1, 200));
@@ -107,10 +108,11 @@ CLI::App* add_run_command(CLI::App& app) {
       "Probability that a datagram or TCP message is dropped; default: the scenario's, 0");
   cmd->add_option("--udp-port", a->overrides.udp_port, "UDP port; default: the scenario's, 8025");
   cmd->add_option("--tcp-port", a->overrides.tcp_port, "TCP port; default: the scenario's, 8100");
-  cmd->add_option("--host", a->host,
-                  "built-in: the run's own host sends MAP/LOC/TAR/BEGIN; external: no host, the "
-                  "robots beacon and wait for a program outside (PROTOCOL.md); ends on QUIT or "
-                  "the time limit; realtime clock")
+  cmd->add_option(
+         "--host", a->host,
+         "built-in: the run's own host sends MAP/LOC/TAR/BEGIN; external: no host, the "
+         "robots beacon and wait for a program outside (docs/protocol.md); ends on QUIT or "
+         "the time limit; realtime clock")
       ->check(CLI::IsMember({"built-in", "external"}))
       ->capture_default_str();
   cmd->add_option("--expected-robots", a->overrides.expected_robots,

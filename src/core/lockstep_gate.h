@@ -1,4 +1,5 @@
-// The gate between the World thread and the in-process agent threads (DESIGN.md, Time).
+// The gate between the World thread and the in-process agent threads (docs/architecture.md,
+// "Time").
 //
 // lockstep: the World may advance one control tick only when every participant is parked
 // (nothing left to do at the current simulated time) and no message between in-process
@@ -23,27 +24,26 @@
 #include <string>
 #include <vector>
 
+#include "core/clock_mode.h"
 #include "core/sim_time.h"
 
 namespace garcia {
-
-enum class ClockMode { kLockstep, kRealtime };  // how simulated time relates to wall time
 
 class LockstepGate {
  public:
   using ParticipantId = int;  // index handed out by join()
 
   struct Options {
-    ClockMode mode = ClockMode::kLockstep;        // lockstep (default) or realtime
-    double rtf = 1.0;                             // realtime: sim seconds per wall second
-    std::chrono::milliseconds watchdog{2000};     // lockstep: longest wait before forcing a tick
+    ClockMode mode = ClockMode::kLockstep;     // lockstep (default) or realtime
+    double rtf = 1.0;                          // realtime: sim seconds per wall second
+    std::chrono::milliseconds watchdog{2000};  // lockstep: longest wait before forcing a tick
   };
 
   struct Stats {
-    std::uint64_t ticks = 0;              // ticks released
-    std::uint64_t watchdog_fires = 0;     // ticks forced by the watchdog
-    std::int64_t in_flight = 0;           // messages counted and not yet handled
-    double lag_s = 0;                     // realtime: how far the World fell behind (wall s)
+    std::uint64_t ticks = 0;           // ticks released
+    std::uint64_t watchdog_fires = 0;  // ticks forced by the watchdog
+    std::int64_t in_flight = 0;        // messages counted and not yet handled
+    double lag_s = 0;                  // realtime: how far the World fell behind (wall s)
   };
 
   explicit LockstepGate(Options options);
@@ -54,14 +54,14 @@ class LockstepGate {
   const Options& options() const { return options_; }  // as constructed
 
   // --- participant side (any thread) ---
-  ParticipantId join(std::string name);   // register a participant; it starts busy
-  void leave(ParticipantId id);           // unregister (thread ends); no longer waited for
-  int tick_fd(ParticipantId id) const;    // eventfd, readable once a tick has been released
-  void consume_tick(ParticipantId id);    // clear tick_fd's readiness
-  void park(ParticipantId id);            // nothing more to do at the current sim time
-  void unpark(ParticipantId id);          // busy again without a tick (rarely needed)
-  void message_sent(int count = 1);       // count in-flight messages (before sending)
-  void message_handled(int count = 1);    // a counted message was handled (or lost)
+  ParticipantId join(std::string name);  // register a participant; it starts busy
+  void leave(ParticipantId id);          // unregister (thread ends); no longer waited for
+  int tick_fd(ParticipantId id) const;   // eventfd, readable once a tick has been released
+  void consume_tick(ParticipantId id);   // clear tick_fd's readiness
+  void park(ParticipantId id);           // nothing more to do at the current sim time
+  void unpark(ParticipantId id);         // busy again without a tick (rarely needed)
+  void message_sent(int count = 1);      // count in-flight messages (before sending)
+  void message_handled(int count = 1);   // a counted message was handled (or lost)
 
   // --- World side (one thread) ---
   // lockstep: block until quiescent or the watchdog fires (then log and return false).
@@ -70,10 +70,10 @@ class LockstepGate {
   // Publish that a tick happened at sim time `now`: every participant is marked busy and its
   // tick_fd signalled. realtime: first sleep until the wall clock reaches now / rtf.
   void release_tick(SimNanos now);
-  void shutdown();                        // stop waiting for anyone, wake everyone
-  bool is_shut_down() const;              // shutdown() was called
+  void shutdown();            // stop waiting for anyone, wake everyone
+  bool is_shut_down() const;  // shutdown() was called
 
-  Stats stats() const;                    // counters, for the result file and logs
+  Stats stats() const;  // counters, for the result file and logs
 
  private:
   struct Participant {

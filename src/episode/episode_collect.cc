@@ -14,9 +14,15 @@ namespace garcia::episode {
 
 namespace {
 
-std::vector<Cell> cells_of(const std::vector<net::Cell>& cells) {
-  std::vector<Cell> out;
-  for (const net::Cell& c : cells) out.push_back(Cell{c.row, c.col});
+// "robot 1 (127.0.0.11): decision failed: <why>; ..." for every robot whose last round
+// failed, "" when none did.
+std::string describe_failed(const std::vector<RobotOut>& robots) {
+  std::string out;
+  for (const RobotOut& r : robots) {
+    if (r.decision_outcome != "failed") continue;
+    out += (out.empty() ? "" : "; ") + ("robot " + std::to_string(r.index) + " (" + r.address +
+                                        "): decision failed: " + r.decision_detail);
+  }
   return out;
 }
 
@@ -94,7 +100,7 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
       const agents::DecisionRecord& d = ar.decisions.back();
       if (d.own_target >= 0) {
         ro.target = d.own_target;
-        const std::vector<Cell> targets = external ? cells_of(d.targets) : s.targets;
+        const std::vector<Cell> targets = external ? d.targets : s.targets;
         if (static_cast<std::size_t>(d.own_target) < targets.size()) {
           ro.target_cell = targets[static_cast<std::size_t>(d.own_target)];
           const Point2 c = grid.cell_center(ro.target_cell->row, ro.target_cell->col);
@@ -110,14 +116,20 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
         // The host's LOC placed the robot: its start is where it stood at BEGIN, and the
         // targets are the host's TAR list (cost and paths.png use them).
         ro.start = cell_at(world.trajectory(), grid, i, d.begin_s, ro.start);
-        if (res.scenario.targets != cells_of(d.targets) && !d.targets.empty()) {
-          res.scenario.targets = cells_of(d.targets);
+        if (res.scenario.targets != d.targets && !d.targets.empty()) {
+          res.scenario.targets = d.targets;
         }
         res.scenario.robots[static_cast<std::size_t>(i)].cell = ro.start;
       }
       last_decided = std::max(last_decided, d.decided_s);
       decide_wall = std::max(decide_wall, d.decide_wall_ms / 1000.0);
       iterations = std::max(iterations, d.iterations);
+      ro.decision_outcome = d.outcome;
+      ro.decision_detail = d.detail;
+      ro.pulled_in = d.pulled_in;
+      res.decision.where_repeats += d.where_repeats;
+      res.decision.what_repeats += d.what_repeats;
+      res.decision.pulled_in += d.pulled_in ? 1 : 0;
     }
     res.assignment.push_back(ro.target);
     res.robots.push_back(std::move(ro));
@@ -127,6 +139,7 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
       std::all_of(views.begin(), views.end(), [&](const auto& v) { return v == views[0]; });
   res.valid = static_cast<int>(views.size()) == n && no_target_twice(res.assignment);
   res.decision.iterations = iterations;
+  if (rig.host) res.decision.host_resends = rig.host->snapshot().resends();
   res.decision.sim_time_s =
       first_begin >= 0 && last_decided >= first_begin ? last_decided - first_begin : 0;
   res.decision.wall_time_s = decide_wall;
@@ -167,6 +180,9 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
     res.outcome = Outcome::kNoAgreement;
     res.reason = "the external host sent QUIT before every robot decided (" +
                  std::to_string(views.size()) + " of " + std::to_string(n) + ")";
+  } else if (const std::string failed = describe_failed(res.robots); !failed.empty()) {
+    res.outcome = Outcome::kNoDecision;
+    res.reason = failed;
   } else if (!res.agreement) {
     res.outcome = Outcome::kNoAgreement;
     res.reason = "the robots derived different assignments (see robots[].view)";

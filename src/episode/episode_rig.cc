@@ -15,11 +15,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr std::uint64_t kFaultTag = 0x6661756c74ULL;     // "fault"
-
-net::Cell to_net(const Cell& c) {
-  return net::Cell{c.row, c.col};
-}
+constexpr std::uint64_t kFaultTag = 0x6661756c74ULL;  // "fault"
+constexpr double kLossResendForS = 10.0;  // sim s the host repeats its setup when loss > 0
 
 net::Dir facing_of(const std::string& f) {
   const auto d = net::parse_dir(f);
@@ -38,7 +35,7 @@ alloc::Params to_params(const nlohmann::json& p) {
 
 LockstepGate::Options gate_options(const Scenario& s, const EpisodeOptions& options) {
   LockstepGate::Options o;
-  o.mode = s.clock.mode == ClockKind::kLockstep ? ClockMode::kLockstep : ClockMode::kRealtime;
+  o.mode = s.clock.mode;
   o.rtf = s.clock.rtf;
   o.watchdog = options.watchdog;
   return o;
@@ -62,7 +59,9 @@ SceneSpec scene_of(const Scenario& s, const std::string& models_dir) {
 }  // namespace
 
 Rig::Rig(const Scenario& s, const EpisodeOptions& options, const std::string& models_dir)
-    : gate(gate_options(s, options)), directory(&gate), host_options(episode::host_options(s.network)) {
+    : gate(gate_options(s, options)),
+      directory(&gate),
+      host_options(episode::host_options(s.network)) {
   const int n = static_cast<int>(s.robots.size());
   for (int i = 0; i < n; ++i) addresses.push_back(robot_address(s.network, i));
 
@@ -118,10 +117,12 @@ Rig::Rig(const Scenario& s, const EpisodeOptions& options, const std::string& mo
   script.cols = grid.cols;
   for (int i = 0; i < n; ++i) {
     const RobotSpec& r = s.robots[static_cast<std::size_t>(i)];
-    script.robots.push_back(
-        {addresses[static_cast<std::size_t>(i)], to_net(r.cell), facing_of(r.facing)});
+    script.robots.push_back({addresses[static_cast<std::size_t>(i)], r.cell, facing_of(r.facing)});
   }
-  for (const Cell& t : s.targets) script.targets.push_back(to_net(t));
+  script.targets = s.targets;
+  // Under loss the host repeats its setup and BEGIN for a while (the robots ignore copies), so
+  // a lost MAP, LOC, TAR or BEGIN is made good; a lossless run sends each once, as the thesis.
+  if (s.network.loss > 0) script.resend_for_s = kLossResendForS;
 }
 
 Rig::~Rig() {

@@ -43,7 +43,7 @@ std::vector<std::string> bound_addresses(const Scenario& s, bool external) {
 void check_network(const Scenario& s) {
   const NetworkSpec& n = s.network;
   const bool external = n.host == HostKind::kExternal;
-  if (external && s.clock.mode == ClockKind::kLockstep) {
+  if (external && s.clock.mode == ClockMode::kLockstep) {
     throw std::invalid_argument(
         "clock.mode: an external host needs the realtime clock (lockstep cannot wait for a "
         "process outside the run); use --clock realtime or leave --clock out");

@@ -16,17 +16,17 @@ namespace {
 void apply_clock_and_host(const ScenarioOverrides& o, Scenario* s) {
   if (o.rtf) {
     s->clock.rtf = *o.rtf;
-    s->clock.mode = ClockKind::kRealtime;  // --rtf means paced, unless --clock says
+    s->clock.mode = ClockMode::kRealtime;  // --rtf means paced, unless --clock says
   }
   if (o.clock) s->clock.mode = *o.clock;
   if (o.host) s->network.host = *o.host;
   if (o.host == HostKind::kExternal) {
-    if (o.clock == ClockKind::kLockstep) {
+    if (o.clock == ClockMode::kLockstep) {
       throw std::invalid_argument(
           "--host external needs --clock realtime: the lockstep clock cannot wait for a host "
           "outside this process (leave --clock out; --rtf sets the pace, default 1)");
     }
-    s->clock.mode = ClockKind::kRealtime;
+    s->clock.mode = ClockMode::kRealtime;
   }
   if (o.expected_robots) {
     if (s->network.host != HostKind::kExternal) {

@@ -23,7 +23,7 @@ struct ScenarioOverrides {
   std::optional<std::uint64_t> seed;        // --seed
   std::optional<int> robots;                // --robots: this many at random free cells
   std::optional<int> targets;               // --targets: this many at random free cells
-  std::optional<ClockKind> clock;           // --clock
+  std::optional<ClockMode> clock;           // --clock
   std::optional<double> rtf;                // --rtf (implies realtime unless clock is set)
   std::optional<std::string> out;           // --out: outputs.dir
   std::optional<double> time_limit;         // --time-limit: time_limit_s

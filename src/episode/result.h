@@ -19,9 +19,11 @@ enum class Outcome {
   kTimeLimit,    // the time limit passed first (exit 3)
   kNoAgreement,  // every robot finished but they derived different assignments (exit 4)
   kFailed,       // the episode could not run (exit 5)
+  kNoDecision,   // a robot's decision round failed (an allocator, plugin or planner threw) (6)
 };
-const char* to_string(Outcome o);  // "completed", "time_limit", "no_agreement", "failed"
-int exit_code(Outcome o);          // 0, 3, 4, 5 (a bad scenario or option exits 1)
+// "completed", "time_limit", "no_agreement", "failed", "no_decision"
+const char* to_string(Outcome o);
+int exit_code(Outcome o);  // 0, 3, 4, 5, 6 (a bad scenario or option exits 1)
 
 struct PoseOut {
   double x = 0;    // metres East
@@ -52,12 +54,20 @@ struct RobotOut {
   double path_length_m = 0;                    // ground-truth path length driven
   std::optional<double> arrival_s;             // sim time it became idle after the decision
   std::vector<BehaviourOut> behaviours;        // every behaviour it ran, in order
+  std::string decision_outcome;                // its last round: "arrived", "failed", ...
+  std::string decision_detail;                 // why, for a round that did not arrive
+  bool pulled_in = false;                      // it missed BEGIN; a peer's query started it
 };
 
 struct DecisionOut {
   int iterations = 0;      // allocator iterations or rounds (max over robots)
   double sim_time_s = 0;   // BEGIN to the last robot's decision, simulated
   double wall_time_s = 0;  // the same span on the wall clock
+  // What loss cost the decision: repeats sent to recover lost messages, per phase.
+  int host_resends = 0;   // setup: the host's repeats of MAP/LOC/TAR/BEGIN
+  int where_repeats = 0;  // locations: WHERE queries after the first (all robots)
+  int what_repeats = 0;   // preferences: WHAT queries after the first (all robots)
+  int pulled_in = 0;      // robots that lost BEGIN and were started by a peer's query
 };
 
 struct MessagesOut {

@@ -21,6 +21,8 @@ const char* to_string(Outcome o) {
       return "no_agreement";
     case Outcome::kFailed:
       return "failed";
+    case Outcome::kNoDecision:
+      return "no_decision";
   }
   return "failed";
 }
@@ -35,6 +37,8 @@ int exit_code(Outcome o) {
       return 4;
     case Outcome::kFailed:
       return 5;
+    case Outcome::kNoDecision:
+      return 6;
   }
   return 5;
 }
@@ -82,7 +86,10 @@ json to_json(const EpisodeResult& r) {
                       {"distance_to_target_m", opt(ro.distance_to_target_m)},
                       {"path_length_m", ro.path_length_m},
                       {"arrival_s", opt(ro.arrival_s)},
-                      {"behaviours", behaviours}});
+                      {"behaviours", behaviours},
+                      {"decision_outcome", ro.decision_outcome},
+                      {"decision_detail", ro.decision_detail},
+                      {"pulled_in", ro.pulled_in}});
   }
   json collisions = json::array();
   for (const CollisionOut& c : r.collisions) collisions.push_back(to_json(c));
@@ -100,7 +107,12 @@ json to_json(const EpisodeResult& r) {
       {"decision",
        {{"iterations", r.decision.iterations},
         {"sim_time_s", r.decision.sim_time_s},
-        {"wall_time_s", r.decision.wall_time_s}}},
+        {"wall_time_s", r.decision.wall_time_s},
+        {"retries",
+         {{"host_resends", r.decision.host_resends},
+          {"where_repeats", r.decision.where_repeats},
+          {"what_repeats", r.decision.what_repeats},
+          {"pulled_in", r.decision.pulled_in}}}}},
       {"messages",
        {{"total", r.messages.total},
         {"by_type", r.messages.by_type},

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/clock_mode.h"
 #include "physics/grid.h"
 
 namespace garcia::episode {
@@ -27,10 +28,9 @@ struct AllocatorSpec {
   nlohmann::json params = nlohmann::json::object();  // allocator-specific, e.g. {"beta": 0.7}
 };
 
-enum class ClockKind { kLockstep, kRealtime };  // scenario clock mode
 
 struct ClockSpec {
-  ClockKind mode = ClockKind::kLockstep;  // lockstep: as fast as the CPU; realtime: paced
+  ClockMode mode = ClockMode::kLockstep;  // lockstep: as fast as the CPU; realtime: paced
   double rtf = 1.0;                       // realtime: simulated seconds per wall second (>0)
 };
 

@@ -97,8 +97,8 @@ void check_port(int port, const std::string& field) {
 
 }  // namespace
 
-const char* to_string(ClockKind k) {
-  return k == ClockKind::kLockstep ? "lockstep" : "realtime";
+const char* to_string(ClockMode k) {
+  return k == ClockMode::kLockstep ? "lockstep" : "realtime";
 }
 
 const char* to_string(HostKind k) {
@@ -221,9 +221,9 @@ Scenario parse_scenario(const json& j) {
     std::string mode = to_string(s.clock.mode);
     c.get("mode", &mode);
     if (mode == "lockstep") {
-      s.clock.mode = ClockKind::kLockstep;
+      s.clock.mode = ClockMode::kLockstep;
     } else if (mode == "realtime") {
-      s.clock.mode = ClockKind::kRealtime;
+      s.clock.mode = ClockMode::kRealtime;
     } else {
       c.fail("mode", "'" + mode + "' is not a clock mode; use lockstep or realtime");
     }
@@ -244,7 +244,7 @@ Scenario parse_scenario(const json& j) {
       s.network.host = HostKind::kBuiltIn;
     } else if (host == "external") {
       s.network.host = HostKind::kExternal;
-      if (!clock_mode_given) s.clock.mode = ClockKind::kRealtime;
+      if (!clock_mode_given) s.clock.mode = ClockMode::kRealtime;
     } else {
       n.fail("host", "'" + host + "' is not a host; use built-in or external");
     }

@@ -24,7 +24,7 @@ void check_against(const Scenario& s, const Catalog& catalog);
 nlohmann::json to_json(const Scenario& s);  // full form, every field written out
 nlohmann::json to_json(const Cell& c);      // {"row": r, "col": c} (records_json.cc)
 
-const char* to_string(ClockKind k);  // "lockstep" / "realtime"
+const char* to_string(ClockMode k);  // "lockstep" / "realtime"
 const char* to_string(HostKind k);   // "built-in" / "external"
 // Address of robot i (robot_base + i); throws if the last octet would pass 254.
 std::string robot_address(const NetworkSpec& net, int i);

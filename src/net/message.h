@@ -1,4 +1,4 @@
-// Typed messages of the Garcia team protocol (PROTOCOL.md) and its extensions. Pure data:
+// Typed messages of the Garcia team protocol (docs/protocol.md) and its extensions. Pure data:
 // formatting and parsing live in codec.h. Field 1 of every message is the sender's IPv4
 // address, kept here as text exactly as it appeared on the wire (dotted quad, validated).
 #pragma once
@@ -14,7 +14,7 @@
 
 namespace garcia::net {
 
-// Facing as the host types it, upper-cased (PROTOCOL.md); kUnknown is "u".
+// Facing as the host types it, upper-cased (docs/protocol.md); kUnknown is "u".
 enum class Dir { kN, kNE, kE, kSE, kS, kSW, kW, kNW, kUnknown };
 
 // A grid cell (core/cell.h); kUnsetCell (9999) in both fields = unknown, as in the listings.

@@ -88,7 +88,8 @@ struct Team {
     for (const auto& s : silent) {
       for (auto& c : cores) {
         inbox[c->config().address].push_back(
-            {net::Message{s, net::Beacon{net::ControlLoc{{0, 0}, net::Dir::kN}}}, net::Transport::kUdp});
+            {net::Message{s, net::Beacon{net::ControlLoc{{0, 0}, net::Dir::kN}}},
+             net::Transport::kUdp});
       }
     }
   }
@@ -254,6 +255,65 @@ TEST(AgentCore, ThreeRobotsFourTargetsAgreeAndArrive) {
     // The thesis-grid planner leaves it facing North.
     EXPECT_EQ(c->own_location()->dir, net::Dir::kN);
   }
+}
+
+TEST(AgentCore, ARobotThatLostBeginIsPulledInByAPeersWhat) {
+  for (const char* allocator : {"column-decided-corrected", "auction"}) {
+    Team t;
+    AgentConfig cfg;
+    cfg.allocator = allocator;
+    cfg.expected_robots = 3;
+    for (int i = 0; i < 3; ++i) t.add(addr(i), cfg);
+    t.run(3);
+    t.setup({{9, 0}, {9, 4}, {9, 7}}, {{0, 0}, {2, 5}, {5, 2}});
+    t.run(0.1);
+    // BEGIN reaches robots 0 and 1 only: robot 2's copy was lost.
+    t.control(addr(0), net::ControlBegin{}, net::Transport::kUdp);
+    t.control(addr(1), net::ControlBegin{}, net::Transport::kUdp);
+    t.run(120, [&] { return t.all_done(); });
+    ASSERT_TRUE(t.all_done()) << allocator;
+    expect_agreement(t, 3, 3);
+    EXPECT_FALSE(t.cores[0]->result().decisions[0].pulled_in);
+    EXPECT_FALSE(t.cores[1]->result().decisions[0].pulled_in);
+    const DecisionRecord& late = t.cores[2]->result().decisions[0];
+    EXPECT_TRUE(late.pulled_in) << allocator;
+    EXPECT_TRUE(late.excluded.empty());
+  }
+}
+
+TEST(AgentCore, CopiesOfTheSetupAndBeginChangeNothing) {
+  Team t;
+  AgentConfig cfg;
+  cfg.allocator = "hungarian";
+  for (int i = 0; i < 2; ++i) t.add(addr(i), cfg);
+  t.run(3);
+  t.setup({{9, 0}, {9, 7}}, {{2, 1}, {3, 6}});
+  t.run(0.1);
+  t.control_all(net::ControlBegin{});
+  // While they move, the host repeats everything (as it does under loss).
+  t.run(5, [&] { return t.cores[0]->phase() == AgentPhase::kMoving; });
+  ASSERT_EQ(t.cores[0]->phase(), AgentPhase::kMoving);
+  t.setup({{9, 0}, {9, 7}}, {{2, 1}, {3, 6}});
+  t.control_all(net::ControlBegin{});
+  t.run(120, [&] { return t.all_done(); });
+  ASSERT_TRUE(t.all_done());
+  // Repeated again after they arrived: still one decision, and nobody was put back on its
+  // start cell by the copy of its LOC.
+  t.setup({{9, 0}, {9, 7}}, {{2, 1}, {3, 6}});
+  t.control_all(net::ControlBegin{});
+  t.run(2);
+  expect_agreement(t, 2, 2);
+  for (size_t i = 0; i < t.cores.size(); ++i) {
+    EXPECT_EQ(t.cores[i]->result().decisions.size(), 1u) << addr(static_cast<int>(i));
+    EXPECT_EQ(t.bodies[i]->placed(), 1) << "only the first LOC placed the body";
+    EXPECT_EQ(t.cores[i]->phase(), AgentPhase::kIdle);
+  }
+  // A BEGIN after the host changed the targets is a new decision, as in the thesis.
+  for (auto& c : t.cores) t.control(c->config().address, net::ControlTar{{{5, 1}, {6, 6}}});
+  t.control_all(net::ControlBegin{});
+  t.run(120, [&] { return t.all_done(2); });
+  ASSERT_TRUE(t.all_done(2));
+  for (auto& c : t.cores) EXPECT_EQ(c->result().decisions.size(), 2u);
 }
 
 TEST(AgentCore, FiveRobotsThreeTargetsLeaveTwoWithout) {

@@ -103,7 +103,7 @@ TEST_F(EpisodeTest, LockstepIsDeterministic) {
 TEST_F(EpisodeTest, RealtimeClockIsPaced) {
   TempDir tmp("realtime");
   Scenario s = on_ports(default_scenario(), 22030, tmp.str());
-  s.clock.mode = ClockKind::kRealtime;
+  s.clock.mode = ClockMode::kRealtime;
   s.clock.rtf = 40;
   s.outputs.image = false;
   const EpisodeRun run = run_episode(s);

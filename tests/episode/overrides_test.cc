@@ -76,11 +76,11 @@ TEST(Overrides, RtfMeansRealtimeUnlessClockSays) {
   ScenarioOverrides o;
   o.rtf = 4;
   Scenario s = apply_overrides(default_scenario(), o, test_catalog());
-  EXPECT_EQ(s.clock.mode, ClockKind::kRealtime);
+  EXPECT_EQ(s.clock.mode, ClockMode::kRealtime);
   EXPECT_DOUBLE_EQ(s.clock.rtf, 4);
-  o.clock = ClockKind::kLockstep;
+  o.clock = ClockMode::kLockstep;
   s = apply_overrides(default_scenario(), o, test_catalog());
-  EXPECT_EQ(s.clock.mode, ClockKind::kLockstep);
+  EXPECT_EQ(s.clock.mode, ClockMode::kLockstep);
 }
 
 TEST(Overrides, RandomPlacementFollowsTheSeed) {
@@ -109,9 +109,9 @@ TEST(Overrides, ExternalHostIsRealtimeAndRefusesLockstep) {
   o.expected_robots = 4;
   const Scenario s = apply_overrides(default_scenario(), o, test_catalog());
   EXPECT_EQ(s.network.host, HostKind::kExternal);
-  EXPECT_EQ(s.clock.mode, ClockKind::kRealtime);
+  EXPECT_EQ(s.clock.mode, ClockMode::kRealtime);
   EXPECT_EQ(s.network.expected_robots, 4);
-  o.clock = ClockKind::kLockstep;
+  o.clock = ClockMode::kLockstep;
   expect_error(o, "--host external needs --clock realtime: the lockstep clock cannot wait");
   ScenarioOverrides builtin;
   builtin.expected_robots = 4;
@@ -193,7 +193,7 @@ TEST(NetworkCheck, RunEpisodeRefusesAnInconsistentNetwork) {
   s.network.bind = "10.77.0.10-10.77.0.19";
   s.network.broadcast = "10.77.0.255";
   s.network.host = HostKind::kExternal;
-  s.clock.mode = ClockKind::kRealtime;
+  s.clock.mode = ClockMode::kRealtime;
   try {
     check_network(s);  // robot_base still 127.0.0.10
     ADD_FAILURE() << "robot_base disagrees with bind";
@@ -227,7 +227,7 @@ TEST(ScenarioNetworkFields, ParsedStrictlyAndWrittenBack) {
                   "expected_robots": 2}})");
   const Scenario s = parse_scenario(j);
   EXPECT_EQ(s.network.host, HostKind::kExternal);
-  EXPECT_EQ(s.clock.mode, ClockKind::kRealtime);  // an external host without clock.mode
+  EXPECT_EQ(s.clock.mode, ClockMode::kRealtime);  // an external host without clock.mode
   EXPECT_EQ(s.network.bind, "10.77.0.20-10.77.0.29");
   EXPECT_EQ(s.network.robot_base, "10.77.0.20");
   EXPECT_EQ(s.network.allow_hosts, "10.77.0.0/24");

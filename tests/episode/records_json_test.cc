@@ -54,7 +54,7 @@ TEST(RecordsJson, BehaviourHasOneShapeInResultAndDecision) {
 TEST(RecordsJson, CellsCollisionsFalls) {
   EXPECT_EQ(to_json(Cell{3, 4}), (json{{"row", 3}, {"col", 4}}));
   EXPECT_EQ(wire_cell_json(net::Cell{7, 5}), json::array({7, 5}));
-  EXPECT_TRUE(wire_cell_json(net::Cell{}).is_null());  // unset LOC
+  EXPECT_TRUE(wire_cell_json(kUnsetLocation).is_null());  // unset LOC
   EXPECT_EQ(to_json(CollisionOut{1.5, "r0", "wall_north"}),
             (json{{"time_s", 1.5}, {"a", "r0"}, {"b", "wall_north"}}));
   EXPECT_EQ(to_json(FallOut{2.0, "r1"}), (json{{"time_s", 2.0}, {"robot", "r1"}}));

@@ -45,7 +45,7 @@ TEST(ScenarioJson, MinimalGetsDefaults) {
   EXPECT_EQ(s.arena, "thesis-10x8");
   EXPECT_EQ(s.allocator.name, "column-decided");
   EXPECT_EQ(s.planner, "thesis-grid");
-  EXPECT_EQ(s.clock.mode, ClockKind::kLockstep);
+  EXPECT_EQ(s.clock.mode, ClockMode::kLockstep);
   EXPECT_EQ(s.network.udp_port, 8025);
   EXPECT_EQ(s.network.tcp_port, 8100);
   EXPECT_EQ(s.outputs.dir, "out");
@@ -62,7 +62,7 @@ TEST(ScenarioJson, RoundTripsThroughJson) {
   const Scenario b = parse_scenario(to_json(a));
   EXPECT_EQ(to_json(a), to_json(b));
   EXPECT_EQ(b.allocator.params["x"], 1);
-  EXPECT_EQ(b.clock.mode, ClockKind::kRealtime);
+  EXPECT_EQ(b.clock.mode, ClockMode::kRealtime);
   EXPECT_DOUBLE_EQ(b.clock.rtf, 4.5);
   EXPECT_EQ(b.network.udp_port, 22001);
   EXPECT_DOUBLE_EQ(b.network.loss, 0.25);

@@ -55,7 +55,7 @@ bool is_sweep_spec(const fs::path& p) {
 
 // A shipped scenario made short and private: lockstep, its own ports, no image.
 Scenario quick(Scenario s, int udp, const std::string& dir) {
-  s.clock.mode = ClockKind::kLockstep;
+  s.clock.mode = ClockMode::kLockstep;
   s.network.udp_port = udp;
   s.network.tcp_port = udp + 1;
   s.outputs.dir = dir;
@@ -137,7 +137,7 @@ TEST_F(ShippedTest, ShippedFilesSayWhatTheReadmeSays) {
   EXPECT_EQ(def.robots.size(), default_scenario().robots.size());
   EXPECT_EQ(def.targets, default_scenario().targets);
   const Scenario rt = load_scenario_file((dir / "realtime.json").string());
-  EXPECT_EQ(rt.clock.mode, ClockKind::kRealtime);
+  EXPECT_EQ(rt.clock.mode, ClockMode::kRealtime);
   EXPECT_DOUBLE_EQ(rt.clock.rtf, 4);
   EXPECT_DOUBLE_EQ(load_scenario_file((dir / "lossy-network.json").string()).network.loss, 0.2);
 }

@@ -14,6 +14,7 @@ add_library(garcia_episode
   records_json.cc
   result_json.cc
   scenario_json.cc
+  scene_spec.cc
   sweep_runner.cc
   sweep_spec.cc
   sweep_summary.cc

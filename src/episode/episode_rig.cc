@@ -7,6 +7,7 @@
 #include "agents/agent_rng.h"
 #include "core/rng.h"
 #include "episode/scenario_json.h"
+#include "episode/scene_spec.h"
 #include "physics/scene_builder.h"
 
 namespace garcia::episode {
@@ -41,21 +42,6 @@ LockstepGate::Options gate_options(const Scenario& s, const EpisodeOptions& opti
   return o;
 }
 
-// Scene: the arena and the robots at their start cells and headings.
-SceneSpec scene_of(const Scenario& s, const std::string& models_dir) {
-  SceneSpec spec;
-  spec.arena = s.arena;
-  spec.models_dir = models_dir;
-  for (std::size_t i = 0; i < s.robots.size(); ++i) {
-    RobotPlacement p;
-    p.name = "r" + std::to_string(i);
-    p.cell = s.robots[i].cell;
-    yaw_of_direction(s.robots[i].facing, &p.yaw);
-    spec.robots.push_back(p);
-  }
-  return spec;
-}
-
 }  // namespace
 
 Rig::Rig(const Scenario& s, const EpisodeOptions& options, const std::string& models_dir)
@@ -68,7 +54,7 @@ Rig::Rig(const Scenario& s, const EpisodeOptions& options, const std::string& mo
   WorldConfig wc;
   wc.seed = s.seed;
   wc.trajectory_period = s.outputs.sample_period_s;
-  world = std::make_unique<World>(build_scene(scene_of(s, models_dir)), wc, &gate);
+  world = std::make_unique<World>(build_scene(scene_spec_of(s, models_dir)), wc, &gate);
   const GridSpec grid = world->grid();
 
   net::MessageTap::Options tap_options;

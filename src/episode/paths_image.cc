@@ -3,6 +3,7 @@
 #include <numbers>
 
 #include "episode/scenario_json.h"
+#include "episode/scene_spec.h"
 #include "physics/mujoco_ptr.h"
 #include "physics/scene_builder.h"
 #include "render/png_io.h"
@@ -34,17 +35,7 @@ namespace {
 
 // The scenario's scene at the start cells: the model the renderer draws.
 Scene compose(const Scenario& s, const std::string& models_dir) {
-  SceneSpec spec;
-  spec.arena = s.arena;
-  spec.models_dir = models_dir;
-  for (std::size_t i = 0; i < s.robots.size(); ++i) {
-    RobotPlacement p;
-    p.name = "r" + std::to_string(i);
-    p.cell = s.robots[i].cell;
-    yaw_of_direction(s.robots[i].facing, &p.yaw);
-    spec.robots.push_back(p);
-  }
-  return build_scene(spec);
+  return build_scene(scene_spec_of(s, models_dir));
 }
 
 // Each track moves its robot's chassis body (the model's name for robots[i].body).

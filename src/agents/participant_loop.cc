@@ -35,6 +35,13 @@ ParticipantLoop::~ParticipantLoop() {
 void ParticipantLoop::start() {
   if (thread_.joinable() || finished_) return;
   if (options_.gate) gate_id_ = options_.gate->join(options_.name);
+  {
+    // On the caller's thread, at the clock's current time: when the thread gets to run must
+    // not shift the participant's timers (a realtime clock may already be ticking).
+    std::lock_guard<std::mutex> lock(core_mutex_);
+    const SimNanos now = options_.now();
+    guarded([&] { core_.start(now); }, now);
+  }
   thread_ = std::thread([this] { run(); });
 }
 
@@ -132,12 +139,7 @@ void ParticipantLoop::step(bool ticked) {
 
 void ParticipantLoop::run() {
   LockstepGate* gate = options_.gate;
-  {
-    std::lock_guard<std::mutex> lock(core_mutex_);
-    const SimNanos now = options_.now();
-    guarded([&] { core_.start(now); }, now);
-  }
-  pump();
+  pump();  // what start() queued
   const int tick_fd = gate ? gate->tick_fd(gate_id_) : -1;
   while (!stop_) {
     {

@@ -48,7 +48,7 @@ class ParticipantLoop {
   ParticipantLoop(const ParticipantLoop&) = delete;
   ParticipantLoop& operator=(const ParticipantLoop&) = delete;
 
-  void start();           // joins the gate (busy) and starts the thread; once
+  void start();           // joins the gate (busy), starts the core now, then the thread; once
   void stop();            // ends the thread and joins it; idempotent, any thread
   void wake();            // another thread changed the core: send its outbox now
   bool finished() const;  // the thread has ended (the core finished, stop(), a fatal error)

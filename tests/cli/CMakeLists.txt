@@ -1,6 +1,6 @@
 # Tests of the arena binary's episode commands (they exec it). Ports 22200-22399 on loopback.
 garcia_add_test(cli_tests
-  SOURCES run_command_test.cc
+  SOURCES run_command_test.cc run_options_test.cc
   LIBS garcia_core nlohmann_json::nlohmann_json mujoco::mujoco
   TIMEOUT 600)
 add_dependencies(cli_tests arena)
@@ -24,3 +24,9 @@ garcia_add_test(cli_command_error_tests
 add_dependencies(cli_command_error_tests arena garcia_test_bad_out_of_range_plugin)
 target_compile_definitions(cli_command_error_tests PRIVATE
   GARCIA_BAD_OUT_OF_RANGE_PLUGIN="$<TARGET_FILE:garcia_test_bad_out_of_range_plugin>")
+# `arena agent --seed --index` against the same robot stepped in-process (it links the agents).
+garcia_add_test(cli_agent_reproduces_tests
+  SOURCES agent_reproduces_test.cc
+  LIBS garcia_agents nlohmann_json::nlohmann_json mujoco::mujoco
+  TIMEOUT 120)
+add_dependencies(cli_agent_reproduces_tests arena)

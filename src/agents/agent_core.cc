@@ -219,7 +219,15 @@ void AgentCore::handle_robot(const net::Message& m, SimNanos now) {
   } else if (std::holds_alternative<net::QueryWhere>(m.body)) {
     if (loc_) send_tcp(m.sender, net::QueryLoc{loc_->cell, loc_->dir});
   } else if (std::holds_alternative<net::QueryWhat>(m.body)) {
-    if (own_pref_) send_tcp(m.sender, *own_pref_);
+    // A peer still deciding that lost our PREF asks again after we have finished: answer with
+    // the PREF we decided on, or it would leave us out after its answer timeout and derive
+    // another assignment. (Rounds carry no id yet: a WHAT of a later round we have not begun
+    // would get this one; the peer's matrix check refuses a PREF of the wrong size.)
+    if (own_pref_) {
+      send_tcp(m.sender, *own_pref_);
+    } else if (phase_ == AgentPhase::kIdle && last_pref_) {
+      send_tcp(m.sender, *last_pref_);
+    }
   } else if (auto* l = std::get_if<net::QueryLoc>(&m.body)) {
     peer.loc = net::ControlLoc{l->cell, l->dir};
   } else if (auto* p = std::get_if<net::QueryPref>(&m.body)) {
@@ -365,6 +373,7 @@ void AgentCore::end_round(const std::string& outcome, const std::string& detail,
     peer.pref.reset();
     peer.round_vectors.clear();
   }
+  if (own_pref_) last_pref_ = own_pref_;
   own_pref_.reset();
   last_round_ = std::move(round_);
   if (phase_ != AgentPhase::kQuit) phase_ = AgentPhase::kIdle;

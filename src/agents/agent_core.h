@@ -123,10 +123,11 @@ class AgentCore final : public Participant {
     std::optional<net::ControlLoc> loc;
     bool operator==(const Setup&) const = default;
   };
-  std::optional<Setup> last_setup_;         // taken when the last round read its setup
-  SimNanos last_begin_ = -1;                // when the last round began (-1: never)
-  Setup current_setup() const;              // as the host's messages left it now
-  std::optional<net::QueryPref> own_pref_;  // the PREF it answers WHAT with (this round)
+  std::optional<Setup> last_setup_;          // taken when the last round read its setup
+  SimNanos last_begin_ = -1;                 // when the last round began (-1: never)
+  Setup current_setup() const;               // as the host's messages left it now
+  std::optional<net::QueryPref> own_pref_;   // the PREF it answers WHAT with (this round)
+  std::optional<net::QueryPref> last_pref_;  // the last round's: answers a late WHAT when idle
   SimNanos next_beacon_ = 0;
   std::unique_ptr<Round> round_;       // the current decision, if any
   std::unique_ptr<Round> last_round_;  // the previous one: answers late round queries

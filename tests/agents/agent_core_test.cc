@@ -316,6 +316,37 @@ TEST(AgentCore, CopiesOfTheSetupAndBeginChangeNothing) {
   for (auto& c : t.cores) EXPECT_EQ(c->result().decisions.size(), 2u);
 }
 
+TEST(AgentCore, APeerThatFinishedStillAnswersALateWhatWithItsPref) {
+  Team t;
+  AgentConfig cfg;
+  cfg.allocator = "hungarian";
+  cfg.expected_robots = 2;
+  for (int i = 0; i < 2; ++i) t.add(addr(i), cfg);
+  t.run(3);
+  t.setup({{9, 0}, {9, 7}}, {{8, 0}, {3, 6}});
+  t.run(0.1);
+  t.control_all(net::ControlBegin{});
+  // Every PREF and answer robot 0 sends to robot 1 is lost until robot 0 has decided, driven
+  // and ended its round (its target is one square away).
+  bool done0 = false;
+  for (int i = 0; i < 12000 && !t.all_done(); ++i) {
+    t.tick();
+    done0 = done0 ||
+            (!t.cores[0]->result().decisions.empty() && t.cores[0]->phase() == AgentPhase::kIdle);
+    if (done0) continue;
+    auto& in = t.inbox[addr(1)];
+    std::erase_if(in, [&](const auto& e) {
+      return e.first.sender == addr(0) && std::holds_alternative<net::QueryPref>(e.first.body);
+    });
+  }
+  ASSERT_TRUE(done0);
+  ASSERT_TRUE(t.all_done());
+  const DecisionRecord& late = t.cores[1]->result().decisions.at(0);
+  EXPECT_TRUE(late.excluded.empty()) << "robot 0 answered after its round: not left out";
+  EXPECT_LT(late.decided_s - late.prefs_sent_s, 5.0) << "answered, not waited out (30 s)";
+  expect_agreement(t, 2, 2);
+}
+
 TEST(AgentCore, FiveRobotsThreeTargetsLeaveTwoWithout) {
   for (const char* allocator : {"hungarian", "column-decided-corrected", "auction", "greedy"}) {
     SCOPED_TRACE(allocator);

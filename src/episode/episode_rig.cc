@@ -50,6 +50,8 @@ Rig::Rig(const Scenario& s, const EpisodeOptions& options, const std::string& mo
       host_options(episode::host_options(s.network)) {
   const int n = static_cast<int>(s.robots.size());
   for (int i = 0; i < n; ++i) addresses.push_back(robot_address(s.network, i));
+  // A user allocator: every robot of the run finds it in the registry by its name.
+  if (!s.allocator.plugin.empty()) registry.load_plugin(s.allocator.plugin);
 
   WorldConfig wc;
   wc.seed = s.seed;

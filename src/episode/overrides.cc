@@ -52,8 +52,16 @@ void apply_addresses(const ScenarioOverrides& o, NetworkSpec* n) {
 }  // namespace
 
 Scenario apply_overrides(Scenario s, const ScenarioOverrides& o, const Catalog& catalog) {
-  if (o.allocator) s.allocator = {*o.allocator, nlohmann::json::object()};
+  if (o.allocator) s.allocator = {*o.allocator, nlohmann::json::object(), ""};
+  if (o.allocator_plugin) {
+    if (!o.allocator) {
+      s.allocator = {plugin_allocator_name(*o.allocator_plugin, "--allocator-plugin"),
+                     nlohmann::json::object(), ""};
+    }
+    s.allocator.plugin = *o.allocator_plugin;
+  }
   if (o.planner) s.planner = *o.planner;
+  if (o.arena) s.arena = *o.arena;
   if (o.seed) s.seed = *o.seed;
   if (o.out) s.outputs.dir = *o.out;
   if (o.time_limit) s.time_limit_s = *o.time_limit;

@@ -18,25 +18,27 @@ namespace garcia::episode {
 
 // Each set field replaces the scenario's; the names are the `arena run` options.
 struct ScenarioOverrides {
-  std::optional<std::string> allocator;     // --allocator: name, params dropped
-  std::optional<std::string> planner;       // --planner
-  std::optional<std::uint64_t> seed;        // --seed
-  std::optional<int> robots;                // --robots: this many at random free cells
-  std::optional<int> targets;               // --targets: this many at random free cells
-  std::optional<ClockMode> clock;           // --clock
-  std::optional<double> rtf;                // --rtf (implies realtime unless clock is set)
-  std::optional<std::string> out;           // --out: outputs.dir
-  std::optional<double> time_limit;         // --time-limit: time_limit_s
-  std::optional<double> loss;               // --loss: network.loss
-  std::optional<int> udp_port;              // --udp-port
-  std::optional<int> tcp_port;              // --tcp-port
-  std::optional<HostKind> host;             // --host (external implies realtime)
-  std::optional<int> expected_robots;       // --expected-robots (external host only)
-  std::optional<std::string> bind;          // --bind A-B: robot_base = A
-  std::optional<std::string> broadcast;     // --broadcast
-  std::optional<std::string> host_address;  // --host-address
-  std::optional<std::string> allow_hosts;   // --allow-hosts CIDR[,CIDR]
-  bool no_image = false;                    // --no-image: outputs.image = false
+  std::optional<std::string> allocator;         // --allocator: name, params dropped
+  std::optional<std::string> allocator_plugin;  // --allocator-plugin: its name unless --allocator
+  std::optional<std::string> arena;             // --arena: a name from `arena list arenas`
+  std::optional<std::string> planner;           // --planner
+  std::optional<std::uint64_t> seed;            // --seed
+  std::optional<int> robots;                    // --robots: this many at random free cells
+  std::optional<int> targets;                   // --targets: this many at random free cells
+  std::optional<ClockMode> clock;               // --clock
+  std::optional<double> rtf;                    // --rtf (implies realtime unless clock is set)
+  std::optional<std::string> out;               // --out: outputs.dir
+  std::optional<double> time_limit;             // --time-limit: time_limit_s
+  std::optional<double> loss;                   // --loss: network.loss
+  std::optional<int> udp_port;                  // --udp-port
+  std::optional<int> tcp_port;                  // --tcp-port
+  std::optional<HostKind> host;                 // --host (external implies realtime)
+  std::optional<int> expected_robots;           // --expected-robots (external host only)
+  std::optional<std::string> bind;              // --bind A-B: robot_base = A
+  std::optional<std::string> broadcast;         // --broadcast
+  std::optional<std::string> host_address;      // --host-address
+  std::optional<std::string> allow_hosts;       // --allow-hosts CIDR[,CIDR]
+  bool no_image = false;                        // --no-image: outputs.image = false
 };
 
 // `s` with the overrides applied, then checked (check_scenario, check_against `catalog`,

@@ -26,8 +26,8 @@ struct RobotSpec {
 struct AllocatorSpec {
   std::string name = "column-decided";               // a name from `arena list`
   nlohmann::json params = nlohmann::json::object();  // allocator-specific, e.g. {"beta": 0.7}
+  std::string plugin;  // shared library exporting it (docs/allocators.md); "" = built-in
 };
-
 
 struct ClockSpec {
   ClockMode mode = ClockMode::kLockstep;  // lockstep: as fast as the CPU; realtime: paced

@@ -4,10 +4,12 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
+#include "agents/allocators/registry.h"
 #include "episode/json_fields.h"
 #include "episode/records_json.h"
 #include "net/address.h"
@@ -163,8 +165,8 @@ void check_scenario(const Scenario& s) {
     }
   }
   if (n.expected_robots < 0 || n.expected_robots > 1000) {
-    bad("network.expected_robots", "must be a team size in 0..1000, got " +
-                                       std::to_string(n.expected_robots));
+    bad("network.expected_robots",
+        "must be a team size in 0..1000, got " + std::to_string(n.expected_robots));
   }
   if (!std::isfinite(n.loss) || n.loss < 0 || n.loss >= 1) {
     bad("network.loss", "a loss rate is a probability in [0, 1), got " + std::to_string(n.loss));
@@ -204,6 +206,7 @@ Scenario parse_scenario(const json& j) {
     } else {
       ObjectReader a(aj, kWhat, "allocator");
       a.get("name", &s.allocator.name, true);
+      a.get("plugin", &s.allocator.plugin);
       if (a.has("params")) {
         const json& p = a.raw("params");
         if (!p.is_object()) a.fail("params", "expected an object, got " + json_kind(p));
@@ -277,10 +280,25 @@ Scenario parse_scenario(const json& j) {
   return s;
 }
 
+std::string plugin_allocator_name(const std::string& path, const std::string& field) {
+  try {
+    alloc::AllocatorRegistry registry;
+    return registry.load_plugin(path);
+  } catch (const std::exception& e) {
+    throw std::invalid_argument("scenario: " + field + ": " + e.what());
+  }
+}
+
 Scenario load_scenario_file(const std::string& path) {
   const json j = read_json_file(path, "scenario");
   try {
-    return parse_scenario(j);
+    Scenario s = parse_scenario(j);
+    // A relative plugin path is the scenario file's neighbour, wherever the run starts.
+    if (!s.allocator.plugin.empty() && std::filesystem::path(s.allocator.plugin).is_relative()) {
+      s.allocator.plugin =
+          (std::filesystem::path(path).parent_path() / s.allocator.plugin).lexically_normal();
+    }
+    return s;
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string(e.what()) + " (in " + path + ")");
   }
@@ -305,7 +323,13 @@ void check_against(const Scenario& s, const Catalog& catalog) {
   std::vector<std::string> arenas;
   for (const ArenaInfo& a : catalog.arenas) arenas.push_back(a.name);
   check(s.arena, arenas, "arena", "arena");
-  check(s.allocator.name, catalog.allocators, "allocator.name", "allocator");
+  if (s.allocator.plugin.empty()) {
+    check(s.allocator.name, catalog.allocators, "allocator.name", "allocator");
+  } else if (const std::string name = plugin_allocator_name(s.allocator.plugin, "allocator.plugin");
+             name != s.allocator.name) {
+    bad("allocator.name", "is '" + s.allocator.name + "', but the plugin " + s.allocator.plugin +
+                              " exports '" + name + "'; name it so");
+  }
   check(s.planner, catalog.planners, "planner", "planner");
   const GridSpec& g = catalog.find_arena(s.arena)->grid;
   for (std::size_t i = 0; i < s.robots.size(); ++i) {
@@ -328,7 +352,10 @@ json to_json(const Scenario& s) {
       {"arena", s.arena},
       {"robots", robots},
       {"targets", targets},
-      {"allocator", {{"name", s.allocator.name}, {"params", s.allocator.params}}},
+      {"allocator",
+       {{"name", s.allocator.name},
+        {"params", s.allocator.params},
+        {"plugin", s.allocator.plugin}}},
       {"planner", s.planner},
       {"seed", s.seed},
       {"clock", {{"mode", to_string(s.clock.mode)}, {"rtf", s.clock.rtf}}},

@@ -15,6 +15,9 @@ namespace garcia::episode {
 Scenario parse_scenario(const nlohmann::json& j);
 // Read a scenario file (parse errors of the JSON itself also name the file and line).
 Scenario load_scenario_file(const std::string& path);
+// The allocator name the plugin at `path` exports (it is loaded to ask). Throws
+// std::invalid_argument naming `field` when it cannot be loaded.
+std::string plugin_allocator_name(const std::string& path, const std::string& field);
 // Check the rules that need no catalog (also run by parse_scenario); call after editing.
 void check_scenario(const Scenario& s);
 // Check the names (arena, allocator, planner) against the catalog and every cell against the

@@ -1,8 +1,10 @@
 #include "episode/sweep_spec.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <stdexcept>
 
@@ -79,6 +81,13 @@ SweepSpec parse_sweep_spec(const json& j, const std::string& spec_dir) {
   s.allocators = read_list<std::string>(r, "allocators", [](const std::string& a, auto& f) {
     if (a.empty()) bad(f, "must not be empty");
   });
+  s.allocator_plugins =
+      read_list<std::string>(r, "allocator_plugins", [](const std::string& a, auto& f) {
+        if (a.empty()) bad(f, "must not be empty");
+      });
+  for (std::string& p : s.allocator_plugins) {
+    if (std::filesystem::path(p).is_relative()) p = (std::filesystem::path(spec_dir) / p).string();
+  }
   s.robots = read_list<int>(r, "robots", [](int n, auto& f) {
     if (n < 1 || n > 200) bad(f, "a robot count is 1..200");
   });
@@ -119,8 +128,19 @@ SweepSpec load_sweep_spec_file(const std::string& path) {
 std::vector<SweepEpisode> expand_sweep(const SweepSpec& spec, const Catalog& catalog) {
   const Scenario& b = spec.base;
   check_against(b, catalog);
-  const std::vector<std::string> allocators =
-      spec.allocators.empty() ? std::vector<std::string>{b.allocator.name} : spec.allocators;
+  std::vector<std::string> allocators = spec.allocators.empty() && spec.allocator_plugins.empty()
+                                            ? std::vector<std::string>{b.allocator.name}
+                                            : spec.allocators;
+  std::map<std::string, std::string> plugin_of;  // allocator name -> plugin path
+  for (std::size_t i = 0; i < spec.allocator_plugins.size(); ++i) {
+    const std::string& p = spec.allocator_plugins[i];
+    const std::string name =
+        plugin_allocator_name(p, "allocator_plugins[" + std::to_string(i) + "]");
+    plugin_of[name] = p;
+    if (std::find(allocators.begin(), allocators.end(), name) == allocators.end()) {
+      allocators.push_back(name);
+    }
+  }
   const std::vector<int> robots =
       spec.robots.empty() ? std::vector<int>{0} : spec.robots;  // 0 = keep the base's
   const std::vector<int> targets = spec.targets.empty() ? std::vector<int>{0} : spec.targets;
@@ -164,6 +184,10 @@ std::vector<SweepEpisode> expand_sweep(const SweepSpec& spec, const Catalog& cat
             point.network.robot_base = block + "10";
             ScenarioOverrides o;
             if (alloc != b.allocator.name) o.allocator = alloc;
+            if (const auto it = plugin_of.find(alloc); it != plugin_of.end()) {
+              o.allocator = alloc;
+              o.allocator_plugin = it->second;
+            }
             o.seed = seed;
             o.loss = loss;
             if (nr > 0) o.robots = nr;

@@ -18,13 +18,15 @@ namespace garcia::episode {
 struct SweepSpec {
   Scenario base;                        // the scenario every episode starts from
   std::vector<std::string> allocators;  // empty: the base's allocator only
-  std::vector<int> robots;              // robot counts (random free cells); empty: base robots
-  std::vector<int> targets;             // target counts (random free cells); empty: base targets
-  std::vector<std::uint64_t> seeds;     // empty: the base's seed only
-  std::vector<double> loss;             // loss rates; empty: the base's loss only
-  std::string out = "sweep-out";        // output directory (one sub-directory per episode)
-  int jobs = 0;                         // parallel processes; 0 = number of cores
-  int base_port = 30000;                // episode k uses UDP base+2k and TCP base+2k+1
+  // User allocators: each plugin's allocator joins the allocators axis under its own name.
+  std::vector<std::string> allocator_plugins;  // shared libraries (relative: to the spec)
+  std::vector<int> robots;           // robot counts (random free cells); empty: base robots
+  std::vector<int> targets;          // target counts (random free cells); empty: base targets
+  std::vector<std::uint64_t> seeds;  // empty: the base's seed only
+  std::vector<double> loss;          // loss rates; empty: the base's loss only
+  std::string out = "sweep-out";     // output directory (one sub-directory per episode)
+  int jobs = 0;                      // parallel processes; 0 = number of cores
+  int base_port = 30000;             // episode k uses UDP base+2k and TCP base+2k+1
 };
 
 // One point of the product, ready to run.

@@ -1,9 +1,13 @@
-# Episode layer tests. Network tests use ports 22000-22199, 22310-22331 (loss) and 24200-24299
-# (shipped scenarios) on loopback, distinct per TEST case.
+# Episode layer tests. Network tests use ports 22000-22199, 22310-22359 (loss, plugins) and
+# 24200-24299 (shipped scenarios) on loopback, distinct per TEST case.
 garcia_add_test(episode_tests
   SOURCES scenario_json_test.cc overrides_test.cc records_json_test.cc episode_test.cc
           paths_image_test.cc sweep_test.cc shipped_scenarios_test.cc loss_recovery_test.cc
+          plugin_episode_test.cc
   LIBS garcia_episode
   TIMEOUT 600)
-# The sweep tests exec the arena binary.
-add_dependencies(episode_tests arena)
+# The sweep tests exec the arena binary; the plugin tests load the example and a bad plugin.
+add_dependencies(episode_tests arena garcia_example_allocator garcia_test_bad_out_of_range_plugin)
+target_compile_definitions(episode_tests PRIVATE
+  GARCIA_EXAMPLE_PLUGIN="$<TARGET_FILE:garcia_example_allocator>"
+  GARCIA_BAD_OUT_OF_RANGE_PLUGIN="$<TARGET_FILE:garcia_test_bad_out_of_range_plugin>")

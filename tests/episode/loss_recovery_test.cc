@@ -26,7 +26,7 @@ TEST_P(LossRecovery, DefaultScenarioCompletesOnEverySeed) {
   constexpr int kSeeds = 8;
   for (int seed = 1; seed <= kSeeds; ++seed) {
     Scenario s = default_scenario();
-    s.allocator = {"column-decided-corrected", nlohmann::json::object()};
+    s.allocator = {"column-decided-corrected", nlohmann::json::object(), ""};
     s.clock.mode = ClockMode::kLockstep;
     s.network.loss = percent / 100.0;
     s.network.udp_port = 22300 + percent;

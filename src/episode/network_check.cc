@@ -7,6 +7,7 @@
 #include "episode/scenario_json.h"
 #include "net/address.h"
 #include "net/address_range.h"
+#include "net/codec.h"
 
 namespace garcia::episode {
 
@@ -43,6 +44,27 @@ std::vector<std::string> bound_addresses(const Scenario& s, bool external) {
 void check_network(const Scenario& s) {
   const NetworkSpec& n = s.network;
   const bool external = n.host == HostKind::kExternal;
+  if (!external) {
+    // The built-in host sends every target in one TAR; the protocol's buffer is 512 bytes.
+    const std::string tar =
+        net::format_message(net::Message{n.host_address, net::ControlTar{s.targets}});
+    if (tar.size() > net::kMaxMessageBytes) {
+      std::size_t fit = 0;
+      while (fit < s.targets.size()) {
+        std::vector<Cell> part(s.targets.begin(), s.targets.begin() + static_cast<long>(fit + 1));
+        if (net::format_message(net::Message{n.host_address, net::ControlTar{part}}).size() >
+            net::kMaxMessageBytes) {
+          break;
+        }
+        ++fit;
+      }
+      throw std::invalid_argument(
+          "targets: the host's TAR of " + std::to_string(s.targets.size()) + " targets is " +
+          std::to_string(tar.size()) + " bytes, over the protocol's " +
+          std::to_string(net::kMaxMessageBytes) + "-byte message limit; the first " +
+          std::to_string(fit) + " of these targets fit (use at most that many)");
+    }
+  }
   if (external && s.clock.mode == ClockMode::kLockstep) {
     throw std::invalid_argument(
         "clock.mode: an external host needs the realtime clock (lockstep cannot wait for a "

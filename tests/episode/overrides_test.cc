@@ -246,7 +246,8 @@ TEST(ScenarioNetworkFields, ParsedStrictlyAndWrittenBack) {
   EXPECT_EQ(defaults["expected_robots"], 0);
 
   auto error_of_network = [](const json& network) {
-    json k = json::parse(R"({"robots": [{"row": 9, "col": 0}], "targets": [{"row": 1, "col": 0}]})");
+    json k =
+        json::parse(R"({"robots": [{"row": 9, "col": 0}], "targets": [{"row": 1, "col": 0}]})");
     k["network"] = network;
     try {
       parse_scenario(k);
@@ -262,6 +263,33 @@ TEST(ScenarioNetworkFields, ParsedStrictlyAndWrittenBack) {
   EXPECT_NE(error_of_network({{"expected_robots", -1}}).find("network.expected_robots"),
             std::string::npos);
   EXPECT_NE(error_of_network({{"allow_host", "x"}}).find("allow_host"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace garcia::episode
+
+namespace garcia::episode {
+namespace {
+
+// A TAR of every target must fit the protocol's 512-byte buffer: a scenario whose targets do
+// not fit is refused up front, saying how many would, instead of timing out with a TAR that
+// never left the host.
+TEST(NetworkCheck, TargetsWhoseTarDoesNotFitAreRefusedSayingHowManyFit) {
+  Scenario s = default_scenario();
+  s.targets.clear();
+  for (int i = 0; i < 100; ++i) s.targets.push_back(Cell{10 + i / 10, 10 + i % 10});  // 2 digits
+  try {
+    check_network(s);
+    FAIL() << "a 100-target TAR of two-digit cells (over 512 bytes) was accepted";
+  } catch (const std::invalid_argument& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("targets: the host's TAR of 100 targets is"), std::string::npos) << m;
+    EXPECT_NE(m.find("512-byte message limit; the first 81 of these targets fit"),
+              std::string::npos)
+        << m;
+  }
+  s.targets.resize(81);  // "CONTROL|127.0.0.2|TAR|81" + 81 x "|rr|cc" = 510 bytes: fits
+  EXPECT_NO_THROW(check_network(s));
 }
 
 }  // namespace

@@ -266,7 +266,9 @@ CLI::App* add_agent_command(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("!--no-tiebreak", o->tiebreak, "no random tie-break on distances");
   cmd->add_option("--allow-hosts", o->allow_hosts, "CONTROL only from CIDR[,CIDR] (default all)");
-  cmd->add_option("--seed", o->seed, "seed of the robot's random streams")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "seed of the robot's random streams")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--index", o->index,
                   "robot index in the run: with --seed, the same random streams (beacons, "
                   "tie-breaks) as robot INDEX of `arena run` with that seed")

@@ -105,7 +105,8 @@ CLI::App* add_allocate_command(CLI::App& app) {
   cmd->add_option("--seed", o->seed,
                   "seed of the tie-break (a random amount below 0.01 added "
                   "to every cost, as the thesis does)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--no-tiebreak", o->no_tiebreak, "use the costs exactly as given");
   cmd->add_option("--allocator-plugin", o->plugins,
                   "shared library exporting garcia_alloc_plugin_entry() (repeatable)");

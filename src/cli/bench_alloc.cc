@@ -207,7 +207,9 @@ CLI::App* add_bench_alloc_command(CLI::App& bench) {
       "messages of distributed ones, hungarian vs scipy's linear_sum_assignment");
   cmd->add_option("--sizes", o->sizes, "problem sizes n")->delimiter(',')->capture_default_str();
   cmd->add_option("--reps", o->reps, "matrices per size")->capture_default_str();
-  cmd->add_option("--seed", o->seed, "seed of the random points")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "seed of the random points")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--side", o->side, "points uniform in [0, side)^2")->capture_default_str();
   cmd->add_option("--scipy-n", o->scipy_n, "size compared with scipy (0: skip)")
       ->capture_default_str();

@@ -112,7 +112,9 @@ CLI::App* add_demo_command(CLI::App& app) {
   cmd->add_option("--arena", opts->arena, "arena name (models/arenas/<name>.xml) or file")
       ->capture_default_str();
   cmd->add_option("--robots", opts->robots, "number of robots")->capture_default_str();
-  cmd->add_option("--seed", opts->seed, "seed of the sensor noise")->capture_default_str();
+  cmd->add_option("--seed", opts->seed, "seed of the sensor noise")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--out", opts->out, "output directory")->capture_default_str();
   cmd->add_option("--duration", opts->duration, "simulated seconds")->capture_default_str();
   cmd->add_option("--side", opts->side, "side of each robot's square, metres")

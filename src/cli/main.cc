@@ -1,8 +1,7 @@
 // arena: the garcia-arena command line. Subcommands are registered here, in one list.
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
-
-#include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
 #include "core/log.h"
@@ -40,7 +39,10 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version exit 0; any other parse error is bad input: CLI11 prints what is
+    // wrong and the documented status is 1 (not CLI11's internal codes).
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 1;
   } catch (const garcia::cli::CommandError& e) {
     std::fprintf(stderr, "arena: %s\n", e.what());
     return e.exit_code();

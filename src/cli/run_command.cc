@@ -11,6 +11,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "core/log.h"
 #include "episode/catalog.h"
 #include "episode/default_scenario.h"
 #include "episode/episode.h"
@@ -42,16 +43,20 @@ void run(RunArgs a) {
   const episode::Scenario s = episode::apply_overrides(
       a.scenario.empty() ? episode::default_scenario() : episode::load_scenario_file(a.scenario),
       a.overrides, episode::builtin_catalog(models));
+  // --quiet: no progress line and no info lines; warnings and errors still show.
+  if (a.quiet && garcia::log_level() < garcia::LogLevel::kWarn) {
+    garcia::set_log_level(garcia::LogLevel::kWarn);
+  }
   episode::ProgressLine progress(!a.quiet);
   episode::EpisodeOptions options;
   options.models_dir = models;
   if (progress.active()) {
-    options.on_progress = [&progress](const episode::EpisodeProgress& p) {
+    options.on_progress = [&progress, limit = s.time_limit_s](const episode::EpisodeProgress& p) {
       char line[160];
       std::snprintf(line, sizeof line,
-                    "sim %7.1f s | %6.1fx real time | decided %d/%d | arrived %d/%d", p.sim_s,
-                    p.wall_s > 0 ? p.sim_s / p.wall_s : 0.0, p.decided, p.robots, p.arrived,
-                    p.robots);
+                    "sim %7.1f of %.0f s | %6.1fx real time | decided %d/%d | arrived %d/%d",
+                    p.sim_s, limit, p.wall_s > 0 ? p.sim_s / p.wall_s : 0.0, p.decided, p.robots,
+                    p.arrived, p.robots);
       progress.update(line);
     };
   }
@@ -84,10 +89,18 @@ CLI::App* add_run_command(CLI::App& app) {
   cmd->add_option("--allocator", a->overrides.allocator,
                   "Allocator name (see `arena list allocators`); default: the scenario's, "
                   "column-decided");
+  cmd->add_option("--arena", a->overrides.arena,
+                  "Arena (see `arena list arenas`); with --robots and --targets no scenario file "
+                  "is needed; default: the scenario's, thesis-10x8");
+  cmd->add_option("--allocator-plugin", a->overrides.allocator_plugin,
+                  "Shared library exporting a user allocator (docs/allocators.md); every robot "
+                  "of the run uses it, under its own name unless --allocator names it")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--planner", a->overrides.planner,
                   "thesis-grid or direct; default: the scenario's, thesis-grid");
   cmd->add_option("--seed", a->overrides.seed,
-                  "Seed of every random draw; default: the scenario's, 1");
+                  "Seed of every random draw; default: the scenario's, 1")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--robots", a->overrides.robots,
                   "Place this many robots at random free cells (from the seed)")
       ->check(CLI::Range(1, 200));
@@ -131,7 +144,7 @@ CLI::App* add_run_command(CLI::App& app) {
                   "CONTROL (STOP, QUIT, ...) only from CIDR[,CIDR]; others are logged and "
                   "ignored; default: everyone");
   cmd->add_flag("--no-image", a->overrides.no_image, "Do not render paths.png");
-  cmd->add_flag("--quiet,-q", a->quiet, "No progress line");
+  cmd->add_flag("--quiet,-q", a->quiet, "No progress line and no info log lines");
   cmd->callback([a] { run(*a); });
   return cmd;
 }

@@ -67,9 +67,12 @@ void sweep(const SweepArgs& a) {
         for (const auto& r : done) failed += r.reason.empty() ? 0 : 1;
         const double el =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        char line[160];
-        std::snprintf(line, sizeof line, "episodes %zu/%zu done, %zu not completed, %.1f s",
-                      done.size(), total, failed, el);
+        // Time left from the mean wall time per finished episode so far.
+        const double left = done.empty() ? 0.0 : el / done.size() * (total - done.size());
+        char line[200];
+        std::snprintf(line, sizeof line,
+                      "episodes %zu/%zu done, %zu not completed, %.1f s, about %.0f s left",
+                      done.size(), total, failed, el, left);
         progress.update(line);
       });
   progress.finish();

@@ -47,6 +47,7 @@ ObjectReader::ObjectReader(const json& j, std::string what, std::string path)
 }
 
 bool ObjectReader::has(const std::string& key) const {
+  seen_.insert(key);  // asked about: a known field, listed when an unknown one is refused
   auto it = j_.find(key);
   return it != j_.end() && !it->is_null();
 }

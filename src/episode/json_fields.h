@@ -44,7 +44,7 @@ class ObjectReader {
   const nlohmann::json& j_;     // the object read
   std::string what_;            // "scenario", "sweep spec"
   std::string path_;            // field path of this object
-  std::set<std::string> seen_;  // keys read so far
+  mutable std::set<std::string> seen_;  // keys read or asked about so far
 };
 
 // "path[i]" / "path.key" joiners for messages.

@@ -27,7 +27,10 @@ render::PathScene make_path_scene(const Scenario& s, const GridSpec& grid,
     if (p.robot < 0 || static_cast<std::size_t>(p.robot) >= scene.robots.size()) continue;
     scene.robots[static_cast<std::size_t>(p.robot)].samples.push_back({p.t, p.x, p.y, p.yaw});
   }
-  scene.title = s.name + " - " + s.allocator.name + ", " + s.planner;
+  // What ran: name, allocator, planner, team x targets, seed.
+  scene.title = s.name + " - " + s.allocator.name + ", " + s.planner + ", " +
+                std::to_string(s.robots.size()) + " robots x " + std::to_string(s.targets.size()) +
+                " targets, seed " + std::to_string(s.seed);
   return scene;
 }
 

@@ -80,7 +80,7 @@ TEST(RunEndpoints, ExternalHostRejectsLockstep) {
   expect_refused(tmp, "--host external --clock lockstep",
                  "--host external needs --clock realtime: the lockstep clock cannot wait for a "
                  "host outside this process");
-  expect_refused(tmp, "--host outside", "--host: outside not in {built-in,external}", 105);
+  expect_refused(tmp, "--host outside", "--host: outside not in {built-in,external}", 1);
   expect_refused(tmp, "--expected-robots 4", "--expected-robots is for --host external");
 }
 

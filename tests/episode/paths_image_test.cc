@@ -92,3 +92,17 @@ TEST(PathsImage, EachPathHasItsColourAndTheBackgroundIsElsewhere) {
 
 }  // namespace
 }  // namespace garcia::episode
+
+namespace garcia::episode {
+namespace {
+
+TEST(PathsImage, TheTitleSaysWhatRan) {
+  Scenario s = default_scenario();
+  s.seed = 42;
+  const GridSpec grid = read_arena_grid(resolve_arena_path(s.arena, default_models_dir()));
+  const render::PathScene scene = make_path_scene(s, grid, {});
+  EXPECT_EQ(scene.title, s.name + " - column-decided, thesis-grid, 3 robots x 4 targets, seed 42");
+}
+
+}  // namespace
+}  // namespace garcia::episode

@@ -171,13 +171,22 @@ std::vector<PixelRect> draw_overlays(const PathScene& scene, double until, const
   const double tx = lx + th + th / 2.0;  // text column
   const double ly0 = L.y + th;           // title row top
   auto row_top = [&](std::size_t k) { return ly0 + (k + 1) * row_h; };
-  const std::size_t key_row = scene.robots.size() + 1;
+  // Rows that fit under the legend title; a team too large for them shows its first robots and
+  // a row "and N more" (the paths are all drawn; only their legend entries are left out).
+  const std::size_t slots = L.height > 0
+                                ? static_cast<std::size_t>(std::max(
+                                      0.0, std::floor((L.y + L.height - 1.5 * th - ly0) / row_h)))
+                                : 0;
+  const std::size_t n_robots = scene.robots.size();
+  const bool overflow = n_robots + 4 > slots && slots >= 5;
+  const std::size_t listed = overflow ? slots - 5 : n_robots;
+  const std::size_t key_row = listed + (overflow ? 1 : 0) + 1;
   if (L.width > 0) {
     p.color(opts.panel);
     p.fill_rect(L.x, L.y, L.x + L.width, L.y + L.height);
     p.color(opts.grid_line);
     p.fill_rect(L.x, L.y, L.x + lw, L.y + L.height);
-    for (std::size_t i = 0; i < scene.robots.size(); ++i) {
+    for (std::size_t i = 0; i < listed; ++i) {
       const PixelRect sw{static_cast<int>(std::lround(lx)),
                          static_cast<int>(std::lround(row_top(i))), th, th};
       swatches[i] = sw;
@@ -199,12 +208,18 @@ std::vector<PixelRect> draw_overlays(const PathScene& scene, double until, const
     text.draw(target_label(scene, i), label_at[i].u, label_at[i].v, opts.text);
   }
   if (opts.grid_numbers) {
-    for (int c = 0; c < g.cols; ++c) {
+    // Label every step-th row and column when the labels would overlap (a 40-column map at
+    // 640 px): a step that leaves each label its own cell span, plus a little air.
+    const double cell_px = g.square * ppm;
+    const double widest = text.width(std::to_string(std::max(g.rows, g.cols) - 1));
+    const int col_step = std::max(1, static_cast<int>(std::ceil((widest + th / 2.0) / cell_px)));
+    const int row_step = std::max(1, static_cast<int>(std::ceil(1.2 * th / cell_px)));
+    for (int c = 0; c < g.cols; c += col_step) {
       const std::string s = std::to_string(c);
       const double u = nw.u + (c + 0.5) * g.square * ppm - text.width(s) / 2.0;
       text.draw(s, u, nw.v - lw - 1.3 * th, opts.text);
     }
-    for (int r = 0; r < g.rows; ++r) {
+    for (int r = 0; r < g.rows; r += row_step) {
       const std::string s = std::to_string(r);
       const double vv = nw.v + (r + 0.5) * g.square * ppm - th / 2.0;
       text.draw(s, nw.u - lw - th / 3.0 - text.width(s), vv, opts.text);
@@ -217,8 +232,12 @@ std::vector<PixelRect> draw_overlays(const PathScene& scene, double until, const
   if (L.width > 0) {
     const int tw = static_cast<int>(L.x + L.width - tx) - th / 2;
     text.draw(kLegendTitle, lx, ly0, opts.text);
-    for (std::size_t i = 0; i < scene.robots.size(); ++i) {
+    for (std::size_t i = 0; i < listed; ++i) {
       text.draw(text.fit(scene.robots[i].name, tw), tx, row_top(i), opts.text);
+    }
+    if (overflow) {
+      text.draw(text.fit("and " + std::to_string(n_robots - listed) + " more", tw), lx,
+                row_top(listed), opts.text);
     }
     const char* keys[] = {"start", "end", "target"};
     for (std::size_t k = 0; k < 3; ++k) text.draw(keys[k], tx, row_top(key_row + k), opts.text);

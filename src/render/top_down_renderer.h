@@ -26,7 +26,7 @@ namespace garcia::render {
 struct RenderedFrame {
   Image image;                             // the picture, top row first
   ViewLayout layout;                       // world <-> pixel mapping and panel rectangles
-  std::vector<PixelRect> legend_swatches;  // colour swatch of robots[i] in the legend
+  std::vector<PixelRect> legend_swatches;  // swatch of robots[i] (empty: past what the legend fits)
 };
 
 class TopDownRenderer {

@@ -10,6 +10,8 @@ PKGS=(
   iproute2 python3 python3-scipy
   # tests validate result.json and the scenarios against schemas/ with it
   python3-jsonschema
+  # arena render --frames encodes the MP4 with it; the tests check the MP4 with its ffprobe
+  ffmpeg
   # libmujoco-dev's CMake target lists /usr/include/libqhull_r, which only this package makes.
   libqhull-dev
 )

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -131,6 +132,34 @@ TEST_F(FrameSequenceTest, MakesAnMp4WhenFfmpegRunsAndCarriesOnWhenItDoesNot) {
   const FrameSequenceReport rep = render_frame_sequence(r, testing::test_scene(), nullptr, fo);
   EXPECT_FALSE(rep.mp4_written);
   EXPECT_GT(rep.frames, 1);
+}
+
+// The real ffmpeg (a Debian package that scripts/deps.sh installs): the MP4 has one video
+// frame per PNG frame, at the frames' size, as ffprobe reads it back.
+TEST_F(FrameSequenceTest, TheRealFfmpegWritesAnMp4WithEveryFrameAtTheFrameSize) {
+  ASSERT_TRUE(find_program("ffmpeg").has_value()) << "ffmpeg missing: run scripts/deps.sh";
+  ASSERT_TRUE(find_program("ffprobe").has_value()) << "ffprobe missing: run scripts/deps.sh";
+  fs::create_directories(dir_);
+  RenderOptions o;
+  o.size = {320, 240};
+  TopDownRenderer r(model_, o);
+  FrameSequenceOptions fo;
+  fo.dir = (dir_ / "real").string();
+  fo.fps = 0.5;
+  fo.mp4 = (dir_ / "real.mp4").string();
+  const FrameSequenceReport rep = render_frame_sequence(r, testing::test_scene(), nullptr, fo);
+  ASSERT_TRUE(rep.mp4_written);
+  ASSERT_GT(rep.frames, 3);
+  const std::string cmd =
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=nb_read_frames,width,height -of csv=p=0 '" +
+      fo.mp4 + "'";
+  FILE* p = ::popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  char buf[256] = {};
+  const std::size_t n = std::fread(buf, 1, sizeof buf - 1, p);
+  ASSERT_EQ(::pclose(p), 0) << buf;
+  EXPECT_EQ(std::string(buf, n), "320,240," + std::to_string(rep.frames) + "\n");
 }
 
 TEST(Mp4Encoder, FindsProgramsOnThePath) {

@@ -84,8 +84,9 @@ CLI::App* add_run_command(CLI::App& app) {
       "3 time limit, 4 no agreement, 5 could not run, 6 a robot's decision failed (an "
       "allocator, plugin or planner threw), 1 bad scenario or option");
   auto a = std::make_shared<RunArgs>();
-  cmd->add_option("scenario", a->scenario, "Scenario JSON file (schemas/scenario.schema.json)")
-      ->check(CLI::ExistingFile);
+  // No ExistingFile check here: it would run before CLI11 reports an unknown option, so
+  // `run --no-such-option 3` said "File does not exist: 3". Loading names a missing file.
+  cmd->add_option("scenario", a->scenario, "Scenario JSON file (schemas/scenario.schema.json)");
   cmd->add_option("--allocator", a->overrides.allocator,
                   "Allocator name (see `arena list allocators`); default: the scenario's, "
                   "column-decided");

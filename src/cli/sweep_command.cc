@@ -99,7 +99,8 @@ CLI::App* add_sweep_command(CLI::App& app) {
       "(schemas/sweep.schema.json) as parallel `arena run` processes; write summary.csv (one "
       "row per episode, a failed one with its reason) and aggregate.csv (per allocator)");
   auto a = std::make_shared<SweepArgs>();
-  cmd->add_option("spec", a->spec, "Sweep spec JSON file")->required()->check(CLI::ExistingFile);
+  // No ExistingFile check (it would hide an unknown option); loading names a missing file.
+  cmd->add_option("spec", a->spec, "Sweep spec JSON file")->required();
   cmd->add_option("--jobs,-j", a->jobs,
                   "Parallel episodes; default: the spec's jobs, 0 = number of cores")
       ->check(CLI::Range(0, 256));

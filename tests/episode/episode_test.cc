@@ -17,17 +17,7 @@ namespace {
 
 using testing::TempDir;
 
-class EpisodeTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    testing::install_warning_recorder();
-    warnings_before_ = testing::g_mujoco_warnings.load();
-  }
-  void TearDown() override {
-    EXPECT_EQ(testing::g_mujoco_warnings.load(), warnings_before_) << "MuJoCo warned";
-  }
-  int warnings_before_ = 0;
-};
+class EpisodeTest : public testing::NoMujocoWarnings {};
 
 Scenario on_ports(Scenario s, int udp, const std::string& dir) {
   s.network.udp_port = udp;

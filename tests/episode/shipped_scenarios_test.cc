@@ -28,17 +28,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::TempDir;
 
-class ShippedTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    testing::install_warning_recorder();
-    warnings_before_ = testing::g_mujoco_warnings.load();
-  }
-  void TearDown() override {
-    EXPECT_EQ(testing::g_mujoco_warnings.load(), warnings_before_) << "MuJoCo warned";
-  }
-  int warnings_before_ = 0;
-};
+class ShippedTest : public testing::NoMujocoWarnings {};
 
 // The shipped files under scenarios/, sorted.
 std::vector<fs::path> shipped_json() {

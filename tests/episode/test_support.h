@@ -27,6 +27,19 @@ inline void install_warning_recorder() {
   };
 }
 
+// A fixture that fails the test when MuJoCo warned while it ran.
+class NoMujocoWarnings : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    install_warning_recorder();
+    warnings_before_ = g_mujoco_warnings.load();
+  }
+  void TearDown() override {
+    EXPECT_EQ(g_mujoco_warnings.load(), warnings_before_) << "MuJoCo warned";
+  }
+  int warnings_before_ = 0;  // warnings seen before the test
+};
+
 // A fresh directory under the system temp dir, removed by the destructor.
 class TempDir {
  public:

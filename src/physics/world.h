@@ -5,8 +5,9 @@
 //   3. physics: control_period / timestep MuJoCo steps; contacts and falls are scanned each step
 //   4. sense: encoders, odometry, edge detectors every tick, IR rangers every ranger_every ticks;
 //      behaviours finish (NORMAL, STALL, FALL, ranger...)
-//   5. record: path length, trajectory samples, the tick callback (e.g. a renderer)
-//   6. clock: advance by control_period, then gate: release_tick(now) wakes the agents
+//   5. record: path length, MuJoCo warnings
+//   6. clock: advance by control_period; then the trajectory sample (stamped with the new
+//      time) and the tick callback (e.g. a renderer); then gate: release_tick(now)
 // The World's methods are for the World thread, except request_stop(), clock() and the
 // bodies' RobotHardware methods, which any thread may call.
 #pragma once
@@ -92,7 +93,8 @@ class World {
   const std::vector<TrajectorySample>& trajectory() const { return trajectory_; }  // samples
   WorldStats stats() const;                                                        // counters
 
-  // Called on the World thread at the end of every tick (before the clock advances).
+  // Called on the World thread at the end of every tick (after the clock advances, before the
+  // agents are released).
   void set_tick_callback(std::function<void(const World&)> cb) { on_tick_ = std::move(cb); }
 
  private:

@@ -77,6 +77,9 @@ json to_json(const agents::DecisionRecord& d) {
   j["messages"] = d.messages;
   j["converged"] = d.converged;
   j["begin_s"] = d.begin_s;
+  j["pulled_in"] = d.pulled_in;
+  j["where_repeats"] = d.where_repeats;
+  j["what_repeats"] = d.what_repeats;
   j["prefs_sent_s"] = d.prefs_sent_s;
   j["decided_s"] = d.decided_s;
   j["motion_end_s"] = d.motion_end_s;

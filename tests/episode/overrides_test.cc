@@ -12,6 +12,7 @@
 #include "episode/episode.h"
 #include "episode/network_check.h"
 #include "episode/scenario_json.h"
+#include "test_support.h"
 
 namespace garcia::episode {
 namespace {
@@ -19,11 +20,7 @@ namespace {
 using nlohmann::json;
 
 Catalog test_catalog() {
-  Catalog c;
-  c.arenas.push_back({"thesis-10x8", GridSpec{}});  // 10 x 8 of 0.5 m
-  c.allocators = {"column-decided", "greedy"};
-  c.planners = {"thesis-grid", "direct"};
-  return c;
+  return testing::small_catalog({"column-decided", "greedy"});
 }
 
 // The message of the std::invalid_argument apply_overrides throws for `o`, or "" if none.

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "episode/default_scenario.h"
+#include "test_support.h"
 
 namespace garcia::episode {
 namespace {
@@ -14,11 +15,7 @@ namespace {
 using nlohmann::json;
 
 Catalog test_catalog() {
-  Catalog c;
-  c.arenas.push_back({"thesis-10x8", GridSpec{}});  // 10 x 8 of 0.5 m
-  c.allocators = {"column-decided", "optimal"};
-  c.planners = {"thesis-grid", "direct"};
-  return c;
+  return testing::small_catalog({"column-decided", "optimal"});
 }
 
 json minimal() {

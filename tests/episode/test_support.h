@@ -14,6 +14,9 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
+
+#include "episode/catalog.h"
 
 namespace garcia::episode::testing {
 
@@ -25,6 +28,16 @@ inline void install_warning_recorder() {
     ++g_mujoco_warnings;
     std::fprintf(stderr, "MuJoCo warning: %s\n", msg);
   };
+}
+
+// A catalog without the models directory: the thesis map (10 x 8 of 0.5 m), the two planners
+// and the given allocator names.
+inline Catalog small_catalog(std::vector<std::string> allocators) {
+  Catalog c;
+  c.arenas.push_back({"thesis-10x8", GridSpec{}});
+  c.allocators = std::move(allocators);
+  c.planners = {"thesis-grid", "direct"};
+  return c;
 }
 
 // A fixture that fails the test when MuJoCo warned while it ran.

@@ -178,7 +178,7 @@ void run(const AgentOptions& o) {
     body = &world->hardware(0);
     clock = &world->clock();
   } else {
-    cfg.grid = read_arena_grid(resolve_arena_path(o.arena, models));
+    cfg.grid = arena_grid(o.arena, models);
     bare_clock = std::make_unique<SimClock>();
     instant = std::make_unique<InstantBody>(o.name, *bare_clock);
     const Point2 c = cfg.grid.cell_center(o.start[0], o.start[1]);

@@ -33,8 +33,7 @@ void run_demo(const DemoOptions& o) {
   if (!(o.duration > 0)) throw CommandError(2, "--duration must be > 0 s");
   SceneSpec spec;
   spec.arena = o.arena;
-  const std::string path = resolve_arena_path(o.arena, default_models_dir());
-  spec.robots = spread_placements(read_arena_grid(path), o.robots);
+  spec.robots = spread_placements(arena_grid(o.arena, default_models_dir()), o.robots);
   WorldConfig cfg;
   cfg.seed = o.seed;
   cfg.trajectory_period = 0;

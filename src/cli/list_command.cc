@@ -6,6 +6,7 @@
 #include "agents/planners/planner.h"
 #include "cli/commands.h"
 #include "episode/catalog.h"
+#include "physics/generated_arena.h"
 #include "physics/scene_builder.h"
 
 namespace garcia::cli {
@@ -19,6 +20,9 @@ void print_arenas(const std::string& models_dir) {
     std::printf("  %-18s %s, %.1f x %.1f m\n", a.name.c_str(), a.grid.describe().c_str(),
                 a.grid.width(), a.grid.height());
   }
+  std::printf(
+      "  %-18s generated: R x C cells of 0.5 m (1..%d each), walls only, e.g. open-100x100\n",
+      kGeneratedArenaPattern, kMaxGeneratedSide);
 }
 
 void print_allocators() {

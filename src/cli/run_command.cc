@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "cli/commands.h"
 #include "core/log.h"
@@ -40,9 +41,14 @@ void run(RunArgs a) {
   }
   if (a.host == "external") a.overrides.host = episode::HostKind::kExternal;
   const std::string models = default_models_dir();
-  const episode::Scenario s = episode::apply_overrides(
-      a.scenario.empty() ? episode::default_scenario() : episode::load_scenario_file(a.scenario),
-      a.overrides, episode::builtin_catalog(models));
+  episode::Scenario base =
+      a.scenario.empty() ? episode::default_scenario() : episode::load_scenario_file(a.scenario);
+  // No file, and --arena, --robots and --targets replace the default's whole layout: the run is
+  // named after its arena (not the default's "thesis-figure-24").
+  const episode::ScenarioOverrides& o = a.overrides;
+  if (a.scenario.empty() && o.arena && o.robots && o.targets) base.name = *o.arena;
+  const episode::Scenario s =
+      episode::apply_overrides(std::move(base), a.overrides, episode::builtin_catalog(models));
   // --quiet: no progress line and no info lines; warnings and errors still show.
   if (a.quiet && garcia::log_level() < garcia::LogLevel::kWarn) {
     garcia::set_log_level(garcia::LogLevel::kWarn);
@@ -90,9 +96,11 @@ CLI::App* add_run_command(CLI::App& app) {
   cmd->add_option("--allocator", a->overrides.allocator,
                   "Allocator name (see `arena list allocators`); default: the scenario's, "
                   "column-decided");
-  cmd->add_option("--arena", a->overrides.arena,
-                  "Arena (see `arena list arenas`); with --robots and --targets no scenario file "
-                  "is needed; default: the scenario's, thesis-10x8");
+  cmd->add_option(
+      "--arena", a->overrides.arena,
+      "Arena (see `arena list arenas`), or open-RxC for a generated open field of R x C "
+      "cells; with --robots and --targets no scenario file is needed; default: the "
+      "scenario's, thesis-10x8");
   cmd->add_option("--allocator-plugin", a->overrides.allocator_plugin,
                   "Shared library exporting a user allocator (docs/allocators.md); every robot "
                   "of the run uses it, under its own name unless --allocator names it")

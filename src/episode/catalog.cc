@@ -5,6 +5,7 @@
 
 #include "agents/allocators/registry.h"
 #include "agents/planners/planner.h"
+#include "physics/generated_arena.h"
 #include "physics/scene_builder.h"
 
 namespace garcia::episode {
@@ -25,6 +26,15 @@ Catalog builtin_catalog(const std::string& models_dir) {
   std::sort(files.begin(), files.end());
   for (const auto& f : files) c.arenas.push_back({f.stem().string(), read_arena_grid(f.string())});
   return c;
+}
+
+std::optional<ArenaInfo> Catalog::find_arena(const std::string& name) const {
+  for (const ArenaInfo& a : arenas) {
+    if (a.name == name) return a;
+  }
+  if (const auto size = generated_arena_size(name))
+    return ArenaInfo{name, generated_arena_grid(*size)};
+  return std::nullopt;
 }
 
 }  // namespace garcia::episode

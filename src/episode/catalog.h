@@ -2,6 +2,7 @@
 // layer fills it from the other layers' registries (builtin_catalog); tests may build their own.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,7 +11,7 @@
 namespace garcia::episode {
 
 struct ArenaInfo {
-  std::string name;  // file stem: <models>/arenas/<name>.xml
+  std::string name;  // file stem (<models>/arenas/<name>.xml) or generated name (open-RxC)
   GridSpec grid;     // the grid the arena declares
 };
 
@@ -19,7 +20,9 @@ struct Catalog {
   std::vector<std::string> allocators;  // allocator names of the registry
   std::vector<std::string> planners;    // planner names (thesis-grid, direct, ...)
 
-  const ArenaInfo* find_arena(const std::string& name) const;  // nullptr if unknown
+  // A listed arena, else a generated open-RxC one; nullopt if unknown. Throws
+  // std::invalid_argument for an open-RxC name out of range.
+  std::optional<ArenaInfo> find_arena(const std::string& name) const;
 };
 
 // The built-in catalog: registered allocators and planners, arenas found under `models_dir`.

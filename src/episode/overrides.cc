@@ -72,8 +72,12 @@ Scenario apply_overrides(Scenario s, const ScenarioOverrides& o, const Catalog& 
   apply_clock_and_host(o, &s);
   if (o.robots || o.targets) {
     // Random free cells need the arena's grid; an unknown arena is reported by check_against.
-    const ArenaInfo* arena = catalog.find_arena(s.arena);
-    if (arena == nullptr) check_against(s, catalog);
+    std::optional<ArenaInfo> arena;
+    try {
+      arena = catalog.find_arena(s.arena);
+    } catch (const std::invalid_argument&) {
+    }
+    if (!arena) check_against(s, catalog);  // throws, naming the problem
     if (o.robots) place_random_robots(&s, arena->grid, *o.robots);
     if (o.targets) place_random_targets(&s, arena->grid, *o.targets);
   }

@@ -14,6 +14,7 @@
 #include "episode/records_json.h"
 #include "net/address.h"
 #include "net/address_range.h"
+#include "physics/generated_arena.h"
 
 namespace garcia::episode {
 
@@ -304,13 +305,6 @@ Scenario load_scenario_file(const std::string& path) {
   }
 }
 
-const ArenaInfo* Catalog::find_arena(const std::string& name) const {
-  for (const ArenaInfo& a : arenas) {
-    if (a.name == name) return &a;
-  }
-  return nullptr;
-}
-
 void check_against(const Scenario& s, const Catalog& catalog) {
   auto check = [](const std::string& value, const std::vector<std::string>& known,
                   const std::string& field, const char* kind) {
@@ -320,9 +314,18 @@ void check_against(const Scenario& s, const Catalog& catalog) {
     bad(field, "unknown " + std::string(kind) + " '" + value + "' (known: " +
                    (list.empty() ? std::string("none") : list) + "; see `arena list`)");
   };
-  std::vector<std::string> arenas;
-  for (const ArenaInfo& a : catalog.arenas) arenas.push_back(a.name);
-  check(s.arena, arenas, "arena", "arena");
+  std::optional<ArenaInfo> arena;
+  try {
+    arena = catalog.find_arena(s.arena);
+  } catch (const std::invalid_argument& e) {
+    bad("arena", e.what());
+  }
+  if (!arena) {
+    std::vector<std::string> arenas;
+    for (const ArenaInfo& a : catalog.arenas) arenas.push_back(a.name);
+    arenas.push_back(std::string(kGeneratedArenaPattern) + " (generated)");
+    check(s.arena, arenas, "arena", "arena");
+  }
   if (s.allocator.plugin.empty()) {
     check(s.allocator.name, catalog.allocators, "allocator.name", "allocator");
   } else if (const std::string name = plugin_allocator_name(s.allocator.plugin, "allocator.plugin");
@@ -331,7 +334,7 @@ void check_against(const Scenario& s, const Catalog& catalog) {
                               " exports '" + name + "'; name it so");
   }
   check(s.planner, catalog.planners, "planner", "planner");
-  const GridSpec& g = catalog.find_arena(s.arena)->grid;
+  const GridSpec& g = arena->grid;
   for (std::size_t i = 0; i < s.robots.size(); ++i) {
     check_cell_in(s.robots[i].cell, g, s.arena, index_path("robots", i));
   }

@@ -15,6 +15,7 @@ add_library(garcia_physics
   garcia_body.cc
   physics_bench.cc
   ray_caster.cc
+  generated_arena.cc
   scene_builder.cc
   world.cc
 )

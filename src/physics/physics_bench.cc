@@ -34,7 +34,7 @@ PhysicsBenchResult run_physics_bench(const PhysicsBenchOptions& o) {
   spec.arena = o.arena;
   spec.models_dir = o.models_dir.empty() ? default_models_dir() : o.models_dir;
   spec.robots =
-      spread_placements(read_arena_grid(resolve_arena_path(o.arena, spec.models_dir)), o.robots);
+      spread_placements(arena_grid(o.arena, spec.models_dir), o.robots);
   WorldConfig cfg;
   cfg.ray_mode = o.rays;
   cfg.ranger_every = o.ranger_every;

@@ -13,6 +13,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "physics/generated_arena.h"
+
 #ifndef GARCIA_MODELS_DIR
 #define GARCIA_MODELS_DIR "models"
 #endif
@@ -88,6 +90,21 @@ std::string known_arenas(const std::string& models_dir) {
   std::string out;
   for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
   return out.empty() ? "(none found in " + models_dir + "/arenas)" : out;
+}
+
+// Loads `arena` (a name, a path or a generated name) into doc; returns its file path, or the
+// name for a generated arena (for messages).
+std::string load_arena(XMLDocument& doc, const std::string& arena, const std::string& models_dir) {
+  const std::string path = resolve_arena_path(arena, models_dir);
+  if (!path.empty()) {
+    load_xml(doc, path, "arena");
+    return path;
+  }
+  const std::string xml = generated_arena_xml(*generated_arena_size(arena));
+  if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS) {
+    throw std::runtime_error("generated arena '" + arena + "' is not valid XML: " + doc.ErrorStr());
+  }
+  return arena;
 }
 
 GridSpec parse_grid(const XMLDocument& doc, const std::string& path) {
@@ -210,12 +227,13 @@ std::string resolve_arena_path(const std::string& arena, const std::string& mode
     return arena;
   }
   fs::path p = fs::path(models_dir) / "arenas" / (arena + ".xml");
-  if (!fs::exists(p)) {
-    throw std::invalid_argument("unknown arena '" + arena + "' (no file " + p.string() +
-                                "); known arenas: " + known_arenas(models_dir) +
-                                "; or give a path to an .xml file");
-  }
-  return p.string();
+  if (fs::exists(p)) return p.string();
+  if (generated_arena_size(arena)) return "";  // throws for open-RxC out of range
+  throw std::invalid_argument("unknown arena '" + arena + "' (no file " + p.string() +
+                              "); known arenas: " + known_arenas(models_dir) + ", " +
+                              kGeneratedArenaPattern + " (generated, R and C 1.." +
+                              std::to_string(kMaxGeneratedSide) +
+                              "); or give a path to an .xml file");
 }
 
 GridSpec read_arena_grid(const std::string& arena_path) {
@@ -224,15 +242,25 @@ GridSpec read_arena_grid(const std::string& arena_path) {
   return parse_grid(doc, arena_path);
 }
 
+GridSpec arena_grid(const std::string& arena, const std::string& models_dir) {
+  XMLDocument doc;
+  const std::string label = load_arena(doc, arena, models_dir);
+  return parse_grid(doc, label);
+}
+
+std::string arena_stem(const std::string& arena, const std::string& models_dir) {
+  const std::string path = resolve_arena_path(arena, models_dir);
+  return path.empty() ? arena : fs::path(path).stem().string();
+}
+
 std::string compose_scene_xml(const SceneSpec& spec, GridSpec* grid_out) {
   const std::string models_dir = spec.models_dir.empty() ? default_models_dir() : spec.models_dir;
-  const std::string arena_path = resolve_arena_path(spec.arena, models_dir);
+  XMLDocument arena;
+  const std::string arena_path = load_arena(arena, spec.arena, models_dir);
   if (!(spec.timestep > 0) || spec.timestep > 0.02) {
     throw std::invalid_argument("physics timestep must be in (0, 0.02] s (got " +
                                 fmt(spec.timestep) + ")");
   }
-  XMLDocument arena;
-  load_xml(arena, arena_path, "arena");
   const GridSpec grid = parse_grid(arena, arena_path);
   const std::vector<RobotPlacement> robots = check_placements(spec, grid, spec.arena);
 
@@ -338,7 +366,7 @@ Scene build_scene(const SceneSpec& spec) {
   Scene scene;
   scene.xml = compose_scene_xml(spec, &scene.grid);
   const std::string models_dir = spec.models_dir.empty() ? default_models_dir() : spec.models_dir;
-  scene.arena_name = fs::path(resolve_arena_path(spec.arena, models_dir)).stem().string();
+  scene.arena_name = arena_stem(spec.arena, models_dir);
 
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());

@@ -26,7 +26,7 @@ struct RobotPlacement {
 
 // What to compose.
 struct SceneSpec {
-  std::string arena = "thesis-10x8";   // arena name (models/arenas/<name>.xml) or a file path
+  std::string arena = "thesis-10x8";   // arena name (models/arenas/<name>.xml, or open-RxC) or path
   std::vector<RobotPlacement> robots;  // one per robot
   std::string models_dir;              // empty = default_models_dir()
   double timestep = 0.005;             // physics step, seconds (written into <option>)
@@ -60,9 +60,15 @@ struct Scene {
 };
 
 std::string default_models_dir();  // $GARCIA_MODELS_DIR, else the source tree's models/
-std::string resolve_arena_path(const std::string& arena,
-                               const std::string& models_dir);  // name or file
-GridSpec read_arena_grid(const std::string& arena_path);        // the arena's garcia_grid
+// The file of an arena given by name (models_dir/arenas/<name>.xml) or path; "" for a generated
+// name (open-RxC, physics/generated_arena.h) with no file of that name. Throws on an unknown
+// name, listing the known ones.
+std::string resolve_arena_path(const std::string& arena, const std::string& models_dir);
+GridSpec read_arena_grid(const std::string& arena_path);  // the garcia_grid of an arena file
+GridSpec arena_grid(const std::string& arena,
+                    const std::string& models_dir);  // same, for a name, path or generated name
+std::string arena_stem(const std::string& arena,
+                       const std::string& models_dir);  // file stem, or the generated name
 std::string compose_scene_xml(const SceneSpec& spec, GridSpec* grid_out);  // MJCF text
 Scene build_scene(const SceneSpec& spec);                                  // compose and compile
 

@@ -2,8 +2,8 @@
 // src/cli/main.cc): an option error exits 1 (the documented status for bad input) with a
 // message naming the option; --seed -1 is refused rather than wrapped; --arena with --robots
 // and --targets needs no scenario file; --quiet silences info lines; the progress line shows
-// up even when stderr is not a terminal; an unknown scenario field lists every allowed one.
-// Ports 22380-22389 on loopback.
+// up even when stderr is not a terminal; an unknown scenario field lists every allowed one; an
+// open-RxC arena is generated from its name. Ports 22380-22389 on loopback.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -80,6 +80,35 @@ TEST(RunOptions, AnUnknownScenarioFieldListsEveryAllowedField) {
   for (const char* field : {"allocator", "clock", "network", "outputs", "planner", "seed"}) {
     EXPECT_TRUE(has(out, field)) << field << " is not listed: " << out;
   }
+}
+
+TEST(RunOptions, AGeneratedArenaRunsFromItsNameAndABadSizeSaysTheLimit) {
+  testing::TempDir tmp("run-options-generated");
+  std::string out;
+  const int rc = testing::run_command(
+      "'" + arena() +
+          "' run --arena open-7x12 --robots 3 --targets 3 --seed 5 --quiet --no-image "
+          "--udp-port 22384 --tcp-port 22385 --out '" +
+          tmp.str() + "'",
+      &out);
+  ASSERT_EQ(rc, 0) << out;
+  std::ifstream f(tmp.file("result.json"));
+  const nlohmann::json j = nlohmann::json::parse(f);
+  EXPECT_EQ(j["scenario"]["arena"], "open-7x12");
+  EXPECT_EQ(j["scenario"]["name"], "open-7x12") << "named after its arena, not the default";
+  for (const auto& t : j["scenario"]["targets"]) {
+    EXPECT_LT(t["row"].get<int>(), 7);
+    EXPECT_LT(t["col"].get<int>(), 12);
+  }
+  EXPECT_EQ(j["outcome"], "completed");
+  EXPECT_EQ(
+      testing::run_command("'" + arena() + "' run --arena open-101x3 --robots 1 --targets 1", &out),
+      1)
+      << out;
+  EXPECT_TRUE(has(out, "open-101x3")) << out;
+  EXPECT_TRUE(has(out, "1..100")) << out;
+  EXPECT_EQ(testing::run_command("'" + arena() + "' list arenas", &out), 0) << out;
+  EXPECT_TRUE(has(out, "open-RxC")) << out;
 }
 
 }  // namespace

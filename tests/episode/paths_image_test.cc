@@ -43,7 +43,7 @@ TEST(PathsImage, EachPathHasItsColourAndTheBackgroundIsElsewhere) {
   const int warnings = testing::g_mujoco_warnings.load();
   TempDir tmp("paths");
   Scenario s = default_scenario();  // robots on row 9 in columns 1, 4, 6
-  const GridSpec grid = read_arena_grid(resolve_arena_path(s.arena, default_models_dir()));
+  const GridSpec grid = arena_grid(s.arena, default_models_dir());
   // Robot i drives North along its column from row 9 to row 3 (5 cm steps, 0.1 s apart).
   std::vector<TrajectorySample> samples;
   for (int i = 0; i < 3; ++i) {
@@ -99,7 +99,7 @@ namespace {
 TEST(PathsImage, TheTitleSaysWhatRan) {
   Scenario s = default_scenario();
   s.seed = 42;
-  const GridSpec grid = read_arena_grid(resolve_arena_path(s.arena, default_models_dir()));
+  const GridSpec grid = arena_grid(s.arena, default_models_dir());
   const render::PathScene scene = make_path_scene(s, grid, {});
   EXPECT_EQ(scene.title, s.name + " - column-decided, thesis-grid, 3 robots x 4 targets, seed 42");
 }

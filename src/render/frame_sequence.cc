@@ -57,9 +57,11 @@ FrameSequenceReport render_frame_sequence(TopDownRenderer& renderer, const PathS
                                 "; lower the frame rate");
   }
   FrameWriter writer(opts.dir);
+  PathScene timed = scene;  // every frame shows the simulated time it was drawn at
+  timed.show_clock = true;
   for (long k = 0; k < total; ++k) {
     const double t = k < n_regular ? opts.start + static_cast<double>(k) / opts.fps : end;
-    writer.write(renderer.render(scene, data, t).image);
+    writer.write(renderer.render(timed, data, t).image);
   }
   FrameSequenceReport rep{writer.count(), opts.start, end, false};
   GARCIA_LOG(kInfo, "render") << "wrote " << rep.frames << " frames to " << opts.dir;

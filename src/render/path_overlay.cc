@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace garcia::render {
@@ -87,7 +88,7 @@ int legend_width_px(const PathScene& scene, const MjText& text, const RenderOpti
 }
 
 int title_height_px(const PathScene& scene, const MjText& text) {
-  return scene.title.empty() ? 0 : 2 * text.height();
+  return scene.title.empty() && !scene.show_clock ? 0 : 2 * text.height();
 }
 
 double grid_margin_px(const MjText& text, const RenderOptions& opts) {
@@ -225,9 +226,19 @@ std::vector<PixelRect> draw_overlays(const PathScene& scene, double until, const
       text.draw(s, nw.u - lw - th / 3.0 - text.width(s), vv, opts.text);
     }
   }
-  if (!scene.title.empty()) {
+  {
     const PixelRect& T = layout.title;
-    text.draw(text.fit(scene.title, T.width - 2 * th), th, T.y + (T.height - th) / 2.0, opts.text);
+    const double tv = T.y + (T.height - th) / 2.0;
+    int clock_w = 0;
+    if (scene.show_clock && T.height > 0 && std::isfinite(until)) {
+      char clock[48];
+      std::snprintf(clock, sizeof clock, "t = %.1f s", until);
+      clock_w = text.width(clock) + th;
+      text.draw(clock, T.x + T.width - th - text.width(clock), tv, opts.text);
+    }
+    if (!scene.title.empty() && T.height > 0) {
+      text.draw(text.fit(scene.title, T.width - 2 * th - clock_w), th, tv, opts.text);
+    }
   }
   if (L.width > 0) {
     const int tw = static_cast<int>(L.x + L.width - tx) - th / 2;

@@ -41,6 +41,8 @@ struct PathScene {
   std::vector<TargetMark> targets;  // marked and numbered
   std::vector<RobotTrack> robots;   // one path, colour and legend entry each
   std::string title;                // optional caption drawn above the map
+  bool show_clock = false;          // also draw "t = 12.3 s" (the time drawn up to) at the
+                                    // right end of the title strip (frame sequences)
 };
 
 // Throws std::invalid_argument naming the field when the scene cannot be drawn (grid without

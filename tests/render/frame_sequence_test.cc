@@ -68,7 +68,9 @@ TEST_F(FrameSequenceTest, WritesNumberedFramesWithGrowingPaths) {
                 ("frame_" + std::string(4 - std::to_string(expected - 1).size(), '0') + "0" +
                  std::to_string(expected - 1) + ".png"))
                    .string());
-  const RenderedFrame final_frame = r.render(scene);
+  PathScene timed = scene;  // frames carry the clock; otherwise the last is the final picture
+  timed.show_clock = true;
+  const RenderedFrame final_frame = r.render(timed, nullptr, end);
   EXPECT_TRUE(last == final_frame.image);
   const GridSpec& g = scene.grid;
   const PixelPoint mid =
@@ -167,6 +169,53 @@ TEST(Mp4Encoder, FindsProgramsOnThePath) {
   EXPECT_FALSE(find_program("garcia-no-such-program").has_value());
   EXPECT_FALSE(find_program("").has_value());
   EXPECT_EQ(find_program("/bin/sh").value_or(""), "/bin/sh");
+}
+
+// Pixels of `rect` that differ between two frames of one size.
+int differing_pixels(const Image& a, const Image& b, const PixelRect& rect) {
+  int n = 0;
+  for (int v = rect.y; v < rect.y + rect.height; ++v) {
+    for (int u = rect.x; u < rect.x + rect.width; ++u) n += a.at(u, v) == b.at(u, v) ? 0 : 1;
+  }
+  return n;
+}
+
+TEST_F(FrameSequenceTest, FramesShowTheSimulatedTimeInTheTitleStrip) {
+  RenderOptions o;
+  o.size = {480, 320};
+  TopDownRenderer r(model_, o);
+  PathScene scene = testing::test_scene();
+  scene.title = "clock test";
+  // Without the clock, the title strip is the same at any time.
+  const RenderedFrame plain1 = r.render(scene, nullptr, 1.0);
+  const RenderedFrame plain2 = r.render(scene, nullptr, 2.0);
+  ASSERT_GT(plain1.layout.title.height, 0);
+  EXPECT_EQ(differing_pixels(plain1.image, plain2.image, plain1.layout.title), 0);
+  // With it, the right end of the strip changes with the time ("t = 1.0 s" vs "t = 2.0 s").
+  scene.show_clock = true;
+  const RenderedFrame a = r.render(scene, nullptr, 1.0);
+  const RenderedFrame b = r.render(scene, nullptr, 2.0);
+  PixelRect right = a.layout.title;
+  right.x += right.width / 2;
+  right.width -= right.width / 2;
+  EXPECT_GT(differing_pixels(a.image, b.image, right), 0);
+  // The clock alone makes a title strip.
+  scene.title.clear();
+  EXPECT_GT(r.render(scene, nullptr, 1.0).layout.title.height, 0);
+  // A sequence turns the clock on by itself: its first two frames differ in the strip.
+  scene.show_clock = false;
+  FrameSequenceOptions fo;
+  fo.dir = (dir_ / "clock").string();
+  fo.fps = 1.0;
+  fo.end = 1.0;
+  ASSERT_EQ(render_frame_sequence(r, scene, nullptr, fo).frames, 2);
+  const Image f0 = read_png((dir_ / "clock" / "frame_00000.png").string());
+  const Image f1 = read_png((dir_ / "clock" / "frame_00001.png").string());
+  scene.show_clock = true;
+  PixelRect strip = r.render(scene, nullptr, 0.0).layout.title;
+  strip.x += strip.width / 2;
+  strip.width -= strip.width / 2;
+  EXPECT_GT(differing_pixels(f0, f1, strip), 0);
 }
 
 }  // namespace

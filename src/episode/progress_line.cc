@@ -2,7 +2,7 @@
 
 #include <unistd.h>
 
-#include <cstdio>
+#include "core/log.h"
 
 namespace garcia::episode {
 
@@ -20,24 +20,17 @@ void ProgressLine::update(const std::string& text) {
     if (printed_plain_ && now - last_plain_ < plain_every_) return;
     last_plain_ = now;
     printed_plain_ = true;
-    std::fprintf(stderr, "%s\n", text.c_str());
-    std::fflush(stderr);
+    write_plain_line(text);
     return;
   }
-  std::string line = "\r" + text;
-  if (text.size() < width_) line.append(width_ - text.size(), ' ');
-  width_ = text.size();
-  std::fputs(line.c_str(), stderr);
-  std::fflush(stderr);
+  set_status_line(text);  // log lines from other threads are written above it
   drawn_ = true;
 }
 
 void ProgressLine::finish() {
   if (!active_ || !terminal_ || !drawn_) return;
-  std::fputs("\n", stderr);
-  std::fflush(stderr);
+  end_status_line();
   drawn_ = false;
-  width_ = 0;
 }
 
 }  // namespace garcia::episode

@@ -1,4 +1,5 @@
-// A one-line progress display. On a terminal it rewrites itself with '\r'; when stderr is not a
+// A one-line progress display. On a terminal it is the log's status line (core/log.h: rewritten
+// with '\r', log lines go above it, never into it); when stderr is not a
 // terminal (a log file, CI) it prints a plain line at most every `plain_every` of wall time, so
 // a long run still shows it is alive. Disabled (--quiet): silent.
 #pragma once
@@ -18,11 +19,10 @@ class ProgressLine {
   void finish();                           // end the line (newline) if one was drawn
 
  private:
-  bool active_ = false;    // enabled
-  bool terminal_ = false;  // stderr is a terminal: rewrite in place
-  bool drawn_ = false;     // something is on the line (terminal)
-  std::size_t width_ = 0;  // length of the last text (to blank leftovers)
-  std::chrono::milliseconds plain_every_;                // not a terminal: between lines
+  bool active_ = false;                                 // enabled
+  bool terminal_ = false;                               // stderr is a terminal: rewrite in place
+  bool drawn_ = false;                                  // something is on the line (terminal)
+  std::chrono::milliseconds plain_every_;               // not a terminal: between lines
   std::chrono::steady_clock::time_point last_plain_{};  // when the last plain line went out
   bool printed_plain_ = false;                          // any plain line yet
 };

@@ -179,6 +179,13 @@ void run(const AgentOptions& o) {
     clock = &world->clock();
   } else {
     cfg.grid = arena_grid(o.arena, models);
+    if (!cfg.grid.contains(o.start[0], o.start[1])) {
+      throw std::invalid_argument("--start " + std::to_string(o.start[0]) + " " +
+                                  std::to_string(o.start[1]) + " is outside the map of arena '" +
+                                  o.arena + "' (" + cfg.grid.describe() + ": rows 0.." +
+                                  std::to_string(cfg.grid.rows - 1) + ", cols 0.." +
+                                  std::to_string(cfg.grid.cols - 1) + ")");
+    }
     bare_clock = std::make_unique<SimClock>();
     instant = std::make_unique<InstantBody>(o.name, *bare_clock);
     const Point2 c = cfg.grid.cell_center(o.start[0], o.start[1]);

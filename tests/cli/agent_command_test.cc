@@ -31,8 +31,8 @@ bool has(const std::string& s, const std::string& part) {
 
 TEST(AgentCommand, BadAddressIsRefused) {
   std::string out;
-  for (const char* a : {"999.1.2.3", "not-an-address", "127.0.71", "255.255.255.255", "0.0.0.0",
-                        "224.0.0.1"}) {
+  for (const char* a :
+       {"999.1.2.3", "not-an-address", "127.0.71", "255.255.255.255", "0.0.0.0", "224.0.0.1"}) {
     const int rc = agent(std::string("--address ") + a + " --start 1 1", &out);
     EXPECT_NE(rc, 0) << a;
     EXPECT_NE(rc, 124) << a << " hung";
@@ -66,6 +66,16 @@ TEST(AgentCommand, StartNeedsTwoValues) {
   EXPECT_NE(rc, 124);
 }
 
+TEST(AgentCommand, StartOutsideTheMapIsRefusedForEitherBody) {
+  std::string out;
+  for (const char* body : {"none", "sim"}) {
+    const int rc = agent(std::string("--address 127.0.71.10 --start 99 99 --body ") + body, &out);
+    EXPECT_EQ(rc, 1) << body << ": " << out;
+    EXPECT_TRUE(has(out, "99")) << body << ": " << out;
+    EXPECT_TRUE(has(out, "outside")) << body << ": " << out;
+  }
+}
+
 TEST(AgentCommand, UnknownBodyIsRefused) {
   std::string out;
   const int rc = agent("--address 127.0.71.10 --start 1 1 --body hovercraft", &out);
@@ -78,10 +88,9 @@ TEST(AgentCommand, UnknownBodyIsRefused) {
 TEST(AgentCommand, BadParamIsRefused) {
   std::string out;
   for (const char* p : {"novalue", "=3"}) {
-    const int rc = testing::run_command(
-        "timeout 20 '" + arena() + "' --log-level warn agent " +
-            kGood + " --start 1 1 --param '" + p + "'",
-        &out);
+    const int rc = testing::run_command("timeout 20 '" + arena() + "' --log-level warn agent " +
+                                            kGood + " --start 1 1 --param '" + p + "'",
+                                        &out);
     EXPECT_EQ(rc, 1) << p << ": " << out;
     EXPECT_TRUE(has(out, std::string("--param '") + p + "': write key=value")) << out;
   }
@@ -91,10 +100,10 @@ TEST(AgentCommand, BadParamIsRefused) {
 // decides (by then it has told the team it is there, and the team waits on it).
 TEST(AgentCommand, UnknownAllocatorParameterIsRefusedAtStartup) {
   std::string out;
-  const int rc = testing::run_command(
-      "timeout 20 '" + arena() + "' --log-level warn agent " +
-          kGood + " --start 1 1 --allocator hungarian --param colour=red",
-      &out);
+  const int rc =
+      testing::run_command("timeout 20 '" + arena() + "' --log-level warn agent " + kGood +
+                               " --start 1 1 --allocator hungarian --param colour=red",
+                           &out);
   EXPECT_NE(rc, 0) << out;
   EXPECT_NE(rc, 124) << "hung";
   EXPECT_TRUE(has(out, "colour")) << out;
@@ -102,10 +111,9 @@ TEST(AgentCommand, UnknownAllocatorParameterIsRefusedAtStartup) {
 
 TEST(AgentCommand, UnknownAllocatorIsRefusedAtStartup) {
   std::string out;
-  const int rc = testing::run_command(
-      "timeout 20 '" + arena() + "' --log-level warn agent " +
-          kGood + " --start 1 1 --allocator telepathy",
-      &out);
+  const int rc = testing::run_command("timeout 20 '" + arena() + "' --log-level warn agent " +
+                                          kGood + " --start 1 1 --allocator telepathy",
+                                      &out);
   EXPECT_NE(rc, 0) << out;
   EXPECT_NE(rc, 124) << "hung";
   EXPECT_TRUE(has(out, "telepathy")) << out;
@@ -115,9 +123,8 @@ TEST(AgentCommand, UnknownAllocatorIsRefusedAtStartup) {
 // about the one bad option each, not about the rest).
 TEST(AgentCommand, GoodOptionsRunToTheTimeLimit) {
   std::string out;
-  const int rc = testing::run_command("timeout 20 '" + arena() +
-                                          "' --log-level warn agent " + kGood + " --start 1 1",
-                                      &out);
+  const int rc = testing::run_command(
+      "timeout 20 '" + arena() + "' --log-level warn agent " + kGood + " --start 1 1", &out);
   EXPECT_EQ(rc, 0) << out;
 }
 

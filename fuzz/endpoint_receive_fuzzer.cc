@@ -11,7 +11,9 @@
 // dropped, held or delivered) and the counters say which; nothing truncated, cut or over
 // kMaxMessageBytes is delivered; CONTROL is delivered only when both its source and field 1
 // are allowed; delivered messages carry their source, size and field 1 as parsed, are never
-// our own UDP, and are numbered in arrival order per (sender, transport).
+// our own UDP, and are numbered in arrival order per (sender, transport). TARC / PREFC /
+// XPREFC parts are held for reassembly: a call that handled one checks the delivery
+// invariants only.
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -86,6 +88,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::map<std::pair<std::uint32_t, Transport>, std::uint64_t> next_seq;  // next number expected
   std::string_view rest(reinterpret_cast<const char*>(data) + 1, size - 1);
   SimNanos now = 0;
+  bool saw_parts = false;  // a TARC / PREFC / XPREFC part reached reassembly
   while (!rest.empty()) {
     const std::size_t nl = rest.find('\n');
     std::string_view record = rest.substr(0, nl);
@@ -109,32 +112,42 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
     // Exactly one fate, and the counters agree with what came out.
     check(d(&EndpointStats::received) == out.size(), "received != delivered", bytes);
-    check(d(&EndpointStats::duplicated) <= 1 && d(&EndpointStats::delayed) <= 1,
-          "more than one copy counted", bytes);
-    check(d(&EndpointStats::refused) <= d(&EndpointStats::ignored), "refused but not ignored",
-          bytes);
-    check(d(&EndpointStats::sent_udp) + d(&EndpointStats::sent_tcp) +
-                  d(&EndpointStats::send_failed) ==
-              0,
-          "receiving sent something", bytes);
-    // Everything held before is due now (delays < 1000 s), so it all came out.
-    const std::size_t copies = 1 + d(&EndpointStats::duplicated);
-    const bool held_now = d(&EndpointStats::delayed) == 1;
-    check(e.held() == (held_now ? copies : 0), "held count wrong", bytes);
-    check(out.size() >= held_before, "a due held message stayed held", bytes);
-    const std::size_t fresh = out.size() - held_before;  // delivered from this message
-    const bool delivered = fresh > 0;
-    check(fresh == 0 || fresh == copies, "delivered copies differ from duplicated", bytes);
-    check(!(held_now && delivered), "held and delivered at once", bytes);
-    const std::uint64_t fates = d(&EndpointStats::own) + d(&EndpointStats::rejected) +
-                                d(&EndpointStats::ignored) + d(&EndpointStats::dropped) +
-                                d(&EndpointStats::delayed) + (delivered ? 1 : 0);
-    check(fates == 1, "not exactly one fate", bytes);
-    if (d(&EndpointStats::duplicated) == 1) {
-      check(held_now || delivered, "duplicated but neither held nor delivered", bytes);
-    }
-    if (wire > kMaxMessageBytes || truncated || !cut.empty()) {
-      check(delivered == false && !held_now, "oversize, truncated or cut message accepted", bytes);
+    check(d(&EndpointStats::reassembled) <= d(&EndpointStats::parts), "whole without parts", bytes);
+    saw_parts = saw_parts || d(&EndpointStats::parts) > 0;
+    if (d(&EndpointStats::parts) > 0) {
+      // TARC / PREFC / XPREFC parts (this one, a copy, or held ones now due) are kept for
+      // reassembly, so a part's fate is "held for its set" until the set completes: only the
+      // per-delivery checks below apply.
+      check(d(&EndpointStats::reassembled) <= out.size(), "reassembled but not delivered", bytes);
+    } else {
+      check(d(&EndpointStats::duplicated) <= 1 && d(&EndpointStats::delayed) <= 1,
+            "more than one copy counted", bytes);
+      check(d(&EndpointStats::refused) <= d(&EndpointStats::ignored), "refused but not ignored",
+            bytes);
+      check(d(&EndpointStats::sent_udp) + d(&EndpointStats::sent_tcp) +
+                    d(&EndpointStats::send_failed) ==
+                0,
+            "receiving sent something", bytes);
+      // Everything held before is due now (delays < 1000 s), so it all came out.
+      const std::size_t copies = 1 + d(&EndpointStats::duplicated);
+      const bool held_now = d(&EndpointStats::delayed) == 1;
+      check(e.held() == (held_now ? copies : 0), "held count wrong", bytes);
+      check(out.size() >= held_before, "a due held message stayed held", bytes);
+      const std::size_t fresh = out.size() - held_before;  // delivered from this message
+      const bool delivered = fresh > 0;
+      check(fresh == 0 || fresh == copies, "delivered copies differ from duplicated", bytes);
+      check(!(held_now && delivered), "held and delivered at once", bytes);
+      const std::uint64_t fates = d(&EndpointStats::own) + d(&EndpointStats::rejected) +
+                                  d(&EndpointStats::ignored) + d(&EndpointStats::dropped) +
+                                  d(&EndpointStats::delayed) + (delivered ? 1 : 0);
+      check(fates == 1, "not exactly one fate", bytes);
+      if (d(&EndpointStats::duplicated) == 1) {
+        check(held_now || delivered, "duplicated but neither held nor delivered", bytes);
+      }
+      if (wire > kMaxMessageBytes || truncated || !cut.empty()) {
+        check(delivered == false && !held_now, "oversize, truncated or cut message accepted",
+              bytes);
+      }
     }
 
     for (const Incoming& m : out) {
@@ -155,7 +168,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (m.duplicate) {
         check(seq > 0 && m.sequence + 1 == seq, "duplicate of an unseen message", bytes);
       } else {
-        check(faulty ? m.sequence >= seq : m.sequence == seq, "sequence out of order", bytes);
+        // Parts held for reassembly use up numbers too: once any came, numbers only increase.
+        check(faulty || saw_parts ? m.sequence >= seq : m.sequence == seq, "sequence out of order",
+              bytes);
         seq = m.sequence + 1;
       }
     }

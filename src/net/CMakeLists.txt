@@ -2,6 +2,7 @@
 # in-flight accounting for the lockstep clock.
 add_library(garcia_net
   address.cc
+  chunking.cc
   codec_format.cc
   codec_parse.cc
   directory.cc

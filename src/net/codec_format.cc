@@ -2,6 +2,7 @@
 // with '|' separators; ints in decimal; floats in the ostream default format).
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <system_error>
 #include <type_traits>
@@ -61,6 +62,23 @@ void put_entries(std::string& out, const std::vector<PrefEntry>& entries, FloatF
   }
 }
 
+// A part's group id: 8 lowercase hex digits.
+void put_id(std::string& out, std::uint32_t id) {
+  char buf[12];
+  std::snprintf(buf, sizeof buf, "%08x", static_cast<unsigned>(id));
+  out += buf;
+}
+
+// "|<id>|<part>|<parts>|<n>" of a chunked part.
+void put_part_header(std::string& out, std::uint32_t id, int part, int parts, int total) {
+  out += '|';
+  put_id(out, id);
+  for (int v : {part, parts, total}) {
+    out += '|';
+    put_int(out, v);
+  }
+}
+
 }  // namespace
 
 std::string format_message(const Message& m, const FormatOptions& options) {
@@ -113,6 +131,27 @@ std::string format_message(const Message& m, const FormatOptions& options) {
           put_int(out, b.target);
           out += '|';
           put_double(out, b.amount);
+        } else if constexpr (std::is_same_v<T, ControlTarPart>) {
+          out += "|TARC";
+          put_part_header(out, b.id, b.part, b.parts, b.total);
+          out += '|';
+          put_int(out, b.first);
+          out += '|';
+          put_int(out, static_cast<long long>(b.targets.size()));
+          for (const Cell& c : b.targets) put_cell(out, c);
+        } else if constexpr (std::is_same_v<T, QueryPrefPart>) {
+          // PREFC|id|part|parts|n  or  XPREFC|id|iter|part|parts|n, then k and the pairs.
+          out += b.iteration < 0 ? "|PREFC|" : "|XPREFC|";
+          put_id(out, b.id);
+          if (b.iteration >= 0) {
+            out += '|';
+            put_int(out, b.iteration);
+          }
+          for (int v : {b.part, b.parts, b.total}) {
+            out += '|';
+            put_int(out, v);
+          }
+          put_entries(out, b.entries, options.float_format);
         }
       },
       m.body);

@@ -108,8 +108,8 @@ class Parser {
 
   bool loc(Cell* c, Dir* d) { return count(6, "LOC") && cell(3, c) && dir(5, d); }
 
-  // n (at index `at`) then n pairs (value, key t<j>).
-  bool entries(std::size_t at, const char* what, std::vector<PrefEntry>* out) {
+  // n (at index `at`) then n pairs (value, key t<j>); keys below `key_limit` when it is > 0.
+  bool entries(std::size_t at, const char* what, std::vector<PrefEntry>* out, int key_limit = 0) {
     int n = 0;
     if (!integer(at, "entry count", 1, static_cast<int>(kMaxFields), &n)) return false;
     std::size_t want = at + 1 + 2 * static_cast<std::size_t>(n);
@@ -118,6 +118,7 @@ class Parser {
                     std::to_string(want) + " fields), got " + std::to_string(f_.n) + " fields");
     }
     int max_target = (ctx_.target_count > 0 ? ctx_.target_count : kMaxRowsCols * kMaxRowsCols) - 1;
+    if (key_limit > 0) max_target = std::min(max_target, key_limit - 1);
     out->resize(static_cast<std::size_t>(n));
     std::array<int, kMaxFields> seen;
     for (int k = 0; k < n; ++k) {
@@ -149,12 +150,75 @@ class Parser {
     return true;
   }
 
+  // Field i: a chunked message's group id, exactly 8 lowercase hex digits.
+  bool hex_id(std::size_t i, std::uint32_t* id) {
+    std::string_view s = f_[i];
+    bool hex = s.size() == 8 && std::all_of(s.begin(), s.end(), [](char c) {
+                 return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f');
+               });
+    if (!hex) {
+      return reject("part id (field " + std::to_string(i) + ") " + quoted(s) +
+                    " is not 8 lowercase hex digits");
+    }
+    std::from_chars(s.data(), s.data() + s.size(), *id, 16);
+    return true;
+  }
+
+  // Fields at, at+1, at+2: part, parts, n of a chunked message (part < parts <= n).
+  bool part_header(std::size_t at, int* part, int* parts, int* total) {
+    if (!integer(at + 2, "total count", 1, kMaxChunkedEntries, total) ||
+        !integer(at + 1, "part count", 1, *total, parts) ||
+        !integer(at, "part number", 0, *parts - 1, part)) {
+      return false;
+    }
+    return true;
+  }
+
+  // CONTROL|ip|TARC|id|part|parts|n|first|k|r|c|...
+  bool tar_part(ControlTarPart* m) {
+    if (f_.n < 9) return reject("TARC needs id, part, parts, n, first and k (fields 3..8)");
+    int k = 0;
+    if (!hex_id(3, &m->id) || !part_header(4, &m->part, &m->parts, &m->total) ||
+        !integer(7, "first target", 0, m->total - 1, &m->first) ||
+        !integer(8, "target count", 1, m->total - m->first, &k)) {
+      return false;
+    }
+    std::size_t want = 9 + 2 * static_cast<std::size_t>(k);
+    if (f_.n != want) {
+      return reject("TARC announces " + std::to_string(k) + " targets (" + std::to_string(want) +
+                    " fields), got " + std::to_string(f_.n) + " fields");
+    }
+    m->targets.resize(static_cast<std::size_t>(k));
+    for (int j = 0; j < k; ++j) {
+      if (!cell(9 + 2 * static_cast<std::size_t>(j), &m->targets[static_cast<std::size_t>(j)])) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // Q|ip|PREFC|id|part|parts|n|k|...  or  Q|ip|XPREFC|id|iter|part|parts|n|k|...
+  bool pref_part(bool iterated, QueryPrefPart* m) {
+    const char* what = iterated ? "XPREFC" : "PREFC";
+    const std::size_t at = iterated ? 5 : 4;  // the part number
+    if (f_.n < at + 4) {
+      return reject(std::string(what) + " needs id, " + (iterated ? "iteration, " : "") +
+                    "part, parts, n and k (fields 3.." + std::to_string(at + 3) + ")");
+    }
+    if (!hex_id(3, &m->id)) return false;
+    if (iterated && !integer(4, "iteration", 0, 1'000'000'000, &m->iteration)) return false;
+    if (!part_header(at, &m->part, &m->parts, &m->total)) return false;
+    int k = 0;
+    if (!integer(at + 3, "entry count", 1, m->total, &k)) return false;
+    return entries(at + 3, what, &m->entries, m->total);
+  }
+
   bool control() {
     if (f_.n < 3) return reject("CONTROL message without a command (field 2)");
     std::string_view cmd = f_[2];
     Body& body = out_->message.body;
     if (cmd == "MAP" || cmd == "LOC" || cmd == "TAR" || cmd == "BEGIN" || cmd == "STOP" ||
-        cmd == "QUIT") {
+        cmd == "QUIT" || cmd == "TARC") {
       out_->type = "CONTROL." + std::string(cmd);  // for counters, even when rejected
     }
     if (cmd == "MAP") {
@@ -184,6 +248,10 @@ class Parser {
           return false;
         }
       }
+      body = std::move(m);
+    } else if (cmd == "TARC") {
+      ControlTarPart m;
+      if (!tar_part(&m)) return false;
       body = std::move(m);
     } else if (cmd == "BEGIN" || cmd == "STOP" || cmd == "QUIT") {
       if (!count(3, cmd == "BEGIN" ? "BEGIN" : cmd == "STOP" ? "STOP" : "QUIT")) return false;
@@ -221,7 +289,8 @@ class Parser {
     if (f_.n < 3) return reject("Q message without a query (field 2)");
     std::string_view q = f_[2];
     Body& body = out_->message.body;
-    if (q == "WHERE" || q == "WHAT" || q == "LOC" || q == "PREF" || q == "XPREF" || q == "BID") {
+    if (q == "WHERE" || q == "WHAT" || q == "LOC" || q == "PREF" || q == "XPREF" || q == "BID" ||
+        q == "PREFC" || q == "XPREFC") {
       out_->type = "Q." + std::string(q);  // for counters, even when rejected
     }
     if (q == "WHERE") {
@@ -246,6 +315,10 @@ class Parser {
           !entries(4, "XPREF", &m.entries)) {
         return false;
       }
+      body = std::move(m);
+    } else if (q == "PREFC" || q == "XPREFC") {
+      QueryPrefPart m;
+      if (!pref_part(q == "XPREFC", &m)) return false;
       body = std::move(m);
     } else if (q == "BID") {
       QueryBid m;

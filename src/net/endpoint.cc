@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "core/log.h"
+#include "net/chunking.h"
 #include "net/tcp_server.h"
 #include "net/udp_socket.h"
 
@@ -36,6 +37,21 @@ std::string too_long(std::size_t n) {
          std::to_string(kMaxMessageBytes) + "-byte limit";
 }
 
+// The tap type of one of the pieces format_wire made of `body`.
+std::string piece_type(const Body& body, std::size_t pieces) {
+  if (pieces <= 1) return qualified_type_name(body);
+  if (std::holds_alternative<ControlTar>(body)) return "CONTROL.TARC";
+  return std::holds_alternative<QueryPref>(body) ? "Q.PREFC" : "Q.XPREFC";
+}
+
+// Several sends of one message's parts as one result: ok only if every part left.
+void add_result(SendResult* total, const SendResult& part) {
+  if (total->error.empty()) total->error = part.error;
+  total->attempts += part.attempts;
+  total->bytes += part.bytes;
+  total->ok = total->error.empty();
+}
+
 }  // namespace
 
 struct Endpoint::Arrival {
@@ -49,6 +65,7 @@ struct Endpoint::Impl {
   Fd timer;                        // TCP read timeouts
   std::unique_ptr<UdpSocket> udp;  // 0.0.0.0:udp_port
   std::unique_ptr<TcpServer> tcp;  // address:tcp_port
+  Reassembler parts;               // TARC / PREFC / XPREFC parts received
 };
 
 Endpoint::Endpoint(EndpointConfig config, EndpointServices services)
@@ -283,9 +300,24 @@ std::vector<Incoming> Endpoint::deliver(std::vector<Arrival>& arrivals, SimNanos
   out.reserve(arrivals.size());
   for (Arrival& a : arrivals) {
     a.in.delivered_at = now;
-    ++stats_.received;
     tap(Verdict::kReceived, a.in.transport, a.in.message.sender, config_.address, a.in.bytes,
         a.type, {}, now);
+    if (is_part(a.in.message.body)) {
+      // A part: held until its set is complete, then delivered as the whole message in the
+      // place of its last part (in the sorted order, so deterministically).
+      Reassembler::Outcome o = impl_->parts.add(a.in.message);
+      for (const std::string& p : o.problems) {
+        GARCIA_LOG(kInfo, "net") << config_.address << ": " << p;
+      }
+      ++stats_.parts;
+      if (!o.whole) {
+        uncount(a.in.counted);
+        continue;
+      }
+      ++stats_.reassembled;
+      a.in.message = std::move(*o.whole);
+    }
+    ++stats_.received;
     out.push_back(std::move(a.in));
   }
   return out;
@@ -369,8 +401,13 @@ SendResult Endpoint::send_tcp_bytes(std::uint32_t to, std::uint16_t port, const 
 }
 
 SendResult Endpoint::broadcast(const Body& body) {
-  return send_udp_bytes(format_message(Message{config_.address, body}, config_.format),
-                        qualified_type_name(body));
+  const std::vector<std::string> pieces =
+      format_wire(Message{config_.address, body}, config_.format);
+  SendResult r;
+  for (const std::string& p : pieces) {
+    add_result(&r, send_udp_bytes(p, piece_type(body, pieces.size())));
+  }
+  return r;
 }
 
 SendResult Endpoint::send_tcp(const std::string& to, const Body& body) {
@@ -378,9 +415,15 @@ SendResult Endpoint::send_tcp(const std::string& to, const Body& body) {
 }
 
 SendResult Endpoint::send_tcp(const std::string& to, std::uint16_t port, const Body& body) {
-  return send_tcp_bytes(must_parse(to, "TCP destination"), port,
-                        format_message(Message{config_.address, body}, config_.format),
-                        qualified_type_name(body));
+  // A TAR, PREF or XPREF too long for 512 bytes goes as parts, one connection each.
+  const std::uint32_t dest = must_parse(to, "TCP destination");
+  const std::vector<std::string> pieces =
+      format_wire(Message{config_.address, body}, config_.format);
+  SendResult r;
+  for (const std::string& p : pieces) {
+    add_result(&r, send_tcp_bytes(dest, port, p, piece_type(body, pieces.size())));
+  }
+  return r;
 }
 
 SendResult Endpoint::broadcast_raw(std::string_view bytes) {

@@ -86,6 +86,8 @@ struct EndpointStats {
   std::uint64_t rejected = 0, ignored = 0;   // malformed / unknown type
   std::uint64_t refused = 0;                 // CONTROL from outside allow_control (also ignored)
   std::uint64_t dropped = 0, delayed = 0, duplicated = 0;  // fault injection
+  std::uint64_t parts = 0;        // TARC / PREFC / XPREFC parts that reached reassembly
+  std::uint64_t reassembled = 0;  // whole messages made from them (delivered: in received)
 };
 
 class Endpoint {
@@ -115,7 +117,8 @@ class Endpoint {
   void set_parse_context(const ParseContext& c) { context_ = c; }
   const ParseContext& parse_context() const { return context_; }  // current limits
 
-  // Send with field 1 = own address. Messages over 512 bytes are refused (send_failed).
+  // Send with field 1 = own address. A TAR, PREF or XPREF over 512 bytes goes as TARC /
+  // PREFC / XPREFC parts (net/chunking.h); anything else over 512 bytes is refused.
   SendResult broadcast(const Body& body);                        // UDP to broadcast:udp_port
   SendResult send_tcp(const std::string& to, const Body& body);  // TCP to to:config tcp_port
   SendResult send_tcp(const std::string& to, std::uint16_t port, const Body& body);  // explicit

@@ -21,6 +21,8 @@ const char* type_name(const Body& body) {
         if constexpr (std::is_same_v<T, QueryPref>) return "PREF";
         if constexpr (std::is_same_v<T, QueryIterPref>) return "XPREF";
         if constexpr (std::is_same_v<T, QueryBid>) return "BID";
+        if constexpr (std::is_same_v<T, ControlTarPart>) return "TARC";
+        if constexpr (std::is_same_v<T, QueryPrefPart>) return b.iteration < 0 ? "PREFC" : "XPREFC";
       },
       body);
 }
@@ -42,6 +44,10 @@ const char* qualified_type_name(const Body& body) {
         if constexpr (std::is_same_v<T, QueryPref>) return "Q.PREF";
         if constexpr (std::is_same_v<T, QueryIterPref>) return "Q.XPREF";
         if constexpr (std::is_same_v<T, QueryBid>) return "Q.BID";
+        if constexpr (std::is_same_v<T, ControlTarPart>) return "CONTROL.TARC";
+        if constexpr (std::is_same_v<T, QueryPrefPart>) {
+          return b.iteration < 0 ? "Q.PREFC" : "Q.XPREFC";
+        }
       },
       body);
 }
@@ -49,7 +55,13 @@ const char* qualified_type_name(const Body& body) {
 bool is_control(const Body& body) {
   return std::holds_alternative<ControlMap>(body) || std::holds_alternative<ControlLoc>(body) ||
          std::holds_alternative<ControlTar>(body) || std::holds_alternative<ControlBegin>(body) ||
-         std::holds_alternative<ControlStop>(body) || std::holds_alternative<ControlQuit>(body);
+         std::holds_alternative<ControlStop>(body) || std::holds_alternative<ControlQuit>(body) ||
+         std::holds_alternative<ControlTarPart>(body);
+}
+
+bool is_part(const Body& body) {
+  return std::holds_alternative<ControlTarPart>(body) ||
+         std::holds_alternative<QueryPrefPart>(body);
 }
 
 const char* dir_name(Dir d) {

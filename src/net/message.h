@@ -96,9 +96,34 @@ struct QueryBid {
   bool operator==(const QueryBid&) const = default;
 };
 
-using Body =
-    std::variant<ControlMap, ControlLoc, ControlTar, ControlBegin, ControlStop, ControlQuit, Beacon,
-                 QueryWhere, QueryWhat, QueryLoc, QueryPref, QueryIterPref, QueryBid>;
+// --- chunked extension (net/chunking.h): a TAR, PREF or XPREF too long for 512 bytes travels
+// as numbered parts; a receiver reassembles them (any order, repeats dropped). ---
+inline constexpr int kMaxChunkedEntries = kMaxRowsCols * kMaxRowsCols;  // targets t0..t9999
+// CONTROL|ip|TARC|<id>|<part>|<parts>|<n>|<first>|<k>|r|c|...: targets first..first+k-1 of n.
+struct ControlTarPart {
+  std::uint32_t id = 0;       // groups the parts: FNV-1a of the whole TAR's bytes (8 hex digits)
+  int part = 0;               // 0-based part number, below parts
+  int parts = 1;              // how many parts the whole TAR was cut into
+  int total = 0;              // n: targets in the whole TAR
+  int first = 0;              // index of this part's first target
+  std::vector<Cell> targets;  // k targets: first .. first+k-1
+  bool operator==(const ControlTarPart&) const = default;
+};
+// Q|ip|PREFC|<id>|<part>|<parts>|<n>|<k>|v|k...            (a PREF's entries, in order)
+// Q|ip|XPREFC|<id>|<iter>|<part>|<parts>|<n>|<k>|v|k...    (an XPREF's entries, in order)
+struct QueryPrefPart {
+  std::uint32_t id = 0;            // groups the parts: FNV-1a of the whole message's bytes
+  int iteration = -1;              // -1: part of a PREF; >= 0: part of that iteration's XPREF
+  int part = 0;                    // 0-based part number, below parts
+  int parts = 1;                   // how many parts the whole message was cut into
+  int total = 0;                   // n: entries in the whole message
+  std::vector<PrefEntry> entries;  // this part's k entries, in the whole message's order
+  bool operator==(const QueryPrefPart&) const = default;
+};
+
+using Body = std::variant<ControlMap, ControlLoc, ControlTar, ControlBegin, ControlStop,
+                          ControlQuit, Beacon, QueryWhere, QueryWhat, QueryLoc, QueryPref,
+                          QueryIterPref, QueryBid, ControlTarPart, QueryPrefPart>;
 
 struct Message {
   std::string sender;  // field 1: dotted IPv4 of the sender
@@ -108,6 +133,7 @@ struct Message {
 
 const char* type_name(const Body& body);  // "MAP", "LOC", "TAR", "BEGIN", ..., "BEACON", "PREF"
 bool is_control(const Body& body);        // a CONTROL|... message (from the host)
+bool is_part(const Body& body);           // a TARC / PREFC / XPREFC part (net/chunking.h)
 // Unambiguous name for counters and the tap: "CONTROL.MAP", "BEACON", "BEACON.LOC", "Q.PREF"...
 const char* qualified_type_name(const Body& body);
 const char* dir_name(Dir d);                       // "N", "NE", ..., "NW", "u"

@@ -162,6 +162,9 @@ TEST(CodecRoundTrip, EveryMessageType) {
       msg(kRobot, QueryIterPref{17, {{0.125f, "t0", 0}, {0.875f, "t1", 1}}}),
       msg(kRobot, QueryBid{3, 2, 0.1 + 0.2}),
       msg(kRobot, QueryBid{4, -1, 0}),
+      msg(kHost, ControlTarPart{0xdeadbeef, 1, 3, 7, 2, {{5, 6}, {0, 0}}}),
+      msg(kRobot, QueryPrefPart{0x0000002a, -1, 0, 2, 3, {{0.5f, "t2", 2}, {1.25f, "t0", 0}}}),
+      msg(kRobot, QueryPrefPart{0xffffffff, 9, 1, 2, 2, {{0.75f, "t1", 1}}}),
   };
   for (Dir d : {Dir::kN, Dir::kNE, Dir::kE, Dir::kSE, Dir::kS, Dir::kSW, Dir::kW, Dir::kNW}) {
     all.push_back(msg(kRobot, QueryLoc{{1, 1}, d}));
@@ -204,6 +207,23 @@ TEST(CodecExtensions, WireFormats) {
             "Q|192.168.3.17|XPREF|2|2|0.5|t0|0.25|t1");
   EXPECT_EQ(format_message(msg(kRobot, QueryBid{5, 3, 1.5})), "Q|192.168.3.17|BID|5|3|1.5");
   EXPECT_EQ(format_message(msg(kRobot, QueryBid{0, -1, 0})), "Q|192.168.3.17|BID|0|-1|0");
+}
+
+TEST(CodecExtensions, PartWireFormats) {
+  EXPECT_EQ(format_message(msg(kHost, ControlTarPart{0xdeadbeef, 1, 3, 7, 2, {{5, 6}, {0, 0}}})),
+            "CONTROL|192.168.3.1|TARC|deadbeef|1|3|7|2|2|5|6|0|0");
+  EXPECT_EQ(format_message(msg(kRobot, QueryPrefPart{0x2a, -1, 0, 2, 3, {{0.5f, "t2", 2}}})),
+            "Q|192.168.3.17|PREFC|0000002a|0|2|3|1|0.5|t2");
+  EXPECT_EQ(format_message(msg(kRobot, QueryPrefPart{0x2a, 4, 1, 2, 3, {{1e-06f, "t0", 0}}})),
+            "Q|192.168.3.17|XPREFC|0000002a|4|1|2|3|1|1e-06|t0");
+  EXPECT_TRUE(is_control(ControlTarPart{}));
+  EXPECT_TRUE(is_part(ControlTarPart{}));
+  EXPECT_TRUE(is_part(QueryPrefPart{}));
+  EXPECT_FALSE(is_part(ControlTar{}));
+  EXPECT_STREQ(qualified_type_name(QueryPrefPart{}), "Q.PREFC");
+  QueryPrefPart x;
+  x.iteration = 0;
+  EXPECT_STREQ(qualified_type_name(x), "Q.XPREFC");
 }
 
 TEST(CodecFormat, CallerBugsThrow) {
@@ -299,6 +319,29 @@ std::vector<Bad> malformed_table() {
       {"Q|" + ip + "|XPREF|-1|1|0.5|t0", "iteration"},
       {"Q|" + ip + "|XPREF|0|2|0.5|t0", "2 entries"},
       {"Q|" + ip + "|BID|0|-2|1", "bid target"},
+      // chunked parts: id, numbering, totals, keys below the total, exact field counts
+      {"CONTROL|" + ip + "|TARC|deadbeef|0|2|3|0|1|1", "announces 1 targets"},
+      {"CONTROL|" + ip + "|TARC|deadbeef|0|2|3|0", "TARC needs"},
+      {"CONTROL|" + ip + "|TARC|DEADBEEF|0|2|3|0|1|1|1", "8 lowercase hex"},
+      {"CONTROL|" + ip + "|TARC|deadbee|0|2|3|0|1|1|1", "8 lowercase hex"},
+      {"CONTROL|" + ip + "|TARC|deadbeeg|0|2|3|0|1|1|1", "8 lowercase hex"},
+      {"CONTROL|" + ip + "|TARC|deadbeef|2|2|3|0|1|1|1", "part number"},
+      {"CONTROL|" + ip + "|TARC|deadbeef|0|4|3|0|1|1|1", "part count"},
+      {"CONTROL|" + ip + "|TARC|deadbeef|0|0|3|0|1|1|1", "part count"},
+      {"CONTROL|" + ip + "|TARC|deadbeef|0|1|0|0|1|1|1", "total count"},
+      {"CONTROL|" + ip + "|TARC|deadbeef|0|1|10001|0|1|1|1", "total count"},
+      {"CONTROL|" + ip + "|TARC|deadbeef|0|2|3|3|1|1|1", "first target"},
+      {"CONTROL|" + ip + "|TARC|deadbeef|0|2|3|2|2|1|1|1|1", "target count"},
+      {"CONTROL|" + ip + "|TARC|deadbeef|0|2|3|0|2|1|1", "announces 2 targets"},
+      {"CONTROL|" + ip + "|TARC|deadbeef|0|2|3|0|1|100|1", "row"},
+      {"Q|" + ip + "|PREFC|0000002a|0|2|3|1|0.5", "fields"},
+      {"Q|" + ip + "|PREFC|0000002a|0|2|3", "PREFC needs"},
+      {"Q|" + ip + "|PREFC|0000002a|0|2|3|1|0.5|t3", "target index"},
+      {"Q|" + ip + "|PREFC|0000002a|0|2|3|4|0.5|t0|0.5|t1|0.5|t2|0.5|t2", "entry count"},
+      {"Q|" + ip + "|PREFC|0000002a|0|2|3|2|0.5|t1|0.6|t1", "twice"},
+      {"Q|" + ip + "|PREFC|0000002a|0|2|3|1|x|t1", "finite"},
+      {"Q|" + ip + "|XPREFC|0000002a|-1|0|2|3|1|0.5|t1", "iteration"},
+      {"Q|" + ip + "|XPREFC|0000002a|0|0|2|3", "XPREFC needs"},
       {"Q|" + ip + "|BID|0|1|nan", "finite"},
       {"Q|" + ip + "|BID|0|1", "fields"},
       {"Q|" + ip + "|WHERE|now", "fields"},

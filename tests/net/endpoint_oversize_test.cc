@@ -1,6 +1,6 @@
 // An oversize UDP datagram (> 512 bytes, the thesis's buffer) sent to an Endpoint from a plain
 // socket: rejected with a reason naming its size, counted, tapped, and the endpoint keeps
-// receiving. Loopback, ports 20800-20801.
+// receiving; a PREF over the limit travels in parts. Loopback, ports 20800-20805.
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
 #include <netinet/in.h>
@@ -30,9 +30,9 @@ void send_datagram(const std::string& bytes, std::uint16_t port) {
   to.sin_family = AF_INET;
   to.sin_port = htons(port);
   to.sin_addr.s_addr = htonl(0x7f00000a);
-  ASSERT_EQ(::sendto(fd, bytes.data(), bytes.size(), 0, reinterpret_cast<sockaddr*>(&to),
-                     sizeof to),
-            static_cast<ssize_t>(bytes.size()));
+  ASSERT_EQ(
+      ::sendto(fd, bytes.data(), bytes.size(), 0, reinterpret_cast<sockaddr*>(&to), sizeof to),
+      static_cast<ssize_t>(bytes.size()));
   ::close(fd);
 }
 
@@ -75,8 +75,7 @@ TEST(EndpointOversize, OversizeDatagramsAreRejectedCountedAndTheEndpointKeepsWor
       << reasons[0];
   EXPECT_NE(reasons[1].find("datagram of 513 bytes exceeds the 512-byte limit"), std::string::npos)
       << reasons[1];
-  EXPECT_NE(reasons[2].find("datagram of 5000 bytes exceeds the 512-byte limit"),
-            std::string::npos)
+  EXPECT_NE(reasons[2].find("datagram of 5000 bytes exceeds the 512-byte limit"), std::string::npos)
       << reasons[2];
   EXPECT_EQ(sizes[2], 5000u);  // the true size, not the buffer's
   EXPECT_EQ(tap.counters().by_verdict["rejected"].messages, 3u);
@@ -108,6 +107,49 @@ TEST(EndpointOversize, ExactlyFiveHundredTwelveBytesIsNotOversize) {
       EXPECT_EQ(r.reason.find("512-byte limit"), std::string::npos) << r.reason;
     }
   }
+}
+
+// A PREF of 200 pairs (about 2.6 kB) leaves as PREFC parts over TCP, one connection each, every
+// part within 512 bytes, and the receiver delivers one whole PREF, equal to what was sent.
+TEST(EndpointOversize, APrefOverTheLimitTravelsInPartsAndArrivesWhole) {
+  MessageTap tap({"", true});
+  EndpointServices services;
+  services.tap = &tap;
+  EndpointConfig sc = testing::loopback_config(1, 20804, 20805);
+  sc.open_udp = false;
+  EndpointConfig rc = testing::loopback_config(0, 20804, 20805);
+  rc.open_udp = false;
+  Endpoint sender(sc, services);
+  Endpoint receiver(rc, services);
+  QueryPref pref;
+  for (int j = 0; j < 200; ++j) {
+    pref.entries.push_back({static_cast<float>(j) + 0.5f, "t" + std::to_string(199 - j), 199 - j});
+  }
+  const SendResult sent = sender.send_tcp(receiver.address(), pref);
+  ASSERT_TRUE(sent.ok) << sent.error;
+  const std::size_t parts = sender.stats().sent_tcp;
+  EXPECT_GE(parts, 5u);
+  std::vector<Incoming> got;
+  ASSERT_TRUE(testing::poll_until(
+      {&receiver},
+      [&](int) {
+        for (Incoming& m : receiver.drain(0)) got.push_back(std::move(m));
+      },
+      [&] { return !got.empty(); }));
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].message.body, Body(pref));
+  EXPECT_EQ(got[0].message.sender, sender.address());
+  EXPECT_EQ(receiver.stats().parts, parts);
+  EXPECT_EQ(receiver.stats().reassembled, 1u);
+  EXPECT_EQ(receiver.stats().received, 1u);
+  std::size_t tapped = 0;
+  for (const TapRecord& r : tap.records()) {
+    if (r.verdict != Verdict::kSent) continue;
+    EXPECT_EQ(r.type, "Q.PREFC");
+    EXPECT_LE(r.bytes, kMaxMessageBytes);
+    ++tapped;
+  }
+  EXPECT_EQ(tapped, parts);
 }
 
 }  // namespace

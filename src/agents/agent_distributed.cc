@@ -10,7 +10,7 @@
 
 #include "agents/agent_core_internal.h"
 #include "core/log.h"
-#include "net/codec.h"
+#include "net/chunking.h"
 
 namespace garcia::agents {
 
@@ -43,9 +43,10 @@ bool vector_fits(alloc::WireFormat wire, const std::vector<double>& v, int n, in
 
 std::vector<double> AgentCore::wire_round_trip(int round, const std::vector<double>& v) const {
   net::Body body = vector_body(wire_, round, v);
+  // An XPREF too long for 512 bytes goes as XPREFC parts: check the parts reassemble.
   net::ParseResult r =
-      net::parse_message(net::format_message(net::Message{config_.address, body}, config_.format));
-  if (!r.ok()) {  // e.g. a vector longer than the 512-byte limit: this round cannot go on
+      net::parse_wire(net::format_wire(net::Message{config_.address, body}, config_.format));
+  if (!r.ok()) {  // a caller bug (e.g. a non-finite value): this round ends "failed"
     throw std::runtime_error("own round vector does not parse back: " + r.reason);
   }
   if (auto* bid = std::get_if<net::QueryBid>(&r.message.body)) {

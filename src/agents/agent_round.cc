@@ -9,7 +9,7 @@
 #include "agents/allocators/costs.h"
 #include "core/log.h"
 #include "net/address.h"
-#include "net/codec.h"
+#include "net/chunking.h"
 
 namespace garcia::agents {
 
@@ -38,8 +38,9 @@ namespace {
 // The body as it comes back through the codec (what every receiver will see).
 net::Body round_trip(const std::string& self, const net::Body& body,
                      const net::FormatOptions& format) {
-  net::ParseResult r = net::parse_message(net::format_message(net::Message{self, body}, format));
-  if (!r.ok()) {  // e.g. a PREF longer than the 512-byte limit: this round cannot go on
+  // A PREF too long for 512 bytes goes as PREFC parts: check the parts reassemble.
+  net::ParseResult r = net::parse_wire(net::format_wire(net::Message{self, body}, format));
+  if (!r.ok()) {  // a caller bug (e.g. a non-finite value): this round ends "failed"
     throw std::runtime_error("own message does not parse back: " + r.reason);
   }
   return r.message.body;

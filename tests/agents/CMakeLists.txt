@@ -6,6 +6,11 @@ garcia_add_test(agents_planner_tests
 garcia_add_test(agents_core_tests
   SOURCES agent_core_test.cc map_drawing_test.cc
   LIBS garcia_agents)
+# Teams whose TAR / PREF / XPREF travel in parts (10 x 45 up to 200 x 200), without sockets.
+garcia_add_test(agents_scale_tests
+  SOURCES agent_scale_test.cc
+  LIBS garcia_agents
+  TIMEOUT 600)
 add_subdirectory(allocators)
 garcia_add_test(agents_loopback_tests
   SOURCES robot_agent_test.cc participant_loop_test.cc agents_loopback_support.cc

@@ -45,6 +45,19 @@ AgentResult RobotAgent::result() const {
   return core_->result();
 }
 
+RobotAgent::Progress RobotAgent::progress() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Progress p;
+  p.phase = core_->phase();
+  const std::vector<DecisionRecord>& d = core_->result().decisions;
+  p.decisions = static_cast<int>(d.size());
+  if (!d.empty()) {
+    p.last_target = d.back().own_target;
+    p.last_arrived = d.back().outcome == "arrived";
+  }
+  return p;
+}
+
 net::EndpointStats RobotAgent::endpoint_stats() const {
   return loop_->endpoint_stats();
 }

@@ -34,6 +34,14 @@ class RobotAgent {
   bool finished() const;       // the thread has ended (QUIT or stop())
   AgentPhase phase() const;    // where its decision round is (a snapshot)
   AgentResult result() const;  // what it did so far (a snapshot)
+  // Where it is, cheaply (no copy of the decision records): for a progress line every tick.
+  struct Progress {
+    AgentPhase phase = AgentPhase::kIdle;  // as phase()
+    int decisions = 0;                     // decisions ended so far
+    int last_target = -1;                  // the last ended decision's own target (-1: none)
+    bool last_arrived = false;             // the last ended decision's outcome is "arrived"
+  };
+  Progress progress() const;
   const std::string& address() const { return address_; }  // own IPv4
   net::EndpointStats endpoint_stats() const;               // its endpoint's counters
   std::uint64_t failures() const;  // exceptions its core threw (each ended a round "failed")

@@ -137,19 +137,22 @@ RigRun run_rig(Rig& rig, const Scenario& s, const EpisodeOptions& options) {
   bool done = false;
   auto last_report = wall_start;
   world.set_tick_callback([&](const World& w) {
-    int decided = 0, arrived = 0, quit = 0;
+    // settled: idle after a decision (ends the run); decided: has a target (moving to it, or
+    // its last decision gave one); arrived: its last decision ended "arrived". A failed
+    // decision settles a robot but neither decides nor arrives it, on the progress line.
+    int settled = 0, decided = 0, arrived = 0, quit = 0;
     for (auto& a : rig.agents) {
       quit += a->finished() ? 1 : 0;
-      const agents::AgentPhase ph = a->phase();
-      if (ph == agents::AgentPhase::kIdle || ph == agents::AgentPhase::kMoving) {
-        const agents::AgentResult r = a->result();
-        if (!r.decisions.empty()) {
-          ++decided;
-          if (ph == agents::AgentPhase::kIdle) ++arrived;
-        }
+      const agents::RobotAgent::Progress p = a->progress();
+      if (p.phase == agents::AgentPhase::kMoving || p.phase == agents::AgentPhase::kStopping) {
+        ++decided;
+      } else if (p.phase == agents::AgentPhase::kIdle && p.decisions > 0) {
+        ++settled;
+        decided += p.last_target >= 0 ? 1 : 0;
+        arrived += p.last_arrived ? 1 : 0;
       }
     }
-    done = external ? quit == n : arrived == n;
+    done = external ? quit == n : settled == n;
     if (options.on_progress) {
       const auto now = std::chrono::steady_clock::now();
       if (done || now - last_report >= options.progress_every) {

@@ -7,7 +7,7 @@
 #include "episode/scenario_json.h"
 #include "net/address.h"
 #include "net/address_range.h"
-#include "net/codec.h"
+#include "net/message.h"
 
 namespace garcia::episode {
 
@@ -44,26 +44,15 @@ std::vector<std::string> bound_addresses(const Scenario& s, bool external) {
 void check_network(const Scenario& s) {
   const NetworkSpec& n = s.network;
   const bool external = n.host == HostKind::kExternal;
-  if (!external) {
-    // The built-in host sends every target in one TAR; the protocol's buffer is 512 bytes.
-    const std::string tar =
-        net::format_message(net::Message{n.host_address, net::ControlTar{s.targets}});
-    if (tar.size() > net::kMaxMessageBytes) {
-      std::size_t fit = 0;
-      while (fit < s.targets.size()) {
-        std::vector<Cell> part(s.targets.begin(), s.targets.begin() + static_cast<long>(fit + 1));
-        if (net::format_message(net::Message{n.host_address, net::ControlTar{part}}).size() >
-            net::kMaxMessageBytes) {
-          break;
-        }
-        ++fit;
-      }
-      throw std::invalid_argument(
-          "targets: the host's TAR of " + std::to_string(s.targets.size()) + " targets is " +
-          std::to_string(tar.size()) + " bytes, over the protocol's " +
-          std::to_string(net::kMaxMessageBytes) + "-byte message limit; the first " +
-          std::to_string(fit) + " of these targets fit (use at most that many)");
-    }
+  // A TAR (and every robot's PREF) too long for the 512-byte buffer travels as TARC / PREFC
+  // parts (net/chunking.h), which only this project's endpoints read; the parts name targets
+  // t0..t9999, so that is the one limit left.
+  if (s.targets.size() > static_cast<std::size_t>(net::kMaxChunkedEntries)) {
+    throw std::invalid_argument(
+        "targets: " + std::to_string(s.targets.size()) + " targets, over the " +
+        std::to_string(net::kMaxChunkedEntries) +
+        " the protocol can name (keys t0..t9999, even in TARC/PREFC parts); use at most " +
+        std::to_string(net::kMaxChunkedEntries));
   }
   if (external && s.clock.mode == ClockMode::kLockstep) {
     throw std::invalid_argument(

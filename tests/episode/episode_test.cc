@@ -7,7 +7,9 @@
 #include <cmath>
 #include <filesystem>
 
+#include "episode/catalog.h"
 #include "episode/default_scenario.h"
+#include "episode/overrides.h"
 #include "episode/result_json.h"
 #include "episode/scenario_json.h"
 #include "test_support.h"
@@ -143,6 +145,35 @@ TEST_F(EpisodeTest, TimeLimitIsReported) {
   EXPECT_EQ(exit_code(run.result.outcome), 3);
   EXPECT_NE(run.result.reason.find("time limit"), std::string::npos);
   EXPECT_NEAR(run.result.sim_time_s, 3.0, 0.05);
+}
+
+// 10 robots, 45 targets on open-40x40: every PREF (45 pairs, about 540 bytes) is over the
+// 512-byte buffer and travels as PREFC parts. With and without loss (10% of every message and
+// part), the team decides with validity and agreement and every robot takes a target.
+TEST_F(EpisodeTest, ATeamWhosePrefsDoNotFitDecidesOnTheOpenArena) {
+  for (const double loss : {0.0, 0.1}) {
+    SCOPED_TRACE("loss " + std::to_string(loss));
+    TempDir tmp("chunked");
+    ScenarioOverrides o;
+    o.arena = "open-40x40";
+    o.robots = 10;
+    o.targets = 45;
+    Scenario s = apply_overrides(default_scenario(), o, builtin_catalog(GARCIA_MODELS_DIR));
+    s.network.loss = loss;
+    s.outputs.image = false;
+    s.outputs.trajectories = false;
+    const EpisodeResult r = run_episode(on_ports(s, loss > 0 ? 22092 : 22090, tmp.str())).result;
+    EXPECT_TRUE(r.agreement) << r.reason;
+    EXPECT_TRUE(r.valid) << r.reason;
+    ASSERT_EQ(r.robots.size(), 10u);
+    for (const RobotOut& ro : r.robots) {
+      EXPECT_TRUE(ro.target.has_value()) << "robot " << ro.index << " decided no target";
+    }
+    EXPECT_GT(r.messages.by_type.at("Q.PREFC"), 0u);
+    EXPECT_EQ(r.messages.by_type.count("Q.PREF"), 0u) << "a 45-pair PREF does not fit";
+    EXPECT_EQ(r.messages.rejected, 0u);
+    if (loss > 0) EXPECT_GT(r.messages.dropped, 0u);
+  }
 }
 
 TEST_F(EpisodeTest, InvalidScenarioThrowsNamingTheField) {

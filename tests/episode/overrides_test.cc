@@ -268,25 +268,25 @@ TEST(ScenarioNetworkFields, ParsedStrictlyAndWrittenBack) {
 namespace garcia::episode {
 namespace {
 
-// A TAR of every target must fit the protocol's 512-byte buffer: a scenario whose targets do
-// not fit is refused up front, saying how many would, instead of timing out with a TAR that
-// never left the host.
-TEST(NetworkCheck, TargetsWhoseTarDoesNotFitAreRefusedSayingHowManyFit) {
+// A TAR longer than the protocol's 512-byte buffer travels in TARC parts, so a scenario with
+// many targets is accepted; only a count the protocol cannot name (keys t0..t9999) is refused
+// up front, with the limit and the way out.
+TEST(NetworkCheck, ManyTargetsAreAcceptedAndOnlyUnnameableCountsAreRefused) {
   Scenario s = default_scenario();
   s.targets.clear();
   for (int i = 0; i < 100; ++i) s.targets.push_back(Cell{10 + i / 10, 10 + i % 10});  // 2 digits
+  EXPECT_NO_THROW(check_network(s));  // 100 targets: 571 bytes as one TAR, sent as parts
+  s.targets.assign(10000, Cell{1, 1});
+  EXPECT_NO_THROW(check_network(s));
+  s.targets.push_back(Cell{1, 2});
   try {
     check_network(s);
-    FAIL() << "a 100-target TAR of two-digit cells (over 512 bytes) was accepted";
+    FAIL() << "10001 targets were accepted";
   } catch (const std::invalid_argument& e) {
     const std::string m = e.what();
-    EXPECT_NE(m.find("targets: the host's TAR of 100 targets is"), std::string::npos) << m;
-    EXPECT_NE(m.find("512-byte message limit; the first 81 of these targets fit"),
-              std::string::npos)
-        << m;
+    EXPECT_NE(m.find("targets: 10001 targets, over the 10000"), std::string::npos) << m;
+    EXPECT_NE(m.find("use at most 10000"), std::string::npos) << m;
   }
-  s.targets.resize(81);  // "CONTROL|127.0.0.2|TAR|81" + 81 x "|rr|cc" = 510 bytes: fits
-  EXPECT_NO_THROW(check_network(s));
 }
 
 }  // namespace

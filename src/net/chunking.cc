@@ -216,6 +216,13 @@ Reassembler::Outcome Reassembler::add(const Message& m) {
           mine.begin(), mine.end(), [](auto a, auto b) { return a->second.born < b->second.born; });
       out.problems.push_back(missing(oldest->first, oldest->second));
       sets_.erase(oldest);
+    } else if (sets_.size() >= kMaxSets) {
+      // Many senders at once (or forged field-1 addresses): give up the oldest set of all.
+      auto oldest = std::min_element(sets_.begin(), sets_.end(), [](const auto& a, const auto& b) {
+        return a.second.born < b.second.born;
+      });
+      out.problems.push_back(missing(oldest->first, oldest->second));
+      sets_.erase(oldest);
     }
     it = sets_.emplace(key, Set{parts, total, counter_++, {}}).first;
   } else if (it->second.parts != parts || it->second.total != total) {

@@ -36,9 +36,11 @@ class Reassembler {
   // One parsed part (`m.body` is a ControlTarPart or QueryPrefPart). A repeat of a part it
   // holds changes nothing; a part that contradicts its set (other part count or total) is
   // refused. When a set completes, older incomplete sets of the same sender and kind are
-  // given up (reported with their missing part numbers).
+  // given up (reported with their missing part numbers), and so is the oldest set when the
+  // sender already holds max_sets_per_sender of them, or all senders together kMaxSets.
   Outcome add(const Message& m);
   std::size_t pending() const { return sets_.size(); }  // incomplete sets held
+  static constexpr std::size_t kMaxSets = 1024;         // held over all senders
 
  private:
   // sender, kind (0 TAR, 1 PREF, 2 XPREF), iteration (-1 for TAR and PREF), id

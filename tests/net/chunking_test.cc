@@ -198,6 +198,17 @@ TEST(Reassembler, HoldsAFewSetsPerSender) {
   EXPECT_EQ(r.pending(), 2u);
 }
 
+TEST(Reassembler, HoldsAtMostKMaxSetsOverAllSenders) {
+  Reassembler r;
+  const Message first = parsed(format_wire(pref_of(100)))[0];
+  for (std::size_t i = 0; i < Reassembler::kMaxSets + 5; ++i) {
+    Message m = first;
+    m.sender = "10." + std::to_string(i / 250) + "." + std::to_string(i % 250) + ".1";
+    r.add(m);
+  }
+  EXPECT_EQ(r.pending(), Reassembler::kMaxSets);
+}
+
 TEST(ParseWire, RefusesWhatDoesNotMakeOneMessage) {
   std::vector<std::string> w = format_wire(pref_of(100));
   w.pop_back();

@@ -172,7 +172,9 @@ TEST_F(EpisodeTest, ATeamWhosePrefsDoNotFitDecidesOnTheOpenArena) {
     EXPECT_GT(r.messages.by_type.at("Q.PREFC"), 0u);
     EXPECT_EQ(r.messages.by_type.count("Q.PREF"), 0u) << "a 45-pair PREF does not fit";
     EXPECT_EQ(r.messages.rejected, 0u);
-    if (loss > 0) EXPECT_GT(r.messages.dropped, 0u);
+    if (loss > 0) {
+      EXPECT_GT(r.messages.dropped, 0u);
+    }
   }
 }
 

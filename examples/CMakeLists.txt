@@ -8,3 +8,15 @@ set_target_properties(garcia_example_allocator PROPERTIES
   PREFIX ""
   OUTPUT_NAME nearest_first_allocator
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/examples)
+
+# nearest_bid_allocator: a distributed (round) allocator plugin in C (round_plugin_api.h),
+# e.g. `arena run --allocator-plugin <build>/examples/nearest_bid_allocator.so`.
+add_library(garcia_example_round_allocator MODULE nearest_bid_plugin.c)
+target_include_directories(garcia_example_round_allocator PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_compile_options(garcia_example_round_allocator PRIVATE -Wall -Wextra -Wpedantic)
+set_target_properties(garcia_example_round_allocator PROPERTIES
+  C_STANDARD 11
+  C_STANDARD_REQUIRED ON
+  PREFIX ""
+  OUTPUT_NAME nearest_bid_allocator
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/examples)

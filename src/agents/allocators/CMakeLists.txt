@@ -12,9 +12,14 @@ add_library(garcia_alloc
   greedy.cc
   hungarian.cc
   params.cc
+  plugin_channel.cc
   plugin_loader.cc
+  plugin_process.cc
+  plugin_round.cc
+  plugin_solver.cc
+  plugin_worker.cc
   registry.cc
   round_runner.cc
 )
 target_include_directories(garcia_alloc PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(garcia_alloc PUBLIC garcia_core Eigen3::Eigen PRIVATE ${CMAKE_DL_LIBS} garcia_warnings)
+target_link_libraries(garcia_alloc PUBLIC garcia_core Eigen3::Eigen PRIVATE ${CMAKE_DL_LIBS} Threads::Threads garcia_warnings)

@@ -1,20 +1,24 @@
 #include "agents/allocators/plugin_loader.h"
 
-#include <dlfcn.h>
-
-#include <algorithm>
-#include <cstring>
-#include <limits>
+#include <cmath>
 #include <stdexcept>
+
+#include "agents/allocators/params.h"
+#include "agents/allocators/plugin_api.h"
+#include "agents/allocators/plugin_process.h"
+#include "agents/allocators/plugin_round.h"
+#include "agents/allocators/plugin_solver.h"
+#include "agents/allocators/plugin_worker.h"
+#include "agents/allocators/round_plugin_api.h"
+#include "agents/allocators/round_runner.h"
 
 namespace garcia::alloc {
 
 namespace {
 
-bool valid_name(const char* s) {
-  if (s == nullptr || *s == '\0') return false;
-  for (; *s; ++s) {
-    const char c = *s;
+bool valid_name(const std::string& s) {
+  if (s.empty()) return false;
+  for (const char c : s) {
     const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
                     c == '-' || c == '_';
     if (!ok) return false;
@@ -22,89 +26,134 @@ bool valid_name(const char* s) {
   return true;
 }
 
+// One entry point's part of the kLoad reply: its name, description and problem ("" if none).
+// Returns false if the library does not export that entry.
+struct EntryView {
+  bool exported = false;  // the symbol exists
+  bool abi_ok = false;    // its descriptor has this program's ABI: more fields follow
+  std::string name, description, problem;
+};
+
+EntryView read_entry(channel::Reader& in, const char* symbol, std::uint32_t abi, const char* kind) {
+  EntryView e;
+  const std::uint8_t state = in.u8();
+  e.exported = state != 0;
+  if (state == 0) return e;
+  if (state == 1) {
+    e.problem = std::string(symbol) + "() returned NULL";
+    return e;
+  }
+  const std::uint32_t got = in.u32();
+  if (got != abi) {
+    e.problem = std::string("its ") + symbol + "() was built for " + kind + " ABI " +
+                std::to_string(got) + ", this program speaks ABI " + std::to_string(abi) +
+                " (rebuild it against this header)";
+    return e;
+  }
+  e.abi_ok = true;
+  const bool has_name = in.u8() != 0;
+  e.name = in.str();
+  e.description = in.str();
+  if (!has_name || !valid_name(e.name))
+    e.problem = "its name must be non-empty letters, digits, '-' or '_'";
+  return e;
+}
+
 }  // namespace
 
-PluginLibrary::PluginLibrary(const std::string& path) : path_(path) {
+std::unique_ptr<PluginProcess> open_plugin(const std::string& path, double timeout_s,
+                                           PluginDescription* out) {
   // Without a '/', dlopen would search the library path instead of the current directory.
   const std::string file = path.find('/') == std::string::npos ? "./" + path : path;
-  dlerror();
-  handle_ = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (handle_ == nullptr) {
-    const char* e = dlerror();
-    throw std::runtime_error("cannot load allocator plugin '" + path +
-                             "': " + (e ? e : "unknown error") +
-                             " (expected a shared library built as in docs/allocators.md)");
-  }
-  void* sym = dlsym(handle_, GARCIA_ALLOC_PLUGIN_ENTRY);
-  auto entry = reinterpret_cast<garcia_alloc_plugin_entry_fn>(sym);
+  auto proc = std::make_unique<PluginProcess>("allocator plugin '" + path + "'", timeout_s);
+  channel::Writer req;
+  req.u8(channel::kLoad);
+  req.str(file);
+  channel::Reader in = proc->call("loading (dlopen and the entry points)", req);
   std::string problem;
-  if (entry == nullptr) {
-    problem = std::string("it does not export the C function ") + GARCIA_ALLOC_PLUGIN_ENTRY +
-              "() (declare it extern \"C\")";
-  } else {
-    plugin_ = entry();
-    if (plugin_ == nullptr) {
-      problem = std::string(GARCIA_ALLOC_PLUGIN_ENTRY) + "() returned NULL";
-    } else if (plugin_->abi_version != GARCIA_ALLOC_PLUGIN_ABI) {
-      problem = "it was built for plugin ABI " + std::to_string(plugin_->abi_version) +
-                ", this program speaks ABI " + std::to_string(GARCIA_ALLOC_PLUGIN_ABI) +
-                " (rebuild it against this plugin_api.h)";
-    } else if (!valid_name(plugin_->name)) {
-      problem = "its name must be non-empty letters, digits, '-' or '_'";
-    } else if (plugin_->solve == nullptr) {
-      problem = "its solve function is NULL";
+  PluginDescription d;
+  try {
+    if (in.u8() == 0) {
+      throw std::runtime_error("cannot load allocator plugin '" + path + "': " + in.str() +
+                               " (expected a shared library built as in docs/allocators.md)");
     }
+    EntryView a = read_entry(in, GARCIA_ALLOC_PLUGIN_ENTRY, GARCIA_ALLOC_PLUGIN_ABI, "plugin");
+    if (a.abi_ok && in.u8() == 0 && a.problem.empty()) a.problem = "its solve function is NULL";
+    EntryView r =
+        read_entry(in, GARCIA_ROUND_PLUGIN_ENTRY, GARCIA_ROUND_PLUGIN_ABI, "round plugin");
+    if (r.abi_ok) {
+      const int wire = in.i32();
+      const char* fns[] = {"create", "destroy", "begin", "advance"};
+      for (const char* fn : fns)
+        if (in.u8() == 0 && r.problem.empty())
+          r.problem = std::string("its ") + fn + " function is NULL";
+      if (r.problem.empty() && wire != GARCIA_WIRE_XPREF && wire != GARCIA_WIRE_BID)
+        r.problem = "its wire format " + std::to_string(wire) +
+                    " is neither GARCIA_WIRE_XPREF (0) nor GARCIA_WIRE_BID (1)";
+      d.wire = wire == GARCIA_WIRE_BID ? WireFormat::kBid : WireFormat::kXPref;
+    }
+    if (!a.exported && !r.exported) {
+      problem = std::string("it does not export the C function ") + GARCIA_ALLOC_PLUGIN_ENTRY +
+                "() or " + GARCIA_ROUND_PLUGIN_ENTRY + "() (declare it extern \"C\")";
+    } else if (!a.problem.empty() || !r.problem.empty()) {
+      problem = a.problem.empty() ? r.problem : a.problem;
+    } else if (a.exported && r.exported && a.name != r.name) {
+      problem = "its two entry points name '" + a.name + "' and '" + r.name +
+                "'; one library's entry points must share a name";
+    }
+    d.solver = a.exported;
+    d.round = r.exported;
+    d.name = a.exported ? a.name : r.name;
+    d.description = a.exported && !a.description.empty() ? a.description : r.description;
+  } catch (const std::runtime_error& e) {
+    if (std::string(e.what()).rfind("cannot load", 0) == 0) throw;
+    problem = std::string("its worker answered garbage (") + e.what() + ")";
   }
-  if (!problem.empty()) {
-    dlclose(handle_);
-    handle_ = nullptr;
+  if (!problem.empty())
     throw std::runtime_error("allocator plugin '" + path + "' is not usable: " + problem);
-  }
+  *out = d;
+  proc->set_who("allocator plugin '" + d.name + "' (" + path + ")");
+  return proc;
 }
 
-PluginLibrary::~PluginLibrary() {
-  if (handle_) dlclose(handle_);
+PluginLibrary::PluginLibrary(const std::string& path) : path_(path) {
+  (void)open_plugin(path, kDefaultPluginTimeoutS, &desc_);
 }
 
-std::string PluginLibrary::description() const {
-  return plugin_->description ? plugin_->description : "";
+std::unique_ptr<Allocator> PluginLibrary::make_solver(const Params& params) const {
+  Params p = params;
+  const double timeout = take_host_params(&p);
+  if (desc_.solver) return std::make_unique<PluginSolver>(path_, who(), p, timeout);
+  const std::string path = path_, who_s = who();
+  return std::make_unique<RoundRunnerAllocator>([path, who_s, p, timeout] {
+    return std::make_unique<PluginRoundRobot>(path, who_s, p, timeout);
+  });
 }
 
-Assignment PluginLibrary::solve(const CostMatrix& costs, const Params& params) const {
-  std::vector<const char*> keys, values;
-  for (const auto& [k, v] : params) {
-    keys.push_back(k.c_str());
-    values.push_back(v.c_str());
-  }
-  // The plugin gets exactly rows entries to write; sentinels show entries it left unwritten,
-  // and guard entries after them show a write past the end (caught here, not as heap damage).
-  constexpr int kUnwritten = std::numeric_limits<int>::min();
-  constexpr int kGuard = std::numeric_limits<int>::min() + 1;
-  constexpr std::size_t kGuards = 16;
-  const auto rows = static_cast<std::size_t>(costs.rows());
-  std::vector<int> out(rows + kGuards, kGuard);
-  std::fill(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(rows), kUnwritten);
-  char err[512] = {0};
-  const int rc =
-      plugin_->solve(costs.data().data(), costs.rows(), costs.cols(), keys.data(), values.data(),
-                     static_cast<int>(keys.size()), out.data(), err, sizeof err);
-  err[sizeof err - 1] = '\0';
-  const std::string who = "allocator plugin " + name() + " (" + path_ + ")";
-  if (rc != 0) throw std::runtime_error(who + " failed: " + (err[0] ? err : "no message"));
-  for (std::size_t g = rows; g < out.size(); ++g)
-    if (out[g] != kGuard)
-      throw std::runtime_error(who + " wrote past the " + std::to_string(rows) +
-                               " assignment entries it was given (one per robot)");
-  out.resize(rows);
-  const std::string problem = output_problem(out, costs.cols());
-  if (!problem.empty()) throw std::runtime_error(who + " " + problem);
-  return out;
+std::unique_ptr<DistributedAllocator> PluginLibrary::make_round(const Params& params) const {
+  if (!desc_.round)
+    throw std::invalid_argument(who() + " is centralized: it exports no " +
+                                GARCIA_ROUND_PLUGIN_ENTRY + "()");
+  Params p = params;
+  const double timeout = take_host_params(&p);
+  return std::make_unique<PluginRoundRobot>(path_, who(), p, timeout);
+}
+
+double take_host_params(Params* params) {
+  double timeout = kDefaultPluginTimeoutS;
+  const auto it = params->find("plugin_timeout_s");
+  if (it == params->end()) return timeout;
+  Params mine{*it};
+  params->erase(it);
+  ParamReader r(mine, "allocator plugin host");
+  r.get("plugin_timeout_s", &timeout, 1e-3, 86400);
+  r.finish();
+  return timeout;
 }
 
 std::string output_problem(const std::vector<int>& assignment, int cols) {
-  constexpr int kUnwritten = std::numeric_limits<int>::min();
   for (std::size_t i = 0; i < assignment.size(); ++i) {
-    if (assignment[i] == kUnwritten)
+    if (assignment[i] == kUnwrittenInt)
       return "left robot " + std::to_string(i) + "'s assignment entry unwritten";
     if (assignment[i] < -1 || assignment[i] >= cols)
       return "gave robot " + std::to_string(i) + " target " + std::to_string(assignment[i]) +

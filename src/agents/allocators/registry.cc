@@ -6,26 +6,10 @@
 
 namespace garcia::alloc {
 
-namespace {
-
-// A plugin's solver; holds the library open while it lives.
-class PluginAllocator : public Allocator {
- public:
-  PluginAllocator(std::shared_ptr<PluginLibrary> lib, Params params)
-      : lib_(std::move(lib)), params_(std::move(params)) {}
-  Solution solve(const CostMatrix& costs) override {
-    costs.check_finite();
-    Solution s;
-    s.assignment = lib_->solve(costs, params_);
-    return s;
-  }
-
- private:
-  std::shared_ptr<PluginLibrary> lib_;  // keeps the code loaded
-  Params params_;                       // passed to every solve
-};
-
-}  // namespace
+std::string kind_of(const AllocatorInfo& info) {
+  if (!info.distributed) return "centralized";
+  return info.wire == WireFormat::kBid ? "distributed, BID rounds" : "distributed, XPREF rounds";
+}
 
 std::vector<AllocatorInfo> registered_allocators() {
   std::vector<AllocatorInfo> out;
@@ -42,18 +26,17 @@ std::string AllocatorRegistry::load_plugin(const std::string& path) {
   if (find(name) != nullptr)
     throw std::runtime_error("allocator plugin '" + path + "' is named '" + name +
                              "', which is already registered; rename it");
+  const PluginDescription& d = lib->description();
   auto e = std::make_unique<Entry>();
-  e->info = {name, lib->description(), false, WireFormat::kXPref, path};
+  e->info = {name, d.description, d.round, d.wire, path};
   e->plugin = lib;
-  e->make = [lib](const Params& p) -> std::unique_ptr<Allocator> {
-    return std::make_unique<PluginAllocator>(lib, p);
-  };
+  e->make = [lib](const Params& p) { return lib->make_solver(p); };
+  if (d.round) e->make_distributed = [lib](const Params& p) { return lib->make_round(p); };
   entries_.push_back(std::move(e));
   return name;
 }
 
-void AllocatorRegistry::add(const std::string& name, const std::string& description,
-                            Factory make) {
+void AllocatorRegistry::add(const std::string& name, const std::string& description, Factory make) {
   if (name.empty() || !make) throw std::invalid_argument("allocator: a name and a factory");
   if (find(name) != nullptr) {
     throw std::invalid_argument("allocator '" + name + "' is already registered; rename it");

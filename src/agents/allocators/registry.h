@@ -1,5 +1,6 @@
 // The allocator registry: the built-ins (one explicit list, builtins.cc) plus allocators loaded
-// from shared libraries at run time (plugin_api.h describes the C entry point).
+// from shared libraries at run time (plugin_api.h: centralized, round_plugin_api.h:
+// distributed; plugin_loader.h runs their code in worker processes).
 #pragma once
 
 #include <functional>
@@ -22,19 +23,23 @@ struct AllocatorInfo {
   std::string source = "built-in";       // "built-in" or the plugin's path
 };
 
+// "centralized", "distributed, XPREF rounds" or "distributed, BID rounds" (for listings).
+std::string kind_of(const AllocatorInfo& info);
+
 // The built-ins, in registration order (for `arena list`).
 std::vector<AllocatorInfo> registered_allocators();
 
 class AllocatorRegistry {
  public:
   AllocatorRegistry();   // holds the built-ins
-  ~AllocatorRegistry();  // unloads plugins no allocator still uses
+  ~AllocatorRegistry();  // allocators made from plugins keep working (own workers)
   AllocatorRegistry(const AllocatorRegistry&) = delete;
   AllocatorRegistry& operator=(const AllocatorRegistry&) = delete;
 
-  // dlopen()s `path` and registers the allocator it exports. Throws std::runtime_error when
-  // the file cannot be loaded, lacks the entry point, has another ABI version or a name clash.
-  // Returns the plugin allocator's name.
+  // Checks `path` in a worker process and registers the allocator it exports (distributed if
+  // it exports the round entry point). Throws std::runtime_error when the file cannot be
+  // loaded, lacks an entry point, has another ABI version, crashes while loading or its name
+  // clashes. Returns the plugin allocator's name.
   std::string load_plugin(const std::string& path);
   // Registers a centralized allocator made in this process (a test's, a language binding's).
   // `make` builds one instance per robot and round; what it or its solve() throws ends that
@@ -42,7 +47,7 @@ class AllocatorRegistry {
   // empty name.
   using Factory = std::function<std::unique_ptr<Allocator>(const Params&)>;
   void add(const std::string& name, const std::string& description, Factory make);
-  // Forgets a plugin; its library is closed once no allocator made from it is alive.
+  // Forgets a plugin; allocators already made from it keep their workers until destroyed.
   // Returns false if no plugin has that name.
   bool unload_plugin(const std::string& name);
 

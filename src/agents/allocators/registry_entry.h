@@ -14,7 +14,7 @@ struct AllocatorRegistry::Entry {
   AllocatorInfo info;                                             // name, description
   std::function<std::unique_ptr<Allocator>(const Params&)> make;  // centralized solver
   std::function<std::unique_ptr<DistributedAllocator>(const Params&)> make_distributed;  // or {}
-  std::shared_ptr<PluginLibrary> plugin;  // set for plugins
+  std::shared_ptr<PluginLibrary> plugin;  // set for plugins: what the library exports
 };
 
 // The built-ins, in order (builtins.cc).

@@ -16,7 +16,7 @@ foreach(lib garcia_test_wrong_abi_plugin garcia_test_no_entry_plugin)
 endforeach()
 # Plugins whose solve() output breaks the contract one way each (bad_output_plugin.cc).
 set(bad_output_modes out_of_range below_minus_one unwritten overrun duplicates null_solve
-    null_descriptor)
+    null_descriptor crash)
 set(bad_output_defs "")
 set(mode_number 1)
 foreach(mode ${bad_output_modes})
@@ -30,13 +30,32 @@ foreach(mode ${bad_output_modes})
   list(APPEND bad_output_libs ${lib})
   math(EXPR mode_number "${mode_number} + 1")
 endforeach()
+# Round (ABI 2) plugins, correct or broken one way each (bad_round_plugin.cc).
+set(bad_round_modes good wrong_abi null_descriptor null_advance out_of_range wrong_length nan
+    crash abort hang bad_bid replaced_pointer own_mismatch overrun refuse_params bad_wire
+    crash_in_entry)
+set(mode_number 1)
+foreach(mode ${bad_round_modes})
+  set(lib garcia_test_round_${mode}_plugin)
+  add_library(${lib} MODULE bad_round_plugin.cc)
+  target_include_directories(${lib} PRIVATE ${CMAKE_SOURCE_DIR}/src)
+  target_link_libraries(${lib} PRIVATE garcia_warnings)
+  target_compile_definitions(${lib} PRIVATE BAD_ROUND_MODE=${mode_number})
+  string(TOUPPER ${mode} upper)
+  list(APPEND bad_output_defs "GARCIA_ROUND_${upper}_PLUGIN=\"$<TARGET_FILE:${lib}>\"")
+  list(APPEND bad_output_libs ${lib})
+  math(EXPR mode_number "${mode_number} + 1")
+endforeach()
 garcia_add_test(agents_allocator_plugin_tests
-  SOURCES plugin_loader_test.cc plugin_output_test.cc
+  SOURCES plugin_channel_test.cc plugin_loader_test.cc plugin_output_test.cc
+          plugin_process_test.cc plugin_round_test.cc
   LIBS garcia_alloc ${CMAKE_DL_LIBS})
 add_dependencies(agents_allocator_plugin_tests garcia_example_allocator
-                 garcia_test_wrong_abi_plugin garcia_test_no_entry_plugin ${bad_output_libs})
+                 garcia_example_round_allocator garcia_test_wrong_abi_plugin
+                 garcia_test_no_entry_plugin ${bad_output_libs})
 target_compile_definitions(agents_allocator_plugin_tests PRIVATE
   GARCIA_EXAMPLE_PLUGIN="$<TARGET_FILE:garcia_example_allocator>"
+  GARCIA_EXAMPLE_ROUND_PLUGIN="$<TARGET_FILE:garcia_example_round_allocator>"
   GARCIA_WRONG_ABI_PLUGIN="$<TARGET_FILE:garcia_test_wrong_abi_plugin>"
   GARCIA_NO_ENTRY_PLUGIN="$<TARGET_FILE:garcia_test_no_entry_plugin>"
   ${bad_output_defs})

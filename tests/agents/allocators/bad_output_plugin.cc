@@ -1,5 +1,6 @@
 // Plugins that break the solve() contract of plugin_api.h in one way each, chosen at build time
-// by BAD_OUTPUT_MODE: the loader must refuse their output, or (duplicates) pass it through.
+// by BAD_OUTPUT_MODE: the loader must refuse their output (crash: survive it), or (duplicates)
+// pass it through.
 #include "agents/allocators/plugin_api.h"
 
 #ifndef BAD_OUTPUT_MODE
@@ -7,12 +8,24 @@
 #endif
 
 namespace {
-enum Mode { kOutOfRange = 1, kBelowMinusOne, kUnwritten, kOverrun, kDuplicates, kNullSolve,
-            kNullDescriptor };
+enum Mode {
+  kOutOfRange = 1,
+  kBelowMinusOne,
+  kUnwritten,
+  kOverrun,
+  kDuplicates,
+  kNullSolve,
+  kNullDescriptor,
+  kCrash
+};
 
 int solve(const double*, int rows, int cols, const char* const*, const char* const*, int,
           int* assignment, char*, size_t) {
   const int mode = BAD_OUTPUT_MODE;
+  if (mode == kCrash) {
+    volatile int* volatile p = nullptr;
+    *p = 1;  // a NULL dereference: SIGSEGV
+  }
   for (int i = 0; i < rows; ++i) {
     if (mode == kUnwritten && i == rows - 1) break;  // the last robot's entry is never written
     assignment[i] = i < cols ? i : -1;

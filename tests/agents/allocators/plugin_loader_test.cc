@@ -28,14 +28,16 @@ bool still_loaded(const char* path) {
   return true;
 }
 
-TEST(Plugin, ExampleLoadsAllocatesAndUnloads) {
+// The plugin's code runs in worker processes only: this process never maps the library.
+TEST(Plugin, ExampleLoadsAllocatesAndUnloadsWithoutEverEnteringThisProcess) {
   ASSERT_FALSE(still_loaded(GARCIA_EXAMPLE_PLUGIN));
   {
     AllocatorRegistry reg;
     EXPECT_EQ(reg.load_plugin(GARCIA_EXAMPLE_PLUGIN), "nearest-first");
     ASSERT_NE(reg.find("nearest-first"), nullptr);
     EXPECT_EQ(reg.find("nearest-first")->source, GARCIA_EXAMPLE_PLUGIN);
-    EXPECT_TRUE(still_loaded(GARCIA_EXAMPLE_PLUGIN));
+    EXPECT_FALSE(reg.find("nearest-first")->distributed);
+    EXPECT_THROW(reg.make_distributed("nearest-first"), std::invalid_argument);
     const CostMatrix c = CostMatrix::from_rows({{1, 2, 3}, {1, 5, 6}, {9, 9, 0}});
     auto alloc = reg.make("nearest-first");
     EXPECT_EQ(alloc->solve(c).assignment, (Assignment{0, 1, 2}));
@@ -51,8 +53,7 @@ TEST(Plugin, ExampleLoadsAllocatesAndUnloads) {
     EXPECT_THROW(reg.load_plugin(GARCIA_EXAMPLE_PLUGIN), std::runtime_error);  // name clash
     EXPECT_TRUE(reg.unload_plugin("nearest-first"));
     EXPECT_EQ(reg.find("nearest-first"), nullptr);
-    EXPECT_TRUE(still_loaded(GARCIA_EXAMPLE_PLUGIN));  // `alloc` still uses its code
-    EXPECT_EQ(alloc->solve(c).assignment, (Assignment{0, 1, 2}));
+    EXPECT_EQ(alloc->solve(c).assignment, (Assignment{0, 1, 2}));  // its worker lives on
     alloc.reset();
     rev.reset();
     bad.reset();

@@ -42,7 +42,7 @@ bool has(const std::string& s, const std::string& part) {
 
 TEST(PluginOutput, OutOfRangeTargetIsRefusedNamingThePlugin) {
   const std::string e = solve_error(GARCIA_BAD_OUT_OF_RANGE_PLUGIN);
-  EXPECT_TRUE(has(e, "allocator plugin bad-output")) << e;
+  EXPECT_TRUE(has(e, "allocator plugin 'bad-output'")) << e;
   EXPECT_TRUE(has(e, GARCIA_BAD_OUT_OF_RANGE_PLUGIN)) << e;
   EXPECT_TRUE(has(e, "gave robot 0 target 3, outside -1..2")) << e;
 }
@@ -54,13 +54,19 @@ TEST(PluginOutput, TargetBelowMinusOneIsRefused) {
 
 TEST(PluginOutput, UnwrittenEntryIsRefused) {
   const std::string e = solve_error(GARCIA_BAD_UNWRITTEN_PLUGIN);
-  EXPECT_TRUE(has(e, "allocator plugin bad-output")) << e;
+  EXPECT_TRUE(has(e, "allocator plugin 'bad-output'")) << e;
   EXPECT_TRUE(has(e, "left robot 2's assignment entry unwritten")) << e;
 }
 
 TEST(PluginOutput, WritePastTheRowsIsCaught) {
   const std::string e = solve_error(GARCIA_BAD_OVERRUN_PLUGIN);
   EXPECT_TRUE(has(e, "wrote past the 3 assignment entries")) << e;
+}
+
+TEST(PluginOutput, ACrashInSolveIsAnErrorNamingThePluginAndTheSignal) {
+  const std::string e = solve_error(GARCIA_BAD_CRASH_PLUGIN);
+  EXPECT_TRUE(has(e, "allocator plugin 'bad-output' (" GARCIA_BAD_CRASH_PLUGIN ")")) << e;
+  EXPECT_TRUE(has(e, "crashed (signal 11, SIGSEGV) in solve()")) << e;
 }
 
 TEST(PluginOutput, DuplicatesPassThroughUnjudged) {

@@ -39,8 +39,9 @@ void run_allocate(const AllocateOptions& o) {
   }
   if (o.list) {
     for (const alloc::AllocatorInfo& i : reg.list())
-      std::printf("%-26s %s%s\n", i.name.c_str(), i.description.c_str(),
-                  i.source == "built-in" ? "" : (" [" + i.source + "]").c_str());
+      std::printf("%-26s %s [%s%s]\n", i.name.c_str(), i.description.c_str(),
+                  alloc::kind_of(i).c_str(),
+                  i.source == "built-in" ? "" : ("; " + i.source).c_str());
     return;
   }
   if (o.allocator.empty() || o.costs.empty())
@@ -109,7 +110,8 @@ CLI::App* add_allocate_command(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--no-tiebreak", o->no_tiebreak, "use the costs exactly as given");
   cmd->add_option("--allocator-plugin", o->plugins,
-                  "shared library exporting garcia_alloc_plugin_entry() (repeatable)");
+                  "shared library exporting garcia_alloc_plugin_entry() and/or "
+                  "garcia_round_plugin_entry() (repeatable)");
   cmd->add_option("--param", o->params, "allocator parameter key=value (repeatable)");
   cmd->add_flag("--list", o->list, "list the allocators (with plugins loaded) and exit");
   cmd->callback([o] { run_allocate(*o); });

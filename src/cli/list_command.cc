@@ -1,6 +1,8 @@
 // `arena list [arenas|allocators|planners]`: what a scenario may name.
 #include <cstdio>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "agents/allocators/registry.h"
 #include "agents/planners/planner.h"
@@ -21,11 +23,21 @@ void print_arenas(const std::string& models_dir) {
   }
 }
 
-void print_allocators() {
+// Built-ins, then the plugins given, each with its kind (and a plugin with its path).
+void print_allocators(const std::vector<std::string>& plugins) {
+  alloc::AllocatorRegistry reg;
+  for (const std::string& p : plugins) {
+    try {
+      reg.load_plugin(p);
+    } catch (const std::runtime_error& e) {
+      throw CommandError(2, e.what());
+    }
+  }
   std::printf("allocators:\n");
-  for (const auto& a : alloc::registered_allocators()) {
-    std::printf("  %-26s %s%s\n", a.name.c_str(), a.description.c_str(),
-                a.distributed ? " [distributed]" : "");
+  for (const auto& a : reg.list()) {
+    std::printf("  %-26s %s [%s%s]\n", a.name.c_str(), a.description.c_str(),
+                alloc::kind_of(a).c_str(),
+                a.source == "built-in" ? "" : ("; plugin " + a.source).c_str());
   }
 }
 
@@ -43,10 +55,13 @@ CLI::App* add_list_command(CLI::App& app) {
   cmd->add_option("what", *what, "arenas, allocators, planners or all")
       ->capture_default_str()
       ->check(CLI::IsMember({"arenas", "allocators", "planners", "all"}));
-  cmd->callback([what] {
+  auto plugins = std::make_shared<std::vector<std::string>>();
+  cmd->add_option("--allocator-plugin", *plugins,
+                  "also list the allocator of this plugin library (repeatable)");
+  cmd->callback([what, plugins] {
     const std::string models = default_models_dir();
     if (*what == "arenas" || *what == "all") print_arenas(models);
-    if (*what == "allocators" || *what == "all") print_allocators();
+    if (*what == "allocators" || *what == "all") print_allocators(*plugins);
     if (*what == "planners" || *what == "all") print_planners();
   });
   return cmd;

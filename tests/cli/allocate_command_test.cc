@@ -156,7 +156,7 @@ TEST(AllocateCommand, RefusedPluginOutputExitsTwoNamingThePlugin) {
                      "' --allocator bad-output --costs '" + csv + "'",
                      &out),
             2);
-  EXPECT_TRUE(has(out, "arena: allocator plugin bad-output")) << out;
+  EXPECT_TRUE(has(out, "arena: allocator plugin 'bad-output'")) << out;
   EXPECT_TRUE(has(out, "gave robot 0 target 2, outside -1..1")) << out;
   EXPECT_FALSE(has(out, "\"assignment\"")) << out;
 }

@@ -7,7 +7,10 @@ garcia_add_test(episode_tests
   LIBS garcia_episode
   TIMEOUT 600)
 # The sweep tests exec the arena binary; the plugin tests load the example and a bad plugin.
-add_dependencies(episode_tests arena garcia_example_allocator garcia_test_bad_out_of_range_plugin)
+add_dependencies(episode_tests arena garcia_example_allocator garcia_test_bad_out_of_range_plugin
+                 garcia_example_round_allocator garcia_test_round_crash_plugin)
 target_compile_definitions(episode_tests PRIVATE
   GARCIA_EXAMPLE_PLUGIN="$<TARGET_FILE:garcia_example_allocator>"
-  GARCIA_BAD_OUT_OF_RANGE_PLUGIN="$<TARGET_FILE:garcia_test_bad_out_of_range_plugin>")
+  GARCIA_EXAMPLE_ROUND_PLUGIN="$<TARGET_FILE:garcia_example_round_allocator>"
+  GARCIA_BAD_OUT_OF_RANGE_PLUGIN="$<TARGET_FILE:garcia_test_bad_out_of_range_plugin>"
+  GARCIA_ROUND_CRASH_PLUGIN="$<TARGET_FILE:garcia_test_round_crash_plugin>")

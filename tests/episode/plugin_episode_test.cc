@@ -1,7 +1,9 @@
 // User allocators in whole episodes (real sockets, real MuJoCo, lockstep): a plugin named by
 // the scenario, by `arena run --allocator-plugin` and by a sweep spec drives every robot; a
 // plugin that answers nonsense ends each robot's round with a recorded failure (outcome
-// no_decision, exit 6), never the process. Ports 22340-22359, addresses 127.0.9x.x.
+// no_decision, exit 6), never the process; so does one that crashes (its code runs in worker
+// processes). A round (ABI 2) plugin plays its rounds over the wire like the built-in auction.
+// Ports 22340-22359, addresses 127.0.9x.x.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -66,6 +68,46 @@ TEST(PluginEpisode, APluginThatAnswersOutOfRangeEndsEachRoundRecordedNotTheProce
     EXPECT_EQ(ro.decision_outcome, "failed");
     EXPECT_TRUE(ro.behaviours.empty()) << "a failed round moves nothing";
   }
+}
+
+TEST(PluginEpisode, TheRoundPluginBidsOverTheWireAndDrivesEveryRobotToItsTarget) {
+  testing::TempDir tmp("plugin-round");
+  Scenario s = quick(22352, 95, tmp.str());
+  s.allocator = {"nearest-bid", nlohmann::json::object(), GARCIA_EXAMPLE_ROUND_PLUGIN};
+  const EpisodeRun run = run_episode(s);
+  const EpisodeResult& r = run.result;
+  ASSERT_EQ(r.outcome, Outcome::kCompleted) << r.reason;
+  EXPECT_TRUE(r.agreement);
+  EXPECT_TRUE(r.valid);
+  EXPECT_GE(r.decision.iterations, 1) << "BID rounds were played";
+  for (const RobotOut& ro : r.robots) {
+    ASSERT_TRUE(ro.distance_to_target_m) << "robot " << ro.index;
+    EXPECT_LT(*ro.distance_to_target_m, 0.05) << "robot " << ro.index;
+    EXPECT_EQ(ro.decision_outcome, "arrived");
+  }
+}
+
+// The team's episode process survives a plugin that dereferences NULL in advance(): every
+// robot's round ends failed, result.json says no_decision with the plugin and the signal, and
+// `arena run` exits with the documented code 6, not by a signal.
+TEST(PluginEpisode, ACrashingPluginIsARecordedErrorAndExitSixNotASignal) {
+  testing::TempDir tmp("plugin-crash");
+  std::string out;
+  const std::string arena = std::string(GARCIA_BINARY_DIR) + "/arena";
+  const int rc = testing::run_command("'" + arena + "' run --quiet --no-image --udp-port 22354 " +
+                                          "--tcp-port 22355 --time-limit 60 --allocator-plugin " +
+                                          GARCIA_ROUND_CRASH_PLUGIN + " --out " + tmp.str(),
+                                      &out);
+  EXPECT_EQ(rc, 6) << out;
+  std::ifstream f(tmp.file("result.json"));
+  const nlohmann::json j = nlohmann::json::parse(f);
+  EXPECT_EQ(j["outcome"], "no_decision");
+  EXPECT_EQ(j["scenario"]["allocator"]["name"], "bad-round");
+  const std::string reason = j["reason"];
+  EXPECT_NE(reason.find("decision failed: "), std::string::npos) << reason;
+  EXPECT_NE(reason.find("allocator plugin 'bad-round'"), std::string::npos) << reason;
+  EXPECT_NE(reason.find("crashed (signal 11, SIGSEGV) in advance()"), std::string::npos) << reason;
+  for (const auto& robot : j["robots"]) EXPECT_EQ(robot["decision_outcome"], "failed");
 }
 
 TEST(PluginEpisode, TheScenarioMustNameThePluginsAllocator) {

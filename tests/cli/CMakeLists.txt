@@ -15,15 +15,18 @@ target_compile_definitions(cli_endpoint_tests PRIVATE
                            CLI_THESIS_HOST="$<TARGET_FILE:thesis_host>")
 add_dependencies(cli_endpoint_tests arena thesis_host)
 
-# arena allocate and arena agent through the binary: errors, exit codes, a correct run's JSON.
-# The agent cases that bind use 127.0.71.x, ports 24400-24409.
+# arena allocate, arena list and arena agent through the binary: errors, exit codes, a correct
+# run's JSON. The agent cases that bind use 127.0.71.x, ports 24400-24409.
 garcia_add_test(cli_command_error_tests
-  SOURCES allocate_command_test.cc agent_command_test.cc
+  SOURCES allocate_command_test.cc agent_command_test.cc list_command_test.cc
   LIBS garcia_core nlohmann_json::nlohmann_json mujoco::mujoco
   TIMEOUT 300)
-add_dependencies(cli_command_error_tests arena garcia_test_bad_out_of_range_plugin)
+add_dependencies(cli_command_error_tests arena garcia_test_bad_out_of_range_plugin
+                 garcia_example_allocator garcia_example_round_allocator)
 target_compile_definitions(cli_command_error_tests PRIVATE
-  GARCIA_BAD_OUT_OF_RANGE_PLUGIN="$<TARGET_FILE:garcia_test_bad_out_of_range_plugin>")
+  GARCIA_BAD_OUT_OF_RANGE_PLUGIN="$<TARGET_FILE:garcia_test_bad_out_of_range_plugin>"
+  GARCIA_EXAMPLE_PLUGIN="$<TARGET_FILE:garcia_example_allocator>"
+  GARCIA_EXAMPLE_ROUND_PLUGIN="$<TARGET_FILE:garcia_example_round_allocator>")
 # `arena agent --seed --index` against the same robot stepped in-process (it links the agents).
 garcia_add_test(cli_agent_reproduces_tests
   SOURCES agent_reproduces_test.cc

@@ -1,10 +1,12 @@
-/* The C entry point of an allocator plugin (a shared library loaded with --allocator-plugin).
- * A plugin defines one function,
+/* The C entry point of a centralized allocator plugin (a shared library loaded with
+ * --allocator-plugin); the distributed one is round_plugin_api.h, and a library may export
+ * both. A centralized plugin defines
  *     const garcia_alloc_plugin* garcia_alloc_plugin_entry(void);
  * returning a pointer to a static descriptor whose abi_version is GARCIA_ALLOC_PLUGIN_ABI.
  * The descriptor and the strings it points to must stay valid while the library is loaded.
- * See docs/allocators.md and examples/nearest_first_plugin.c. Plain C, so that a plugin can be
- * written in C, C++ or anything that exports C symbols. */
+ * Its code runs in a worker process (one per allocator instance), never in the episode's.
+ * See docs/allocators.md and examples/nearest_first_plugin.cc. Plain C, so that a plugin can
+ * be written in C, C++ or anything that exports C symbols. */
 #ifndef GARCIA_ALLOC_PLUGIN_API_H
 #define GARCIA_ALLOC_PLUGIN_API_H
 
@@ -26,9 +28,10 @@ typedef struct garcia_alloc_plugin {
   /* Solves one problem. costs: rows x cols, row-major (row = robot). params: nparams
    * key/value strings (--param key=value). Writes exactly rows entries (target index
    * 0..cols-1, or -1 for none) to assignment. Returns 0 on success; otherwise non-zero with a
-   * message in err (err_size bytes, NUL-terminated), e.g. for an unknown parameter. Must be
-   * reentrant. The loader refuses (std::runtime_error naming the plugin) a result with an
-   * entry left unwritten, a target out of range, or a write past the rows entries. */
+   * message in err (err_size bytes, NUL-terminated), e.g. for an unknown parameter. The
+   * host refuses (std::runtime_error naming the plugin) a result with an entry left
+   * unwritten, a target out of range, or a write past the rows entries; a crash or a call
+   * past plugin_timeout_s likewise. */
   int (*solve)(const double* costs, int rows, int cols, const char* const* param_keys,
                const char* const* param_values, int nparams, int* assignment, char* err,
                size_t err_size);

@@ -33,7 +33,8 @@ struct WorkerHook {
     if (v == nullptr) return;
     char* end = nullptr;
     const long fd = std::strtol(v, &end, 10);
-    const long host = *end == ':' ? std::strtol(end + 1, nullptr, 10) : 0;
+    if (end == v || *end != ':' || fd != kWorkerFd) ::_exit(2);  // not set by the host
+    const long host = std::strtol(end + 1, nullptr, 10);
     ::unsetenv(kWorkerEnv);  // not for the plugin's own children
     // Ends this worker when the host dies, even while plugin code is stuck in a loop.
     std::thread([host] {

@@ -15,6 +15,8 @@ target_link_libraries(arena PRIVATE garcia_render)
 target_compile_definitions(arena PRIVATE GARCIA_MODELS_DIR="${GARCIA_MODELS_DIR}")
 # The binary sits at the top of the build tree: build/arena.
 set_target_properties(arena PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# Allocator plugins run in garcia-plugin-worker, found beside arena.
+add_dependencies(arena garcia-plugin-worker)
 # Real endpoints: `arena agent` (a standalone robot) and its no-physics body.
 target_sources(arena PRIVATE agent_command.cc agent_report.cc instant_body.cc)
 target_link_libraries(arena PRIVATE garcia_agents)

@@ -23,3 +23,8 @@ add_library(garcia_alloc
 )
 target_include_directories(garcia_alloc PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(garcia_alloc PUBLIC garcia_core Eigen3::Eigen PRIVATE ${CMAKE_DL_LIBS} Threads::Threads garcia_warnings)
+# garcia-plugin-worker: runs allocator plugins for arena, which execs it (when it sits beside
+# arena) in place of itself because it starts much faster (plugin_worker_main.cc).
+add_executable(garcia-plugin-worker plugin_worker_main.cc)
+target_link_libraries(garcia-plugin-worker PRIVATE garcia_alloc garcia_warnings)
+set_target_properties(garcia-plugin-worker PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -25,34 +25,49 @@ namespace {
 constexpr const char* kWorkerEnv = "GARCIA_ALLOC_PLUGIN_WORKER";  // "<fd>:<host pid>"
 constexpr int kWorkerFd = 3;                                      // the channel in the worker
 
-// Runs before main() in every program that links the plugin host: in a re-executed worker it
-// serves the channel and exits, so the program's own main() never runs there.
+// Runs before main() in every program that links the plugin host, so that the program itself
+// can serve as a worker when no garcia-plugin-worker sits beside it.
 struct WorkerHook {
-  WorkerHook() {
-    const char* v = std::getenv(kWorkerEnv);
-    if (v == nullptr) return;
-    char* end = nullptr;
-    const long fd = std::strtol(v, &end, 10);
-    if (end == v || *end != ':' || fd != kWorkerFd) ::_exit(2);  // not set by the host
-    const long host = std::strtol(end + 1, nullptr, 10);
-    ::unsetenv(kWorkerEnv);  // not for the plugin's own children
-    // Ends this worker when the host dies, even while plugin code is stuck in a loop.
-    std::thread([host] {
-      for (;;) {
-        if (::getppid() != static_cast<pid_t>(host)) ::_exit(3);
-        std::this_thread::sleep_for(std::chrono::milliseconds(200));
-      }
-    }).detach();
-    ::_exit(serve_plugin_worker(static_cast<int>(fd)));
-  }
+  WorkerHook() { serve_as_plugin_worker_if_asked(); }
 };
 const WorkerHook worker_hook;
+
+// The program a worker runs: garcia-plugin-worker beside this one, else this one.
+std::string worker_program() {
+  char self[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
+  if (n > 0) {
+    std::string dir(self, static_cast<std::size_t>(n));
+    dir.resize(dir.rfind('/') + 1);
+    const std::string helper = dir + "garcia-plugin-worker";
+    if (::access(helper.c_str(), X_OK) == 0) return helper;
+  }
+  return "/proc/self/exe";
+}
 
 double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
 }  // namespace
+
+void serve_as_plugin_worker_if_asked() {
+  const char* v = std::getenv(kWorkerEnv);
+  if (v == nullptr) return;
+  char* end = nullptr;
+  const long fd = std::strtol(v, &end, 10);
+  if (end == v || *end != ':' || fd != kWorkerFd) ::_exit(2);  // not set by the host
+  const long host = std::strtol(end + 1, nullptr, 10);
+  ::unsetenv(kWorkerEnv);  // not for the plugin's own children
+  // Ends this worker when the host dies, even while plugin code is stuck in a loop.
+  std::thread([host] {
+    for (;;) {
+      if (::getppid() != static_cast<pid_t>(host)) ::_exit(3);
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    }
+  }).detach();
+  ::_exit(serve_plugin_worker(static_cast<int>(fd)));
+}
 
 std::string describe_exit(int status) {
   if (WIFSIGNALED(status)) {
@@ -99,7 +114,8 @@ PluginProcess::PluginProcess(std::string who, double timeout_s)
   posix_spawnattr_setsigmask(&attr, &none);
   posix_spawnattr_setsigdefault(&attr, &all);  // a fault in plugin code kills the worker
   posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
-  const int rc = ::posix_spawn(&pid_, "/proc/self/exe", &fa, &attr, argv, envp.data());
+  const std::string program = worker_program();
+  const int rc = ::posix_spawn(&pid_, program.c_str(), &fa, &attr, argv, envp.data());
   posix_spawn_file_actions_destroy(&fa);
   posix_spawnattr_destroy(&attr);
   ::close(sv[1]);

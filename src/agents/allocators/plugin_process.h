@@ -1,6 +1,7 @@
-// One plugin worker process (plugin_worker.h) seen from the host: started by re-executing this
-// program (/proc/self/exe) with GARCIA_ALLOC_PLUGIN_WORKER set, so that plugin code never runs
-// in the host. Every call has a wall-clock limit; a worker that dies (signal, exit) or misses
+// One plugin worker process (plugin_worker.h) seen from the host: started with
+// GARCIA_ALLOC_PLUGIN_WORKER set by executing garcia-plugin-worker when it sits beside this
+// program, else this program again (/proc/self/exe), so that plugin code never runs in the
+// host. Every call has a wall-clock limit; a worker that dies (signal, exit) or misses
 // the limit (then it is killed) turns the call into a std::runtime_error saying which. After
 // such an error the worker is gone and every later call throws too. One call at a time.
 #pragma once
@@ -44,6 +45,10 @@ class PluginProcess {
   std::string gone_;  // why the worker is gone ("" while alive)
   std::mutex mu_;     // one call at a time
 };
+
+// In a process started as a worker (GARCIA_ALLOC_PLUGIN_WORKER set): serves the channel and
+// exits. Otherwise returns. Runs before main() in every program linking this file.
+void serve_as_plugin_worker_if_asked();
 
 // Whether a status from waitpid() describes a crash, as "crashed (signal 11, SIGSEGV)" or
 // "exited with status 3".

@@ -13,6 +13,7 @@ add_library(garcia_physics
   contact_monitor.cc
   demo_drive.cc
   garcia_body.cc
+  obstacle_probe.cc
   physics_bench.cc
   ray_caster.cc
   scene_builder.cc

@@ -8,6 +8,7 @@ add_library(garcia_episode
   episode_rig.cc
   json_fields.cc
   network_check.cc
+  obstacle_check.cc
   overrides.cc
   paths_image.cc
   progress_line.cc

@@ -14,6 +14,7 @@ Catalog builtin_catalog(const std::string& models_dir) {
   for (const alloc::AllocatorInfo& a : alloc::registered_allocators())
     c.allocators.push_back(a.name);
   c.planners = agents::planner_names();
+  c.models_dir = models_dir;
   const std::filesystem::path dir = std::filesystem::path(models_dir) / "arenas";
   std::vector<std::filesystem::path> files;
   if (std::filesystem::is_directory(dir)) {

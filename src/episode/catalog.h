@@ -18,6 +18,8 @@ struct Catalog {
   std::vector<ArenaInfo> arenas;        // known arenas
   std::vector<std::string> allocators;  // allocator names of the registry
   std::vector<std::string> planners;    // planner names (thesis-grid, direct, ...)
+  std::string models_dir;  // where the arenas were found; empty (a hand-built catalog): the
+                           // arenas' obstacles are not checked (obstacle_check.h)
 
   const ArenaInfo* find_arena(const std::string& name) const;  // nullptr if unknown
 };

@@ -21,11 +21,12 @@ namespace {
 
 // Distinct random cells of the map not in `taken`, drawn from `rng`.
 std::vector<Cell> random_free_cells(const GridSpec& a, const std::vector<Cell>& taken, int count,
-                                    Rng* rng, const char* field) {
+                                    const CellFilter& usable, Rng* rng, const char* field) {
   std::vector<Cell> free;
   for (int r = 0; r < a.rows; ++r) {
     for (int c = 0; c < a.cols; ++c) {
       const Cell cell{r, c};
+      if (usable && !usable(cell)) continue;
       if (std::find(taken.begin(), taken.end(), cell) == taken.end()) free.push_back(cell);
     }
   }
@@ -50,18 +51,18 @@ constexpr std::uint64_t kTargetPlacementTag = 0x746172676574ULL;  // "target"
 
 }  // namespace
 
-void place_random_robots(Scenario* s, const GridSpec& grid, int count) {
+void place_random_robots(Scenario* s, const GridSpec& grid, int count, const CellFilter& usable) {
   Rng rng = Rng(s->seed).fork(kRobotPlacementTag);
-  const auto cells = random_free_cells(grid, s->targets, count, &rng, "--robots");
+  const auto cells = random_free_cells(grid, s->targets, count, usable, &rng, "--robots");
   s->robots.clear();
   for (const Cell& c : cells) s->robots.push_back({c, "N"});
 }
 
-void place_random_targets(Scenario* s, const GridSpec& grid, int count) {
+void place_random_targets(Scenario* s, const GridSpec& grid, int count, const CellFilter& usable) {
   Rng rng = Rng(s->seed).fork(kTargetPlacementTag);
   std::vector<Cell> taken;
   for (const auto& r : s->robots) taken.push_back(r.cell);
-  s->targets = random_free_cells(grid, taken, count, &rng, "--targets");
+  s->targets = random_free_cells(grid, taken, count, usable, &rng, "--targets");
 }
 
 }  // namespace garcia::episode

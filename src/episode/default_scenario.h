@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 
 #include "episode/scenario.h"
 
@@ -14,10 +15,17 @@ namespace garcia::episode {
 // and so that the thesis-grid paths of the resulting assignment do not cross.
 Scenario default_scenario();
 
-// Replace the robots with `count` robots at distinct random cells of `grid`, facing North,
-// avoiding target cells; draws come from the scenario seed. Throws if the map is too small.
-void place_random_robots(Scenario* s, const GridSpec& grid, int count);
-// Replace the targets with `count` targets at distinct random cells not occupied by a robot.
-void place_random_targets(Scenario* s, const GridSpec& grid, int count);
+// Which cells random placement may use (e.g. those no obstacle covers); empty: every cell.
+using CellFilter = std::function<bool(Cell)>;
+
+// Replace the robots with `count` robots at distinct random cells of `grid` that `usable`
+// accepts, facing North, avoiding target cells; draws come from the scenario seed. Throws if
+// the map has too few such cells.
+void place_random_robots(Scenario* s, const GridSpec& grid, int count,
+                         const CellFilter& usable = {});
+// Replace the targets with `count` targets at distinct random cells that `usable` accepts and no
+// robot occupies.
+void place_random_targets(Scenario* s, const GridSpec& grid, int count,
+                          const CellFilter& usable = {});
 
 }  // namespace garcia::episode

@@ -4,6 +4,7 @@
 
 #include "episode/default_scenario.h"
 #include "episode/network_check.h"
+#include "episode/obstacle_check.h"
 #include "episode/scenario_json.h"
 #include "net/address.h"
 #include "net/address_range.h"
@@ -49,6 +50,21 @@ void apply_addresses(const ScenarioOverrides& o, NetworkSpec* n) {
   }
 }
 
+// Cells a random robot (facing North) or target may take: those no obstacle of the arena covers
+// (every cell with a hand-built catalog, which knows no models).
+CellFilter robot_cells(const std::string& arena, const Catalog& c) {
+  if (c.models_dir.empty()) return {};
+  return [arena, dir = c.models_dir](Cell cell) {
+    return start_covered_by(arena, dir, cell, "N").empty();
+  };
+}
+CellFilter target_cells(const std::string& arena, const Catalog& c) {
+  if (c.models_dir.empty()) return {};
+  return [arena, dir = c.models_dir](Cell cell) {
+    return target_covered_by(arena, dir, cell).empty();
+  };
+}
+
 }  // namespace
 
 Scenario apply_overrides(Scenario s, const ScenarioOverrides& o, const Catalog& catalog) {
@@ -74,8 +90,10 @@ Scenario apply_overrides(Scenario s, const ScenarioOverrides& o, const Catalog& 
     // Random free cells need the arena's grid; an unknown arena is reported by check_against.
     const ArenaInfo* arena = catalog.find_arena(s.arena);
     if (arena == nullptr) check_against(s, catalog);
-    if (o.robots) place_random_robots(&s, arena->grid, *o.robots);
-    if (o.targets) place_random_targets(&s, arena->grid, *o.targets);
+    if (o.robots) place_random_robots(&s, arena->grid, *o.robots, robot_cells(s.arena, catalog));
+    if (o.targets) {
+      place_random_targets(&s, arena->grid, *o.targets, target_cells(s.arena, catalog));
+    }
   }
   apply_addresses(o, &s.network);
   check_network(s);

@@ -11,6 +11,7 @@
 
 #include "agents/allocators/registry.h"
 #include "episode/json_fields.h"
+#include "episode/obstacle_check.h"
 #include "episode/records_json.h"
 #include "net/address.h"
 #include "net/address_range.h"
@@ -338,6 +339,7 @@ void check_against(const Scenario& s, const Catalog& catalog) {
   for (std::size_t j = 0; j < s.targets.size(); ++j) {
     check_cell_in(s.targets[j], g, s.arena, index_path("targets", j));
   }
+  if (!catalog.models_dir.empty()) check_obstacles(s, catalog.models_dir);
 }
 
 json to_json(const Scenario& s) {

@@ -1,10 +1,11 @@
 // `arena run [SCENARIO.json]`: one episode; without a file, the built-in default (the thesis's
 // Figure 24 setup). Options override scenario fields. Writes result.json, trajectories.csv,
-// messages.jsonl and paths.png into --out. Exit 0 when the episode completed; 3 time limit,
-// 4 no agreement; 1 for a bad scenario or option (the message names the field). --host external
-// leaves the host to a program outside the process; --bind/--broadcast put the robots on any
-// interface; --allow-hosts limits who may command them. This file only parses: the options
-// become episode::ScenarioOverrides, applied and checked by the episode (overrides.h).
+// messages.jsonl and paths.png into --out. Exit 0 when the episode completed (every robot
+// decided and every robot with a target reached it); 3 time limit, 4 no agreement, 5 could not
+// run, 6 no decision, 7 not reached; 1 for a bad scenario or option (the message names the field).
+// --host external leaves the host to a program outside the process; --bind/--broadcast put the
+// robots on any interface; --allow-hosts limits who may command them. This file only parses: the
+// options become episode::ScenarioOverrides, applied and checked by the episode (overrides.h).
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -80,9 +81,13 @@ CLI::App* add_run_command(CLI::App& app) {
       "Run one episode: the host sets up MAP/LOC/TAR and BEGIN over loopback UDP/TCP, the "
       "robots decide and drive in MuJoCo. Without SCENARIO, the built-in default: the thesis's "
       "10x8 map, 3 robots, 4 targets (Figure 24), column-decided, thesis-grid, lockstep. Writes "
-      "result.json, trajectories.csv, messages.jsonl and paths.png. Exit status: 0 completed, "
-      "3 time limit, 4 no agreement, 5 could not run, 6 a robot's decision failed (an "
-      "allocator, plugin or planner threw), 1 bad scenario or option");
+      "result.json, trajectories.csv, messages.jsonl and paths.png. Exit status: 0 completed "
+      "(every robot decided and every robot with a target ended within reach_radius_m, default "
+      "0.10 m, of its target cell's centre), 3 time limit, 4 no agreement, 5 could not run, 6 "
+      "no decision (a robot's decision failed: an allocator, plugin or planner threw, or it "
+      "never decided), 7 not reached (every robot stopped, but one with a target is not there: "
+      "the reason names it and why, e.g. a STALL against an obstacle), 1 bad scenario or option "
+      "(also a robot or target in a cell an obstacle covers)");
   auto a = std::make_shared<RunArgs>();
   // No ExistingFile check here: it would run before CLI11 reports an unknown option, so
   // `run --no-such-option 3` said "File does not exist: 3". Loading names a missing file.

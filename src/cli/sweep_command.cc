@@ -1,7 +1,8 @@
 // `arena sweep SPEC.json`: the cartesian product allocators x robots x targets x seeds x loss,
 // each episode an `arena run` child process with its own ports and loopback block, up to the
 // number of cores at a time. Writes summary.csv (one row per episode, failures with their
-// reason) and aggregate.csv (per allocator) and prints the aggregate table.
+// reason) and aggregate.csv (per allocator) and prints the aggregate table. Exit 0 when every
+// episode ran to an outcome (whatever it was), 5 when one crashed, was killed or wrote no result.
 #include <unistd.h>
 
 #include <climits>
@@ -85,9 +86,18 @@ void sweep(const SweepArgs& a) {
   std::size_t failed = 0;
   for (const auto& r : rows) failed += r.reason.empty() ? 0 : 1;
   const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::size_t crashed = 0;
+  for (const auto& r : rows) crashed += episode::ran_to_outcome(r) ? 0 : 1;
   std::printf(
-      "sweep: %zu episodes, %zu completed cleanly, %zu with a reason, %.1f s wall; %s, %s\n",
-      rows.size(), rows.size() - failed, failed, el, summary.c_str(), agg_path.c_str());
+      "sweep: %zu episodes, %zu completed cleanly, %zu with a reason, %zu without an outcome, "
+      "%.1f s wall; %s, %s\n",
+      rows.size(), rows.size() - failed, failed, crashed, el, summary.c_str(), agg_path.c_str());
+  if (crashed > 0) {
+    throw CommandError(5, std::to_string(crashed) + " of " + std::to_string(rows.size()) +
+                              " episodes did not run to an outcome (crash, signal, wall-clock "
+                              "kill or no result.json); see their rows in " +
+                              summary);
+  }
 }
 
 }  // namespace
@@ -97,7 +107,9 @@ CLI::App* add_sweep_command(CLI::App& app) {
       "sweep",
       "Run the cartesian product allocators x robots x targets x seeds x loss of a sweep spec "
       "(schemas/sweep.schema.json) as parallel `arena run` processes; write summary.csv (one "
-      "row per episode, a failed one with its reason) and aggregate.csv (per allocator)");
+      "row per episode, a failed one with its reason) and aggregate.csv (per allocator). Exit "
+      "status: 0 every episode ran to an outcome (completed or not: see summary.csv), 5 an "
+      "episode crashed, was killed or wrote no result.json, 1 bad spec or option");
   auto a = std::make_shared<SweepArgs>();
   // No ExistingFile check (it would hide an unknown option); loading names a missing file.
   cmd->add_option("spec", a->spec, "Sweep spec JSON file")->required();

@@ -7,6 +7,7 @@ add_library(garcia_episode
   episode_collect.cc
   episode_rig.cc
   json_fields.cc
+  motion_outcome.cc
   network_check.cc
   obstacle_check.cc
   overrides.cc

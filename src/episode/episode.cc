@@ -40,10 +40,17 @@ std::string one_line_summary(const EpisodeResult& r) {
   char buf[512];
   std::snprintf(
       buf, sizeof buf,
-      "%s: %zu robots, %zu targets, agreement %s, valid %s, cost %.2f m (optimal %.2f m), "
-      "%.1f s sim in %.2f s wall (%.1fx), %llu messages, %zu collisions, %zu falls",
-      to_string(r.outcome), r.robots.size(), r.scenario.targets.size(), r.agreement ? "yes" : "no",
-      r.valid ? "yes" : "no", r.cost.chosen_m, r.cost.optimal_m, r.sim_time_s, r.wall_time_s, r.rtf,
+      "%s: %zu robots, %zu targets, reached %d of %d, agreement %s, valid %s, cost %.2f m "
+      "(optimal %.2f m), %.1f s sim in %.2f s wall (%.1fx), %llu messages, %zu collisions, "
+      "%zu falls",
+      to_string(r.outcome), r.robots.size(), r.scenario.targets.size(), r.reached, r.with_target,
+      !r.decided    ? "n/a"
+      : r.agreement ? "yes"
+                    : "no",
+      !r.decided ? "n/a"
+      : r.valid  ? "yes"
+                 : "no",
+      r.cost.chosen_m, r.cost.optimal_m, r.sim_time_s, r.wall_time_s, r.rtf,
       static_cast<unsigned long long>(r.messages.total), r.collisions.size(), r.falls.size());
   std::string out = buf;
   if (!r.reason.empty()) out += " -- " + r.reason;

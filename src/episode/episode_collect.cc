@@ -8,6 +8,7 @@
 
 #include "core/log.h"
 #include "episode/assignment_cost.h"
+#include "episode/motion_outcome.h"
 #include "episode/records_json.h"
 
 namespace garcia::episode {
@@ -24,6 +25,33 @@ std::string describe_failed(const std::vector<RobotOut>& robots) {
                                         "): decision failed: " + r.decision_detail);
   }
   return out;
+}
+
+// "robot 2 (127.0.0.12): never decided; ..." for every robot without a decision record.
+std::string describe_undecided(const std::vector<RobotOut>& robots) {
+  std::string out;
+  for (const RobotOut& r : robots) {
+    if (!r.decision_outcome.empty()) continue;
+    out += (out.empty() ? "" : "; ") +
+           ("robot " + std::to_string(r.index) + " (" + r.address + "): never decided");
+  }
+  return out;
+}
+
+// `a` and `b` joined by "; " (either may be empty).
+std::string join(const std::string& a, const std::string& b) {
+  return a.empty() ? b : b.empty() ? a : a + "; " + b;
+}
+
+// Behaviours of every round of `ar` that ran and ended other than NORMAL.
+int count_stops(const agents::AgentResult& ar) {
+  int stops = 0;
+  for (const agents::DecisionRecord& d : ar.decisions) {
+    for (const BehaviorResult& b : d.behaviours) {
+      stops += b.started >= 0 && b.status != BehaviorStatus::kNormal ? 1 : 0;
+    }
+  }
+  return stops;
 }
 
 // The cell robot `robot` stood in at sim time `at_s` (the first sample from then on), or
@@ -82,6 +110,8 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
   res.watchdog_fires = rig.gate.stats().watchdog_fires;
 
   std::vector<std::vector<TargetChoice>> views;
+  int idle = 0;     // robots idle again after their last decision (motion ended)
+  int decided = 0;  // robots whose last round derived an assignment and did not fail
   double first_begin = -1, last_decided = -1, decide_wall = 0;
   int iterations = 0;
   for (int i = 0; i < n; ++i) {
@@ -96,8 +126,11 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
     const Pose2 o = world.hardware(i).odometry();
     ro.final_odometry = {o.x, o.y, o.yaw};
     ro.path_length_m = world.path_length(i);
+    ro.stops = count_stops(ar);
     if (!ar.decisions.empty()) {
       const agents::DecisionRecord& d = ar.decisions.back();
+      idle += d.motion_end_s >= 0 ? 1 : 0;
+      decided += d.outcome != "failed" && d.decided_s >= 0 ? 1 : 0;
       if (d.own_target >= 0) {
         ro.target = d.own_target;
         const std::vector<Cell> targets = external ? d.targets : s.targets;
@@ -138,6 +171,7 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
       static_cast<int>(views.size()) == n &&
       std::all_of(views.begin(), views.end(), [&](const auto& v) { return v == views[0]; });
   res.valid = static_cast<int>(views.size()) == n && no_target_twice(res.assignment);
+  res.decided = decided == n;
   res.decision.iterations = iterations;
   if (rig.host) res.decision.host_resends = rig.host->snapshot().resends();
   res.decision.sim_time_s =
@@ -166,26 +200,32 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
     run.trajectory.push_back({to_seconds(t.time), t.robot, t.truth.x, t.truth.y, t.truth.yaw,
                               t.odometry.x, t.odometry.y, t.odometry.yaw});
   }
+  fill_motion_outcomes(&res, run.trajectory);
 
   if (!completed) {
     res.outcome = Outcome::kTimeLimit;
-    int arrived = 0, quit = 0;
-    for (const RobotOut& r : res.robots) arrived += r.arrival_s ? 1 : 0;
+    int quit = 0;
     for (auto& a : rig.agents) quit += a->result().quit ? 1 : 0;
     res.reason = "time limit of " + std::to_string(s.time_limit_s) + " s reached with " +
-                 std::to_string(arrived) + " of " + std::to_string(n) +
+                 std::to_string(idle) + " of " + std::to_string(n) +
                  " robots idle after a decision" +
                  (external ? ", " + std::to_string(quit) + " quit by the external host" : "");
   } else if (external && static_cast<int>(views.size()) < n) {
     res.outcome = Outcome::kNoAgreement;
     res.reason = "the external host sent QUIT before every robot decided (" +
                  std::to_string(views.size()) + " of " + std::to_string(n) + ")";
-  } else if (const std::string failed = describe_failed(res.robots); !failed.empty()) {
+  } else if (const std::string failed =
+                 join(describe_failed(res.robots), describe_undecided(res.robots));
+             !failed.empty()) {
     res.outcome = Outcome::kNoDecision;
     res.reason = failed;
   } else if (!res.agreement) {
     res.outcome = Outcome::kNoAgreement;
     res.reason = "the robots derived different assignments (see robots[].view)";
+  } else if (const std::string unreached = describe_not_reached(res); !unreached.empty()) {
+    res.outcome = Outcome::kNotReached;
+    const std::string sharing = describe_sharing(res.assignment);
+    res.reason = unreached + (sharing.empty() ? "" : "; " + sharing);
   } else {
     res.outcome = Outcome::kCompleted;
     res.reason = describe_sharing(res.assignment);

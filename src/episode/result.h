@@ -20,10 +20,11 @@ enum class Outcome {
   kNoAgreement,  // every robot finished but they derived different assignments (exit 4)
   kFailed,       // the episode could not run (exit 5)
   kNoDecision,   // a robot's decision round failed (an allocator, plugin or planner threw) (6)
+  kNotReached,   // every robot decided and stopped, but one with a target did not reach it (7)
 };
-// "completed", "time_limit", "no_agreement", "failed", "no_decision"
+// "completed", "time_limit", "no_agreement", "failed", "no_decision", "not_reached"
 const char* to_string(Outcome o);
-int exit_code(Outcome o);  // 0, 3, 4, 5, 6 (a bad scenario or option exits 1)
+int exit_code(Outcome o);  // 0, 3, 4, 5, 6, 7 (a bad scenario or option exits 1)
 
 struct PoseOut {
   double x = 0;    // metres East
@@ -52,7 +53,12 @@ struct RobotOut {
   PoseOut final_odometry;                      // its own dead-reckoned pose at the end
   std::optional<double> distance_to_target_m;  // final ground truth to the target cell centre
   double path_length_m = 0;                    // ground-truth path length driven
-  std::optional<double> arrival_s;             // sim time it became idle after the decision
+  std::optional<double> arrival_s;             // sim time it became idle, only if it reached
+  std::optional<bool> reached;                 // within reach_radius_m of the target (null: none)
+  std::optional<std::string> stopped_by;       // status of the last behaviour that ran, or null
+  std::optional<double> min_robot_distance_m;  // closest to another robot (null: it was alone)
+  int stops = 0;                               // behaviours that ran and ended other than NORMAL
+  int replans = 0;                             // paths planned again: planners do not replan, 0
   std::vector<BehaviourOut> behaviours;        // every behaviour it ran, in order
   std::string decision_outcome;                // its last round: "arrived", "failed", ...
   std::string decision_detail;                 // why, for a round that did not arrive
@@ -102,8 +108,12 @@ struct EpisodeResult {
   Outcome outcome = Outcome::kFailed;  // how it ended
   std::string reason;  // why it did not complete, or what went wrong in a completed one
   std::vector<std::optional<int>> assignment;  // per robot: target index or null (robot 0's view)
+  bool decided = false;                        // every robot derived an assignment (else
+                                               // agreement, valid: false here, null in JSON)
   bool agreement = false;                      // every robot derived the same assignment
   bool valid = false;                          // no target is held by two robots
+  int reached = 0;                             // robots that reached their target
+  int with_target = 0;                         // robots that had a target to reach
   std::vector<RobotOut> robots;                // per robot
   DecisionOut decision;                        // decision timing
   MessagesOut messages;                        // traffic counters

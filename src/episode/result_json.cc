@@ -23,6 +23,8 @@ const char* to_string(Outcome o) {
       return "failed";
     case Outcome::kNoDecision:
       return "no_decision";
+    case Outcome::kNotReached:
+      return "not_reached";
   }
   return "failed";
 }
@@ -39,6 +41,8 @@ int exit_code(Outcome o) {
       return 5;
     case Outcome::kNoDecision:
       return 6;
+    case Outcome::kNotReached:
+      return 7;
   }
   return 5;
 }
@@ -86,6 +90,11 @@ json to_json(const EpisodeResult& r) {
                       {"distance_to_target_m", opt(ro.distance_to_target_m)},
                       {"path_length_m", ro.path_length_m},
                       {"arrival_s", opt(ro.arrival_s)},
+                      {"reached", opt(ro.reached)},
+                      {"stopped_by", opt(ro.stopped_by)},
+                      {"min_robot_distance_m", opt(ro.min_robot_distance_m)},
+                      {"stops", ro.stops},
+                      {"replans", ro.replans},
                       {"behaviours", behaviours},
                       {"decision_outcome", ro.decision_outcome},
                       {"decision_detail", ro.decision_detail},
@@ -101,8 +110,9 @@ json to_json(const EpisodeResult& r) {
       {"outcome", to_string(r.outcome)},
       {"reason", r.reason},
       {"assignment", assignment},
-      {"agreement", r.agreement},
-      {"valid", r.valid},
+      {"agreement", r.decided ? json(r.agreement) : json(nullptr)},
+      {"valid", r.decided ? json(r.valid) : json(nullptr)},
+      {"reached", {{"robots", r.reached}, {"of", r.with_target}}},
       {"robots", robots},
       {"decision",
        {{"iterations", r.decision.iterations},

@@ -78,6 +78,8 @@ struct Scenario {
   ClockSpec clock;                        // lockstep or realtime
   NetworkSpec network;                    // ports, addresses, loss
   double time_limit_s = 300;              // simulated seconds before the episode is cut off
+  double reach_radius_m = 0.10;           // a robot reached its target when its ground-truth
+                                          // centre ends this close to the target cell's centre
   OutputSpec outputs;                     // files written
 };
 

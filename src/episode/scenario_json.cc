@@ -175,6 +175,9 @@ void check_scenario(const Scenario& s) {
   if (!(s.time_limit_s > 0) || s.time_limit_s > 1e6) {
     bad("time_limit_s", "must be in (0, 1e6] simulated seconds");
   }
+  if (!(s.reach_radius_m > 0) || s.reach_radius_m > 10) {
+    bad("reach_radius_m", "must be in (0, 10] metres, got " + std::to_string(s.reach_radius_m));
+  }
   const OutputSpec& o = s.outputs;
   if (o.dir.empty()) bad("outputs.dir", "must not be empty");
   if (o.image_width < 160 || o.image_width > 8192) bad("outputs.image_width", "must be 160..8192");
@@ -265,6 +268,7 @@ Scenario parse_scenario(const json& j) {
     n.reject_unknown();
   }
   r.get("time_limit_s", &s.time_limit_s);
+  r.get("reach_radius_m", &s.reach_radius_m);
   if (r.has("outputs")) {
     ObjectReader o = r.object("outputs");
     o.get("dir", &s.outputs.dir);
@@ -373,6 +377,7 @@ json to_json(const Scenario& s) {
         {"allow_hosts", s.network.allow_hosts},
         {"expected_robots", s.network.expected_robots}}},
       {"time_limit_s", s.time_limit_s},
+      {"reach_radius_m", s.reach_radius_m},
       {"outputs",
        {{"dir", s.outputs.dir},
         {"trajectories", s.outputs.trajectories},

@@ -28,6 +28,17 @@ std::string fmt(double v) {
   return buf;
 }
 
+// "true", "false", or "n/a" for a null (not every robot decided) or missing field.
+std::string flag(const json& j, const char* key) {
+  if (!j.contains(key) || !j[key].is_boolean()) return "n/a";
+  return j[key].get<bool>() ? "true" : "false";
+}
+
+// result.json's reached.robots / reached.of (0 when absent).
+int reached_field(const json& j, const char* key) {
+  return static_cast<int>(num(j, "reached", key));
+}
+
 bool completed(const SweepRow& r) {
   return r.exit_code == 0 && r.result.is_object();
 }
@@ -46,6 +57,10 @@ double max_distance(const json& result) {
 
 }  // namespace
 
+bool ran_to_outcome(const SweepRow& r) {
+  return r.exit_code >= 0 && r.result.is_object();
+}
+
 std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
   std::string out = "\"";
@@ -62,7 +77,7 @@ void write_summary_csv(const std::vector<SweepRow>& rows, const std::string& pat
   out << "episode,allocator,robots,targets,seed,loss,outcome,exit_code,reason,agreement,valid,"
          "cost_chosen_m,cost_optimal_m,cost_gap_m,cost_gap_ratio,decision_iterations,"
          "decision_sim_s,decision_wall_s,messages,bytes,dropped,collisions,falls,"
-         "max_distance_to_target_m,sim_time_s,wall_time_s,rtf,dir\n";
+         "max_distance_to_target_m,sim_time_s,wall_time_s,rtf,dir,reached,with_target\n";
   for (const SweepRow& r : rows) {
     const SweepEpisode& e = r.episode;
     const json& j = r.result;
@@ -70,9 +85,8 @@ void write_summary_csv(const std::vector<SweepRow>& rows, const std::string& pat
     std::string outcome = have ? j.value("outcome", std::string("failed")) : "failed";
     out << csv_field(e.id) << ',' << csv_field(e.allocator) << ',' << e.robots << ',' << e.targets
         << ',' << e.seed << ',' << fmt(e.loss) << ',' << outcome << ',' << r.exit_code << ','
-        << csv_field(r.reason) << ','
-        << (have ? (j.value("agreement", false) ? "true" : "false") : "") << ','
-        << (have ? (j.value("valid", false) ? "true" : "false") : "") << ',';
+        << csv_field(r.reason) << ',' << (have ? flag(j, "agreement") : "") << ','
+        << (have ? flag(j, "valid") : "") << ',';
     if (have) {
       out << fmt(num(j, "cost", "chosen_m")) << ',' << fmt(num(j, "cost", "optimal_m")) << ','
           << fmt(num(j, "cost", "gap_m")) << ',' << fmt(num(j, "cost", "gap_ratio")) << ','
@@ -87,7 +101,13 @@ void write_summary_csv(const std::vector<SweepRow>& rows, const std::string& pat
     } else {
       out << ",,,,,,,,,,,,,,,,";
     }
-    out << ',' << csv_field(e.scenario.outputs.dir) << '\n';
+    out << ',' << csv_field(e.scenario.outputs.dir) << ',';
+    if (have) {
+      out << reached_field(j, "robots") << ',' << reached_field(j, "of");
+    } else {
+      out << ',';
+    }
+    out << '\n';
   }
   if (!out) throw std::runtime_error("error writing " + path);
 }
@@ -103,12 +123,18 @@ std::vector<AllocatorAggregate> aggregate(const std::vector<SweepRow>& rows) {
       it = agg.end() - 1;
     }
     ++it->episodes;
+    if (!ran_to_outcome(r)) ++it->crashed;
+    if (r.result.is_object()) {
+      it->robots_reached += reached_field(r.result, "robots");
+      it->robots_with_target += reached_field(r.result, "of");
+      if (r.result.value("outcome", std::string()) == "not_reached") ++it->not_reached;
+      if (flag(r.result, "valid") == "false") ++it->invalid;
+    }
     if (!completed(r)) {
       ++it->failures;
       continue;
     }
     const json& j = r.result;
-    if (!j.value("valid", false)) ++it->invalid;
     it->mean_gap_m += num(j, "cost", "gap_m");
     it->mean_gap_ratio += num(j, "cost", "gap_ratio");
     it->mean_decision_sim_s += num(j, "decision", "sim_time_s");
@@ -132,12 +158,14 @@ void write_aggregate_csv(const std::vector<AllocatorAggregate>& agg, const std::
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path);
   out << "allocator,episodes,failures,invalid,mean_gap_m,mean_gap_ratio,mean_decision_sim_s,"
-         "mean_decision_wall_s,mean_messages,mean_collisions\n";
+         "mean_decision_wall_s,mean_messages,mean_collisions,not_reached,crashed,robots_reached,"
+         "robots_with_target\n";
   for (const auto& a : agg) {
     out << csv_field(a.allocator) << ',' << a.episodes << ',' << a.failures << ',' << a.invalid
         << ',' << fmt(a.mean_gap_m) << ',' << fmt(a.mean_gap_ratio) << ','
         << fmt(a.mean_decision_sim_s) << ',' << fmt(a.mean_decision_wall_s) << ','
-        << fmt(a.mean_messages) << ',' << fmt(a.mean_collisions) << '\n';
+        << fmt(a.mean_messages) << ',' << fmt(a.mean_collisions) << ',' << a.not_reached << ','
+        << a.crashed << ',' << a.robots_reached << ',' << a.robots_with_target << '\n';
   }
   if (!out) throw std::runtime_error("error writing " + path);
 }
@@ -145,14 +173,14 @@ void write_aggregate_csv(const std::vector<AllocatorAggregate>& agg, const std::
 std::string format_aggregate_table(const std::vector<AllocatorAggregate>& agg) {
   std::string out;
   char line[256];
-  std::snprintf(line, sizeof line, "%-22s %8s %8s %8s %10s %9s %12s %10s %10s\n", "allocator",
-                "episodes", "failures", "invalid", "gap_m", "gap_%", "decision_s", "messages",
-                "collisions");
+  std::snprintf(line, sizeof line, "%-22s %8s %8s %8s %11s %10s %9s %12s %10s %10s\n", "allocator",
+                "episodes", "failures", "invalid", "not_reached", "gap_m", "gap_%", "decision_s",
+                "messages", "collisions");
   out += line;
   for (const auto& a : agg) {
-    std::snprintf(line, sizeof line, "%-22s %8d %8d %8d %10.3f %9.1f %12.4f %10.1f %10.2f\n",
-                  a.allocator.c_str(), a.episodes, a.failures, a.invalid, a.mean_gap_m,
-                  100.0 * a.mean_gap_ratio, a.mean_decision_sim_s, a.mean_messages,
+    std::snprintf(line, sizeof line, "%-22s %8d %8d %8d %11d %10.3f %9.1f %12.4f %10.1f %10.2f\n",
+                  a.allocator.c_str(), a.episodes, a.failures, a.invalid, a.not_reached,
+                  a.mean_gap_m, 100.0 * a.mean_gap_ratio, a.mean_decision_sim_s, a.mean_messages,
                   a.mean_collisions);
     out += line;
   }

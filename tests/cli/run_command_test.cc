@@ -95,6 +95,39 @@ TEST(RunCommand, OverridesAndTimeLimitExitStatus) {
   EXPECT_NEAR(r2["cost"]["gap_m"].get<double>(), 0.0, 1e-9);
 }
 
+// A robot driven into the inner wall of the obstacles arena: the run says not_reached (exit 7),
+// names the robot and what stopped it, and shows reached 1 of 2.
+TEST(RunCommand, ARobotThatDidNotReachItsTargetExitsSeven) {
+  TempDir tmp("cli-not-reached");
+  const json j = json::parse(R"({"arena": "obstacles", "allocator": "hungarian",
+      "robots": [{"row": 1, "col": 6}, {"row": 7, "col": 0}],
+      "targets": [{"row": 0, "col": 3}, {"row": 4, "col": 0}], "time_limit_s": 60})");
+  std::string out;
+  EXPECT_EQ(run_scenario(tmp, j, &out, 22386), 7) << out;
+  EXPECT_NE(out.find("not_reached: 2 robots, 2 targets, reached 1 of 2"), std::string::npos) << out;
+  EXPECT_NE(out.find("robot 0 (127.0.0.10): target 0 at (0, 3) not reached"), std::string::npos)
+      << out;
+  EXPECT_NE(out.find("blocked by inner_wall"), std::string::npos) << out;
+  const json r = json::parse(testing::read_file(tmp.file("out/result.json")));
+  EXPECT_EQ(r["outcome"], "not_reached");
+  EXPECT_EQ(r["robots"][0]["reached"], false);
+  EXPECT_EQ(r["robots"][0]["stopped_by"], "STALL");
+  EXPECT_TRUE(r["robots"][0]["arrival_s"].is_null());
+  EXPECT_EQ(r["robots"][1]["reached"], true);
+  EXPECT_EQ(r["reached"], json({{"robots", 1}, {"of", 2}}));
+}
+
+TEST(RunCommand, ACellAnObstacleCoversIsRefused) {
+  TempDir tmp("cli-covered");
+  const json j = json::parse(R"({"arena": "obstacles",
+      "robots": [{"row": 7, "col": 0}], "targets": [{"row": 2, "col": 2}]})");
+  std::string out;
+  EXPECT_EQ(run_scenario(tmp, j, &out, 22388), 1) << out;
+  EXPECT_NE(out.find("targets[0]: cell (2, 2) is covered by obstacle 'box_a'"), std::string::npos)
+      << out;
+  EXPECT_FALSE(std::filesystem::exists(tmp.file("out/result.json")));
+}
+
 TEST(RunCommand, DefaultRunWritesTheOutputsAndRenderRedraws) {
   TempDir tmp("cli-default");
   std::string out;
@@ -103,7 +136,8 @@ TEST(RunCommand, DefaultRunWritesTheOutputsAndRenderRedraws) {
                                "' --log-level warn run --udp-port 22220 --tcp-port 22221",
                            &out);
   ASSERT_EQ(rc, 0) << out;
-  EXPECT_NE(out.find("completed: 3 robots, 4 targets, agreement yes, valid yes"), std::string::npos)
+  EXPECT_NE(out.find("completed: 3 robots, 4 targets, reached 3 of 3, agreement yes, valid yes"),
+            std::string::npos)
       << out;  // the one-line summary
   for (const char* f : {"result.json", "trajectories.csv", "messages.jsonl", "paths.png"}) {
     EXPECT_TRUE(std::filesystem::exists(tmp.file(std::string("out/") + f))) << f;
@@ -151,6 +185,23 @@ TEST(SweepCommand, WritesSummaryAndAggregate) {
   while (std::getline(in, line)) ++lines;
   EXPECT_EQ(lines, 5);
   EXPECT_TRUE(std::filesystem::exists(tmp.file("sw/aggregate.csv")));
+}
+
+TEST(SweepCommand, AnEpisodeWithoutAnOutcomeFailsTheSweep) {
+  // Killed by the wall-clock limit long before it can write result.json: the row says so and
+  // the sweep's exit status counts it (it exited 0 before).
+  TempDir tmp("cli-sweep-killed");
+  const json spec = {{"base", good()}, {"out", tmp.file("sw")}, {"base_port", 22390}};
+  std::ofstream(tmp.file("spec.json")) << spec.dump(2);
+  std::string out;
+  const int rc = testing::run_command(
+      "'" + arena() + "' sweep '" + tmp.file("spec.json") + "' --quiet --episode-wall-limit 0.001",
+      &out);
+  EXPECT_EQ(rc, 5) << out;
+  EXPECT_NE(out.find("1 without an outcome"), std::string::npos) << out;
+  EXPECT_NE(out.find("1 of 1 episodes did not run to an outcome"), std::string::npos) << out;
+  EXPECT_NE(testing::read_file(tmp.file("sw/summary.csv")).find("killed after the wall-clock"),
+            std::string::npos);
 }
 
 TEST(ListCommand, ListsArenasAllocatorsAndPlanners) {

@@ -45,11 +45,25 @@ TEST_F(EpisodeTest, DefaultEpisodeEndToEnd) {
     ASSERT_TRUE(ro.distance_to_target_m.has_value());
     EXPECT_LT(*ro.distance_to_target_m, 0.05) << "robot " << ro.index << " ended off its target";
     EXPECT_TRUE(ro.arrival_s.has_value());
+    EXPECT_EQ(ro.reached, std::optional<bool>(true));
+    EXPECT_EQ(ro.stopped_by, std::optional<std::string>("NORMAL"));
+    EXPECT_EQ(ro.stops, 0);
+    EXPECT_EQ(ro.replans, 0);
+    // The paths do not cross: no two robots come within a cell of each other.
+    ASSERT_TRUE(ro.min_robot_distance_m.has_value());
+    EXPECT_GT(*ro.min_robot_distance_m, 0.5) << "robot " << ro.index;
     EXPECT_GT(ro.path_length_m, 0.4);
     ASSERT_FALSE(ro.behaviours.empty());
     for (const BehaviourOut& b : ro.behaviours) EXPECT_EQ(b.status, "NORMAL");
   }
   EXPECT_EQ(assigned, 3);
+  EXPECT_TRUE(r.decided);
+  EXPECT_EQ(r.reached, 3);
+  EXPECT_EQ(r.with_target, 3);
+  EXPECT_NE(one_line_summary(r).find("completed: 3 robots, 4 targets, reached 3 of 3, agreement "
+                                     "yes, valid yes"),
+            std::string::npos)
+      << one_line_summary(r);
   EXPECT_EQ(r.decision.iterations, 8);  // Figure 24: eight iterations
   EXPECT_TRUE(r.collisions.empty());
   EXPECT_TRUE(r.falls.empty());
@@ -113,7 +127,13 @@ TEST_F(EpisodeTest, MoreRobotsThanTargetsShowsTheListingFlaw) {
   s.outputs.image = false;
   const EpisodeRun run = run_episode(s);
   const EpisodeResult& r = run.result;
-  EXPECT_EQ(r.outcome, Outcome::kCompleted) << r.reason;
+  // Two robots on one target cannot both stand on it: the episode did not complete (it said
+  // `completed` before robots had to reach their targets, which was not true).
+  EXPECT_EQ(r.outcome, Outcome::kNotReached) << r.reason;
+  EXPECT_EQ(exit_code(r.outcome), 7);
+  EXPECT_EQ(r.with_target, 4);
+  EXPECT_LT(r.reached, 4);
+  EXPECT_NE(r.reason.find("not reached"), std::string::npos) << r.reason;
   EXPECT_TRUE(r.agreement);  // every robot ran the same faulty listing on the same matrix
   EXPECT_FALSE(r.valid);     // ... and it gave two robots one target
   ASSERT_EQ(r.robots.size(), 4u);
@@ -124,6 +144,9 @@ TEST_F(EpisodeTest, MoreRobotsThanTargetsShowsTheListingFlaw) {
   bool met = false;
   for (const CollisionOut& c : r.collisions) met = met || (c.a == "r1" && c.b == "r3");
   EXPECT_TRUE(met) << "no r1-r3 collision recorded";
+  ASSERT_TRUE(r.robots[1].reached && r.robots[3].reached);
+  EXPECT_FALSE(*r.robots[1].reached && *r.robots[3].reached) << "both on one cell centre";
+  EXPECT_TRUE(r.robots[1].min_robot_distance_m && *r.robots[1].min_robot_distance_m < 0.3);
   // The corrected allocator on the same scenario is valid and drives nobody into anybody.
   TempDir tmp2("flaw-fixed");
   Scenario fixed = on_ports(s, 22022, tmp2.str());

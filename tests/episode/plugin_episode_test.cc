@@ -11,6 +11,7 @@
 #include "episode/default_scenario.h"
 #include "episode/episode.h"
 #include "episode/overrides.h"
+#include "episode/result_json.h"
 #include "episode/scenario_json.h"
 #include "episode/sweep_spec.h"
 #include "test_support.h"
@@ -66,6 +67,13 @@ TEST(PluginEpisode, APluginThatAnswersOutOfRangeEndsEachRoundRecordedNotTheProce
     EXPECT_EQ(ro.decision_outcome, "failed");
     EXPECT_TRUE(ro.behaviours.empty()) << "a failed round moves nothing";
   }
+  // Nobody decided: agreement and validity are not known, and nothing claims them.
+  EXPECT_FALSE(r.decided);
+  const nlohmann::json j = to_json(r);
+  EXPECT_TRUE(j.at("agreement").is_null()) << j.at("agreement");
+  EXPECT_TRUE(j.at("valid").is_null()) << j.at("valid");
+  EXPECT_NE(one_line_summary(r).find("agreement n/a, valid n/a"), std::string::npos)
+      << one_line_summary(r);
 }
 
 TEST(PluginEpisode, TheScenarioMustNameThePluginsAllocator) {

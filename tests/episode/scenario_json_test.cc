@@ -46,6 +46,7 @@ TEST(ScenarioJson, MinimalGetsDefaults) {
   EXPECT_EQ(s.network.udp_port, 8025);
   EXPECT_EQ(s.network.tcp_port, 8100);
   EXPECT_EQ(s.outputs.dir, "out");
+  EXPECT_DOUBLE_EQ(s.reach_radius_m, 0.10);
   EXPECT_NO_THROW(check_against(s, test_catalog()));
 }
 
@@ -55,6 +56,7 @@ TEST(ScenarioJson, RoundTripsThroughJson) {
   j["clock"] = {{"mode", "realtime"}, {"rtf", 4.5}};
   j["network"] = {{"udp_port", 22001}, {"loss", 0.25}};
   j["seed"] = 77;
+  j["reach_radius_m"] = 0.2;
   const Scenario a = parse_scenario(j);
   const Scenario b = parse_scenario(to_json(a));
   EXPECT_EQ(to_json(a), to_json(b));
@@ -64,6 +66,7 @@ TEST(ScenarioJson, RoundTripsThroughJson) {
   EXPECT_EQ(b.network.udp_port, 22001);
   EXPECT_DOUBLE_EQ(b.network.loss, 0.25);
   EXPECT_EQ(b.seed, 77u);
+  EXPECT_DOUBLE_EQ(b.reach_radius_m, 0.2);
 }
 
 TEST(ScenarioJson, AllocatorMayBeAPlainName) {
@@ -175,6 +178,15 @@ TEST(ScenarioJson, WrongTypesAndUnknownFieldsAreNamed) {
   j = minimal();
   j["time_limit_s"] = 0;
   EXPECT_NE(error_of(j).find("time_limit_s"), std::string::npos);
+  for (const double r : {0.0, -0.1, 10.5}) {
+    j = minimal();
+    j["reach_radius_m"] = r;
+    EXPECT_NE(error_of(j).find("reach_radius_m: must be in (0, 10] metres"), std::string::npos)
+        << r << ": " << error_of(j);
+  }
+  j = minimal();
+  j["reach_radius_m"] = "close";
+  EXPECT_NE(error_of(j).find("reach_radius_m"), std::string::npos);
 }
 
 TEST(DefaultScenario, IsTheFigure24Setup) {

@@ -104,8 +104,10 @@ TEST_F(ShippedTest, ThesisFigure24Completes) {
   expect_shipped("thesis-figure-24.json", 24200, {});
 }
 
-TEST_F(ShippedTest, MoreRobotsThanTargetsCompletesInvalid) {
-  expect_shipped("more-robots-than-targets.json", 24202, {Outcome::kCompleted, false, false});
+// Two robots on one target: one of them is not on it, so the episode is not_reached (it said
+// completed while robots did not have to reach their targets).
+TEST_F(ShippedTest, MoreRobotsThanTargetsIsInvalidAndNotReached) {
+  expect_shipped("more-robots-than-targets.json", 24202, {Outcome::kNotReached, false, false});
 }
 
 // scenarios/README.md: "20% of datagrams and TCP messages dropped; robots re-ask". As shipped

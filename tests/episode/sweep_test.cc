@@ -151,5 +151,72 @@ TEST(SweepRunner, AFailedEpisodeIsARowWithItsReason) {
   EXPECT_NE(csv.find("time_limit"), std::string::npos) << csv;
 }
 
+// Rows made by hand: a completed one, a not_reached one, one where nobody decided (agreement
+// and valid null) and one killed by a signal without a result.
+std::vector<SweepRow> four_kinds_of_row() {
+  std::vector<SweepRow> rows(4);
+  for (SweepRow& r : rows) {
+    r.episode.allocator = "greedy";
+    r.episode.scenario.outputs.dir = "d";
+  }
+  rows[0].exit_code = 0;
+  rows[0].result = {{"outcome", "completed"},
+                    {"agreement", true},
+                    {"valid", true},
+                    {"reached", {{"robots", 3}, {"of", 3}}}};
+  rows[1].exit_code = 7;
+  rows[1].reason = "robot 1 (127.0.0.11): target 2 at (5, 4) not reached";
+  rows[1].result = {{"outcome", "not_reached"},
+                    {"agreement", true},
+                    {"valid", false},
+                    {"reached", {{"robots", 1}, {"of", 3}}}};
+  rows[2].exit_code = 6;
+  rows[2].reason = "robot 0 (127.0.0.10): decision failed: no vector";
+  rows[2].result = {{"outcome", "no_decision"},
+                    {"agreement", nullptr},
+                    {"valid", nullptr},
+                    {"reached", {{"robots", 0}, {"of", 0}}}};
+  rows[3].exit_code = -1;
+  rows[3].reason = "killed by signal 11 (Segmentation fault)";
+  return rows;
+}
+
+TEST(SweepSummary, CountsReachedNotReachedAndCrashedRows) {
+  const std::vector<SweepRow> rows = four_kinds_of_row();
+  EXPECT_TRUE(ran_to_outcome(rows[0]));
+  EXPECT_TRUE(ran_to_outcome(rows[1]));  // an outcome, if not a good one
+  EXPECT_TRUE(ran_to_outcome(rows[2]));
+  EXPECT_FALSE(ran_to_outcome(rows[3]));
+  const auto agg = aggregate(rows);
+  ASSERT_EQ(agg.size(), 1u);
+  EXPECT_EQ(agg[0].episodes, 4);
+  EXPECT_EQ(agg[0].failures, 3);
+  EXPECT_EQ(agg[0].not_reached, 1);
+  EXPECT_EQ(agg[0].crashed, 1);
+  EXPECT_EQ(agg[0].invalid, 1);  // the not_reached row's valid false; null is not counted
+  EXPECT_EQ(agg[0].robots_reached, 4);
+  EXPECT_EQ(agg[0].robots_with_target, 6);
+}
+
+TEST(SweepSummary, CsvCarriesReachedCountsAndNaForUnknownAgreement) {
+  TempDir tmp("sweep-summary");
+  const std::vector<SweepRow> rows = four_kinds_of_row();
+  write_summary_csv(rows, tmp.file("summary.csv"));
+  std::istringstream csv(testing::read_file(tmp.file("summary.csv")));
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(csv, l);) lines.push_back(l);
+  ASSERT_EQ(lines.size(), 5u);
+  EXPECT_NE(lines[0].find(",dir,reached,with_target"), std::string::npos) << lines[0];
+  EXPECT_EQ(lines[1].substr(lines[1].size() - 4), ",3,3") << lines[1];
+  EXPECT_EQ(lines[2].substr(lines[2].size() - 4), ",1,3") << lines[2];
+  EXPECT_NE(lines[3].find(",n/a,n/a,"), std::string::npos) << lines[3];
+  EXPECT_EQ(lines[4].substr(lines[4].size() - 2), ",,") << lines[4];  // no result: no counts
+  write_aggregate_csv(aggregate(rows), tmp.file("aggregate.csv"));
+  const std::string agg = testing::read_file(tmp.file("aggregate.csv"));
+  EXPECT_NE(agg.find("not_reached,crashed,robots_reached,robots_with_target\n"), std::string::npos)
+      << agg;
+  EXPECT_NE(agg.find(",1,1,4,6\n"), std::string::npos) << agg;
+}
+
 }  // namespace
 }  // namespace garcia::episode

@@ -19,6 +19,8 @@ struct Catalog {
   std::vector<ArenaInfo> arenas;        // known arenas
   std::vector<std::string> allocators;  // allocator names of the registry
   std::vector<std::string> planners;    // planner names (thesis-grid, direct, ...)
+  std::string models_dir;  // where the arenas were found; empty (a hand-built catalog): the
+                           // arenas' obstacles are not checked (obstacle_check.h)
 
   // A listed arena, else a generated open-RxC one; nullopt if unknown. Throws
   // std::invalid_argument for an open-RxC name out of range.

@@ -36,3 +36,5 @@ add_subdirectory(fuzz)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/realnet/CMakeLists.txt)
   add_subdirectory(realnet)
 endif()
+# The thesis's own robot program, transcribed, as a peer of this project's robots (loopback).
+add_subdirectory(thesis)

@@ -4,6 +4,7 @@ add_library(garcia_agents
   agent_core.cc
   agent_distributed.cc
   agent_round.cc
+  agent_thesis_rounds.cc
   compass.cc
   host_console.cc
   host_controller.cc

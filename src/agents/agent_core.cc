@@ -117,6 +117,7 @@ void AgentCore::learn(const std::string& address, SimNanos now) {
   auto [it, inserted] = peers_.try_emplace(address);
   if (!inserted) return;
   it->second.first_heard = now;
+  it->second.order = learned_++;
   result_.known_robots = known_robots();
   GARCIA_LOG(kDebug, "agent") << config_.address << ": learned of robot " << address;
   // A robot heard of while waiting for PREFs gets ours too, so it can count us (docs/protocol.md:

@@ -42,7 +42,7 @@ enum class AgentPhase {
   kWaitSetup,      // BEGIN seen; waiting for own LOC, a map and targets
   kWaitLocations,  // asking WHERE of robots whose location is unknown
   kWaitPrefs,      // own PREF sent; asking WHAT of robots whose PREF is missing
-  kRounds,         // distributed allocator: exchanging XPREF / BID rounds
+  kRounds,         // distributed allocator: exchanging XPREF / BID / per-iteration PREF rounds
   kMoving,         // behaviours queued; waiting for the body to be idle
   kStopping,       // STOP flushed the behaviours; waiting for the body to be idle
   kQuit,           // QUIT: the agent is finished
@@ -97,6 +97,12 @@ class AgentCore final : public Participant {
   std::vector<double> wire_round_trip(int round, const std::vector<double>& v) const;
   void on_round_vector(const std::string& from, int round, std::vector<double> v);
   void try_advance_rounds(SimNanos now);
+  // Appendix C's exchange (WireFormat::kThesisPref, agent_thesis_rounds.cc).
+  std::optional<std::vector<double>> peer_row(const Peer& peer, int m) const;  // by key/position
+  void enter_thesis_prefs(SimNanos now);  // initial PREF 1 - d/d_max, in target order
+  void decide_thesis(SimNanos now);       // rows: others as learnt, self last
+  void try_thesis_iteration(SimNanos now);
+  void finish_distributed(const alloc::Step& step, SimNanos now);  // record, move or end
   void start_motion(int target, SimNanos now);
   void finish_motion(SimNanos now);
   void end_round(const std::string& outcome, const std::string& detail, SimNanos now);
@@ -111,6 +117,7 @@ class AgentCore final : public Participant {
   AgentPhase phase_ = AgentPhase::kIdle;
   std::vector<Outgoing> outbox_;
   std::map<std::string, Peer> peers_;  // by address
+  int learned_ = 0;                    // robots learnt so far (Peer::order)
   // What the host told this robot.
   int map_rows_ = 0, map_cols_ = 0;
   std::vector<net::Cell> targets_;

@@ -16,6 +16,7 @@ namespace garcia::agents {
 
 struct AgentCore::Peer {
   SimNanos first_heard = 0;                          // sim time it was first heard of
+  int order = 0;                                     // 0 for the first robot learnt, 1, ...
   std::optional<net::ControlLoc> loc;                // from BEACON|..|LOC or Q|..|LOC
   std::optional<std::vector<net::PrefEntry>> pref;   // last PREF, as parsed off the wire
   std::map<int, std::vector<double>> round_vectors;  // distributed: round -> its vector
@@ -29,10 +30,11 @@ struct AgentCore::Round {
   int map_rows = 0, map_cols = 0;                    // snapshot at the start of the decision
   std::vector<net::Cell> targets;                    // snapshot
   net::ControlLoc own;                               // snapshot of own LOC
-  std::vector<double> own_row;                       // own PREF values as on the wire, by target
-  std::set<std::string> excluded;                    // left out of this decision
-  std::set<std::string> asked_where, asked_what;     // asked at least once (repeats counted)
-  std::vector<std::string> rows;                     // matrix row order (self included)
+  std::vector<double> own_row;     // own PREF values as on the wire, by target (kThesisPref: the
+                                   // current row as computed, unrounded, as Appendix C keeps it)
+  std::set<std::string> excluded;  // left out of this decision
+  std::set<std::string> asked_where, asked_what;  // asked at least once (repeats counted)
+  std::vector<std::string> rows;                  // matrix row order (self included)
   // distributed allocators
   std::unique_ptr<alloc::DistributedAllocator> dist;
   int current = 0;                               // round being collected

@@ -122,23 +122,7 @@ void AgentCore::try_advance_rounds(SimNanos now) {
     r.rec.rounds = k + 1;
     r.rec.iterations = k + 1;
     if (step.done) {
-      r.done = true;
-      r.final_outgoing = step.outgoing;
-      r.rec.assignment = step.assignment;
-      r.rec.own_target = step.own_target;
-      r.rec.converged = step.converged;
-      r.rec.decided_s = to_seconds(now);
-      r.rec.decide_wall_ms =
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - r.wall_begin)
-              .count();
-      if (step.own_target < 0 || step.own_target >= m) {
-        end_round("no-target",
-                  step.converged ? "the allocator gave this robot no target"
-                                 : "the allocator stopped at its iteration limit",
-                  now);
-      } else {
-        start_motion(step.own_target, now);
-      }
+      finish_distributed(step, now);
       return;
     }
     r.own_history.push_back(wire_round_trip(k + 1, step.outgoing));
@@ -148,6 +132,41 @@ void AgentCore::try_advance_rounds(SimNanos now) {
     }
     r.phase_started = now;
     r.next_query = now + from_seconds(config_.query_interval_s);
+  }
+}
+
+void AgentCore::finish_distributed(const alloc::Step& step, SimNanos now) {
+  Round& r = *round_;
+  const int m = static_cast<int>(r.targets.size());
+  r.done = true;
+  r.final_outgoing = step.outgoing;
+  r.rec.assignment = step.assignment;
+  // Appendix C without convergence never picks a target; the view is kept for the result.
+  const bool stuck = !step.converged && wire_ == alloc::WireFormat::kThesisPref;
+  r.rec.own_target = stuck ? -1 : step.own_target;
+  r.rec.converged = step.converged;
+  r.rec.decided_s = to_seconds(now);
+  r.rec.decide_wall_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - r.wall_begin)
+          .count();
+  std::string view;  // "127.0.0.10->t2 127.0.0.11->t-1 ..." in row order
+  for (size_t i = 0; i < r.rows.size() && i < step.assignment.size(); ++i) {
+    view += (i ? " " : "") + r.rows[i] + "->t" + std::to_string(step.assignment[i]);
+  }
+  GARCIA_LOG(kInfo, "agent") << config_.address << ": assignment after " << r.rec.iterations
+                             << " iterations: " << view;
+  if (stuck) {
+    // Appendix C never leaves its loop without converging, so it never moves: neither do we.
+    end_round("not-converged",
+              step.detail.empty() ? "the allocator stopped at its iteration limit" : step.detail,
+              now);
+  } else if (step.own_target < 0 || step.own_target >= m) {
+    end_round("no-target",
+              step.converged ? "the allocator gave this robot no target"
+                             : "the allocator stopped at its iteration limit",
+              now);
+  } else {
+    start_motion(step.own_target, now);
   }
 }
 

@@ -99,9 +99,7 @@ void AgentCore::advance(SimNanos now) {
       }
       if (now >= r.next_query) {
         for (auto& [addr, peer] : peers_) {
-          if (!r.excluded.count(addr) &&
-              !row_by_target(peer.pref.value_or(std::vector<net::PrefEntry>{}),
-                             static_cast<int>(r.targets.size()))) {
+          if (!r.excluded.count(addr) && !peer_row(peer, static_cast<int>(r.targets.size()))) {
             if (r.asked_what.count(addr)) ++r.rec.what_repeats;
             r.asked_what.insert(addr);
             send_tcp(addr, net::QueryWhat{});  // CheckRobotsPrefs()
@@ -111,7 +109,11 @@ void AgentCore::advance(SimNanos now) {
       }
       return;
     case AgentPhase::kRounds:
-      try_advance_rounds(now);
+      if (wire_ == alloc::WireFormat::kThesisPref) {
+        try_thesis_iteration(now);
+      } else {
+        try_advance_rounds(now);
+      }
       return;
     case AgentPhase::kMoving:
     case AgentPhase::kStopping:
@@ -152,6 +154,10 @@ void AgentCore::enter_locations(SimNanos now) {
 }
 
 void AgentCore::enter_prefs(SimNanos now) {
+  if (distributed_ && wire_ == alloc::WireFormat::kThesisPref) {
+    enter_thesis_prefs(now);
+    return;
+  }
   Round& r = *round_;
   // DetermineOwnInitialPrefs(): distance to every target plus a random amount below 0.01,
   // sorted ascending, keys t<j>.
@@ -192,7 +198,7 @@ bool AgentCore::prefs_complete(SimNanos now) {
   bool complete = true;
   for (auto& [addr, peer] : peers_) {
     if (r.excluded.count(addr)) continue;
-    if (peer.pref && row_by_target(*peer.pref, m)) continue;
+    if (peer_row(peer, m)) continue;
     if (now >= std::max(r.phase_started, peer.first_heard) + timeout) {
       r.excluded.insert(addr);
       r.rec.excluded.push_back(
@@ -206,6 +212,10 @@ bool AgentCore::prefs_complete(SimNanos now) {
 }
 
 void AgentCore::decide(SimNanos now) {
+  if (distributed_ && wire_ == alloc::WireFormat::kThesisPref) {
+    decide_thesis(now);
+    return;
+  }
   Round& r = *round_;
   const int m = static_cast<int>(r.targets.size());
   r.rows.clear();

@@ -26,6 +26,18 @@ std::string describe_failed(const std::vector<RobotOut>& robots) {
   return out;
 }
 
+// "robot 0 (127.0.0.11): <detail>; ..." for every robot whose last round ended without its
+// allocator converging (Appendix C's robots would still be looping), "" when none did.
+std::string describe_not_converged(const std::vector<RobotOut>& robots) {
+  std::string out;
+  for (const RobotOut& r : robots) {
+    if (r.decision_outcome != "not-converged") continue;
+    out += (out.empty() ? "" : "; ") +
+           ("robot " + std::to_string(r.index) + " (" + r.address + "): " + r.decision_detail);
+  }
+  return out;
+}
+
 // The cell robot `robot` stood in at sim time `at_s` (the first sample from then on), or
 // `fallback` when nothing was sampled.
 Cell cell_at(const std::vector<garcia::TrajectorySample>& samples, const GridSpec& grid, int robot,
@@ -186,6 +198,9 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
   } else if (!res.agreement) {
     res.outcome = Outcome::kNoAgreement;
     res.reason = "the robots derived different assignments (see robots[].view)";
+  } else if (const std::string stuck = describe_not_converged(res.robots); !stuck.empty()) {
+    res.outcome = Outcome::kNoDecision;
+    res.reason = stuck;
   } else {
     res.outcome = Outcome::kCompleted;
     res.reason = describe_sharing(res.assignment);

@@ -19,7 +19,8 @@ enum class Outcome {
   kTimeLimit,    // the time limit passed first (exit 3)
   kNoAgreement,  // every robot finished but they derived different assignments (exit 4)
   kFailed,       // the episode could not run (exit 5)
-  kNoDecision,   // a robot's decision round failed (an allocator, plugin or planner threw) (6)
+  kNoDecision,   // a robot's decision round failed (an allocator, plugin or planner threw) or
+                 // did not converge (Appendix C's coupled selection at its iteration limit) (6)
 };
 // "completed", "time_limit", "no_agreement", "failed", "no_decision"
 const char* to_string(Outcome o);

@@ -135,9 +135,10 @@ class Host {
     return true;
   }
 
-  bool all_heard() const {
+  // Every robot beaconed at least `beacons` times.
+  bool all_heard(int beacons = 1) const {
     for (const Robot& r : robots) {
-      if (!r.heard) return false;
+      if (!r.heard || r.beacons < beacons) return false;
     }
     return true;
   }
@@ -228,6 +229,7 @@ int main(int argc, char** argv) {
   int udp_port = 8025, tcp_port = 8100, rows = 0, cols = 0;
   std::vector<std::string> robot_specs, target_specs;
   double discover_s = 30, timeout_s = 120, gap_s = 0.3, settle_s = 0, tcp_retry_s = 10;
+  int beacons = 1;
   bool quit = true, quit_tcp = false;
   app.add_option("--ip", ip, "own address (field 1 of every CONTROL message)")->required();
   app.add_option("--broadcast", broadcast, "broadcast address for MAP/BEGIN/QUIT")->required();
@@ -238,6 +240,10 @@ int main(int argc, char** argv) {
   app.add_option("--robot", robot_specs, "IP=ROW,COL[,DIR] (repeat per robot)")->required();
   app.add_option("--target", target_specs, "ROW,COL (repeat per target)")->required();
   app.add_option("--discover-timeout", discover_s, "s to wait for every robot's beacon");
+  app.add_option("--beacons", beacons,
+                 "beacons to hear from every robot before MAP (2: a robot started after another "
+                 "missed that one's first beacon, but not its second)")
+      ->check(CLI::Range(1, 100));
   app.add_option("--timeout", timeout_s, "s to wait after BEGIN for the robots to arrive");
   app.add_option("--gap", gap_s, "s between the setup steps (the thesis's user typed them)");
   app.add_option("--settle", settle_s, "s the arrival must hold before QUIT");
@@ -267,7 +273,7 @@ int main(int argc, char** argv) {
     bool ok = true;
 
     // 1. Learn the robots from their beacons, as AppController's UDP thread does.
-    const bool heard = host.pump(after(discover_s), [&] { return host.all_heard(); });
+    const bool heard = host.pump(after(discover_s), [&] { return host.all_heard(beacons); });
     const double heard_s = host.now_s();
     // 2. MAP by broadcast; 3. LOC and TAR to each robot by TCP; 4. BEGIN by broadcast.
     host.broadcast("MAP|" + std::to_string(rows) + "|" + std::to_string(cols));

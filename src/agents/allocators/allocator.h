@@ -46,6 +46,12 @@ class Allocator {
 enum class WireFormat {
   kXPref,  // Q|ip|XPREF|<round>|<m>|<v0>|t0|...: the vector has one value per target
   kBid,    // Q|ip|BID|<round>|<target>|<amount>: the vector is {target or -1, amount}
+  // Q|ip|PREF|<m>|<v0>|t0|...: Appendix C's own exchange. No round numbers: round 0's vector
+  // is the initial PREF; after every advance() the robot re-sends a plain PREF with its row,
+  // forgets the others' rows and waits for a new PREF from each. Rows are the other robots in
+  // the order learnt, the robot itself last; its own row is kept as computed (not rounded by
+  // the wire); received values are taken by position.
+  kThesisPref,
 };
 
 // The outcome of one round on one robot.
@@ -56,6 +62,7 @@ struct Step {
   Assignment assignment;         // when done: this robot's view of every robot's target
   int own_target = -1;           // when done: the target this robot goes to (-1: none)
   bool converged = true;         // when done: false if it stopped at its iteration limit
+  std::string detail;            // when done: how it ended, for the result (may be empty)
 };
 
 // One robot's instance of a distributed allocator.

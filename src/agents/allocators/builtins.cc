@@ -61,8 +61,9 @@ std::vector<EntryPtr> builtin_entries() {
   {
     auto e = std::make_unique<AllocatorRegistry::Entry>();
     e->info = {"coupled-selection-thesis",
-               "Appendix C's coupled-selection update as listed (converges only sometimes)", true,
-               WireFormat::kXPref, "built-in"};
+               "Appendix C's coupled selection as listed, plain PREF every iteration (converges "
+               "only sometimes)",
+               true, WireFormat::kThesisPref, "built-in"};
     e->make = [](const Params& p) -> std::unique_ptr<Allocator> {
       const ThesisSelectionConfig c = thesis_selection_config_from(p);
       return std::make_unique<RoundRunnerAllocator>(

@@ -98,14 +98,15 @@ Step ThesisCoupledSelectionRobot::advance(int round,
         if (i != self_) colsum += pm[at(i)][at(j)];
       for (int k = 0; k < cols_; ++k)
         if (k != j) rowsum += row[at(k)];
-      const float added =
-          static_cast<float>(config_.kappa * cur *
-                             (1 - ((std::pow(cur, 2)) - (config_.beta * (std::pow(colsum, 2))) -
-                                   (config_.beta2 * (std::pow(rowsum, 2))))));
+      // All in float, as the listing compiles as 2008 C++ (C++98): there pow(float, int) is
+      // float, so pow(x, 2) is x * x in float. The clamps compare with double constants.
+      const float added = config_.kappa * cur *
+                          (1 - ((cur * cur) - (config_.beta * (colsum * colsum)) -
+                                (config_.beta2 * (rowsum * rowsum))));
       cur = cur + added;
-      if (cur <= 0.00001f)
+      if (cur <= 0.00001)
         cur = 0;
-      else if (cur >= .99999f)
+      else if (cur >= .99999)
         cur = 1;
       row[at(j)] = cur;
     }
@@ -117,11 +118,16 @@ Step ThesisCoupledSelectionRobot::advance(int round,
         if (pm[at(i)][at(j)] == 1) ++decided;
     }
     s.done = decided == needed;
+    last_decided_ = decided;
   }
   s.outgoing.assign(pm[at(self_)].begin(), pm[at(self_)].end());
   if (!s.done && round + 1 >= config_.max_iterations) {
     s.done = true;
     s.converged = false;
+    s.detail = "coupled selection did not converge: stopped at max_iterations " +
+               std::to_string(config_.max_iterations) + " with needed:" + std::to_string(needed) +
+               " decided:" + std::to_string(last_decided_) +
+               " (the thesis's robots loop here until STOP)";
   }
   if (s.done) {
     s.assignment = first_ones(pm);

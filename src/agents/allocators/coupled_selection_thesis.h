@@ -9,6 +9,11 @@
 //  - Decided = (own row had a 1 before the update) + the number of 1 entries in the other rows
 //    of this robot's matrix (its new row, the others' received ones); done when decided equals
 //    min(n, m) exactly. A single robot with a single target takes it without iterating.
+//  - Arithmetic in float throughout, as the listing compiled in 2008 (C++98: pow(float, int)
+//    is float); the clamps compare with double constants, as listed.
+//  - On the wire (WireFormat::kThesisPref) it speaks Appendix C: the round-0 vector is the
+//    initial PREF, every later one a plain PREF; its matrix puts itself last. Row order changes
+//    no value here (the sums run over all other rows), only the order of the assignment.
 //  - Each robot decides on its own matrix, so robots may stop in different rounds or disagree.
 //    Where a thesis robot that stopped would leave the others waiting for a PREF that never
 //    comes, ours keeps answering with its final row; the rest stop at max_iterations at worst.
@@ -32,7 +37,7 @@ ThesisSelectionConfig thesis_selection_config_from(const Params& params);  // th
 class ThesisCoupledSelectionRobot : public DistributedAllocator {
  public:
   explicit ThesisCoupledSelectionRobot(ThesisSelectionConfig config = {}) : config_(config) {}
-  WireFormat wire() const override { return WireFormat::kXPref; }
+  WireFormat wire() const override { return WireFormat::kThesisPref; }
   std::vector<double> begin(int robots, int self_row, std::span<const double> own_costs) override;
   Step advance(int round, const std::vector<std::vector<double>>& received) override;
 
@@ -42,6 +47,7 @@ class ThesisCoupledSelectionRobot : public DistributedAllocator {
   int cols_ = 0;                  // targets m
   int self_ = 0;                  // this robot's row
   bool done_ = false;             // decided already
+  int last_decided_ = 0;          // the last round's decided count (for the detail)
   Step final_;                    // the answer once decided
 };
 

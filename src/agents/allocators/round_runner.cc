@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <utility>
 
 namespace garcia::alloc {
 
@@ -48,7 +49,11 @@ Solution run_rounds(const CostMatrix& costs, const InstanceFactory& make,
           options.wire_rounding ? wire_round_vector(published[i], robots[i]->wire()) : published[i];
     for (std::size_t i = 0; i < robots.size(); ++i) {
       if (done[i]) continue;  // keeps publishing its final vector
+      // Appendix C's robot keeps its own row as computed; only the others' come off the wire.
+      const bool own_exact = robots[i]->wire() == WireFormat::kThesisPref;
+      if (own_exact) std::swap(received[i], published[i]);
       Step step = robots[i]->advance(round, received);
+      if (own_exact) std::swap(received[i], published[i]);
       published[i] = step.outgoing;
       if (step.done) {
         done[i] = 1;

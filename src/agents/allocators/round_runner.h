@@ -1,5 +1,6 @@
 // Plays every robot's instance of a distributed allocator in one process, over the same
-// interface the agents use, with the vectors passed through the wire's rounding. Used by tests,
+// interface the agents use, with the vectors passed through the wire's rounding (a kThesisPref
+// robot sees its own row unrounded, as Appendix C keeps it). Used by tests,
 // `arena allocate` and the benchmarks.
 #pragma once
 
@@ -14,7 +15,7 @@ namespace garcia::alloc {
 // What an XPREF/PREF value looks like after the wire in the thesis format: a float printed
 // with 6 significant digits (as `ostream << float`), then parsed back.
 double wire_round(double v);
-// The vector as a receiver sees it: XPREF: wire_round() of every value; BID: unchanged (the
+// The vector as a receiver sees it: XPREF/PREF: wire_round() of every value; BID: unchanged (the
 // codec sends BID amounts as shortest round-trip doubles).
 std::vector<double> wire_round_vector(const std::vector<double>& v, WireFormat wire);
 

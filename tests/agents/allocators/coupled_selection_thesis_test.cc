@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "agents/allocators/round_runner.h"
 #include "random_instances.h"
 
@@ -28,14 +30,55 @@ TEST(CoupledSelectionThesis, UpdateAsListed) {
   const std::vector<double> d = {1.0, 2.0};
   r.begin(2, 1, d);
   const Step s = r.advance(0, {{0.2, 0.4}, {0.5, 0.1}});
-  float x0 = 0.5f;  // colsum = 0.2, rowsum = 0.1
-  x0 += static_cast<float>(1.0f * x0 * (1 - (x0 * x0 - 0.2f * 0.2f - 0.1f * 0.1f)));
+  float x0 = 0.5f;                                                // colsum = 0.2, rowsum = 0.1
+  x0 += 1.0f * x0 * (1 - (x0 * x0 - 0.2f * 0.2f - 0.1f * 0.1f));  // float, as C++98 compiles it
   float x1 = 0.1f;  // colsum = 0.4, rowsum = the new x0
-  x1 += static_cast<float>(1.0f * x1 * (1 - (x1 * x1 - 0.4f * 0.4f - x0 * x0)));
+  x1 += 1.0f * x1 * (1 - (x1 * x1 - 0.4f * 0.4f - x0 * x0));
   x0 = x0 >= .99999f ? 1 : x0;
   ASSERT_EQ(s.outgoing.size(), 2u);
   EXPECT_FLOAT_EQ(static_cast<float>(s.outgoing[0]), x0);
   EXPECT_FLOAT_EQ(static_cast<float>(s.outgoing[1]), x1);
+}
+
+// The matrices the transcribed listing (tests/thesis) printed as robot (0,0) beside robot (0,4),
+// targets (2,1), (2,3), (3,2): its own row last, the other's as received.
+TEST(CoupledSelectionThesis, FollowsTheListingsOwnPrintout) {
+  ThesisCoupledSelectionRobot r;
+  EXPECT_EQ(r.wire(), WireFormat::kThesisPref);
+  const std::vector<double> x0 = r.begin(2, 1, {std::sqrt(5.0), std::sqrt(13.0), std::sqrt(13.0)});
+  EXPECT_EQ(wire_round_vector(x0, r.wire()), (std::vector<double>{wire_round(0.379826), 0, 0}));
+  // Iteration #1: other [0, 0.704856, 0]; "needed:2 decided:0".
+  Step s = r.advance(0, {{0, wire_round(0.704856), 0}, x0});
+  EXPECT_FALSE(s.done);
+  EXPECT_EQ(wire_round(s.outgoing[0]), wire_round(0.704856));
+  EXPECT_EQ(s.outgoing[1], 0);
+  // Iteration #2: other [0, 1, 0]; "needed:2 decided:1"; own row reaches 1.
+  s = r.advance(1, {{0, 1, 0}, s.outgoing});
+  EXPECT_FALSE(s.done);
+  EXPECT_EQ(s.outgoing, (std::vector<double>{1, 0, 0}));
+  // Iteration #3: "needed:2 decided:2"; it takes the first 1 of its own row.
+  s = r.advance(2, {{0, 1, 0}, s.outgoing});
+  EXPECT_TRUE(s.done);
+  EXPECT_TRUE(s.converged);
+  EXPECT_EQ(s.own_target, 0);
+  EXPECT_EQ(s.assignment, (Assignment{1, 0}));
+}
+
+TEST(CoupledSelectionThesis, LivelockSaysSoInItsDetail) {
+  // Targets (2,0), (2,4), (3,2): every non-zero value climbs to 1, decided 3 of needed 2.
+  ThesisSelectionConfig cfg;
+  cfg.max_iterations = 20;
+  const CostMatrix c = distance_costs({{0, 0}, {0, 4}}, {{2, 0}, {2, 4}, {3, 2}});
+  const Solution s = run(c, cfg);
+  EXPECT_FALSE(s.converged);
+  EXPECT_EQ(s.rounds, 20);
+  ThesisCoupledSelectionRobot r(cfg);
+  std::vector<double> mine = r.begin(2, 1, c.row(1));
+  Step step;
+  for (int k = 0; k < 20 && !step.done; ++k) step = r.advance(k, {{1, 0, 1}, mine});
+  EXPECT_TRUE(step.done);
+  EXPECT_FALSE(step.converged);
+  EXPECT_NE(step.detail.find("needed:2 decided:3"), std::string::npos) << step.detail;
 }
 
 TEST(CoupledSelectionThesis, OneTargetStaysAtZeroAndNeverConverges) {

@@ -45,7 +45,8 @@ TEST(CoupledSelectionThesis, UpdateAsListed) {
 TEST(CoupledSelectionThesis, FollowsTheListingsOwnPrintout) {
   ThesisCoupledSelectionRobot r;
   EXPECT_EQ(r.wire(), WireFormat::kThesisPref);
-  const std::vector<double> x0 = r.begin(2, 1, {std::sqrt(5.0), std::sqrt(13.0), std::sqrt(13.0)});
+  const std::vector<double> d = {std::sqrt(5.0), std::sqrt(13.0), std::sqrt(13.0)};
+  const std::vector<double> x0 = r.begin(2, 1, d);
   EXPECT_EQ(wire_round_vector(x0, r.wire()), (std::vector<double>{wire_round(0.379826), 0, 0}));
   // Iteration #1: other [0, 0.704856, 0]; "needed:2 decided:0".
   Step s = r.advance(0, {{0, wire_round(0.704856), 0}, x0});
@@ -65,20 +66,22 @@ TEST(CoupledSelectionThesis, FollowsTheListingsOwnPrintout) {
 }
 
 TEST(CoupledSelectionThesis, LivelockSaysSoInItsDetail) {
-  // Targets (2,0), (2,4), (3,2): every non-zero value climbs to 1, decided 3 of needed 2.
+  // Targets (1,2), (2,1) are equally far from (0,0): that robot's row starts at 0 and stays
+  // there, the other's reaches one 1, so decided is 1 of needed 2 for ever.
   ThesisSelectionConfig cfg;
   cfg.max_iterations = 20;
-  const CostMatrix c = distance_costs({{0, 0}, {0, 4}}, {{2, 0}, {2, 4}, {3, 2}});
+  const CostMatrix c = distance_costs({{0, 0}, {0, 4}}, {{1, 2}, {2, 1}});
   const Solution s = run(c, cfg);
   EXPECT_FALSE(s.converged);
   EXPECT_EQ(s.rounds, 20);
   ThesisCoupledSelectionRobot r(cfg);
-  std::vector<double> mine = r.begin(2, 1, c.row(1));
+  const std::vector<double> mine = r.begin(2, 1, c.row(0));
+  EXPECT_EQ(mine, (std::vector<double>{0, 0}));
   Step step;
-  for (int k = 0; k < 20 && !step.done; ++k) step = r.advance(k, {{1, 0, 1}, mine});
+  for (int k = 0; k < 20 && !step.done; ++k) step = r.advance(k, {{1, 0}, mine});
   EXPECT_TRUE(step.done);
   EXPECT_FALSE(step.converged);
-  EXPECT_NE(step.detail.find("needed:2 decided:3"), std::string::npos) << step.detail;
+  EXPECT_NE(step.detail.find("needed:2 decided:1"), std::string::npos) << step.detail;
 }
 
 TEST(CoupledSelectionThesis, OneTargetStaysAtZeroAndNeverConverges) {

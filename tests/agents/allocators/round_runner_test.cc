@@ -23,9 +23,10 @@ TEST(WireRound, SixSignificantDigitsOfAFloat) {
 using Seen = std::vector<std::vector<std::vector<double>>>;
 class Echo : public DistributedAllocator {
  public:
-  explicit Echo(int rounds, std::shared_ptr<Seen> sink = nullptr)
-      : rounds_(rounds), sink_(std::move(sink)) {}
-  WireFormat wire() const override { return WireFormat::kXPref; }
+  explicit Echo(int rounds, std::shared_ptr<Seen> sink = nullptr,
+                WireFormat wire = WireFormat::kXPref)
+      : rounds_(rounds), sink_(std::move(sink)), wire_(wire) {}
+  WireFormat wire() const override { return wire_; }
   std::vector<double> begin(int, int self, std::span<const double>) override {
     self_ = self;
     return {static_cast<double>(self) + 0.1234567};
@@ -46,7 +47,20 @@ class Echo : public DistributedAllocator {
   int rounds_;                  // rounds before done
   std::shared_ptr<Seen> sink_;  // where received vectors go
   int self_ = 0;                // row
+  WireFormat wire_;             // as told
 };
+
+// Appendix C's exchange: a robot sees the others' rows as the wire rounds them, its own exact.
+TEST(RunRounds, ThesisPrefKeepsTheOwnRowExact) {
+  auto seen = std::make_shared<Seen>();
+  int made = 0;
+  run_rounds(CostMatrix(2, 2, 1.0), [&]() -> std::unique_ptr<DistributedAllocator> {
+    return std::make_unique<Echo>(1, made++ == 0 ? seen : nullptr, WireFormat::kThesisPref);
+  });
+  ASSERT_EQ(seen->size(), 1u);                                 // robot 0's only round
+  EXPECT_EQ((*seen)[0][0][0], 0.1234567);                      // its own, exact
+  EXPECT_EQ((*seen)[0][1][0], static_cast<double>(1.12346f));  // robot 1's, off the wire
+}
 
 TEST(RunRounds, CountsRoundsAndMessagesAndRoundsValues) {
   const CostMatrix c(3, 3, 1.0);

@@ -27,6 +27,18 @@ std::string describe_failed(const std::vector<RobotOut>& robots) {
   return out;
 }
 
+// "robot 0 (127.0.0.11): <detail>; ..." for every robot whose last round ended without its
+// allocator converging (Appendix C's robots would still be looping), "" when none did.
+std::string describe_not_converged(const std::vector<RobotOut>& robots) {
+  std::string out;
+  for (const RobotOut& r : robots) {
+    if (r.decision_outcome != "not-converged") continue;
+    out += (out.empty() ? "" : "; ") +
+           ("robot " + std::to_string(r.index) + " (" + r.address + "): " + r.decision_detail);
+  }
+  return out;
+}
+
 // "robot 2 (127.0.0.12): never decided; ..." for every robot without a decision record.
 std::string describe_undecided(const std::vector<RobotOut>& robots) {
   std::string out;
@@ -222,6 +234,9 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
   } else if (!res.agreement) {
     res.outcome = Outcome::kNoAgreement;
     res.reason = "the robots derived different assignments (see robots[].view)";
+  } else if (const std::string stuck = describe_not_converged(res.robots); !stuck.empty()) {
+    res.outcome = Outcome::kNoDecision;
+    res.reason = stuck;
   } else if (const std::string unreached = describe_not_reached(res); !unreached.empty()) {
     res.outcome = Outcome::kNotReached;
     const std::string sharing = describe_sharing(res.assignment);

@@ -125,13 +125,19 @@ class Parser {
       std::size_t vi = at + 1 + 2 * static_cast<std::size_t>(k);
       PrefEntry& e = (*out)[static_cast<std::size_t>(k)];
       if (!real(vi, "preference value", &e.value)) return false;
+      // t<j> (Appendix C, and what we send) or a bare <j> (Appendix H's keys).
       std::string_view key = f_[vi + 1];
-      if (key.size() < 2 || key[0] != 't' || (key.size() > 2 && key[1] == '0') || key[1] == '-') {
+      const bool bare = !key.empty() && key[0] != 't';
+      const std::string_view index = bare ? key : key.substr(key.empty() ? 0 : 1);
+      const bool all_digits =
+          std::all_of(index.begin(), index.end(), [](char c) { return c >= '0' && c <= '9'; });
+      if (index.empty() || (index.size() > 1 && index[0] == '0') || index[0] == '-' ||
+          (bare && !all_digits)) {
         return reject("target key (field " + std::to_string(vi + 1) + ") " + quoted(key) +
-                      " is not t<j>");
+                      " is not t<j> (or Appendix H's bare <j>)");
       }
       Fields one;
-      one.f[0] = key.substr(1);
+      one.f[0] = index;
       one.n = 1;
       Parser sub(one, ctx_, out_);
       if (!sub.integer(0, "target index", 0, max_target, &e.target)) {
@@ -139,7 +145,7 @@ class Parser {
                        out_->reason;
         return false;
       }
-      e.key.assign(key);
+      e.key = "t" + std::to_string(e.target);  // one spelling, whichever the sender used
       seen[static_cast<std::size_t>(k)] = e.target;
     }
     std::sort(seen.begin(), seen.begin() + n);

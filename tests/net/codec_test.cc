@@ -253,6 +253,28 @@ TEST(CodecParse, ContextLimitsCellsAndTargets) {
   EXPECT_TRUE(parse_message("CONTROL|1.2.3.4|MAP|100|100", ctx).ok());
 }
 
+// Appendix H's DetermineOwnPrefs writes the keys as bare indices ("0", "1"); Appendix C writes
+// "t0". Both parse, to the same entries, so a robot running either listing can be heard.
+TEST(CodecParse, AppendixHBareKeysParseLikeTKeys) {
+  ParseContext ctx;
+  ctx.target_count = 12;
+  const ParseResult bare = parse_message("Q|1.2.3.4|PREF|3|1.004|2|2.236|0|3.01|10", ctx);
+  const ParseResult tkey = parse_message("Q|1.2.3.4|PREF|3|1.004|t2|2.236|t0|3.01|t10", ctx);
+  ASSERT_TRUE(bare.ok()) << bare.reason;
+  ASSERT_TRUE(tkey.ok()) << tkey.reason;
+  const auto& a = std::get<QueryPref>(bare.message.body).entries;
+  const auto& b = std::get<QueryPref>(tkey.message.body).entries;
+  ASSERT_EQ(a.size(), 3u);
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].target, b[k].target);
+    EXPECT_EQ(a[k].key, b[k].key);
+    EXPECT_DOUBLE_EQ(a[k].value, b[k].value);
+  }
+  EXPECT_EQ(a[2].target, 10);
+  EXPECT_EQ(a[2].key, "t10");
+  EXPECT_FALSE(parse_message("Q|1.2.3.4|PREF|1|0.5|12", ctx).ok()) << "index past the targets";
+}
+
 TEST(CodecParse, UnknownTypesAreIgnoredNotRejected) {
   for (const char* s : {"HELLO|1.2.3.4", "MAP|0|5", "MAP|101|5", "CONTROL|1.2.3.4|DANCE",
                         "Q|1.2.3.4|WHO|x", "control|1.2.3.4|BEGIN", "X|y|z"}) {
@@ -313,6 +335,9 @@ std::vector<Bad> malformed_table() {
       {"Q|" + ip + "|PREF|1|0.5|t", "t<j>"},
       {"Q|" + ip + "|PREF|1|0.5|t-1", "t<j>"},
       {"Q|" + ip + "|PREF|1|0.5|tx", "target index"},
+      {"Q|" + ip + "|PREF|1|0.5|01", "t<j>"},
+      {"Q|" + ip + "|PREF|1|0.5|1x", "t<j>"},
+      {"Q|" + ip + "|PREF|2|0.5|1|0.2|t1", "twice"},
       {"Q|" + ip + "|PREF|2|0.5|t1|0.2|t1", "twice"},
       {"Q|" + ip + "|PREF|0", "entry count"},
       {"Q|" + ip + "|PREF", "entry count"},

@@ -223,9 +223,18 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
                  " robots idle after a decision" +
                  (external ? ", " + std::to_string(quit) + " quit by the external host" : "");
   } else if (external && static_cast<int>(views.size()) < n) {
-    res.outcome = Outcome::kNoAgreement;
+    // A robot that never decided: no decision, whoever ended the run (not no_agreement: nobody
+    // disagreed).
+    std::string who;
+    for (const RobotOut& r : res.robots) {
+      if (!r.decision_outcome.empty() && r.decision_outcome != "quit") continue;
+      who += (who.empty() ? ": " : "; ") +
+             ("robot " + std::to_string(r.index) + " (" + r.address + ") " +
+              (r.decision_outcome.empty() ? "never decided" : "quit mid-decision"));
+    }
+    res.outcome = Outcome::kNoDecision;
     res.reason = "the external host sent QUIT before every robot decided (" +
-                 std::to_string(views.size()) + " of " + std::to_string(n) + ")";
+                 std::to_string(views.size()) + " of " + std::to_string(n) + ")" + who;
   } else if (const std::string failed =
                  join(describe_failed(res.robots), describe_undecided(res.robots));
              !failed.empty()) {

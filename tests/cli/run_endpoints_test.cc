@@ -143,5 +143,39 @@ TEST(RunEndpoints, ExternalHostDrivesALoopbackRunToQuit) {
   for (const json& robot : h["robots"]) EXPECT_TRUE(robot["moved"].get<bool>()) << robot.dump(2);
 }
 
+// An external host that sends QUIT before any BEGIN: the robot never decided, and the run says
+// no_decision (exit 6) naming it, not no_agreement (nobody disagreed). The QUIT is one UDP
+// datagram to the robot's own address, sent by bash (CONTROL is accepted from anyone here).
+TEST(RunEndpoints, QuitBeforeAnyDecisionIsNoDecision) {
+  TempDir tmp("cli-ep-early-quit");
+  std::string run_out;
+  std::thread run([&] {
+    const int rc = testing::run_command(
+        "cd '" + tmp.str() + "' && '" + arena() +
+            "' --log-level warn run --quiet --no-image --host external --robots 1 --targets 1 "
+            "--time-limit 60 --udp-port 23530 --tcp-port 23531 --expected-robots 1 "
+            "--bind 127.0.0.64-127.0.0.64",
+        &run_out);
+    run_out = "exit " + std::to_string(rc) + "\n" + run_out;
+  });
+  // Send QUIT every 0.5 s until the run has ended (its first datagrams may beat the bind).
+  const std::string script = tmp.file("quit.sh");
+  std::ofstream(script) << "for i in $(seq 1 40); do sleep 0.5\n"
+                           "  printf 'CONTROL|127.0.0.1|QUIT' > /dev/udp/127.0.0.64/23530 || true\n"
+                           "  [ -f '"
+                        << tmp.file("out/result.json")
+                        << "' ] && break\n"
+                           "done\n";
+  std::string send_out;
+  testing::run_command("bash '" + script + "' 2>/dev/null", &send_out);
+  run.join();
+  EXPECT_EQ(run_out.rfind("exit 6", 0), 0u) << run_out;
+  const json r = json::parse(testing::read_file(tmp.file("out/result.json")));
+  EXPECT_EQ(r["outcome"], "no_decision") << r.dump(2);
+  const std::string reason = r["reason"].get<std::string>();
+  EXPECT_NE(reason.find("QUIT before every robot decided (0 of 1)"), std::string::npos) << reason;
+  EXPECT_NE(reason.find("robot 0 (127.0.0.64)"), std::string::npos) << reason;
+}
+
 }  // namespace
 }  // namespace garcia::episode

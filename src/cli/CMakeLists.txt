@@ -18,9 +18,10 @@ set_target_properties(arena PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_D
 # Real endpoints: `arena agent` (a standalone robot) and its no-physics body.
 target_sources(arena PRIVATE agent_command.cc agent_report.cc instant_body.cc)
 target_link_libraries(arena PRIVATE garcia_agents)
-# Episodes: `arena run`, `arena sweep`, `arena render`, `arena list`, `arena bench episode`.
-target_sources(arena PRIVATE run_command.cc sweep_command.cc render_command.cc list_command.cc
-                             bench_episode.cc)
+# Episodes: `arena run`, `arena sweep` (local or Slurm, and its collect / resume), `arena render`,
+# `arena list`, `arena bench episode`.
+target_sources(arena PRIVATE run_command.cc sweep_command.cc sweep_report.cc sweep_slurm.cc
+                             render_command.cc list_command.cc bench_episode.cc)
 target_link_libraries(arena PRIVATE garcia_episode)
 # The interactive host: `arena controller`.
 target_sources(arena PRIVATE controller_command.cc)

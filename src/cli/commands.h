@@ -39,6 +39,10 @@ CLI::App* add_agent_command(CLI::App& app);
 CLI::App* add_run_command(CLI::App& app);
 // `arena sweep SPEC.json`: parallel episodes, summary.csv (sweep_command.cc).
 CLI::App* add_sweep_command(CLI::App& app);
+// `arena sweep collect DIR` / `resume DIR`: a Slurm sweep's summary, its lost episodes again
+// (sweep_slurm.cc).
+CLI::App* add_sweep_collect_command(CLI::App& sweep);
+CLI::App* add_sweep_resume_command(CLI::App& sweep);
 // `arena render DIR`: paths.png / frames from a result directory (render_command.cc).
 CLI::App* add_render_command(CLI::App& app);
 // `arena list`: arenas, allocators, planners (list_command.cc).

@@ -30,7 +30,9 @@ int main(int argc, char** argv) {
   garcia::cli::add_bench_render_command(*bench);
   garcia::cli::add_agent_command(app);
   garcia::cli::add_run_command(app);
-  garcia::cli::add_sweep_command(app);
+  CLI::App* sweep = garcia::cli::add_sweep_command(app);
+  garcia::cli::add_sweep_collect_command(*sweep);
+  garcia::cli::add_sweep_resume_command(*sweep);
   garcia::cli::add_render_command(app);
   garcia::cli::add_list_command(app);
   garcia::cli::add_bench_episode_command(*bench);

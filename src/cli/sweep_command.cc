@@ -1,7 +1,8 @@
 // `arena sweep SPEC.json`: the cartesian product allocators x robots x targets x seeds x loss,
 // each episode an `arena run` child process with its own ports and loopback block, up to the
 // number of cores at a time. Writes summary.csv (one row per episode, failures with their
-// reason) and aggregate.csv (per allocator) and prints the aggregate table.
+// reason) and aggregate.csv (per allocator) and prints the aggregate table. `--backend slurm`
+// hands the same episodes to a Slurm job array instead (sweep_slurm.cc).
 #include <unistd.h>
 
 #include <climits>
@@ -13,6 +14,8 @@
 #include <thread>
 
 #include "cli/commands.h"
+#include "cli/sweep_report.h"
+#include "cli/sweep_slurm.h"
 #include "core/log.h"
 #include "episode/catalog.h"
 #include "episode/progress_line.h"
@@ -32,6 +35,7 @@ struct SweepArgs {
   std::optional<int> base_port;    // override
   double wall_limit_s = 900;       // per episode
   bool quiet = false;
+  SlurmSweepArgs slurm;  // --backend, --wait, --slurm-*
 };
 
 std::string self_exe() {
@@ -47,6 +51,10 @@ void sweep(const SweepArgs& a) {
   if (a.out) spec.out = *a.out;
   if (a.base_port) spec.base_port = *a.base_port;
   const auto episodes = episode::expand_sweep(spec, episode::builtin_catalog(default_models_dir()));
+  if (a.slurm.backend == "slurm") {
+    slurm_sweep(spec, episodes, a.slurm, self_exe(), a.wall_limit_s, a.quiet);
+    return;
+  }
   std::filesystem::create_directories(spec.out);
 
   episode::SweepRunOptions ro;
@@ -76,18 +84,8 @@ void sweep(const SweepArgs& a) {
         progress.update(line);
       });
   progress.finish();
-  const std::string summary = (std::filesystem::path(spec.out) / "summary.csv").string();
-  const std::string agg_path = (std::filesystem::path(spec.out) / "aggregate.csv").string();
-  episode::write_summary_csv(rows, summary);
-  const auto agg = episode::aggregate(rows);
-  episode::write_aggregate_csv(agg, agg_path);
-  std::printf("%s", episode::format_aggregate_table(agg).c_str());
-  std::size_t failed = 0;
-  for (const auto& r : rows) failed += r.reason.empty() ? 0 : 1;
   const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf(
-      "sweep: %zu episodes, %zu completed cleanly, %zu with a reason, %.1f s wall; %s, %s\n",
-      rows.size(), rows.size() - failed, failed, el, summary.c_str(), agg_path.c_str());
+  report_sweep(rows, spec.out, el);
 }
 
 }  // namespace
@@ -100,7 +98,8 @@ CLI::App* add_sweep_command(CLI::App& app) {
       "row per episode, a failed one with its reason) and aggregate.csv (per allocator)");
   auto a = std::make_shared<SweepArgs>();
   // No ExistingFile check (it would hide an unknown option); loading names a missing file.
-  cmd->add_option("spec", a->spec, "Sweep spec JSON file")->required();
+  // Not required(): `arena sweep collect DIR` has none; the callback asks for it.
+  cmd->add_option("spec", a->spec, "Sweep spec JSON file");
   cmd->add_option("--jobs,-j", a->jobs,
                   "Parallel episodes; default: the spec's jobs, 0 = number of cores")
       ->check(CLI::Range(0, 256));
@@ -113,7 +112,12 @@ CLI::App* add_sweep_command(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--quiet,-q", a->quiet, "No progress line");
-  cmd->callback([a] { sweep(*a); });
+  add_slurm_sweep_options(cmd, &a->slurm);
+  cmd->callback([a, cmd] {
+    if (!cmd->get_subcommands().empty()) return;  // collect / resume ran
+    if (a->spec.empty()) throw CLI::RequiredError("spec");
+    sweep(*a);
+  });
   return cmd;
 }
 

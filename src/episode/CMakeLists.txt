@@ -15,6 +15,11 @@ add_library(garcia_episode
   result_json.cc
   scenario_json.cc
   scene_spec.cc
+  slurm_backend.cc
+  slurm_client.cc
+  slurm_options.cc
+  slurm_script.cc
+  slurm_sweep_file.cc
   sweep_runner.cc
   sweep_spec.cc
   sweep_summary.cc

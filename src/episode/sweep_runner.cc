@@ -78,10 +78,23 @@ std::string last_line(const std::string& path) {
   return last;
 }
 
-SweepRow finish(const SweepEpisode& e, int status, bool killed, double wall_limit) {
+EpisodeEnd end_of(int status, bool killed, double wall_limit) {
+  EpisodeEnd end;
+  end.wall_limit = killed;
+  end.wall_limit_s = wall_limit;
+  if (WIFEXITED(status)) {
+    end.exit_code = WEXITSTATUS(status);
+  } else if (WIFSIGNALED(status)) {
+    end.signal = WTERMSIG(status);
+  }
+  return end;
+}
+
+}  // namespace
+
+SweepRow episode_row(const SweepEpisode& e, const EpisodeEnd& end, const std::string& dir) {
   SweepRow row;
   row.episode = e;
-  const std::string dir = e.scenario.outputs.dir;
   const fs::path result = fs::path(dir) / "result.json";
   if (fs::exists(result)) {
     try {
@@ -90,10 +103,10 @@ SweepRow finish(const SweepEpisode& e, int status, bool killed, double wall_limi
       row.result = nullptr;  // a child killed while writing; its reason comes from the log
     }
   }
-  if (killed) {
-    row.reason = "killed after the wall-clock limit of " + std::to_string(wall_limit) + " s";
-  } else if (WIFEXITED(status)) {
-    row.exit_code = WEXITSTATUS(status);
+  if (end.wall_limit) {
+    row.reason = "killed after the wall-clock limit of " + std::to_string(end.wall_limit_s) + " s";
+  } else if (end.exit_code >= 0) {
+    row.exit_code = end.exit_code;
     if (row.exit_code != 0) {
       if (row.result.is_object() && row.result.value("reason", std::string()) != "") {
         row.reason = row.result["reason"].get<std::string>();
@@ -102,16 +115,23 @@ SweepRow finish(const SweepEpisode& e, int status, bool killed, double wall_limi
         if (row.reason.empty()) row.reason = "exit status " + std::to_string(row.exit_code);
       }
     }
-  } else if (WIFSIGNALED(status)) {
-    row.reason = std::string("killed by signal ") + std::to_string(WTERMSIG(status)) + " (" +
-                 ::strsignal(WTERMSIG(status)) + ")";
+  } else if (end.signal > 0) {
+    row.reason = std::string("killed by signal ") + std::to_string(end.signal) + " (" +
+                 ::strsignal(end.signal) + ")";
   } else {
     row.reason = "ended abnormally";
   }
   return row;
 }
 
-}  // namespace
+void write_episode_scenarios(const std::vector<SweepEpisode>& episodes) {
+  for (const SweepEpisode& e : episodes) {
+    fs::create_directories(e.scenario.outputs.dir);
+    write_json_file((fs::path(e.scenario.outputs.dir) / "scenario.json").string(),
+                    to_json(e.scenario));
+    fs::remove(fs::path(e.scenario.outputs.dir) / "result.json");
+  }
+}
 
 std::vector<SweepRow> run_sweep(const std::vector<SweepEpisode>& episodes,
                                 const SweepRunOptions& options, const SweepProgress& progress) {
@@ -119,12 +139,7 @@ std::vector<SweepRow> run_sweep(const std::vector<SweepEpisode>& episodes,
   if (!fs::exists(options.arena_exe)) {
     throw std::runtime_error("sweep: arena binary not found at " + options.arena_exe);
   }
-  for (const SweepEpisode& e : episodes) {
-    fs::create_directories(e.scenario.outputs.dir);
-    write_json_file((fs::path(e.scenario.outputs.dir) / "scenario.json").string(),
-                    to_json(e.scenario));
-    fs::remove(fs::path(e.scenario.outputs.dir) / "result.json");
-  }
+  write_episode_scenarios(episodes);
   std::vector<SweepRow> rows(episodes.size());
   std::vector<SweepRow> done;
   std::vector<Running> running;
@@ -139,8 +154,9 @@ std::vector<SweepRow> run_sweep(const std::vector<SweepEpisode>& episodes,
       int status = 0;
       const pid_t r = ::waitpid(it->pid, &status, WNOHANG);
       if (r == it->pid) {
-        rows[it->index] =
-            finish(episodes[it->index], status, it->killed, options.episode_wall_limit_s);
+        const SweepEpisode& e = episodes[it->index];
+        rows[it->index] = episode_row(e, end_of(status, it->killed, options.episode_wall_limit_s),
+                                      e.scenario.outputs.dir);
         done.push_back(rows[it->index]);
         if (!rows[it->index].reason.empty()) {
           GARCIA_LOG(kWarn, "sweep") << episodes[it->index].id << ": " << rows[it->index].reason;

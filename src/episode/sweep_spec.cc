@@ -115,6 +115,7 @@ SweepSpec parse_sweep_spec(const json& j, const std::string& spec_dir) {
   if (s.jobs < 0 || s.jobs > 256) r.fail("jobs", "must be 0 (= cores) .. 256");
   r.get("base_port", &s.base_port);
   if (s.base_port < 1024 || s.base_port > 65000) r.fail("base_port", "must be 1024..65000");
+  if (r.has("slurm")) s.slurm = parse_slurm_options(r.object("slurm"));
   r.reject_unknown();
   return s;
 }

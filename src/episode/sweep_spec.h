@@ -12,6 +12,7 @@
 
 #include "episode/catalog.h"
 #include "episode/scenario.h"
+#include "episode/slurm_options.h"
 
 namespace garcia::episode {
 
@@ -27,6 +28,7 @@ struct SweepSpec {
   std::string out = "sweep-out";     // output directory (one sub-directory per episode)
   int jobs = 0;                      // parallel processes; 0 = number of cores
   int base_port = 30000;             // episode k uses UDP base+2k and TCP base+2k+1
+  SlurmOptions slurm;                // the job array's options (`--backend slurm` only)
 };
 
 // One point of the product, ready to run.

@@ -11,3 +11,12 @@ add_dependencies(episode_tests arena garcia_example_allocator garcia_test_bad_ou
 target_compile_definitions(episode_tests PRIVATE
   GARCIA_EXAMPLE_PLUGIN="$<TARGET_FILE:garcia_example_allocator>"
   GARCIA_BAD_OUT_OF_RANGE_PLUGIN="$<TARGET_FILE:garcia_test_bad_out_of_range_plugin>")
+# Slurm sweeps: the sbatch script run by bash, without a cluster (ports 24520-24539), and real
+# single-node clusters the tests start and stop (slurm_cluster.sh; slurmctld/slurmd on 24580-24583,
+# sweeps on 24540-24579), one cluster at a time.
+garcia_add_test(slurm_tests
+  SOURCES slurm_script_test.cc slurm_backend_test.cc
+  LIBS garcia_episode
+  TIMEOUT 600
+  RESOURCE_LOCK slurm_cluster)
+add_dependencies(slurm_tests arena)

@@ -3,6 +3,7 @@
 // number of cores at a time. Writes summary.csv (one row per episode, failures with their
 // reason) and aggregate.csv (per allocator) and prints the aggregate table. Exit 0 when every
 // episode ran to an outcome (whatever it was), 5 when one crashed, was killed or wrote no result.
+// `--backend slurm` hands the same episodes to a Slurm job array instead (sweep_slurm.cc).
 #include <unistd.h>
 
 #include <climits>
@@ -14,6 +15,8 @@
 #include <thread>
 
 #include "cli/commands.h"
+#include "cli/sweep_report.h"
+#include "cli/sweep_slurm.h"
 #include "core/log.h"
 #include "episode/catalog.h"
 #include "episode/progress_line.h"
@@ -33,6 +36,7 @@ struct SweepArgs {
   std::optional<int> base_port;    // override
   double wall_limit_s = 900;       // per episode
   bool quiet = false;
+  SlurmSweepArgs slurm;  // --backend, --wait, --slurm-*
 };
 
 std::string self_exe() {
@@ -48,6 +52,10 @@ void sweep(const SweepArgs& a) {
   if (a.out) spec.out = *a.out;
   if (a.base_port) spec.base_port = *a.base_port;
   const auto episodes = episode::expand_sweep(spec, episode::builtin_catalog(default_models_dir()));
+  if (a.slurm.backend == "slurm") {
+    slurm_sweep(spec, episodes, a.slurm, self_exe(), a.wall_limit_s, a.quiet);
+    return;
+  }
   std::filesystem::create_directories(spec.out);
 
   episode::SweepRunOptions ro;
@@ -77,27 +85,8 @@ void sweep(const SweepArgs& a) {
         progress.update(line);
       });
   progress.finish();
-  const std::string summary = (std::filesystem::path(spec.out) / "summary.csv").string();
-  const std::string agg_path = (std::filesystem::path(spec.out) / "aggregate.csv").string();
-  episode::write_summary_csv(rows, summary);
-  const auto agg = episode::aggregate(rows);
-  episode::write_aggregate_csv(agg, agg_path);
-  std::printf("%s", episode::format_aggregate_table(agg).c_str());
-  std::size_t failed = 0;
-  for (const auto& r : rows) failed += r.reason.empty() ? 0 : 1;
   const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::size_t crashed = 0;
-  for (const auto& r : rows) crashed += episode::ran_to_outcome(r) ? 0 : 1;
-  std::printf(
-      "sweep: %zu episodes, %zu completed cleanly, %zu with a reason, %zu without an outcome, "
-      "%.1f s wall; %s, %s\n",
-      rows.size(), rows.size() - failed, failed, crashed, el, summary.c_str(), agg_path.c_str());
-  if (crashed > 0) {
-    throw CommandError(5, std::to_string(crashed) + " of " + std::to_string(rows.size()) +
-                              " episodes did not run to an outcome (crash, signal, wall-clock "
-                              "kill or no result.json); see their rows in " +
-                              summary);
-  }
+  report_sweep(rows, spec.out, el);  // throws CommandError(5) when an episode has no outcome
 }
 
 }  // namespace
@@ -112,7 +101,8 @@ CLI::App* add_sweep_command(CLI::App& app) {
       "episode crashed, was killed or wrote no result.json, 1 bad spec or option");
   auto a = std::make_shared<SweepArgs>();
   // No ExistingFile check (it would hide an unknown option); loading names a missing file.
-  cmd->add_option("spec", a->spec, "Sweep spec JSON file")->required();
+  // Not required(): `arena sweep collect DIR` has none; the callback asks for it.
+  cmd->add_option("spec", a->spec, "Sweep spec JSON file");
   cmd->add_option("--jobs,-j", a->jobs,
                   "Parallel episodes; default: the spec's jobs, 0 = number of cores")
       ->check(CLI::Range(0, 256));
@@ -125,7 +115,12 @@ CLI::App* add_sweep_command(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--quiet,-q", a->quiet, "No progress line");
-  cmd->callback([a] { sweep(*a); });
+  add_slurm_sweep_options(cmd, &a->slurm);
+  cmd->callback([a, cmd] {
+    if (!cmd->get_subcommands().empty()) return;  // collect / resume ran
+    if (a->spec.empty()) throw CLI::RequiredError("spec");
+    sweep(*a);
+  });
   return cmd;
 }
 

@@ -21,5 +21,6 @@ garcia_add_test(slurm_tests
   SOURCES slurm_script_test.cc slurm_backend_test.cc
   LIBS garcia_episode
   TIMEOUT 600
+  LABELS slurm
   RESOURCE_LOCK slurm_cluster)
 add_dependencies(slurm_tests arena)

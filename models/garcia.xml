@@ -4,7 +4,7 @@
      quaternions only, so the model does not depend on the arena's compiler angle setting.
 
      Frame: the body origin is the midpoint of the wheel axle at axle height; x forward, y left,
-     z up. Sources (see DESIGN.md, Physics): footprint 0.272 m x 0.193 m with the axle 0.107 m
+     z up. Sources: footprint 0.272 m x 0.193 m with the axle 0.107 m
      behind the nose (Acroname Garcia API sources, Emulab garcia-pilot, Player garcia driver);
      wheel diameter 0.1016 m (4 in) and track 0.1778 m (same sources); 3648 encoder ticks per
      wheel revolution (the thesis, Chapter III); six IR rangers at the poses of the Garcia API

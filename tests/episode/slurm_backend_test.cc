@@ -1,8 +1,8 @@
 // Tests of src/episode/slurm_backend.* (and `arena sweep --backend slurm`, `sweep collect`,
 // `sweep resume`) against a real Slurm: each test starts a single-node cluster of its own
 // (slurm_cluster.sh: munged, slurmctld, slurmd on ports 24580-24583 with state in a temporary
-// directory, as root) and stops it by its pid files at the end. Skipped only when the Slurm or
-// munge binaries are not installed. Sweep ports 24540-24579.
+// directory, as root) and stops it by its pid files at the end. Without the Slurm or munge
+// programs (scripts/deps.sh installs them) they fail saying so. Sweep ports 24540-24579.
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
@@ -58,9 +58,11 @@ class SlurmCluster {
   std::string log_;  // start's output
 };
 
-#define SKIP_WITHOUT_SLURM()                                                                 \
-  for (const char* b : {"sbatch", "squeue", "scancel", "slurmctld", "slurmd", "munged"}) {   \
-    if (!on_path(b)) GTEST_SKIP() << b << " is not installed (scripts/deps.sh installs it)"; \
+// scripts/deps.sh installs Slurm and munge, so a missing program is a broken set-up: the test
+// fails saying so (a skip would let the suite pass without ever meeting a real Slurm).
+#define REQUIRE_SLURM()                                                                     \
+  for (const char* b : {"sbatch", "squeue", "scancel", "slurmctld", "slurmd", "munged"}) { \
+    ASSERT_TRUE(on_path(b)) << b << " is not installed (scripts/deps.sh installs it)";      \
   }
 
 std::string arena() {
@@ -113,7 +115,7 @@ int run(const std::string& args, std::string* out) {
 }
 
 TEST(SlurmSweep, GivesTheSameSummaryAsTheLocalSweep) {
-  SKIP_WITHOUT_SLURM();
+  REQUIRE_SLURM();
   TempDir tmp("slurm-same");
   SlurmCluster cluster(tmp.file("cluster"), 24580);
   ASSERT_TRUE(cluster.ok()) << cluster.log();
@@ -145,7 +147,7 @@ TEST(SlurmSweep, GivesTheSameSummaryAsTheLocalSweep) {
 }
 
 TEST(SlurmSweep, ACancelledTaskLeavesReasonsAndResumeRunsOnlyTheMissing) {
-  SKIP_WITHOUT_SLURM();
+  REQUIRE_SLURM();
   TempDir tmp("slurm-resume");
   SlurmCluster cluster(tmp.file("cluster"), 24582);
   ASSERT_TRUE(cluster.ok()) << cluster.log();

@@ -180,6 +180,13 @@ int differing_pixels(const Image& a, const Image& b, const PixelRect& rect) {
   return n;
 }
 
+// The right half of `rect` (where the clock is drawn in the title strip).
+PixelRect right_half(PixelRect rect) {
+  rect.x += rect.width / 2;
+  rect.width -= rect.width / 2;
+  return rect;
+}
+
 TEST_F(FrameSequenceTest, FramesShowTheSimulatedTimeInTheTitleStrip) {
   RenderOptions o;
   o.size = {480, 320};
@@ -195,10 +202,7 @@ TEST_F(FrameSequenceTest, FramesShowTheSimulatedTimeInTheTitleStrip) {
   scene.show_clock = true;
   const RenderedFrame a = r.render(scene, nullptr, 1.0);
   const RenderedFrame b = r.render(scene, nullptr, 2.0);
-  PixelRect right = a.layout.title;
-  right.x += right.width / 2;
-  right.width -= right.width / 2;
-  EXPECT_GT(differing_pixels(a.image, b.image, right), 0);
+  EXPECT_GT(differing_pixels(a.image, b.image, right_half(a.layout.title)), 0);
   // The clock alone makes a title strip.
   scene.title.clear();
   EXPECT_GT(r.render(scene, nullptr, 1.0).layout.title.height, 0);
@@ -212,9 +216,7 @@ TEST_F(FrameSequenceTest, FramesShowTheSimulatedTimeInTheTitleStrip) {
   const Image f0 = read_png((dir_ / "clock" / "frame_00000.png").string());
   const Image f1 = read_png((dir_ / "clock" / "frame_00001.png").string());
   scene.show_clock = true;
-  PixelRect strip = r.render(scene, nullptr, 0.0).layout.title;
-  strip.x += strip.width / 2;
-  strip.width -= strip.width / 2;
+  const PixelRect strip = right_half(r.render(scene, nullptr, 0.0).layout.title);
   EXPECT_GT(differing_pixels(f0, f1, strip), 0);
 }
 

@@ -3,9 +3,11 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "agents/allocators/allocator.h"
+#include "agents/planners/occupancy.h"
 #include "net/codec.h"
 #include "net/message.h"
 #include "net/transport.h"
@@ -13,19 +15,33 @@
 
 namespace garcia::agents {
 
+// How a robot reacts to what its sensors report while it moves (docs/motion.md). Used by
+// planners that read the map (Planner::uses_map()); thesis-grid and direct run their plan open
+// loop, as the thesis's robots did.
+struct MotionReaction {
+  double front_threshold_m = 0.15;  // front rangers end a move below this reading (0: off)
+  double backoff_min_s = 0.5;       // seeded, simulated-time wait after a stop: lower bound
+  double backoff_max_s = 2.0;       // upper bound
+  double blocked_for_s = 20.0;      // a cell seen occupied is avoided for this long
+  int max_replans = 8;              // replans per target before the attempt ends "gave-up"
+};
+
 struct AgentConfig {
   std::string address;  // own IPv4 (field 1 of every message it sends), required
   std::string name;     // body name for logs and the result, e.g. "r0"
   GridSpec grid;        // arena geometry (square, origin); MAP replaces rows/cols
-  std::string allocator = "column-decided";  // registry name (agents/allocators/registry.h)
-  alloc::Params allocator_params;            // --param key=value pairs for it
-  std::string planner = "thesis-grid";       // "thesis-grid" or "direct"
-  double beacon_min_s = 5.0;                 // shortest sim time between beacons (listing: 5 s)
-  double beacon_max_s = 20.0;                // longest (listing: 5 + rand()%15 < 20 s)
-  double query_interval_s = 1.0;   // ask WHERE / WHAT again after this long (listing: 1 s)
-  double answer_timeout_s = 30.0;  // sim s after which a silent robot is left out of a round
-  int expected_robots = 0;         // team size (self included) to wait for; 0: whoever is known
-  bool tiebreak = true;            // add the thesis's random amount below 0.01 to each distance
+  std::string allocator = "column-decided";       // registry name (agents/allocators/registry.h)
+  alloc::Params allocator_params;                 // --param key=value pairs for it
+  std::string planner = "thesis-grid";            // registry name (agents/planners/planner.h)
+  std::shared_ptr<const OccupancyMap> occupancy;  // the onboard map (null: every cell free)
+  std::string costs = "euclidean";  // PREF values: "euclidean" (thesis) or "path" (planner)
+  MotionReaction reaction;          // sensor reactions of map-aware planners
+  double beacon_min_s = 5.0;        // shortest sim time between beacons (listing: 5 s)
+  double beacon_max_s = 20.0;       // longest (listing: 5 + rand()%15 < 20 s)
+  double query_interval_s = 1.0;    // ask WHERE / WHAT again after this long (listing: 1 s)
+  double answer_timeout_s = 30.0;   // sim s after which a silent robot is left out of a round
+  int expected_robots = 0;          // team size (self included) to wait for; 0: whoever is known
+  bool tiebreak = true;             // add the thesis's random amount below 0.01 to each distance
   // A BEGIN within this many sim seconds of the last one acted on, with MAP, LOC and TAR as
   // they were then and that round run to its end, is a re-send of it (a host repeating its
   // setup under loss): ignored. After STOP or a failed round a BEGIN always decides again.

@@ -1,5 +1,6 @@
 #include "agents/planners/planner.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "agents/planners/direct_planner.h"
@@ -27,6 +28,33 @@ std::unique_ptr<Planner> make_planner(std::string_view name) {
   for (const auto& n : planner_names()) known += (known.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown planner '" + std::string(name) +
                               "'; choose one of: " + known);
+}
+
+double path_cost_m(const Plan& plan) {
+  double m = 0;
+  for (const MotionStep& s : plan.steps) {
+    if (s.kind == BehaviorKind::kMove) m += std::abs(s.value);
+    if (s.kind == BehaviorKind::kPivot) m += kPivotMetresPerRadian * std::abs(s.value);
+  }
+  return m;
+}
+
+std::vector<Plan> Planner::plan_team(const TeamPlanRequest& t) const {
+  std::vector<Plan> out;
+  out.reserve(t.members.size());
+  for (const TeamMember& m : t.members) {
+    if (m.target < 0 || m.target >= static_cast<int>(t.targets.size())) {
+      Plan stay;
+      stay.cells.push_back(m.start);
+      out.push_back(stay);
+      continue;
+    }
+    PlanRequest r{t.grid, m.start, m.facing, t.targets[static_cast<size_t>(m.target)]};
+    r.start_yaw = m.start_yaw;
+    r.occupancy = t.occupancy;
+    out.push_back(plan(r));
+  }
+  return out;
 }
 
 void validate_request(const PlanRequest& r) {

@@ -1,8 +1,10 @@
-// `arena sweep SPEC.json`: the cartesian product allocators x robots x targets x seeds x loss,
+// `arena sweep SPEC.json`: the cartesian product allocators x planners x arenas x robots x
+// targets x seeds x loss,
 // each episode an `arena run` child process with its own ports and loopback block, up to the
 // number of cores at a time. Writes summary.csv (one row per episode, failures with their
-// reason) and aggregate.csv (per allocator) and prints the aggregate table. Exit 0 when every
-// episode ran to an outcome (whatever it was), 5 when one crashed, was killed or wrote no result.
+// reason) and aggregate.csv (per group of varied axis values) and prints the aggregate table. Exit
+// 0 when every episode ran to an outcome (whatever it was), 5 when one crashed, was killed or wrote
+// no result.
 // `--backend slurm` hands the same episodes to a Slurm job array instead (sweep_slurm.cc).
 #include <unistd.h>
 
@@ -94,9 +96,12 @@ void sweep(const SweepArgs& a) {
 CLI::App* add_sweep_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "sweep",
-      "Run the cartesian product allocators x robots x targets x seeds x loss of a sweep spec "
-      "(schemas/sweep.schema.json) as parallel `arena run` processes; write summary.csv (one "
-      "row per episode, a failed one with its reason) and aggregate.csv (per allocator). Exit "
+      "Run the cartesian product allocators x planners x arenas x robots x targets x seeds x "
+      "loss of a sweep spec (schemas/sweep.schema.json) as parallel `arena run` processes; "
+      "write summary.csv (one row per episode, a failed one with its reason) and aggregate.csv "
+      "(one row per combination of the varied axes, seeds as replicates: counts, reached %, "
+      "and mean, sd and 95% CI of cost gap, decision time, messages, collisions, path length "
+      "and time to reach over every episode with an outcome). Exit "
       "status: 0 every episode ran to an outcome (completed or not: see summary.csv), 5 an "
       "episode crashed, was killed or wrote no result.json, 1 bad spec or option");
   auto a = std::make_shared<SweepArgs>();

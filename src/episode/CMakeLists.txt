@@ -25,6 +25,7 @@ add_library(garcia_episode
   sweep_runner.cc
   sweep_spec.cc
   sweep_summary.cc
+  sweep_aggregate.cc
   trajectory_csv.cc
 )
 target_include_directories(garcia_episode PUBLIC ${CMAKE_SOURCE_DIR}/src)

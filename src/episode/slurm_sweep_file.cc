@@ -19,7 +19,8 @@ json episode_json(const SweepEpisode& e) {
   return json{{"index", e.index},         {"id", e.id},
               {"allocator", e.allocator}, {"robots", e.robots},
               {"targets", e.targets},     {"seed", e.seed},
-              {"loss", e.loss},           {"dir", e.scenario.outputs.dir}};
+              {"loss", e.loss},           {"dir", e.scenario.outputs.dir},
+              {"planner", e.planner},     {"arena", e.arena}};
 }
 
 json submission_json(const SlurmSubmission& s) {
@@ -80,6 +81,9 @@ SlurmSweep read_slurm_sweep(const std::string& dir) {
       ep.targets = e.at("targets").get<int>();
       ep.seed = e.at("seed").get<std::uint64_t>();
       ep.loss = e.at("loss").get<double>();
+      // Absent in files written before the planner and arena axes: the scenario's values.
+      ep.planner = e.value("planner", ep.scenario.planner);
+      ep.arena = e.value("arena", ep.scenario.arena);
       ep.scenario.outputs.dir = e.at("dir").get<std::string>();
       if (ep.index != static_cast<int>(s.episodes.size()) || ep.id.empty() ||
           ep.id.find('/') != std::string::npos) {

@@ -60,6 +60,71 @@ std::string format_loss(double loss) {
   return buf;
 }
 
+// The axis values of one point of the product (0 robots/targets: keep the base's).
+struct PointAxes {
+  std::string allocator, planner, arena;
+  int robots = 0, targets = 0;
+  std::uint64_t seed = 0;
+  double loss = 0;
+};
+
+// Point `k` of the sweep with its own ports and loopback block 127.<a>.<b>.x, the axis values
+// applied as `arena run` applies its options.
+SweepEpisode make_point(const SweepSpec& spec, const Catalog& catalog,
+                        const std::map<std::string, std::string>& plugin_of, int k,
+                        const PointAxes& p) {
+  const Scenario& b = spec.base;
+  SweepEpisode e;
+  e.index = k;
+  e.allocator = p.allocator;
+  e.robots = p.robots > 0 ? p.robots : static_cast<int>(b.robots.size());
+  e.targets = p.targets > 0 ? p.targets : static_cast<int>(b.targets.size());
+  e.seed = p.seed;
+  e.loss = p.loss;
+  char id[64];
+  std::snprintf(id, sizeof id, "%04d", k);
+  std::string axes = "-" + p.allocator;
+  if (!spec.planners.empty()) axes += "-" + p.planner;
+  if (!spec.arenas.empty()) axes += "-" + p.arena;
+  e.id = std::string(id) + axes + "-r" + std::to_string(e.robots) + "-t" +
+         std::to_string(e.targets) + "-s" + std::to_string(p.seed) + "-l" + format_loss(p.loss);
+  const int udp = spec.base_port + 2 * k;
+  if (udp + 1 > 65535) {
+    throw std::invalid_argument("sweep spec: base_port: " + std::to_string(k + 1) +
+                                " episodes need ports up to " + std::to_string(udp + 1) +
+                                " (> 65535); lower base_port or shrink the sweep");
+  }
+  Scenario point = b;
+  point.name = b.name + " / " + e.id;
+  const std::string block =
+      "127." + std::to_string(1 + k / 256) + "." + std::to_string(k % 256) + ".";
+  point.network.robot_base = block + "10";
+  ScenarioOverrides o;
+  if (p.allocator != b.allocator.name) o.allocator = p.allocator;
+  if (const auto it = plugin_of.find(p.allocator); it != plugin_of.end()) {
+    o.allocator = p.allocator;
+    o.allocator_plugin = it->second;
+  }
+  if (p.planner != b.planner) o.planner = p.planner;
+  if (p.arena != b.arena) o.arena = p.arena;
+  o.seed = p.seed;
+  o.loss = p.loss;
+  if (p.robots > 0) o.robots = p.robots;
+  if (p.targets > 0) o.targets = p.targets;
+  o.udp_port = udp;
+  o.tcp_port = udp + 1;
+  o.host_address = block + "2";
+  o.out = (std::filesystem::path(spec.out) / e.id).string();
+  try {
+    e.scenario = apply_overrides(std::move(point), o, catalog);
+  } catch (const std::invalid_argument& err) {
+    throw std::invalid_argument(std::string(err.what()) + " (sweep point " + e.id + ")");
+  }
+  e.planner = e.scenario.planner;
+  e.arena = e.scenario.arena;
+  return e;
+}
+
 }  // namespace
 
 SweepSpec parse_sweep_spec(const json& j, const std::string& spec_dir) {
@@ -88,6 +153,12 @@ SweepSpec parse_sweep_spec(const json& j, const std::string& spec_dir) {
   for (std::string& p : s.allocator_plugins) {
     if (std::filesystem::path(p).is_relative()) p = (std::filesystem::path(spec_dir) / p).string();
   }
+  s.planners = read_list<std::string>(r, "planners", [](const std::string& a, auto& f) {
+    if (a.empty()) bad(f, "must not be empty");
+  });
+  s.arenas = read_list<std::string>(r, "arenas", [](const std::string& a, auto& f) {
+    if (a.empty()) bad(f, "must not be empty");
+  });
   s.robots = read_list<int>(r, "robots", [](int n, auto& f) {
     if (n < 1 || n > 200) bad(f, "a robot count is 1..200");
   });
@@ -142,6 +213,10 @@ std::vector<SweepEpisode> expand_sweep(const SweepSpec& spec, const Catalog& cat
       allocators.push_back(name);
     }
   }
+  const std::vector<std::string> planners =
+      spec.planners.empty() ? std::vector<std::string>{b.planner} : spec.planners;
+  const std::vector<std::string> arenas =
+      spec.arenas.empty() ? std::vector<std::string>{b.arena} : spec.arenas;
   const std::vector<int> robots =
       spec.robots.empty() ? std::vector<int>{0} : spec.robots;  // 0 = keep the base's
   const std::vector<int> targets = spec.targets.empty() ? std::vector<int>{0} : spec.targets;
@@ -150,65 +225,22 @@ std::vector<SweepEpisode> expand_sweep(const SweepSpec& spec, const Catalog& cat
   const std::vector<double> losses =
       spec.loss.empty() ? std::vector<double>{b.network.loss} : spec.loss;
 
+  // The product, last axis fastest: an odometer over the axis sizes.
+  const std::size_t sizes[] = {allocators.size(), planners.size(), arenas.size(), robots.size(),
+                               targets.size(),    seeds.size(),    losses.size()};
+  std::size_t total = 1;
+  for (std::size_t n : sizes) total *= n;
   std::vector<SweepEpisode> out;
-  for (const auto& alloc : allocators) {
-    for (int nr : robots) {
-      for (int nt : targets) {
-        for (std::uint64_t seed : seeds) {
-          for (double loss : losses) {
-            SweepEpisode e;
-            e.index = static_cast<int>(out.size());
-            e.allocator = alloc;
-            e.robots = nr > 0 ? nr : static_cast<int>(b.robots.size());
-            e.targets = nt > 0 ? nt : static_cast<int>(b.targets.size());
-            e.seed = seed;
-            e.loss = loss;
-            char id[64];
-            std::snprintf(id, sizeof id, "%04d", e.index);
-            e.id = std::string(id) + "-" + alloc + "-r" + std::to_string(e.robots) + "-t" +
-                   std::to_string(e.targets) + "-s" + std::to_string(seed) + "-l" +
-                   format_loss(loss);
-            // The point's axis values, its own ports and loopback block 127.<a>.<b>.x, applied
-            // as `arena run` applies its options.
-            const int k = e.index;
-            const int udp = spec.base_port + 2 * k;
-            if (udp + 1 > 65535) {
-              throw std::invalid_argument(
-                  "sweep spec: base_port: " + std::to_string(out.size() + 1) +
-                  " episodes need ports up to " + std::to_string(udp + 1) +
-                  " (> 65535); lower base_port or shrink the sweep");
-            }
-            Scenario point = b;
-            point.name = b.name + " / " + e.id;
-            const std::string block =
-                "127." + std::to_string(1 + k / 256) + "." + std::to_string(k % 256) + ".";
-            point.network.robot_base = block + "10";
-            ScenarioOverrides o;
-            if (alloc != b.allocator.name) o.allocator = alloc;
-            if (const auto it = plugin_of.find(alloc); it != plugin_of.end()) {
-              o.allocator = alloc;
-              o.allocator_plugin = it->second;
-            }
-            o.seed = seed;
-            o.loss = loss;
-            if (nr > 0) o.robots = nr;
-            if (nt > 0) o.targets = nt;
-            o.udp_port = udp;
-            o.tcp_port = udp + 1;
-            o.host_address = block + "2";
-            o.out = (std::filesystem::path(spec.out) / e.id).string();
-            Scenario s;
-            try {
-              s = apply_overrides(std::move(point), o, catalog);
-            } catch (const std::invalid_argument& err) {
-              throw std::invalid_argument(std::string(err.what()) + " (sweep point " + e.id + ")");
-            }
-            e.scenario = std::move(s);
-            out.push_back(std::move(e));
-          }
-        }
-      }
+  for (std::size_t k = 0; k < total; ++k) {
+    std::size_t idx[7];
+    std::size_t rest = k;
+    for (int a = 6; a >= 0; --a) {
+      idx[a] = rest % sizes[a];
+      rest /= sizes[a];
     }
+    const PointAxes p{allocators[idx[0]], planners[idx[1]], arenas[idx[2]], robots[idx[3]],
+                      targets[idx[4]],    seeds[idx[5]],    losses[idx[6]]};
+    out.push_back(make_point(spec, catalog, plugin_of, static_cast<int>(k), p));
   }
   return out;
 }

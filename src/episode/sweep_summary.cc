@@ -39,10 +39,6 @@ int reached_field(const json& j, const char* key) {
   return static_cast<int>(num(j, "reached", key));
 }
 
-bool completed(const SweepRow& r) {
-  return r.exit_code == 0 && r.result.is_object();
-}
-
 // Worst final distance to the target cell centre over the robots that had a target.
 double max_distance(const json& result) {
   double worst = 0;
@@ -77,7 +73,8 @@ void write_summary_csv(const std::vector<SweepRow>& rows, const std::string& pat
   out << "episode,allocator,robots,targets,seed,loss,outcome,exit_code,reason,agreement,valid,"
          "cost_chosen_m,cost_optimal_m,cost_gap_m,cost_gap_ratio,decision_iterations,"
          "decision_sim_s,decision_wall_s,messages,bytes,dropped,collisions,falls,"
-         "max_distance_to_target_m,sim_time_s,wall_time_s,rtf,dir,reached,with_target\n";
+         "max_distance_to_target_m,sim_time_s,wall_time_s,rtf,dir,reached,with_target,planner,"
+         "arena\n";
   for (const SweepRow& r : rows) {
     const SweepEpisode& e = r.episode;
     const json& j = r.result;
@@ -107,84 +104,9 @@ void write_summary_csv(const std::vector<SweepRow>& rows, const std::string& pat
     } else {
       out << ',';
     }
-    out << '\n';
+    out << ',' << csv_field(e.planner) << ',' << csv_field(e.arena) << '\n';
   }
   if (!out) throw std::runtime_error("error writing " + path);
-}
-
-std::vector<AllocatorAggregate> aggregate(const std::vector<SweepRow>& rows) {
-  std::vector<AllocatorAggregate> agg;
-  for (const SweepRow& r : rows) {
-    auto it = std::find_if(agg.begin(), agg.end(),
-                           [&](const auto& a) { return a.allocator == r.episode.allocator; });
-    if (it == agg.end()) {
-      agg.push_back({});
-      agg.back().allocator = r.episode.allocator;
-      it = agg.end() - 1;
-    }
-    ++it->episodes;
-    if (!ran_to_outcome(r)) ++it->crashed;
-    if (r.result.is_object()) {
-      it->robots_reached += reached_field(r.result, "robots");
-      it->robots_with_target += reached_field(r.result, "of");
-      if (r.result.value("outcome", std::string()) == "not_reached") ++it->not_reached;
-      if (flag(r.result, "valid") == "false") ++it->invalid;
-    }
-    if (!completed(r)) {
-      ++it->failures;
-      continue;
-    }
-    const json& j = r.result;
-    it->mean_gap_m += num(j, "cost", "gap_m");
-    it->mean_gap_ratio += num(j, "cost", "gap_ratio");
-    it->mean_decision_sim_s += num(j, "decision", "sim_time_s");
-    it->mean_decision_wall_s += num(j, "decision", "wall_time_s");
-    it->mean_messages += num(j, "messages", "total");
-    it->mean_collisions +=
-        j.contains("collisions") ? static_cast<double>(j["collisions"].size()) : 0;
-  }
-  for (auto& a : agg) {
-    const int n = a.episodes - a.failures;
-    if (n == 0) continue;
-    for (double* v : {&a.mean_gap_m, &a.mean_gap_ratio, &a.mean_decision_sim_s,
-                      &a.mean_decision_wall_s, &a.mean_messages, &a.mean_collisions}) {
-      *v /= n;
-    }
-  }
-  return agg;
-}
-
-void write_aggregate_csv(const std::vector<AllocatorAggregate>& agg, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path);
-  out << "allocator,episodes,failures,invalid,mean_gap_m,mean_gap_ratio,mean_decision_sim_s,"
-         "mean_decision_wall_s,mean_messages,mean_collisions,not_reached,crashed,robots_reached,"
-         "robots_with_target\n";
-  for (const auto& a : agg) {
-    out << csv_field(a.allocator) << ',' << a.episodes << ',' << a.failures << ',' << a.invalid
-        << ',' << fmt(a.mean_gap_m) << ',' << fmt(a.mean_gap_ratio) << ','
-        << fmt(a.mean_decision_sim_s) << ',' << fmt(a.mean_decision_wall_s) << ','
-        << fmt(a.mean_messages) << ',' << fmt(a.mean_collisions) << ',' << a.not_reached << ','
-        << a.crashed << ',' << a.robots_reached << ',' << a.robots_with_target << '\n';
-  }
-  if (!out) throw std::runtime_error("error writing " + path);
-}
-
-std::string format_aggregate_table(const std::vector<AllocatorAggregate>& agg) {
-  std::string out;
-  char line[256];
-  std::snprintf(line, sizeof line, "%-22s %8s %8s %8s %11s %10s %9s %12s %10s %10s\n", "allocator",
-                "episodes", "failures", "invalid", "not_reached", "gap_m", "gap_%", "decision_s",
-                "messages", "collisions");
-  out += line;
-  for (const auto& a : agg) {
-    std::snprintf(line, sizeof line, "%-22s %8d %8d %8d %11d %10.3f %9.1f %12.4f %10.1f %10.2f\n",
-                  a.allocator.c_str(), a.episodes, a.failures, a.invalid, a.not_reached,
-                  a.mean_gap_m, 100.0 * a.mean_gap_ratio, a.mean_decision_sim_s, a.mean_messages,
-                  a.mean_collisions);
-    out += line;
-  }
-  return out;
 }
 
 }  // namespace garcia::episode

@@ -64,6 +64,35 @@ TEST(SweepSpec, ExpandsTheProductWithOwnPortsAndAddresses) {
   EXPECT_NE(to_json(eps[0].scenario)["robots"], to_json(eps[1].scenario)["robots"]);
 }
 
+TEST(SweepSpec, PlannerAndArenaAxesNameTheirEpisodes) {
+  json j = spec_2x2x2("sw");
+  j.erase("allocators");
+  j["robots"] = {3};
+  j["seeds"] = {1};
+  j["planners"] = {"thesis-grid", "direct"};
+  j["arenas"] = {"thesis-10x8", "obstacles"};
+  const auto eps = expand_sweep(parse_sweep_spec(j, "."), builtin_catalog(default_models_dir()));
+  ASSERT_EQ(eps.size(), 4u);  // planner slower than arena
+  EXPECT_EQ(eps[0].id, "0000-column-decided-thesis-grid-thesis-10x8-r3-t3-s1-l0");
+  EXPECT_EQ(eps[1].id, "0001-column-decided-thesis-grid-obstacles-r3-t3-s1-l0");
+  EXPECT_EQ(eps[2].planner, "direct");
+  EXPECT_EQ(eps[3].arena, "obstacles");
+  for (const auto& e : eps) {
+    EXPECT_EQ(e.scenario.planner, e.planner);
+    EXPECT_EQ(e.scenario.arena, e.arena);
+    EXPECT_EQ(e.scenario.robots.size(), 3u);
+  }
+  // Same seed, another arena: the cells come from that arena's free cells.
+  EXPECT_EQ(to_json(eps[1].scenario)["robots"], to_json(eps[3].scenario)["robots"]);
+  j["arenas"] = {"thesis-10x8", "atlantis"};
+  try {
+    expand_sweep(parse_sweep_spec(j, "."), builtin_catalog(default_models_dir()));
+    ADD_FAILURE() << "an unknown arena was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("atlantis"), std::string::npos) << e.what();
+  }
+}
+
 TEST(SweepSpec, BadSpecsNameTheField) {
   auto error_of = [](const json& j) -> std::string {
     try {
@@ -86,6 +115,12 @@ TEST(SweepSpec, BadSpecsNameTheField) {
   j = spec_2x2x2("x");
   j["seed"] = {1};
   EXPECT_NE(error_of(j).find("seed: unknown field"), std::string::npos);
+  j = spec_2x2x2("x");
+  j["planners"] = {"thesis-grid", "teleport"};
+  EXPECT_NE(error_of(j).find("teleport"), std::string::npos) << error_of(j);
+  j = spec_2x2x2("x");
+  j["arenas"] = json::array();
+  EXPECT_NE(error_of(j).find("arenas: must not be empty"), std::string::npos) << error_of(j);
   j = spec_2x2x2("x");
   j["seeds"] = {{"from", 3}};
   EXPECT_NE(error_of(j).find("seeds.count: missing field"), std::string::npos);
@@ -121,13 +156,24 @@ TEST(SweepRunner, TwoByTwoByTwoSweepWritesEightRows) {
   int lines = 0;
   while (std::getline(in, line)) ++lines;
   EXPECT_EQ(lines, 1 + 8);  // header + one row per episode
+  // One group per allocator x robot count (the varied axes); the two seeds are replicates.
   const auto agg = aggregate(rows);
-  ASSERT_EQ(agg.size(), 2u);
+  ASSERT_EQ(agg.size(), 4u);
   EXPECT_EQ(agg[0].allocator, "column-decided");
-  EXPECT_EQ(agg[0].episodes, 4);
-  EXPECT_EQ(agg[1].failures, 0);
-  EXPECT_NEAR(agg[1].mean_gap_m, 0.0, 1e-9);  // hungarian is the optimum
-  EXPECT_GE(agg[0].mean_gap_m, -1e-9);
+  EXPECT_EQ(agg[0].robots, 2);
+  EXPECT_EQ(agg[1].robots, 3);
+  for (const GroupAggregate& a : agg) {
+    EXPECT_EQ(a.episodes, 2);
+    EXPECT_EQ(a.completed, 2);
+    EXPECT_EQ(a.failures, 0);
+    EXPECT_EQ(a.gap_m.n, 2);
+    EXPECT_EQ(a.path_m.n, 2);
+    EXPECT_GT(a.path_m.mean, 0.5);  // every robot drove to its target
+    EXPECT_EQ(a.reach_s.n, 2);
+    EXPECT_GE(a.gap_m.mean, -1e-9);
+  }
+  EXPECT_NEAR(agg[2].gap_m.mean, 0.0, 1e-9);  // hungarian is the optimum
+  EXPECT_NEAR(agg[3].gap_m.mean, 0.0, 1e-9);
 }
 
 TEST(SweepRunner, AFailedEpisodeIsARowWithItsReason) {
@@ -157,6 +203,8 @@ std::vector<SweepRow> four_kinds_of_row() {
   std::vector<SweepRow> rows(4);
   for (SweepRow& r : rows) {
     r.episode.allocator = "greedy";
+    r.episode.planner = "thesis-grid";
+    r.episode.arena = "t8";
     r.episode.scenario.outputs.dir = "d";
   }
   rows[0].exit_code = 0;
@@ -190,6 +238,7 @@ TEST(SweepSummary, CountsReachedNotReachedAndCrashedRows) {
   const auto agg = aggregate(rows);
   ASSERT_EQ(agg.size(), 1u);
   EXPECT_EQ(agg[0].episodes, 4);
+  EXPECT_EQ(agg[0].completed, 1);
   EXPECT_EQ(agg[0].failures, 3);
   EXPECT_EQ(agg[0].not_reached, 1);
   EXPECT_EQ(agg[0].crashed, 1);
@@ -207,15 +256,22 @@ TEST(SweepSummary, CsvCarriesReachedCountsAndNaForUnknownAgreement) {
   for (std::string l; std::getline(csv, l);) lines.push_back(l);
   ASSERT_EQ(lines.size(), 5u);
   EXPECT_NE(lines[0].find(",dir,reached,with_target"), std::string::npos) << lines[0];
-  EXPECT_EQ(lines[1].substr(lines[1].size() - 4), ",3,3") << lines[1];
-  EXPECT_EQ(lines[2].substr(lines[2].size() - 4), ",1,3") << lines[2];
+  EXPECT_NE(lines[0].find(",reached,with_target,planner,arena"), std::string::npos) << lines[0];
+  EXPECT_EQ(lines[1].substr(lines[1].size() - 19), ",3,3,thesis-grid,t8") << lines[1];
+  EXPECT_EQ(lines[2].substr(lines[2].size() - 19), ",1,3,thesis-grid,t8") << lines[2];
   EXPECT_NE(lines[3].find(",n/a,n/a,"), std::string::npos) << lines[3];
-  EXPECT_EQ(lines[4].substr(lines[4].size() - 2), ",,") << lines[4];  // no result: no counts
+  EXPECT_EQ(lines[4].substr(lines[4].size() - 17), ",,,thesis-grid,t8") << lines[4];  // no counts
   write_aggregate_csv(aggregate(rows), tmp.file("aggregate.csv"));
   const std::string agg = testing::read_file(tmp.file("aggregate.csv"));
-  EXPECT_NE(agg.find("not_reached,crashed,robots_reached,robots_with_target\n"), std::string::npos)
+  EXPECT_NE(agg.find("allocator,planner,arena,robots,targets,loss,episodes,completed,failures,"
+                     "not_reached,crashed,invalid,robots_reached,robots_with_target,reached_pct,"
+                     "gap_m_n,gap_m_mean,gap_m_sd,gap_m_ci95,"),
+            std::string::npos)
       << agg;
-  EXPECT_NE(agg.find(",1,1,4,6\n"), std::string::npos) << agg;
+  // greedy, thesis-grid, t8, 0 robots, 0 targets, loss 0: 4 episodes, 1 completed, 3 failures,
+  // 1 not_reached, 1 crashed, 1 invalid, 4 of 6 robots reached (66.7%).
+  EXPECT_NE(agg.find("greedy,thesis-grid,t8,0,0,0,4,1,3,1,1,1,4,6,66.6667,"), std::string::npos)
+      << agg;
 }
 
 }  // namespace

@@ -49,7 +49,11 @@ std::vector<Plan> Planner::plan_team(const TeamPlanRequest& t) const {
       out.push_back(stay);
       continue;
     }
-    PlanRequest r{t.grid, m.start, m.facing, t.targets[static_cast<size_t>(m.target)]};
+    PlanRequest r;
+    r.grid = t.grid;
+    r.start = m.start;
+    r.facing = m.facing;
+    r.target = t.targets[static_cast<size_t>(m.target)];
     r.start_yaw = m.start_yaw;
     r.occupancy = t.occupancy;
     out.push_back(plan(r));

@@ -162,9 +162,16 @@ SweepSpec parse_sweep_spec(const json& j, const std::string& spec_dir) {
   s.robots = read_list<int>(r, "robots", [](int n, auto& f) {
     if (n < 1 || n > 200) bad(f, "a robot count is 1..200");
   });
-  s.targets = read_list<int>(r, "targets", [](int n, auto& f) {
-    if (n < 1 || n > 10000) bad(f, "a target count is 1..10000");
-  });
+  if (r.has("targets") && r.raw("targets").is_string()) {
+    if (r.raw("targets").get<std::string>() != "robots") {
+      r.fail("targets", "expected a list of counts or \"robots\" (as many targets as robots)");
+    }
+    s.targets_as_robots = true;
+  } else {
+    s.targets = read_list<int>(r, "targets", [](int n, auto& f) {
+      if (n < 1 || n > 10000) bad(f, "a target count is 1..10000");
+    });
+  }
   if (r.has("seeds") && r.raw("seeds").is_object()) {
     ObjectReader sr = r.object("seeds");
     std::uint64_t from = 1;
@@ -238,8 +245,11 @@ std::vector<SweepEpisode> expand_sweep(const SweepSpec& spec, const Catalog& cat
       idx[a] = rest % sizes[a];
       rest /= sizes[a];
     }
-    const PointAxes p{allocators[idx[0]], planners[idx[1]], arenas[idx[2]], robots[idx[3]],
-                      targets[idx[4]],    seeds[idx[5]],    losses[idx[6]]};
+    PointAxes p{allocators[idx[0]], planners[idx[1]], arenas[idx[2]], robots[idx[3]],
+                targets[idx[4]],    seeds[idx[5]],    losses[idx[6]]};
+    if (spec.targets_as_robots) {
+      p.targets = p.robots > 0 ? p.robots : static_cast<int>(b.robots.size());
+    }
     out.push_back(make_point(spec, catalog, plugin_of, static_cast<int>(k), p));
   }
   return out;

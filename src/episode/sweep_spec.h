@@ -26,6 +26,7 @@ struct SweepSpec {
   std::vector<std::string> arenas;             // arena names; empty: the base's arena only
   std::vector<int> robots;           // robot counts (random free cells); empty: base robots
   std::vector<int> targets;          // target counts (random free cells); empty: base targets
+  bool targets_as_robots = false;    // "targets": "robots": as many targets as robots
   std::vector<std::uint64_t> seeds;  // empty: the base's seed only
   std::vector<double> loss;          // loss rates; empty: the base's loss only
   std::string out = "sweep-out";     // output directory (one sub-directory per episode)

@@ -82,6 +82,25 @@ TEST(SweepSpec, PlannerAndArenaAxesNameTheirEpisodes) {
     EXPECT_EQ(e.scenario.arena, e.arena);
     EXPECT_EQ(e.scenario.robots.size(), 3u);
   }
+  j["targets"] = "robots";  // one target per robot, whatever the count
+  j["robots"] = {2, 4};
+  const auto same = expand_sweep(parse_sweep_spec(j, "."), builtin_catalog(default_models_dir()));
+  ASSERT_EQ(same.size(), 8u);
+  for (const auto& e : same) {
+    EXPECT_EQ(e.targets, e.robots) << e.id;
+    EXPECT_EQ(e.scenario.targets.size(), e.scenario.robots.size()) << e.id;
+  }
+  j["targets"] = "lots";
+  try {
+    parse_sweep_spec(j, ".");
+    ADD_FAILURE() << "targets \"lots\" was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("targets: expected a list of counts or \"robots\""),
+              std::string::npos)
+        << e.what();
+  }
+  j["targets"] = {3};
+  j["robots"] = {3};
   // Same seed, another arena: the cells come from that arena's free cells.
   EXPECT_EQ(to_json(eps[1].scenario)["robots"], to_json(eps[3].scenario)["robots"]);
   j["arenas"] = {"thesis-10x8", "atlantis"};

@@ -12,6 +12,8 @@ PKGS=(
   python3-jsonschema
   # arena render --frames encodes the MP4 with it; the tests check the MP4 with its ffprobe
   ffmpeg
+  # arena report draws its plots with it (called as a child process)
+  python3-matplotlib python3-numpy
   # the Slurm sweep tests start a single-node cluster (slurmctld, slurmd, munged) of their own
   slurm-wlm munge
   # libmujoco-dev's CMake target lists /usr/include/libqhull_r, which only this package makes.

@@ -13,6 +13,8 @@ target_link_libraries(arena PRIVATE garcia_physics nlohmann_json::nlohmann_json)
 target_link_libraries(arena PRIVATE garcia_alloc)
 target_link_libraries(arena PRIVATE garcia_render)
 target_compile_definitions(arena PRIVATE GARCIA_MODELS_DIR="${GARCIA_MODELS_DIR}")
+# `arena report` runs scripts/arena_report.py from the source tree (GARCIA_REPORT_SCRIPT overrides).
+target_compile_definitions(arena PRIVATE GARCIA_SCRIPTS_DIR="${CMAKE_SOURCE_DIR}/scripts")
 # The binary sits at the top of the build tree: build/arena.
 set_target_properties(arena PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # Allocator plugins run in garcia-plugin-worker, found beside arena.
@@ -23,7 +25,7 @@ target_link_libraries(arena PRIVATE garcia_agents)
 # Episodes: `arena run`, `arena sweep` (local or Slurm, and its collect / resume), `arena render`,
 # `arena list`, `arena bench episode`.
 target_sources(arena PRIVATE run_command.cc sweep_command.cc sweep_report.cc sweep_slurm.cc
-                             render_command.cc list_command.cc bench_episode.cc)
+                             render_command.cc list_command.cc bench_episode.cc report_command.cc)
 target_link_libraries(arena PRIVATE garcia_episode)
 # The interactive host: `arena controller`.
 target_sources(arena PRIVATE controller_command.cc)

@@ -4,10 +4,9 @@
 // any std::exception (exit 1); main catches, prints and exits.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <stdexcept>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 namespace garcia::cli {
 
@@ -43,6 +42,8 @@ CLI::App* add_sweep_command(CLI::App& app);
 // (sweep_slurm.cc).
 CLI::App* add_sweep_collect_command(CLI::App& sweep);
 CLI::App* add_sweep_resume_command(CLI::App& sweep);
+// `arena report DIR`: report.html and PNG plots of a sweep or episode (report_command.cc).
+CLI::App* add_report_command(CLI::App& app);
 // `arena render DIR`: paths.png / frames from a result directory (render_command.cc).
 CLI::App* add_render_command(CLI::App& app);
 // `arena list`: arenas, allocators, planners (list_command.cc).

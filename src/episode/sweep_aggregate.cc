@@ -57,33 +57,11 @@ void add_episode(const json& j, Samples* s) {
   push(&s->decision_sim_s, field(j, "decision", "sim_time_s"));
   push(&s->decision_wall_s, field(j, "decision", "wall_time_s"));
   push(&s->messages, field(j, "messages", "total"));
-  const json robots = j.value("robots", json::array());
-  const json contacts = j.value("collisions", json::array());
-  double between_robots = 0;
-  for (const json& c : contacts) {
-    if (is_robot(c.value("a", json()), robots.size()) &&
-        is_robot(c.value("b", json()), robots.size())) {
-      ++between_robots;
-    }
-  }
-  s->collisions.push_back(static_cast<double>(contacts.size()));
-  s->robot_collisions.push_back(between_robots);
-  double path = 0, reach = 0;
-  int with_target = 0, reached = 0;
-  for (const json& r : robots) {
-    const json t = r.value("target", json());
-    if (!t.is_number() || t.get<int>() < 0) continue;
-    ++with_target;
-    if (r.contains("path_length_m") && r["path_length_m"].is_number()) {
-      path += r["path_length_m"].get<double>();
-    }
-    if (r.value("reached", false) && r.contains("arrival_s") && r["arrival_s"].is_number()) {
-      reach += r["arrival_s"].get<double>();
-      ++reached;
-    }
-  }
-  if (with_target > 0) s->path_m.push_back(path / with_target);
-  if (reached > 0) s->reach_s.push_back(reach / reached);
+  const EpisodeMetrics m = episode_metrics(j);
+  s->collisions.push_back(m.collisions);
+  s->robot_collisions.push_back(m.robot_collisions);
+  if (m.path_m >= 0) s->path_m.push_back(m.path_m);
+  if (m.reach_s >= 0) s->reach_s.push_back(m.reach_s);
 }
 
 int reached_count(const json& j, const char* key) {
@@ -98,6 +76,40 @@ std::string fmt(double v) {
 }
 
 }  // namespace
+
+EpisodeMetrics episode_metrics(const json& j) {
+  EpisodeMetrics m;
+  if (!j.is_object()) return m;
+  const json robots = j.value("robots", json::array());
+  const json contacts = j.value("collisions", json::array());
+  m.collisions = static_cast<int>(contacts.size());
+  for (const json& c : contacts) {
+    if (c.is_object() && is_robot(c.value("a", json()), robots.size()) &&
+        is_robot(c.value("b", json()), robots.size())) {
+      ++m.robot_collisions;
+    }
+  }
+  double path = 0, reach = 0;
+  int with_target = 0, reached = 0;
+  for (const json& r : robots) {
+    if (!r.is_object()) continue;
+    const json t = r.value("target", json());
+    if (!t.is_number_integer() || t.get<int>() < 0) continue;
+    ++with_target;
+    if (r.contains("path_length_m") && r["path_length_m"].is_number()) {
+      path += r["path_length_m"].get<double>();
+    }
+    const json ok = r.value("reached", json());
+    if (ok.is_boolean() && ok.get<bool>() && r.contains("arrival_s") &&
+        r["arrival_s"].is_number()) {
+      reach += r["arrival_s"].get<double>();
+      ++reached;
+    }
+  }
+  if (with_target > 0) m.path_m = path / with_target;
+  if (reached > 0) m.reach_s = reach / reached;
+  return m;
+}
 
 Stat describe(const std::vector<double>& v) {
   Stat s;

@@ -48,6 +48,15 @@ struct GroupAggregate {
   Stat reach_s;           // mean arrival time of the robots that reached (rows with one)
 };
 
+// What one episode's result.json gives the aggregate beyond its summary fields.
+struct EpisodeMetrics {
+  int collisions = 0;        // contacts recorded
+  int robot_collisions = 0;  // of which between two robots
+  double path_m = -1;        // mean metres driven per robot with a target (-1: none had one)
+  double reach_s = -1;       // mean arrival time of the robots that reached (-1: none did)
+};
+EpisodeMetrics episode_metrics(const nlohmann::json& result);
+
 std::vector<GroupAggregate> aggregate(const std::vector<SweepRow>& rows);  // first-seen order
 void write_aggregate_csv(const std::vector<GroupAggregate>& agg, const std::string& path);
 // An aligned text table; its first column names only the axes that vary between groups.

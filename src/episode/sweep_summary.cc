@@ -74,7 +74,7 @@ void write_summary_csv(const std::vector<SweepRow>& rows, const std::string& pat
          "cost_chosen_m,cost_optimal_m,cost_gap_m,cost_gap_ratio,decision_iterations,"
          "decision_sim_s,decision_wall_s,messages,bytes,dropped,collisions,falls,"
          "max_distance_to_target_m,sim_time_s,wall_time_s,rtf,dir,reached,with_target,planner,"
-         "arena\n";
+         "arena,robot_collisions,path_m,reach_s\n";
   for (const SweepRow& r : rows) {
     const SweepEpisode& e = r.episode;
     const json& j = r.result;
@@ -104,7 +104,15 @@ void write_summary_csv(const std::vector<SweepRow>& rows, const std::string& pat
     } else {
       out << ',';
     }
-    out << ',' << csv_field(e.planner) << ',' << csv_field(e.arena) << '\n';
+    out << ',' << csv_field(e.planner) << ',' << csv_field(e.arena) << ',';
+    if (have) {
+      const EpisodeMetrics m = episode_metrics(j);
+      out << m.robot_collisions << ',' << (m.path_m >= 0 ? fmt(m.path_m) : "") << ','
+          << (m.reach_s >= 0 ? fmt(m.reach_s) : "");
+    } else {
+      out << ",,";
+    }
+    out << '\n';
   }
   if (!out) throw std::runtime_error("error writing " + path);
 }

@@ -276,10 +276,12 @@ TEST(SweepSummary, CsvCarriesReachedCountsAndNaForUnknownAgreement) {
   ASSERT_EQ(lines.size(), 5u);
   EXPECT_NE(lines[0].find(",dir,reached,with_target"), std::string::npos) << lines[0];
   EXPECT_NE(lines[0].find(",reached,with_target,planner,arena"), std::string::npos) << lines[0];
-  EXPECT_EQ(lines[1].substr(lines[1].size() - 19), ",3,3,thesis-grid,t8") << lines[1];
-  EXPECT_EQ(lines[2].substr(lines[2].size() - 19), ",1,3,thesis-grid,t8") << lines[2];
+  // ... reached, with_target, planner, arena, robot_collisions, path_m, reach_s (the hand-made
+  // results have no robots: no path, no reach time).
+  EXPECT_NE(lines[1].find(",3,3,thesis-grid,t8,0,,"), std::string::npos) << lines[1];
+  EXPECT_NE(lines[2].find(",1,3,thesis-grid,t8,0,,"), std::string::npos) << lines[2];
   EXPECT_NE(lines[3].find(",n/a,n/a,"), std::string::npos) << lines[3];
-  EXPECT_EQ(lines[4].substr(lines[4].size() - 17), ",,,thesis-grid,t8") << lines[4];  // no counts
+  EXPECT_EQ(lines[4].substr(lines[4].size() - 21), ",,,thesis-grid,t8,,,") << lines[4];
   write_aggregate_csv(aggregate(rows), tmp.file("aggregate.csv"));
   const std::string agg = testing::read_file(tmp.file("aggregate.csv"));
   EXPECT_NE(agg.find("allocator,planner,arena,robots,targets,loss,episodes,completed,failures,"

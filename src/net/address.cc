@@ -32,6 +32,13 @@ std::string format_ipv4(std::uint32_t a) {
          std::to_string((a >> 8) & 0xff) + "." + std::to_string(a & 0xff);
 }
 
+bool address_less(std::string_view a, std::string_view b) {
+  const auto x = parse_ipv4(a), y = parse_ipv4(b);
+  if (x && y) return *x != *y ? *x < *y : a < b;
+  if (x || y) return x.has_value();  // addresses first
+  return a < b;
+}
+
 std::string loopback_robot_address(int i) {
   if (i < 0 || i >= kMaxLoopbackRobots) {
     throw std::invalid_argument("robot index " + std::to_string(i) +

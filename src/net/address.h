@@ -19,6 +19,9 @@ inline constexpr int kMaxLoopbackRobots = 245;             // 127.0.0.10 .. 127.
 // Returns the address in host byte order.
 std::optional<std::uint32_t> parse_ipv4(std::string_view s);
 std::string format_ipv4(std::uint32_t host_order);  // "a.b.c.d"
+// Canonical robot order: addresses ascending as 32-bit numbers ("127.0.0.9" < "127.0.0.10");
+// text that is not a dotted quad sorts after every address, by its characters.
+bool address_less(std::string_view a, std::string_view b);
 // Robot i of a loopback team: 127.0.0.(10+i). Throws std::invalid_argument outside 0..244.
 std::string loopback_robot_address(int i);
 

@@ -16,6 +16,12 @@ add_library(garcia_agents
   planners/planner.cc
   planners/thesis_grid_planner.cc
   planners/direct_planner.cc
+  planners/grid_search.cc
+  planners/astar_planner.cc
+  planners/space_time.cc
+  planners/reservation_table.cc
+  planners/space_time_search.cc
+  planners/prioritized_planner.cc
 )
 target_include_directories(garcia_agents PUBLIC ${CMAKE_SOURCE_DIR}/src)
 # garcia_hardware, not garcia_physics: agents reach their body only through RobotHardware and

@@ -2,6 +2,9 @@
 # Network tests use ports 21000-21999 and loopback addresses 127.0.<block>.x only.
 garcia_add_test(agents_planner_tests
   SOURCES planners/thesis_grid_planner_test.cc planners/direct_planner_test.cc compass_test.cc
+          planners/astar_planner_test.cc planners/prioritized_planner_test.cc
+          planners/grid_search_test.cc planners/space_time_test.cc
+          planners/reservation_table_test.cc planners/space_time_search_test.cc
   LIBS garcia_agents)
 garcia_add_test(agents_core_tests
   SOURCES agent_core_test.cc map_drawing_test.cc

@@ -3,7 +3,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "agents/planners/astar_planner.h"
 #include "agents/planners/direct_planner.h"
+#include "agents/planners/prioritized_planner.h"
 #include "agents/planners/thesis_grid_planner.h"
 
 namespace garcia::agents {
@@ -18,12 +20,14 @@ std::string cell_text(const net::Cell& c) {
 }  // namespace
 
 std::vector<std::string> planner_names() {
-  return {"thesis-grid", "direct"};
+  return {"thesis-grid", "direct", "astar", "prioritized"};
 }
 
 std::unique_ptr<Planner> make_planner(std::string_view name) {
   if (name == "thesis-grid") return std::make_unique<ThesisGridPlanner>();
   if (name == "direct") return std::make_unique<DirectPlanner>();
+  if (name == "astar") return std::make_unique<AStarPlanner>();
+  if (name == "prioritized") return std::make_unique<PrioritizedPlanner>();
   std::string known;
   for (const auto& n : planner_names()) known += (known.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown planner '" + std::string(name) +

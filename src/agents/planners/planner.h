@@ -71,6 +71,7 @@ struct TeamPlanRequest {
   std::vector<TeamMember> members;          // every robot, any order (sorted by the planner)
   double speed_mps = 0.20;                  // cruise speed the robots drive at
   double accel_mps2 = 0.5;                  // their acceleration limit
+  double margin_s = 1.0;  // "prioritized": time kept between two robots' use of one cell
 };
 
 class Planner {

@@ -175,8 +175,10 @@ TEST(ThesisGridPlanner, RejectsCellsOffTheMap) {
 TEST(PlannerRegistry, NamesAndUnknown) {
   EXPECT_EQ(make_planner("thesis-grid")->name(), "thesis-grid");
   EXPECT_EQ(make_planner("direct")->name(), "direct");
-  EXPECT_THROW(make_planner("astar"), std::invalid_argument);
-  EXPECT_EQ(planner_names().size(), 2u);
+  EXPECT_THROW(make_planner("a-star"), std::invalid_argument);
+  EXPECT_EQ(planner_names(),
+            (std::vector<std::string>{"thesis-grid", "direct", "astar", "prioritized"}));
+  for (const auto& name : planner_names()) EXPECT_EQ(make_planner(name)->name(), name);
 }
 
 }  // namespace

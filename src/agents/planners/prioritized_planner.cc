@@ -195,9 +195,13 @@ std::vector<Plan> PrioritizedPlanner::plan_team(const TeamPlanRequest& t) const 
       }
       SpaceTimeQuery q{&rules, &table, &timing, r.m->start, r.target, r.yaw, 0};
       q.horizon = table.last_finite_end() + 3 * alone_slots + 2 * margin + 40;
-      MoveRules around = rules;  // the robots still to plan stand on their start cells
+      // The robots still to plan stand on their start cells and will stay on their targets:
+      // go around both when there is a way.
+      MoveRules around = rules;
       for (size_t later = k + 1; later < seq.size(); ++later) {
-        if (robots[seq[later]].m->start != r.m->start) around.block(robots[seq[later]].m->start);
+        for (const net::Cell c : {robots[seq[later]].m->start, robots[seq[later]].target}) {
+          if (c != r.m->start && c != r.target) around.block(c);
+        }
       }
       q.rules = &around;
       SpaceTimeResult res = space_time_search(q);

@@ -3,7 +3,8 @@
 // robots cover one cell within TeamPlanRequest::margin_s of each other; a robot that must let
 // another pass waits in place (a MotionStep kWheels). Time runs in 0.25 s slots; drives and
 // pivots last as the trapezoidal profile says at the team's speed and acceleration. A robot
-// not yet planned stands on its start cell, so the ones before it go around it when they can.
+// not yet planned stands on its start cell and will stay on its target, so the ones before it
+// go around both when they can (and through them when they cannot).
 // A robot with no such plan is moved to the front and everyone is planned again; if it still
 // has none it falls back to its plain astar path (Plan::why says so). Every robot computes
 // the same plans from the same decision, whatever the order of the members. One robot alone:

@@ -38,4 +38,11 @@ bool ReservationTable::held(int cell) const {
   return false;
 }
 
+int ReservationTable::free_after(int cell) const {
+  if (cell < 0 || cell >= static_cast<int>(taken_.size())) return kForever;
+  int after = 0;
+  for (const auto& r : taken_[static_cast<size_t>(cell)]) after = std::max(after, r.second);
+  return after;
+}
+
 }  // namespace garcia::agents

@@ -18,7 +18,8 @@ class ReservationTable {
   void hold(int cell, int from);                  // a robot stays on the cell from `from` on
   bool free(int cell, int begin, int end) const;  // nobody's widened cover meets [begin, end)
   bool free_from(int cell, int from) const;       // nobody's widened cover meets [from, inf)
-  bool held(int cell) const;  // some robot stays on the cell for ever (from some time)
+  bool held(int cell) const;       // some robot stays on the cell for ever (from some time)
+  int free_after(int cell) const;  // first slot from which the cell stays free (kForever: held)
   int last_finite_end() const { return last_end_; }  // latest end of a reservation, holds aside
 
  private:

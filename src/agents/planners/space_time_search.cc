@@ -1,10 +1,12 @@
 #include "agents/planners/space_time_search.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <limits>
+#include <numbers>
 #include <queue>
 #include <unordered_set>
 
@@ -15,7 +17,8 @@ namespace garcia::agents {
 namespace {
 
 constexpr int kRealYaw = kHeadings;  // heading of the start state when between compass points
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr int kUnreached = std::numeric_limits<int>::max();
+constexpr double kPi = std::numbers::pi;
 
 struct Node {
   int cell;    // cell index
@@ -35,28 +38,48 @@ struct Later {
   }
 };
 
-// Metres from every cell to the target on the static rules (Dijkstra run backwards): a lower
-// bound of the distance still to drive, so distance / cruise speed bounds the time from below.
-std::vector<double> metres_to(const MoveRules& rules, net::Cell target) {
-  std::vector<double> d(static_cast<size_t>(rules.cells()), kInf);
-  using Entry = std::pair<double, int>;
+// Slots a pivot of k eighths of a turn (1..4) takes.
+std::array<int, 5> pivot_slots(const MotionTiming& timing) {
+  std::array<int, 5> out{0, 0, 0, 0, 0};
+  for (int k = 1; k <= 4; ++k) {
+    out[static_cast<size_t>(k)] = std::max(1, timing.slots(timing.pivot_seconds(k * kPi / 4)));
+  }
+  return out;
+}
+
+// Slots from every (cell, heading) to the target with the same drives and pivots but nobody
+// else on the map (Dijkstra run backwards): the exact time-to-go of the robot alone, so a lower
+// bound with the others there; the search then only explores around the conflicts.
+std::vector<int> slots_to(const MoveRules& rules, const MotionTiming& timing, net::Cell target,
+                          const std::array<int, 5>& pivot) {
+  std::vector<int> d(static_cast<size_t>(rules.cells()) * kHeadings, kUnreached);
+  using Entry = std::pair<int, int>;  // slots, cell * 8 + heading
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-  d[static_cast<size_t>(rules.index(target))] = 0;
-  open.push({0, rules.index(target)});
+  for (int h = 0; h < kHeadings; ++h) {
+    d[static_cast<size_t>(rules.index(target) * kHeadings + h)] = 0;
+    open.push({0, rules.index(target) * kHeadings + h});
+  }
+  auto relax = [&](int state, int slots) {
+    if (slots < d[static_cast<size_t>(state)]) {
+      d[static_cast<size_t>(state)] = slots;
+      open.push({slots, state});
+    }
+  };
   while (!open.empty()) {
-    const auto [du, u] = open.top();
+    const auto [du, s] = open.top();
     open.pop();
-    if (du > d[static_cast<size_t>(u)]) continue;
-    const net::Cell cu = rules.cell(u);
-    for (int k = 0; k < kHeadings; ++k) {  // v --k--> u
-      const net::Cell v{cu.row - kMoveDRow[static_cast<size_t>(k)],
-                        cu.col - kMoveDCol[static_cast<size_t>(k)]};
-      if (!rules.inside(v) || !rules.can_move(v, k)) continue;
-      const double nd = du + step_metres(k, rules.square());
-      if (nd < d[static_cast<size_t>(rules.index(v))]) {
-        d[static_cast<size_t>(rules.index(v))] = nd;
-        open.push({nd, rules.index(v)});
-      }
+    if (du > d[static_cast<size_t>(s)]) continue;
+    const int u = s / kHeadings, h = s % kHeadings;
+    for (int h2 = 0; h2 < kHeadings; ++h2) {  // came by pivoting from h2 to h
+      const int k = std::abs(((h - h2) % kHeadings + kHeadings + 4) % kHeadings - 4);
+      if (k != 0) relax(u * kHeadings + h2, du + pivot[static_cast<size_t>(k)]);
+    }
+    const int dr = kMoveDRow[static_cast<size_t>(h)], dc = kMoveDCol[static_cast<size_t>(h)];
+    net::Cell v = rules.cell(u);
+    for (int n = 1; n <= kMaxRun; ++n) {  // came by driving n cells in heading h
+      v = {v.row - dr, v.col - dc};
+      if (!rules.inside(v) || !rules.can_move(v, h)) break;
+      relax(rules.index(v) * kHeadings + h, du + timing.run(n, h % 2 == 1).slots);
     }
   }
   return d;
@@ -74,19 +97,41 @@ SpaceTimeResult space_time_search(const SpaceTimeQuery& q) {
   const MotionTiming& timing = *q.timing;
   SpaceTimeResult res;
   const int start = rules.index(q.start), goal = rules.index(q.target);
-  const std::vector<double> metres = metres_to(rules, q.target);
-  if (!std::isfinite(metres[static_cast<size_t>(start)])) {
-    res.why = "every route is blocked";
-    return res;
-  }
-  const double per_slot = timing.speed() * timing.slot_s();  // metres per slot at most
-  auto estimate = [&](int cell) {                            // slots still needed, from below
-    return static_cast<int>(std::floor(metres[static_cast<size_t>(cell)] / per_slot * (1 - 1e-9)));
-  };
+  const std::array<int, 5> pivot = pivot_slots(timing);
+  const std::vector<int> to_go = slots_to(rules, timing, q.target, pivot);
   int h0 = kRealYaw;
   for (int h = 0; h < kHeadings; ++h) {
     if (std::abs(wrap_angle(heading_yaw(h) - q.start_yaw)) < 1e-9) h0 = h;
   }
+  auto pivot_cost = [&](int from, int to) {  // slots of the pivot between two headings
+    if (from == kRealYaw) {
+      return std::max(1, timing.slots(timing.pivot_seconds(pivot_angle(from, to, q.start_yaw))));
+    }
+    return pivot[static_cast<size_t>(
+        std::abs(((to - from) % kHeadings + kHeadings + 4) % kHeadings - 4))];
+  };
+  int start_to_go = kUnreached;  // from the real yaw: the best first pivot
+  for (int h = 0; h < kHeadings; ++h) {
+    const int g = to_go[static_cast<size_t>(start * kHeadings + h)];
+    if (g == kUnreached) continue;
+    start_to_go = std::min(start_to_go, (h0 == kRealYaw ? pivot_cost(h0, h) : 0) + g);
+  }
+  if (start_to_go == kUnreached) {
+    res.why = "every route is blocked";
+    return res;
+  }
+  // The robot cannot arrive before the target stays free: arrival >= free_after, so
+  // f = max(t + to-go, free_after) is still a lower bound, and ties going to the latest slot
+  // make the search wait instead of trying every way to pass the time.
+  const int free_after = table.free_after(goal);
+  if (free_after == ReservationTable::kForever) {
+    res.why = "another robot stays on the target";
+    return res;
+  }
+  auto estimate = [&](int cell, int h) {
+    if (h == kRealYaw) return start_to_go;
+    return to_go[static_cast<size_t>(cell * kHeadings + h)];
+  };
   const auto states_per_slot = static_cast<std::uint64_t>(rules.cells()) * (kHeadings + 1);
   auto key = [&](int cell, int h, int t) {
     return static_cast<std::uint64_t>(t) * states_per_slot +
@@ -103,7 +148,7 @@ SpaceTimeResult space_time_search(const SpaceTimeQuery& q) {
       return;
     }
     nodes.push_back({cell, t, parent, h});
-    open.push({t + estimate(cell), t, static_cast<int>(nodes.size()) - 1});
+    open.push({std::max(t + estimate(cell, h), free_after), t, static_cast<int>(nodes.size()) - 1});
   };
   push(-1, start, h0, 0);
   int found = -1;
@@ -118,8 +163,7 @@ SpaceTimeResult space_time_search(const SpaceTimeQuery& q) {
     if (table.free(n.cell, n.t, n.t + 1)) push(top.node, n.cell, n.h, n.t + 1);  // wait
     for (int h = 0; h < kHeadings; ++h) {  // pivot to any other compass point
       if (h == n.h) continue;
-      const int s =
-          std::max(1, timing.slots(timing.pivot_seconds(pivot_angle(n.h, h, q.start_yaw))));
+      const int s = pivot_cost(n.h, h);
       if (table.free(n.cell, n.t, n.t + s)) push(top.node, n.cell, h, n.t + s);
     }
     if (n.h == kRealYaw) continue;  // face a compass point before driving

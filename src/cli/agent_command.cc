@@ -256,7 +256,8 @@ CLI::App* add_agent_command(CLI::App& app) {
   cmd->add_option("--allocator", o->allocator, "allocator name")->capture_default_str();
   cmd->add_option("--param", o->params, "allocator parameter key=value (repeat)");
   cmd->add_option("--plugin", o->plugins, "allocator plugin shared library to load (repeat)");
-  cmd->add_option("--planner", o->planner, "thesis-grid or direct")->capture_default_str();
+  cmd->add_option("--planner", o->planner, "thesis-grid, direct, astar or prioritized")
+      ->capture_default_str();
   cmd->add_option("--beacon-min", o->beacon_min_s, "shortest s between beacons")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

@@ -110,8 +110,9 @@ CLI::App* add_run_command(CLI::App& app) {
                   "Shared library exporting a user allocator (docs/allocators.md); every robot "
                   "of the run uses it, under its own name unless --allocator names it")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--planner", a->overrides.planner,
-                  "thesis-grid or direct; default: the scenario's, thesis-grid");
+  cmd->add_option(
+      "--planner", a->overrides.planner,
+      "thesis-grid, direct, astar or prioritized; default: the scenario's, thesis-grid");
   cmd->add_option("--seed", a->overrides.seed,
                   "Seed of every random draw; default: the scenario's, 1")
       ->check(CLI::NonNegativeNumber);

@@ -14,6 +14,7 @@ add_library(garcia_physics
   demo_drive.cc
   garcia_body.cc
   obstacle_probe.cc
+  occupancy_grid.cc
   physics_bench.cc
   ray_caster.cc
   generated_arena.cc

@@ -39,7 +39,7 @@ TEST_F(ObstacleProbeTest, NamesTheObstacleUnderACell) {
   // The inner wall runs North-South through the centres of (0, 4) .. (2, 4).
   EXPECT_EQ(labels_at(probe, g, {1, 4}, kYawNorth), std::vector<std::string>{"inner_wall"});
   EXPECT_EQ(labels_at(probe, g, {1, 4}, kYawEast), std::vector<std::string>{"inner_wall"});
-  // box_a covers (1, 1) .. (2, 2) whole.
+  // box_a covers (2, 2) whole.
   EXPECT_EQ(labels_at(probe, g, {2, 2}, kYawWest), std::vector<std::string>{"box_a"});
   // Free cells, and the floor is not an obstacle.
   EXPECT_TRUE(labels_at(probe, g, {7, 0}, kYawNorth).empty());

@@ -7,6 +7,7 @@ add_library(garcia_render
   image.cc
   mj_text.cc
   overlay_painter.cc
+  hatching.cc
   path_overlay.cc
   path_scene.cc
   png_io.cc

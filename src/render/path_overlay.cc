@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <string>
 
+#include "render/hatching.h"
+
 namespace garcia::render {
 namespace {
 
@@ -84,6 +86,7 @@ int legend_width_px(const PathScene& scene, const MjText& text, const RenderOpti
   int widest = text.width(kLegendTitle);
   for (const RobotTrack& r : scene.robots) widest = std::max(widest, text.width(r.name));
   for (const char* k : {"start", "end", "target"}) widest = std::max(widest, text.width(k));
+  if (!scene.blocked.empty()) widest = std::max(widest, text.width("blocked"));
   return h + h + h / 2 + widest + h;  // pad, swatch, gap, text, pad
 }
 
@@ -110,10 +113,20 @@ std::vector<PixelRect> draw_overlays(const PathScene& scene, double until, const
   const double ppm = v.pixels_per_metre;
   p.begin();
 
-  // Grid: cell borders, the outline twice as thick.
   const PixelPoint nw = v.world_to_pixel(g.origin_x, g.origin_y);
   const PixelPoint se = v.world_to_pixel(g.origin_x + g.width(), g.origin_y - g.height());
   const double lw = std::max(1.0, std::round(m.w / 3.0));
+
+  // Blocked cells: hatched over the floor, under the grid lines and everything else.
+  const double cell_px = g.square * ppm;
+  p.color(opts.hatch);
+  for (const BlockedCell& b : scene.blocked) {
+    const double u0 = nw.u + b.col * cell_px, v0 = nw.v + b.row * cell_px;
+    hatch_rect(p, u0, v0, u0 + cell_px, v0 + cell_px, hatch_spacing_px(cell_px),
+               hatch_width_px(cell_px));
+  }
+
+  // Grid: cell borders, the outline twice as thick.
   p.color(opts.grid_line);
   for (int c = 0; c <= g.cols; ++c) {
     const double u = nw.u + c * g.square * ppm;
@@ -179,8 +192,9 @@ std::vector<PixelRect> draw_overlays(const PathScene& scene, double until, const
                                       0.0, std::floor((L.y + L.height - 1.5 * th - ly0) / row_h)))
                                 : 0;
   const std::size_t n_robots = scene.robots.size();
-  const bool overflow = n_robots + 4 > slots && slots >= 5;
-  const std::size_t listed = overflow ? slots - 5 : n_robots;
+  const std::size_t n_keys = scene.blocked.empty() ? 3 : 4;  // start, end, target[, blocked]
+  const bool overflow = n_robots + n_keys + 1 > slots && slots >= n_keys + 2;
+  const std::size_t listed = overflow ? slots - n_keys - 2 : n_robots;
   const std::size_t key_row = listed + (overflow ? 1 : 0) + 1;
   if (L.width > 0) {
     p.color(opts.panel);
@@ -202,6 +216,16 @@ std::vector<PixelRect> draw_overlays(const PathScene& scene, double until, const
     const auto head = arrow({k0.u, k0.v + row_h}, 0.0, 0.8 * th, 1.0);
     p.fill_convex(head);
     p.ring({k0.u, k0.v + 2 * row_h}, th / 2.0 - std::max(1.5, th / 8.0), th / 2.0);
+    if (n_keys == 4) {  // a hatched square, with the cells' own line spacing where it fits
+      const double kv = row_top(key_row + 3);
+      p.color(kOutline);
+      p.fill_rect(lx - 1, kv - 1, lx + th + 1, kv + th + 1);
+      p.color(opts.panel);
+      p.fill_rect(lx, kv, lx + th, kv + th);
+      p.color(opts.hatch);
+      hatch_rect(p, lx, kv, lx + th, kv + th, std::min(hatch_spacing_px(cell_px), th / 3.0),
+                 hatch_width_px(cell_px));
+    }
   }
 
   // Text last: MuJoCo's text call changes the GL state the shapes above rely on.
@@ -211,7 +235,6 @@ std::vector<PixelRect> draw_overlays(const PathScene& scene, double until, const
   if (opts.grid_numbers) {
     // Label every step-th row and column when the labels would overlap (a 40-column map at
     // 640 px): a step that leaves each label its own cell span, plus a little air.
-    const double cell_px = g.square * ppm;
     const double widest = text.width(std::to_string(std::max(g.rows, g.cols) - 1));
     const int col_step = std::max(1, static_cast<int>(std::ceil((widest + th / 2.0) / cell_px)));
     const int row_step = std::max(1, static_cast<int>(std::ceil(1.2 * th / cell_px)));
@@ -250,8 +273,10 @@ std::vector<PixelRect> draw_overlays(const PathScene& scene, double until, const
       text.draw(text.fit("and " + std::to_string(n_robots - listed) + " more", tw), lx,
                 row_top(listed), opts.text);
     }
-    const char* keys[] = {"start", "end", "target"};
-    for (std::size_t k = 0; k < 3; ++k) text.draw(keys[k], tx, row_top(key_row + k), opts.text);
+    const char* keys[] = {"start", "end", "target", "blocked"};
+    for (std::size_t k = 0; k < n_keys; ++k) {
+      text.draw(keys[k], tx, row_top(key_row + k), opts.text);
+    }
   }
   return swatches;
 }

@@ -96,6 +96,15 @@ void validate_scene(const PathScene& s) {
                                   std::to_string(g.cols) + " grid");
     }
   }
+  for (std::size_t i = 0; i < s.blocked.size(); ++i) {
+    const BlockedCell& b = s.blocked[i];
+    if (b.row < 0 || b.row >= g.rows || b.col < 0 || b.col >= g.cols) {
+      throw std::invalid_argument("render: blocked[" + std::to_string(i) + "] at cell (" +
+                                  std::to_string(b.row) + ", " + std::to_string(b.col) +
+                                  ") lies outside the " + std::to_string(g.rows) + "x" +
+                                  std::to_string(g.cols) + " grid");
+    }
+  }
   for (std::size_t i = 0; i < s.robots.size(); ++i) {
     const RobotTrack& r = s.robots[i];
     for (std::size_t k = 0; k < r.samples.size(); ++k) {

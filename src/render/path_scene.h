@@ -36,18 +36,25 @@ struct TargetMark {
   std::string label;  // text drawn beside it; empty: its index in PathScene::targets
 };
 
+// A cell of the grid drawn hatched: one a robot cannot stand on (the occupancy map's).
+struct BlockedCell {
+  int row = 0;  // grid row
+  int col = 0;  // grid column
+};
+
 struct PathScene {
-  GridSpec grid;                    // the arena grid
-  std::vector<TargetMark> targets;  // marked and numbered
-  std::vector<RobotTrack> robots;   // one path, colour and legend entry each
-  std::string title;                // optional caption drawn above the map
-  bool show_clock = false;          // also draw "t = 12.3 s" (the time drawn up to) at the
-                                    // right end of the title strip (frame sequences)
+  GridSpec grid;                     // the arena grid
+  std::vector<BlockedCell> blocked;  // drawn hatched over the floor, under everything else
+  std::vector<TargetMark> targets;   // marked and numbered
+  std::vector<RobotTrack> robots;    // one path, colour and legend entry each
+  std::string title;                 // optional caption drawn above the map
+  bool show_clock = false;           // also draw "t = 12.3 s" (the time drawn up to) at the
+                                     // right end of the title strip (frame sequences)
 };
 
 // Throws std::invalid_argument naming the field when the scene cannot be drawn (grid without
 // cells or with a non-positive square, a target outside the grid, non-finite samples, time
-// going backwards).
+// going backwards, a blocked cell outside the grid).
 void validate_scene(const PathScene& scene);
 
 // The samples of a track up to time `until`, ending with the pose interpolated at `until`

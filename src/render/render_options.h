@@ -21,6 +21,7 @@ struct RenderOptions {
   Rgb8 target{25, 25, 25};      // target rings
   Rgb8 text{20, 20, 20};        // labels and legend text
   Rgb8 panel{255, 255, 255};    // legend and label backgrounds
+  Rgb8 hatch{45, 45, 55};       // diagonal lines over blocked cells
 };
 
 }  // namespace garcia::render

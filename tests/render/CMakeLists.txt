@@ -3,6 +3,7 @@ garcia_add_test(render_tests
     render_test_scene.cc
     frame_sequence_test.cc
     gl_context_test.cc
+    hatching_test.cc
     path_scene_test.cc
     png_io_test.cc
     render_size_test.cc

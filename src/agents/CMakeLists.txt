@@ -12,6 +12,7 @@ add_library(garcia_agents
   map_drawing.cc
   robot_agent.cc
   participant_loop.cc
+  pref_costs.cc
   tick_batch.cc
   planners/planner.cc
   planners/thesis_grid_planner.cc

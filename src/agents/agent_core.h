@@ -91,6 +91,7 @@ class AgentCore final : public Participant {
   bool setup_ready() const;
   void enter_locations(SimNanos now);
   void enter_prefs(SimNanos now);
+  std::vector<double> own_target_costs() const;  // PREF values by config_.costs (pref_costs.h)
   bool prefs_complete(SimNanos now);
   void decide(SimNanos now);
   void publish_round_vector(int round, const std::vector<double>& v, const std::string& to);

@@ -7,6 +7,7 @@
 
 #include "agents/agent_core_internal.h"
 #include "agents/allocators/costs.h"
+#include "agents/pref_costs.h"
 #include "core/log.h"
 #include "net/address.h"
 #include "net/chunking.h"
@@ -154,20 +155,28 @@ void AgentCore::enter_locations(SimNanos now) {
   r.next_query = now + 1;
 }
 
+std::vector<double> AgentCore::own_target_costs() const {
+  const Round& r = *round_;
+  PlanRequest from;
+  from.grid = GridSpec{r.map_rows, r.map_cols, config_.grid.square};
+  from.start = r.own.cell;
+  from.facing = r.own.dir;
+  // The onboard map, when it is of the map the host announced (an external host may differ).
+  const OccupancyMap* map = config_.occupancy.get();
+  if (map != nullptr && map->rows == r.map_rows && map->cols == r.map_cols) from.occupancy = map;
+  return own_costs(config_.costs, *planner_, from, r.targets);
+}
+
 void AgentCore::enter_prefs(SimNanos now) {
   if (distributed_ && wire_ == alloc::WireFormat::kThesisPref) {
     enter_thesis_prefs(now);
     return;
   }
   Round& r = *round_;
-  // DetermineOwnInitialPrefs(): distance to every target plus a random amount below 0.01,
-  // sorted ascending, keys t<j>.
+  // DetermineOwnInitialPrefs(): distance (or path cost) to every target plus a random amount
+  // below 0.01, sorted ascending, keys t<j>.
   const int m = static_cast<int>(r.targets.size());
-  std::vector<double> row(static_cast<size_t>(m));
-  for (int j = 0; j < m; ++j) {
-    row[static_cast<size_t>(j)] =
-        alloc::cell_distance(r.own.cell, r.targets[static_cast<size_t>(j)]);
-  }
+  std::vector<double> row = own_target_costs();
   if (config_.tiebreak) alloc::add_tiebreak(row, tiebreak_rng_);
   net::QueryPref pref;
   for (int j = 0; j < m; ++j) {

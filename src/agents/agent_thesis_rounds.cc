@@ -14,7 +14,6 @@
 #include <chrono>
 
 #include "agents/agent_core_internal.h"
-#include "agents/allocators/costs.h"
 #include "core/log.h"
 
 namespace garcia::agents {
@@ -29,13 +28,6 @@ net::QueryPref thesis_pref(const std::vector<double>& row) {
         net::PrefEntry{static_cast<float>(row[j]), "t" + std::to_string(j), static_cast<int>(j)});
   }
   return p;
-}
-
-// Grid distances from the own cell to every target (DetermineOwnPrefs, before 1 - d/d_max).
-std::vector<double> own_distances(const net::Cell& own, const std::vector<net::Cell>& targets) {
-  std::vector<double> d;
-  for (const auto& t : targets) d.push_back(alloc::cell_distance(own, t));
-  return d;
 }
 
 }  // namespace
@@ -56,7 +48,7 @@ void AgentCore::enter_thesis_prefs(SimNanos now) {
   int n = 1;
   for (const auto& [addr, peer] : peers_) n += r.excluded.count(addr) ? 0 : 1;
   r.dist = registry_.make_distributed(config_.allocator, config_.allocator_params);
-  r.own_row = r.dist->begin(n, n - 1, own_distances(r.own.cell, r.targets));
+  r.own_row = r.dist->begin(n, n - 1, own_target_costs());
   own_pref_ = thesis_pref(r.own_row);
   for (auto& [addr, peer] : peers_) {
     if (!r.excluded.count(addr)) send_tcp(addr, *own_pref_);  // SendOwnPrefs()
@@ -81,8 +73,7 @@ void AgentCore::decide_thesis(SimNanos now) {
   r.rec.robots = r.rows;
   r.rec.self_row = static_cast<int>(r.rows.size()) - 1;
   // The matrix has as many rows as robots known now (TaskDecision sizes it here).
-  r.own_row = r.dist->begin(static_cast<int>(r.rows.size()), r.rec.self_row,
-                            own_distances(r.own.cell, r.targets));
+  r.own_row = r.dist->begin(static_cast<int>(r.rows.size()), r.rec.self_row, own_target_costs());
   for (const auto& addr : r.rows) {
     r.rec.costs.push_back(addr == config_.address ? r.own_row : *peer_row(peers_.at(addr), m));
   }

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "agents/allocators/cost_matrix.h"
+#include "agents/pref_costs.h"
 #include "core/rng.h"
 #include "ideal_body.h"
 #include "net/codec.h"
@@ -474,6 +475,69 @@ TEST(AgentCore, RejectsBadConfiguration) {
   cfg.beacon_min_s = 5;
   cfg.beacon_max_s = 1;
   EXPECT_THROW(AgentCore(cfg, reg, body, Rng(1)), std::invalid_argument);
+}
+
+// allocator.costs "path": each robot's PREF holds its planner's path costs (pivots included)
+// from its cell and facing, as the wire carries them; every robot decides on that matrix.
+TEST(AgentCore, PathCostsArePlannedPrefValues) {
+  Team t;
+  AgentConfig cfg;
+  cfg.allocator = "hungarian";
+  cfg.costs = "path";
+  cfg.tiebreak = false;
+  for (int i = 0; i < 2; ++i) t.add(addr(i), cfg);
+  t.run(3);
+  const std::vector<net::Cell> starts = {{9, 0}, {9, 7}}, targets = {{0, 0}, {5, 2}};
+  t.setup(starts, targets);
+  t.run(0.1);
+  t.control_all(net::ControlBegin{});
+  t.run(120, [&] { return t.all_done(); });
+  ASSERT_TRUE(t.all_done());
+  expect_agreement(t, 2, 2);
+  const DecisionRecord& d = t.cores[0]->result().decisions.at(0);
+  const auto planner = make_planner("thesis-grid");
+  for (int i = 0; i < 2; ++i) {
+    PlanRequest from;
+    from.grid = GridSpec{10, 8, 0.5};
+    from.start = starts[static_cast<size_t>(i)];
+    from.facing = net::Dir::kN;
+    const std::vector<double> want = own_costs("path", *planner, from, targets);
+    const auto row = std::find(d.robots.begin(), d.robots.end(), addr(i)) - d.robots.begin();
+    for (size_t j = 0; j < targets.size(); ++j) {
+      EXPECT_NEAR(d.costs.at(static_cast<size_t>(row)).at(j), want[j], 1e-5) << i << "," << j;
+    }
+  }
+  // (9, 0) -> (0, 0) is 9 cells straight ahead: 4.5 m, no pivot; (9, 7) -> (5, 2) turns.
+  const auto r0 = std::find(d.robots.begin(), d.robots.end(), addr(0)) - d.robots.begin();
+  EXPECT_NEAR(d.costs.at(static_cast<size_t>(r0)).at(0), 4.5, 1e-6);
+}
+
+TEST(AgentCore, UnknownCostsFailTheRoundNotTheAgent) {
+  Team t;
+  AgentConfig cfg;
+  cfg.costs = "manhattan";
+  t.add(addr(0), cfg);
+  t.run(1);
+  t.setup({{9, 0}}, {{0, 0}});
+  t.run(0.1);
+  t.control_all(net::ControlBegin{});
+  // The core throws where the PREF is computed; the participant loop hands that to on_failure.
+  AgentCore& core = *t.cores[0];
+  bool thrown = false;
+  for (int k = 0; k < 1000 && !thrown; ++k) {
+    try {
+      t.tick();
+    } catch (const std::invalid_argument& e) {
+      thrown = true;
+      core.on_failure(e.what(), t.now);
+    }
+  }
+  ASSERT_TRUE(thrown);
+  EXPECT_EQ(core.phase(), AgentPhase::kIdle);
+  ASSERT_FALSE(core.result().decisions.empty());
+  const DecisionRecord& d = core.result().decisions[0];
+  EXPECT_EQ(d.outcome, "failed");
+  EXPECT_NE(d.detail.find("unknown costs 'manhattan'"), std::string::npos) << d.detail;
 }
 
 }  // namespace

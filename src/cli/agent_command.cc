@@ -23,6 +23,8 @@
 #include "core/lockstep_gate.h"
 #include "core/log.h"
 #include "core/rng.h"
+#include "episode/arena_occupancy.h"
+#include "episode/planner_choice.h"
 #include "net/address.h"
 #include "net/address_range.h"
 #include "net/allow_list.h"
@@ -50,7 +52,8 @@ struct AgentOptions {
   std::string allocator = "column-decided";  // registry name
   std::vector<std::string> params;           // key=value for the allocator
   std::vector<std::string> plugins;          // allocator plugins to load
-  std::string planner = "thesis-grid";       // planner
+  std::string planner = "auto";              // planner, or auto (episode/planner_choice.h)
+  std::string costs = "euclidean";           // PREF values: euclidean or path
   double beacon_min_s = 5.0;                 // beacon interval bounds (listing: 5..20 s)
   double beacon_max_s = 20.0;
   double query_interval_s = 1.0;   // WHERE / WHAT repeat
@@ -144,7 +147,7 @@ void run(const AgentOptions& o) {
   cfg.name = o.name;
   cfg.allocator = o.allocator;
   cfg.allocator_params = parse_params(o.params);
-  cfg.planner = o.planner;
+  cfg.costs = o.costs;
   cfg.beacon_min_s = o.beacon_min_s;
   cfg.beacon_max_s = o.beacon_max_s;
   cfg.query_interval_s = o.query_interval_s;
@@ -194,6 +197,9 @@ void run(const AgentOptions& o) {
     clock = bare_clock.get();
   }
 
+  // The onboard map of the arena, as the episode gives its robots; auto picks by it.
+  cfg.occupancy = episode::arena_occupancy(o.arena, models);
+  cfg.planner = episode::choose_planner(o.planner, *cfg.occupancy);
   agents::RobotAgent agent(cfg, ep, {}, registry, *body, *clock, &gate, rng);
   GARCIA_LOG(kInfo, "agent") << o.address << ": standalone robot '" << o.name << "' body " << o.body
                              << ", UDP " << o.broadcast << ":" << o.udp_port << ", TCP "
@@ -256,7 +262,15 @@ CLI::App* add_agent_command(CLI::App& app) {
   cmd->add_option("--allocator", o->allocator, "allocator name")->capture_default_str();
   cmd->add_option("--param", o->params, "allocator parameter key=value (repeat)");
   cmd->add_option("--plugin", o->plugins, "allocator plugin shared library to load (repeat)");
-  cmd->add_option("--planner", o->planner, "thesis-grid or direct")->capture_default_str();
+  cmd->add_option("--planner", o->planner,
+                  "planner (see `arena list planners`), or auto: astar on an arena whose "
+                  "occupancy map blocks a cell, else thesis-grid")
+      ->capture_default_str();
+  cmd->add_option("--costs", o->costs,
+                  "PREF values: euclidean (cell distance, the thesis) or path (the planner's "
+                  "path cost in metres); every robot of a team must use the same")
+      ->check(CLI::IsMember({"euclidean", "path"}))
+      ->capture_default_str();
   cmd->add_option("--beacon-min", o->beacon_min_s, "shortest s between beacons")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

@@ -111,7 +111,13 @@ CLI::App* add_run_command(CLI::App& app) {
                   "of the run uses it, under its own name unless --allocator names it")
       ->check(CLI::ExistingFile);
   cmd->add_option("--planner", a->overrides.planner,
-                  "thesis-grid or direct; default: the scenario's, thesis-grid");
+                  "Planner (see `arena list planners`), or auto: astar on an arena whose "
+                  "occupancy map blocks a cell, else thesis-grid; default: the scenario's, auto");
+  cmd->add_option("--costs", a->overrides.costs,
+                  "What robots rank targets by (allocator.costs): euclidean, the straight-line "
+                  "cell distance (the thesis), or path, the planner's path cost in metres of "
+                  "wheel travel; default: the scenario's, euclidean")
+      ->check(CLI::IsMember({"euclidean", "path"}));
   cmd->add_option("--seed", a->overrides.seed,
                   "Seed of every random draw; default: the scenario's, 1")
       ->check(CLI::NonNegativeNumber);

@@ -1,5 +1,6 @@
 # garcia_episode: scenarios, one episode (world + agents + host), result files, sweeps.
 add_library(garcia_episode
+  arena_occupancy.cc
   assignment_cost.cc
   catalog.cc
   default_scenario.cc
@@ -12,6 +13,7 @@ add_library(garcia_episode
   obstacle_check.cc
   overrides.cc
   paths_image.cc
+  planner_choice.cc
   progress_line.cc
   records_json.cc
   result_json.cc

@@ -1,13 +1,18 @@
 // run_episode: check the scenario, build the rig, run it, collect the result.
 #include "episode/episode.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 
+#include "agents/planners/planner.h"
+#include "episode/arena_occupancy.h"
 #include "episode/catalog.h"
 #include "episode/episode_collect.h"
 #include "episode/episode_rig.h"
 #include "episode/network_check.h"
+#include "episode/planner_choice.h"
 #include "episode/result_json.h"
 #include "episode/scenario_json.h"
 #include "physics/scene_builder.h"
@@ -21,9 +26,18 @@ EpisodeRun run_episode(const Scenario& scenario, const EpisodeOptions& options) 
   check_scenario(scenario);
   check_against(scenario, builtin_catalog(models));
   check_network(scenario);
-  Rig rig(scenario, options, models);
-  const RigRun ran = run_rig(rig, scenario, options);
-  return collect_result(scenario, rig, ran);
+  // The planner "auto" stands for is the one that runs and that result.json records.
+  Scenario s = scenario;
+  s.planner = choose_planner(s.planner, *arena_occupancy(s.arena, models));
+  const std::vector<std::string> built_in = agents::planner_names();
+  if (std::find(built_in.begin(), built_in.end(), s.planner) == built_in.end()) {
+    throw std::invalid_argument("scenario: planner: " + scenario.planner + " chose '" + s.planner +
+                                "' for arena " + s.arena +
+                                ", which is not built in; name a planner from `arena list`");
+  }
+  Rig rig(s, options, models);
+  const RigRun ran = run_rig(rig, s, options);
+  return collect_result(s, rig, ran);
 }
 
 void write_episode_outputs(const EpisodeRun& run, const PathsImageOptions& image) {

@@ -189,7 +189,7 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
   res.decision.sim_time_s =
       first_begin >= 0 && last_decided >= first_begin ? last_decided - first_begin : 0;
   res.decision.wall_time_s = decide_wall;
-  res.cost = assignment_cost(res.scenario, grid, res.assignment);
+  res.cost = assignment_cost(res.scenario, grid, res.assignment, rig.occupancy.get());
 
   const net::TapCounters tc = rig.tap->counters();
   auto count = [&](const std::map<std::string, net::TapCount>& m, const char* k) {

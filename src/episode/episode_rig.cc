@@ -6,6 +6,7 @@
 
 #include "agents/agent_rng.h"
 #include "core/rng.h"
+#include "episode/arena_occupancy.h"
 #include "episode/scenario_json.h"
 #include "episode/scene_spec.h"
 #include "physics/scene_builder.h"
@@ -58,6 +59,7 @@ Rig::Rig(const Scenario& s, const EpisodeOptions& options, const std::string& mo
   wc.trajectory_period = s.outputs.sample_period_s;
   world = std::make_unique<World>(build_scene(scene_spec_of(s, models_dir)), wc, &gate);
   const GridSpec grid = world->grid();
+  occupancy = arena_occupancy(s.arena, models_dir);
 
   net::MessageTap::Options tap_options;
   if (s.outputs.messages) {
@@ -95,6 +97,8 @@ Rig::Rig(const Scenario& s, const EpisodeOptions& options, const std::string& mo
     ac.allocator = s.allocator.name;
     ac.allocator_params = to_params(s.allocator.params);
     ac.planner = s.planner;
+    ac.occupancy = occupancy;
+    ac.costs = s.allocator.costs;
     ac.expected_robots = external ? host_options.expected_robots : n;
     agents.push_back(std::make_unique<agents::RobotAgent>(
         ac, endpoint(ac.address), services, registry, world->hardware(i), world->clock(), &gate,

@@ -33,6 +33,7 @@ struct Rig {
   HostOptions host_options;                                 // from the scenario's network
   std::vector<std::string> addresses;                       // robot i's address
   agents::HostScript script;                                // MAP/LOC/TAR the host announces
+  std::shared_ptr<const agents::OccupancyMap> occupancy;    // the arena's map, every robot's
 
   // Builds the scene and every endpoint of `s` (models from `models_dir`); starts nothing.
   Rig(const Scenario& s, const EpisodeOptions& options, const std::string& models_dir);

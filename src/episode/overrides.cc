@@ -68,6 +68,7 @@ CellFilter target_cells(const std::string& arena, const Catalog& c) {
 }  // namespace
 
 Scenario apply_overrides(Scenario s, const ScenarioOverrides& o, const Catalog& catalog) {
+  const std::string costs = o.costs ? *o.costs : s.allocator.costs;  // kept by a new allocator
   if (o.allocator) s.allocator = {*o.allocator, nlohmann::json::object(), ""};
   if (o.allocator_plugin) {
     if (!o.allocator) {
@@ -76,6 +77,7 @@ Scenario apply_overrides(Scenario s, const ScenarioOverrides& o, const Catalog& 
     }
     s.allocator.plugin = *o.allocator_plugin;
   }
+  s.allocator.costs = costs;
   if (o.planner) s.planner = *o.planner;
   if (o.arena) s.arena = *o.arena;
   if (o.seed) s.seed = *o.seed;

@@ -2,6 +2,8 @@
 
 #include <numbers>
 
+#include "episode/arena_occupancy.h"
+#include "episode/planner_choice.h"
 #include "episode/scenario_json.h"
 #include "episode/scene_spec.h"
 #include "physics/mujoco_ptr.h"
@@ -12,9 +14,17 @@
 namespace garcia::episode {
 
 render::PathScene make_path_scene(const Scenario& s, const GridSpec& grid,
-                                  const std::vector<TrajectorySample>& samples) {
+                                  const std::vector<TrajectorySample>& samples,
+                                  const agents::OccupancyMap* occupancy) {
   render::PathScene scene;
   scene.grid = grid;
+  if (occupancy != nullptr && occupancy->rows == grid.rows && occupancy->cols == grid.cols) {
+    for (int r = 0; r < grid.rows; ++r) {
+      for (int c = 0; c < grid.cols; ++c) {
+        if (occupancy->blocked({r, c})) scene.blocked.push_back({r, c});
+      }
+    }
+  }
   for (std::size_t j = 0; j < s.targets.size(); ++j) {
     scene.targets.push_back({s.targets[j].row, s.targets[j].col, "t" + std::to_string(j)});
   }
@@ -27,8 +37,10 @@ render::PathScene make_path_scene(const Scenario& s, const GridSpec& grid,
     if (p.robot < 0 || static_cast<std::size_t>(p.robot) >= scene.robots.size()) continue;
     scene.robots[static_cast<std::size_t>(p.robot)].samples.push_back({p.t, p.x, p.y, p.yaw});
   }
-  // What ran: name, allocator, planner, team x targets, seed.
-  scene.title = s.name + " - " + s.allocator.name + ", " + s.planner + ", " +
+  // What ran: name, allocator, planner ("auto" as the map resolves it), team x targets, seed.
+  const std::string planner =
+      occupancy != nullptr ? choose_planner(s.planner, *occupancy) : s.planner;
+  scene.title = s.name + " - " + s.allocator.name + ", " + planner + ", " +
                 std::to_string(s.robots.size()) + " robots x " + std::to_string(s.targets.size()) +
                 " targets, seed " + std::to_string(s.seed);
   return scene;
@@ -65,8 +77,9 @@ render::ViewLayout write_paths_png(const Scenario& s, const std::vector<Trajecto
   MjDataPtr data(mj_makeData(scene.model.get()));
   mj_forward(scene.model.get(), data.get());
   render::TopDownRenderer renderer(scene.model.get(), render_options(s, o));
-  const render::RenderedFrame f =
-      renderer.render(with_bodies(make_path_scene(s, scene.grid, samples), scene), data.get());
+  const auto map = arena_occupancy(s.arena, o.models_dir);
+  const render::RenderedFrame f = renderer.render(
+      with_bodies(make_path_scene(s, scene.grid, samples, map.get()), scene), data.get());
   render::write_png(png_path, f.image);
   return f.layout;
 }
@@ -79,8 +92,10 @@ render::FrameSequenceReport write_frames(const Scenario& s,
   MjDataPtr data(mj_makeData(scene.model.get()));
   mj_forward(scene.model.get(), data.get());
   render::TopDownRenderer renderer(scene.model.get(), render_options(s, o));
+  const auto map = arena_occupancy(s.arena, o.models_dir);
   return render::render_frame_sequence(
-      renderer, with_bodies(make_path_scene(s, scene.grid, samples), scene), data.get(), frames);
+      renderer, with_bodies(make_path_scene(s, scene.grid, samples, map.get()), scene), data.get(),
+      frames);
 }
 
 }  // namespace garcia::episode

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "agents/planners/occupancy.h"
 #include "episode/scenario.h"
 #include "episode/trajectory_csv.h"
 #include "physics/grid.h"
@@ -15,10 +16,13 @@
 
 namespace garcia::episode {
 
-// The overlay description: grid of `grid`, the scenario's targets, one track per robot from
-// `samples` (legend "r<i> <address>"). write_paths_png() also lets each track move its body.
+// The overlay description: grid of `grid`, the cells `occupancy` blocks (hatched; null: none),
+// the scenario's targets, one track per robot from `samples` (legend "r<i> <address>"), a
+// title naming what ran (planner "auto" as chosen on `occupancy`).
+// write_paths_png() also lets each track move its body, and hatches the arena's blocked cells.
 render::PathScene make_path_scene(const Scenario& s, const GridSpec& grid,
-                                  const std::vector<TrajectorySample>& samples);
+                                  const std::vector<TrajectorySample>& samples,
+                                  const agents::OccupancyMap* occupancy = nullptr);
 
 struct PathsImageOptions {
   int width = 0;           // 0: the scenario's outputs.image_width

@@ -27,6 +27,8 @@ struct AllocatorSpec {
   std::string name = "column-decided";               // a name from `arena list`
   nlohmann::json params = nlohmann::json::object();  // allocator-specific, e.g. {"beta": 0.7}
   std::string plugin;  // shared library exporting it (docs/allocators.md); "" = built-in
+  std::string costs = "euclidean";  // what robots rank targets by: euclidean (cell distance, as
+                                    // the thesis) or path (the planner's path cost, metres)
 };
 
 struct ClockSpec {
@@ -73,7 +75,8 @@ struct Scenario {
   std::vector<RobotSpec> robots;          // at least one; distinct cells
   std::vector<Cell> targets;              // at least one; distinct cells inside the map
   AllocatorSpec allocator;                // who decides
-  std::string planner = "thesis-grid";    // how robots drive: thesis-grid or direct
+  std::string planner = "auto";           // how robots drive: a name from `arena list`, or auto
+                                          // (episode/planner_choice.h: by the occupancy map)
   std::uint64_t seed = 1;                 // every random draw of the run derives from it
   ClockSpec clock;                        // lockstep or realtime
   NetworkSpec network;                    // ports, addresses, loss

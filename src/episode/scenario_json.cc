@@ -10,8 +10,10 @@
 #include <stdexcept>
 
 #include "agents/allocators/registry.h"
+#include "agents/pref_costs.h"
 #include "episode/json_fields.h"
 #include "episode/obstacle_check.h"
+#include "episode/planner_choice.h"
 #include "episode/records_json.h"
 #include "net/address.h"
 #include "net/address_range.h"
@@ -148,6 +150,9 @@ void check_scenario(const Scenario& s) {
   }
   if (s.allocator.name.empty()) bad("allocator.name", "must not be empty");
   if (!s.allocator.params.is_object()) bad("allocator.params", "must be an object");
+  if (!agents::is_cost_name(s.allocator.costs)) {
+    bad("allocator.costs", "'" + s.allocator.costs + "' is not a cost; use euclidean or path");
+  }
   if (s.planner.empty()) bad("planner", "must not be empty");
   if (!std::isfinite(s.clock.rtf) || s.clock.rtf <= 0 || s.clock.rtf > 10000) {
     bad("clock.rtf",
@@ -212,6 +217,7 @@ Scenario parse_scenario(const json& j) {
       ObjectReader a(aj, kWhat, "allocator");
       a.get("name", &s.allocator.name, true);
       a.get("plugin", &s.allocator.plugin);
+      a.get("costs", &s.allocator.costs);
       if (a.has("params")) {
         const json& p = a.raw("params");
         if (!p.is_object()) a.fail("params", "expected an object, got " + json_kind(p));
@@ -338,7 +344,9 @@ void check_against(const Scenario& s, const Catalog& catalog) {
     bad("allocator.name", "is '" + s.allocator.name + "', but the plugin " + s.allocator.plugin +
                               " exports '" + name + "'; name it so");
   }
-  check(s.planner, catalog.planners, "planner", "planner");
+  std::vector<std::string> planners = catalog.planners;
+  planners.push_back(kAutoPlanner);
+  check(s.planner, planners, "planner", "planner");
   const GridSpec& g = arena->grid;
   for (std::size_t i = 0; i < s.robots.size(); ++i) {
     check_cell_in(s.robots[i].cell, g, s.arena, index_path("robots", i));
@@ -364,7 +372,8 @@ json to_json(const Scenario& s) {
       {"allocator",
        {{"name", s.allocator.name},
         {"params", s.allocator.params},
-        {"plugin", s.allocator.plugin}}},
+        {"plugin", s.allocator.plugin},
+        {"costs", s.allocator.costs}}},
       {"planner", s.planner},
       {"seed", s.seed},
       {"clock", {{"mode", to_string(s.clock.mode)}, {"rtf", s.clock.rtf}}},

@@ -100,6 +100,7 @@ TEST(RunCommand, OverridesAndTimeLimitExitStatus) {
 TEST(RunCommand, ARobotThatDidNotReachItsTargetExitsSeven) {
   TempDir tmp("cli-not-reached");
   const json j = json::parse(R"({"arena": "obstacles", "allocator": "hungarian",
+      "planner": "thesis-grid",
       "robots": [{"row": 1, "col": 6}, {"row": 7, "col": 0}],
       "targets": [{"row": 0, "col": 3}, {"row": 4, "col": 0}], "time_limit_s": 60})");
   std::string out;

@@ -4,6 +4,7 @@ garcia_add_test(episode_tests
   SOURCES scenario_json_test.cc overrides_test.cc records_json_test.cc episode_test.cc
           paths_image_test.cc sweep_test.cc shipped_scenarios_test.cc loss_recovery_test.cc
           plugin_episode_test.cc obstacle_check_test.cc motion_outcome_test.cc
+          arena_occupancy_test.cc assignment_cost_test.cc planner_choice_test.cc
   LIBS garcia_episode
   TIMEOUT 600)
 # The sweep tests exec the arena binary; the plugin tests load the example and a bad plugin.

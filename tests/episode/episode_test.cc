@@ -67,6 +67,9 @@ TEST_F(EpisodeTest, DefaultEpisodeEndToEnd) {
             std::string::npos)
       << one_line_summary(r);
   EXPECT_EQ(r.decision.iterations, 8);  // Figure 24: eight iterations
+  // "auto" on the thesis map (no blocked cell) is the thesis's planner; costs stay euclidean.
+  EXPECT_EQ(r.scenario.planner, "thesis-grid");
+  EXPECT_EQ(r.scenario.allocator.costs, "euclidean");
   EXPECT_TRUE(r.collisions.empty());
   EXPECT_TRUE(r.falls.empty());
   EXPECT_EQ(r.watchdog_fires, 0u);
@@ -87,6 +90,34 @@ TEST_F(EpisodeTest, DefaultEpisodeEndToEnd) {
   for (int i = 0; i < 3; ++i)
     EXPECT_NEAR(len[static_cast<std::size_t>(i)],
                 r.robots[static_cast<std::size_t>(i)].path_length_m, 0.1);
+}
+
+// Two robots facing away from their nearest targets (see tests/episode/assignment_cost_test.cc):
+// on straight-line costs each takes its nearest, on path costs (turns included) they swap, and
+// result.json's cost is taken on the costs the robots used.
+TEST_F(EpisodeTest, PathCostsChangeTheAssignment) {
+  Scenario s;
+  s.robots = {{{2, 0}, "S"}, {{2, 3}, "N"}};
+  s.targets = {{0, 1}, {5, 1}};
+  s.allocator.name = "hungarian";
+  s.planner = "direct";
+  s.time_limit_s = 120;
+  s.outputs.image = false;
+  for (const std::string costs : {"euclidean", "path"}) {
+    TempDir tmp("costs-" + costs);
+    s.allocator.costs = costs;
+    const EpisodeResult r =
+        run_episode(on_ports(s, costs == "path" ? 22096 : 22094, tmp.str())).result;
+    ASSERT_EQ(r.outcome, Outcome::kCompleted) << costs << ": " << r.reason;
+    const std::vector<std::optional<int>> want = costs == "path"
+                                                     ? std::vector<std::optional<int>>{1, 0}
+                                                     : std::vector<std::optional<int>>{0, 1};
+    EXPECT_EQ(r.assignment, want) << costs;
+    EXPECT_NEAR(r.cost.chosen_m, costs == "path" ? 3.094 : 2.921, 1e-3) << costs;
+    EXPECT_NEAR(r.cost.gap_m, 0.0, 1e-9) << costs;
+    EXPECT_EQ(r.scenario.allocator.costs, costs);
+    EXPECT_EQ(r.scenario.planner, "direct");
+  }
 }
 
 TEST_F(EpisodeTest, LockstepIsDeterministic) {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "episode/arena_occupancy.h"
 #include "episode/default_scenario.h"
 #include "physics/scene_builder.h"
 #include "render/png_io.h"
@@ -100,8 +101,27 @@ TEST(PathsImage, TheTitleSaysWhatRan) {
   Scenario s = default_scenario();
   s.seed = 42;
   const GridSpec grid = arena_grid(s.arena, default_models_dir());
-  const render::PathScene scene = make_path_scene(s, grid, {});
+  // The default scenario leaves the planner to the arena: on the thesis map, thesis-grid.
+  const auto map = arena_occupancy(s.arena, default_models_dir());
+  const render::PathScene scene = make_path_scene(s, grid, {}, map.get());
   EXPECT_EQ(scene.title, s.name + " - column-decided, thesis-grid, 3 robots x 4 targets, seed 42");
+  EXPECT_TRUE(scene.blocked.empty());
+  s.planner = "direct";
+  EXPECT_EQ(make_path_scene(s, grid, {}, map.get()).title,
+            s.name + " - column-decided, direct, 3 robots x 4 targets, seed 42");
+}
+
+TEST(PathsImage, TheObstaclesArenasBlockedCellsAreHatched) {
+  Scenario s = default_scenario();
+  s.arena = "obstacles";
+  const GridSpec grid = arena_grid(s.arena, default_models_dir());
+  const auto map = arena_occupancy(s.arena, default_models_dir());
+  const render::PathScene scene = make_path_scene(s, grid, {}, map.get());
+  ASSERT_EQ(scene.blocked.size(), 12u);
+  EXPECT_EQ(scene.blocked[0].row, 0);
+  EXPECT_EQ(scene.blocked[0].col, 4);
+  EXPECT_NE(scene.title.find(", astar, "), std::string::npos) << scene.title;
+  EXPECT_TRUE(make_path_scene(s, grid, {}).blocked.empty());  // no map given: none
 }
 
 }  // namespace

@@ -41,7 +41,8 @@ TEST(ScenarioJson, MinimalGetsDefaults) {
   EXPECT_EQ(s.robots[1].facing, "E");  // upper-cased as the host does
   EXPECT_EQ(s.arena, "thesis-10x8");
   EXPECT_EQ(s.allocator.name, "column-decided");
-  EXPECT_EQ(s.planner, "thesis-grid");
+  EXPECT_EQ(s.allocator.costs, "euclidean");
+  EXPECT_EQ(s.planner, "auto");  // the episode picks by the arena's occupancy map
   EXPECT_EQ(s.clock.mode, ClockMode::kLockstep);
   EXPECT_EQ(s.network.udp_port, 8025);
   EXPECT_EQ(s.network.tcp_port, 8100);
@@ -67,6 +68,33 @@ TEST(ScenarioJson, RoundTripsThroughJson) {
   EXPECT_DOUBLE_EQ(b.network.loss, 0.25);
   EXPECT_EQ(b.seed, 77u);
   EXPECT_DOUBLE_EQ(b.reach_radius_m, 0.2);
+}
+
+TEST(ScenarioJson, AllocatorCostsAreReadCheckedAndEchoed) {
+  json j = minimal();
+  j["allocator"] = {{"name", "hungarian"}, {"costs", "path"}};
+  const Scenario s = parse_scenario(j);
+  EXPECT_EQ(s.allocator.costs, "path");
+  EXPECT_EQ(to_json(s)["allocator"]["costs"], "path");
+  EXPECT_EQ(parse_scenario(to_json(s)).allocator.costs, "path");
+  EXPECT_EQ(to_json(parse_scenario(minimal()))["allocator"]["costs"], "euclidean");
+  j["allocator"]["costs"] = "manhattan";
+  const std::string e = error_of(j);
+  EXPECT_NE(e.find("allocator.costs: 'manhattan' is not a cost; use euclidean or path"),
+            std::string::npos)
+      << e;
+  j["allocator"]["costs"] = 3;
+  EXPECT_NE(error_of(j).find("allocator.costs"), std::string::npos) << error_of(j);
+}
+
+TEST(ScenarioJson, PlannerAutoIsAccepted) {
+  json j = minimal();
+  j["planner"] = "auto";
+  const Scenario s = parse_scenario(j);
+  EXPECT_EQ(s.planner, "auto");
+  EXPECT_NO_THROW(check_against(s, test_catalog()));
+  j["planner"] = "Auto";
+  EXPECT_NE(error_of(j).find("planner: unknown planner 'Auto'"), std::string::npos);
 }
 
 TEST(ScenarioJson, AllocatorMayBeAPlainName) {
@@ -195,7 +223,8 @@ TEST(DefaultScenario, IsTheFigure24Setup) {
   EXPECT_EQ(s.robots.size(), 3u);
   EXPECT_EQ(s.targets.size(), 4u);
   EXPECT_EQ(s.allocator.name, "column-decided");
-  EXPECT_EQ(s.planner, "thesis-grid");
+  EXPECT_EQ(s.allocator.costs, "euclidean");
+  EXPECT_EQ(s.planner, "auto");  // thesis-grid on the thesis map (episode_test checks it ran)
   EXPECT_NO_THROW(check_scenario(s));
   EXPECT_NO_THROW(check_against(s, test_catalog()));
 }

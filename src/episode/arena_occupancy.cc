@@ -1,0 +1,41 @@
+#include "episode/arena_occupancy.h"
+
+#include <chrono>
+#include <map>
+#include <mutex>
+#include <utility>
+
+#include "core/log.h"
+#include "physics/occupancy_grid.h"
+#include "physics/scene_builder.h"
+
+namespace garcia::episode {
+
+std::shared_ptr<const agents::OccupancyMap> arena_occupancy(const std::string& arena,
+                                                            const std::string& models_dir) {
+  static std::mutex mutex;
+  static std::map<std::pair<std::string, std::string>, std::shared_ptr<const agents::OccupancyMap>>
+      cache;
+  std::lock_guard<std::mutex> lock(mutex);
+  // "" is the default directory: one entry for it, however the caller names it.
+  auto& slot = cache[{models_dir.empty() ? default_models_dir() : models_dir, arena}];
+  if (slot) return slot;
+  const auto start = std::chrono::steady_clock::now();
+  SceneSpec spec;
+  spec.arena = arena;
+  spec.models_dir = models_dir;
+  RobotPlacement probe;
+  probe.name = "probe";
+  probe.cell = {0, 0};
+  spec.robots.push_back(probe);
+  auto map = std::make_shared<const agents::OccupancyMap>(build_occupancy(build_scene(spec)));
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  GARCIA_LOG(kDebug, "episode") << "occupancy map of arena " << arena << ": "
+                                << map->blocked_count() << " of " << map->rows * map->cols
+                                << " cells blocked, built in " << ms << " ms";
+  slot = map;
+  return slot;
+}
+
+}  // namespace garcia::episode

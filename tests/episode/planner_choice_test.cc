@@ -1,0 +1,57 @@
+// Tests of src/episode/planner_choice.*: what "auto" (or an omitted planner) stands for, on
+// hand-made maps and on the shipped arenas' occupancy maps; named planners pass through.
+#include "episode/planner_choice.h"
+
+#include <gtest/gtest.h>
+
+#include "episode/arena_occupancy.h"
+#include "physics/scene_builder.h"
+#include "test_support.h"
+
+namespace garcia::episode {
+namespace {
+
+class PlannerChoiceTest : public testing::NoMujocoWarnings {};
+
+agents::OccupancyMap open_map(int rows, int cols) {
+  agents::OccupancyMap m;
+  m.rows = rows;
+  m.cols = cols;
+  m.cells.assign(static_cast<size_t>(rows * cols), 0);
+  m.moves.assign(static_cast<size_t>(rows * cols * agents::kCompassMoves), 0);
+  m.why.assign(static_cast<size_t>(rows * cols), "");
+  return m;
+}
+
+TEST_F(PlannerChoiceTest, AutoPicksByWhetherTheMapBlocksACell) {
+  agents::OccupancyMap m = open_map(3, 4);
+  EXPECT_EQ(choose_planner("auto", m), "thesis-grid");
+  EXPECT_EQ(choose_planner("", m), "thesis-grid");
+  EXPECT_EQ(choose_planner("auto", agents::OccupancyMap{}), "thesis-grid");  // no map at all
+  // A blocked move alone (a thin wall) is not a blocked cell: the thesis's paths still fit.
+  m.moves[0] = 1;
+  EXPECT_EQ(choose_planner("auto", m), "thesis-grid");
+  m.cells[5] = 1;
+  EXPECT_EQ(choose_planner("auto", m), "astar");
+  EXPECT_EQ(choose_planner("", m), "astar");
+}
+
+TEST_F(PlannerChoiceTest, ANamedPlannerIsKept) {
+  agents::OccupancyMap m = open_map(2, 2);
+  m.cells[0] = 1;
+  EXPECT_EQ(choose_planner("thesis-grid", m), "thesis-grid");
+  EXPECT_EQ(choose_planner("direct", m), "direct");
+  EXPECT_EQ(choose_planner("direct", open_map(2, 2)), "direct");
+}
+
+TEST_F(PlannerChoiceTest, OnTheShippedArenas) {
+  const std::string models = default_models_dir();
+  EXPECT_EQ(choose_planner("auto", *arena_occupancy("thesis-10x8", models)), "thesis-grid");
+  EXPECT_EQ(choose_planner("auto", *arena_occupancy("tabletop", models)), "thesis-grid");
+  EXPECT_EQ(choose_planner("auto", *arena_occupancy("open-40x40", models)), "thesis-grid");
+  EXPECT_EQ(choose_planner("auto", *arena_occupancy("open-7x9", models)), "thesis-grid");
+  EXPECT_EQ(choose_planner("auto", *arena_occupancy("obstacles", models)), "astar");
+}
+
+}  // namespace
+}  // namespace garcia::episode

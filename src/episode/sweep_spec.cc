@@ -8,9 +8,11 @@
 #include <set>
 #include <stdexcept>
 
+#include "episode/arena_occupancy.h"
 #include "episode/default_scenario.h"
 #include "episode/json_fields.h"
 #include "episode/overrides.h"
+#include "episode/planner_choice.h"
 #include "episode/records_json.h"
 #include "episode/scenario_json.h"
 
@@ -120,8 +122,12 @@ SweepEpisode make_point(const SweepSpec& spec, const Catalog& catalog,
   } catch (const std::invalid_argument& err) {
     throw std::invalid_argument(std::string(err.what()) + " (sweep point " + e.id + ")");
   }
-  e.planner = e.scenario.planner;
   e.arena = e.scenario.arena;
+  // "auto" as the episode will resolve it, so rows and groups name the planner that runs.
+  e.planner = e.scenario.planner;
+  if (e.planner == kAutoPlanner && !catalog.models_dir.empty()) {
+    e.planner = choose_planner(e.planner, *arena_occupancy(e.scenario.arena, catalog.models_dir));
+  }
   return e;
 }
 

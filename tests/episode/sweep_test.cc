@@ -77,8 +77,13 @@ TEST(SweepSpec, PlannerAndArenaAxesNameTheirEpisodes) {
   EXPECT_EQ(eps[1].id, "0001-column-decided-thesis-grid-obstacles-r3-t3-s1-l0");
   EXPECT_EQ(eps[2].planner, "direct");
   EXPECT_EQ(eps[3].arena, "obstacles");
+  j["planners"] = {"auto"};  // resolved per arena, as the episode will
+  const auto autos = expand_sweep(parse_sweep_spec(j, "."), builtin_catalog(default_models_dir()));
+  ASSERT_EQ(autos.size(), 2u);
+  EXPECT_EQ(autos[0].planner, "thesis-grid");
+  EXPECT_EQ(autos[1].planner, "astar");
   for (const auto& e : eps) {
-    EXPECT_EQ(e.scenario.planner, e.planner);
+    EXPECT_EQ(e.scenario.planner, e.planner);  // named planners stay as named
     EXPECT_EQ(e.scenario.arena, e.arena);
     EXPECT_EQ(e.scenario.robots.size(), 3u);
   }

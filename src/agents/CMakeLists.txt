@@ -3,6 +3,7 @@
 add_library(garcia_agents
   agent_core.cc
   agent_distributed.cc
+  agent_motion.cc
   agent_round.cc
   agent_thesis_rounds.cc
   compass.cc

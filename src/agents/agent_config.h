@@ -18,12 +18,22 @@ namespace garcia::agents {
 // How a robot reacts to what its sensors report while it moves (docs/motion.md). Used by
 // planners that read the map (Planner::uses_map()); thesis-grid and direct run their plan open
 // loop, as the thesis's robots did.
+// A front ranger may end a move only for an object nearer (from the sensor face) than the
+// move's remaining distance plus this: at a cell centre facing a wall on that cell's edge the
+// front rangers read 0.167 m (0.5 m cells), so a move ending there is not cut short, while an
+// object inside the end cell (nearer than 0.12 m at the end) still stops it (docs/motion.md).
+inline constexpr double kRangerArmClearanceM = 0.12;
+
 struct MotionReaction {
-  double front_threshold_m = 0.15;  // front rangers end a move below this reading (0: off)
-  double backoff_min_s = 0.5;       // seeded, simulated-time wait after a stop: lower bound
-  double backoff_max_s = 2.0;       // upper bound
-  double blocked_for_s = 20.0;      // a cell seen occupied is avoided for this long
-  int max_replans = 8;              // replans per target before the attempt ends "gave-up"
+  // Front rangers end a forward move below this reading (0: off). 0.30 m: above the 0.167 m
+  // they read at a cell centre facing a wall on the next cell's near edge (seen before the
+  // move starts), below the 0.41 m of a wall along the side of the cell (angled 30 degrees
+  // outward, they see it; it must not stop a move). See docs/motion.md, "Reactions".
+  double front_threshold_m = 0.30;
+  double backoff_min_s = 0.5;   // seeded, simulated-time wait after a stop: lower bound
+  double backoff_max_s = 2.0;   // upper bound
+  double blocked_for_s = 20.0;  // a cell seen occupied is avoided for this long
+  int max_replans = 8;          // replans per target before the attempt ends "gave-up"
 };
 
 struct AgentConfig {

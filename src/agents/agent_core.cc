@@ -1,5 +1,6 @@
-// AgentCore: construction, message handling, beacons, host commands and motion. The decision
-// round itself (WHERE/WHAT/PREF, the matrix, the allocator) is in agent_round.cc.
+// AgentCore: construction, message handling, beacons and host commands. The decision round
+// itself (WHERE/WHAT/PREF, the matrix, the allocator) is in agent_round.cc, the motion and its
+// sensor reactions in agent_motion.cc.
 #include <algorithm>
 #include <stdexcept>
 
@@ -34,11 +35,16 @@ const char* phase_name(AgentPhase p) {
 
 AgentCore::AgentCore(AgentConfig config, const alloc::AllocatorRegistry& registry,
                      RobotHardware& body, Rng rng)
+    : AgentCore(std::move(config), registry, body, rng, nullptr) {}
+
+AgentCore::AgentCore(AgentConfig config, const alloc::AllocatorRegistry& registry,
+                     RobotHardware& body, Rng rng, std::unique_ptr<Planner> planner)
     : config_(std::move(config)),
       registry_(registry),
       body_(body),
       beacon_rng_(rng.fork(1)),
-      tiebreak_rng_(rng.fork(2)) {
+      tiebreak_rng_(rng.fork(2)),
+      reaction_rng_(rng.fork(3)) {
   if (!net::parse_ipv4(config_.address)) {
     throw std::invalid_argument("agent: address '" + config_.address +
                                 "' is not a dotted IPv4 address (e.g. 127.0.0.10)");
@@ -66,7 +72,14 @@ AgentCore::AgentCore(AgentConfig config, const alloc::AllocatorRegistry& registr
   } else {
     (void)registry_.make(config_.allocator, config_.allocator_params);
   }
-  planner_ = make_planner(config_.planner);
+  const MotionReaction& mr = config_.reaction;
+  if (!(mr.front_threshold_m >= 0) || !(mr.backoff_min_s >= 0) ||
+      mr.backoff_max_s < mr.backoff_min_s || !(mr.blocked_for_s >= 0) || mr.max_replans < 0) {
+    throw std::invalid_argument(
+        "agent: reaction needs front_threshold_m >= 0, 0 <= backoff_min_s <= backoff_max_s, "
+        "blocked_for_s >= 0 and max_replans >= 0");
+  }
+  planner_ = planner ? std::move(planner) : make_planner(config_.planner);
   result_.address = config_.address;
   result_.name = config_.name;
 }
@@ -296,69 +309,6 @@ void AgentCore::on_tick(SimNanos now) {
   if (finished()) return;
   if (now >= next_beacon_) beacon(now);
   advance(now);
-}
-
-void AgentCore::start_motion(int target, SimNanos now) {
-  Round& r = *round_;
-  r.target = target;
-  PlanRequest req{GridSpec{r.map_rows, r.map_cols, config_.grid.square}, r.own.cell, r.own.dir,
-                  r.targets.at(static_cast<size_t>(target))};
-  Plan plan = planner_->plan(req);
-  for (const MotionStep& s : plan.steps) {
-    r.behaviour_ids.push_back(s.kind == BehaviorKind::kPivot ? body_.queue_pivot(s.value)
-                                                             : body_.queue_move(s.value));
-  }
-  phase_ = AgentPhase::kMoving;
-  GARCIA_LOG(kInfo, "agent") << config_.address << ": going to t" << target << " ("
-                             << plan.steps.size() << " behaviours)";
-  (void)now;
-}
-
-void AgentCore::finish_motion(SimNanos now) {
-  Round& r = *round_;
-  for (BehaviorResult& b : body_.take_results()) {
-    auto it = std::find(r.behaviour_ids.begin(), r.behaviour_ids.end(), b.id);
-    if (it != r.behaviour_ids.end()) r.behaviour_ids.erase(it);
-    r.rec.behaviours.push_back(b);
-  }
-  if (!body_.idle() || !r.behaviour_ids.empty()) return;
-  r.rec.motion_end_s = to_seconds(now);
-  const bool stopped = phase_ == AgentPhase::kStopping;
-  // Where the robot is now, as a real Garcia knows it: from its odometry.
-  Pose2 odo = body_.odometry();
-  Cell c = config_.grid.cell_of(odo.x, odo.y);
-  GridSpec map = config_.grid;
-  map.rows = r.map_rows;
-  map.cols = r.map_cols;
-  phase_ = AgentPhase::kIdle;  // so that a pending host LOC is applied, not deferred again
-  if (pending_loc_) {
-    apply_host_location(*pending_loc_);
-    pending_loc_.reset();
-  } else if (map.contains(c)) {
-    loc_ = net::ControlLoc{net::Cell{c.row, c.col}, yaw_to_dir(odo.yaw)};
-  } else {
-    GARCIA_LOG(kWarn, "agent") << config_.address << ": odometry puts the robot off the map ("
-                               << odo.x << ", " << odo.y << "); location now unknown";
-    loc_.reset();
-  }
-  r.rec.end_cell = loc_ ? loc_->cell : kUnsetLocation;
-  r.rec.end_dir = loc_ ? loc_->dir : net::Dir::kUnknown;
-  result_.final_cell = r.rec.end_cell;
-  result_.final_dir = r.rec.end_dir;
-  beacon(now);  // tell the others (and the host) where it ended
-  bool all_normal =
-      std::all_of(r.rec.behaviours.begin(), r.rec.behaviours.end(),
-                  [](const BehaviorResult& b) { return b.status == BehaviorStatus::kNormal; });
-  const net::Cell want = r.targets.at(static_cast<size_t>(r.target));
-  if (stopped) {
-    end_round("stopped", "STOP while moving", now);
-  } else if (!all_normal) {
-    end_round("blocked", "a behaviour did not end NORMAL", now);
-  } else if (!loc_ || !(loc_->cell == want)) {
-    end_round("off-target", "odometry cell differs from the target cell", now);
-  } else {
-    end_round("arrived", "", now);
-  }
 }
 
 void AgentCore::end_round(const std::string& outcome, const std::string& detail, SimNanos now) {

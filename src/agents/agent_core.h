@@ -55,6 +55,9 @@ class AgentCore final : public Participant {
   // (no address, unknown allocator or planner, beacon bounds out of order).
   AgentCore(AgentConfig config, const alloc::AllocatorRegistry& registry, RobotHardware& body,
             Rng rng);
+  // Same, with `planner` instead of the built-in named by config.planner (tests, plugins).
+  AgentCore(AgentConfig config, const alloc::AllocatorRegistry& registry, RobotHardware& body,
+            Rng rng, std::unique_ptr<Planner> planner);
   ~AgentCore() override;
 
   void start(SimNanos now) override;  // first beacon, timers from `now`
@@ -103,8 +106,17 @@ class AgentCore final : public Participant {
   void decide_thesis(SimNanos now);       // rows: others as learnt, self last
   void try_thesis_iteration(SimNanos now);
   void finish_distributed(const alloc::Step& step, SimNanos now);  // record, move or end
+  // Motion (agent_motion.cc): plan, queue, react to what the sensors report, conclude.
   void start_motion(int target, SimNanos now);
-  void finish_motion(SimNanos now);
+  Plan plan_own(int target);         // this robot's plan from the round's start
+  void finish_motion(SimNanos now);  // collect results; step on; conclude when idle
+  bool step_on(SimNanos now);        // stepwise: next step / reaction; true = motion over
+  void run_step(SimNanos now);       // queue the next step of the motion queue
+  void arm_rangers();                // front thresholds for the running step, this tick
+  void react(const BehaviorResult& b, SimNanos now);  // a plan step ended other than NORMAL
+  void replan(SimNanos now);        // plan again from odometry around avoided cells
+  bool count_replan(SimNanos now);  // false: the limit is reached (outcome set)
+  void conclude(SimNanos now);      // LOC from odometry, outcome, back to idle
   void end_round(const std::string& outcome, const std::string& detail, SimNanos now);
   void stop(SimNanos now);
 
@@ -140,6 +152,7 @@ class AgentCore final : public Participant {
   std::unique_ptr<Round> last_round_;  // the previous one: answers late round queries
   Rng beacon_rng_;                     // beacon intervals
   Rng tiebreak_rng_;                   // tie-break amounts
+  Rng reaction_rng_;                   // backoff waits after a sensor stop
   int decisions_ = 0;                  // BEGINs acted on
   AgentResult result_;
 };

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <chrono>
+#include <deque>
 #include <map>
 #include <memory>
 #include <optional>
@@ -20,6 +21,35 @@ struct AgentCore::Peer {
   std::optional<net::ControlLoc> loc;                // from BEACON|..|LOC or Q|..|LOC
   std::optional<std::vector<net::PrefEntry>> pref;   // last PREF, as parsed off the wire
   std::map<int, std::vector<double>> round_vectors;  // distributed: round -> its vector
+};
+
+// One behaviour still to run in step-by-step motion (map-aware planners, agent_motion.cc).
+struct QueuedStep {
+  MotionStep step;    // what to queue on the body
+  bool plan = false;  // part of the plan to the target (false: a reaction, e.g. a backoff)
+};
+
+// A cell the rangers or the edge detectors found blocked (PlanRequest::avoid).
+struct AvoidedCell {
+  net::Cell cell;      // the cell
+  SimNanos until = 0;  // avoided until then (sim time)
+  bool ledge = false;  // beyond a table edge: avoided for the rest of the round
+};
+
+// Step-by-step motion with sensor reactions (docs/motion.md, "Reactions").
+struct MotionState {
+  bool stepwise = false;                    // one behaviour at a time (planner uses the map)
+  std::deque<QueuedStep> queue;             // steps still to run, in order
+  std::optional<QueuedStep> running;        // the step on the body now
+  Pose2 step_start;                         // odometry when the running step was queued
+  bool replan_after = false;                // when the queue runs dry: plan again to the target
+  std::vector<AvoidedCell> avoided;         // cells to plan around, oldest first
+  int replans = 0;                          // plans made again for this target
+  net::Cell last_blocked = kUnsetLocation;  // the cell of the last stop
+  BehaviorStatus last_status = BehaviorStatus::kNormal;  // and the status that ended it
+  net::Cell passed_once = kUnsetLocation;  // head-on: the cell ahead of an unmarked first stop
+  std::optional<net::Cell> ledge;          // the cell beyond the table edge, if one was met
+  std::string outcome, detail;             // set when a reaction ends the attempt
 };
 
 struct AgentCore::Round {
@@ -44,6 +74,7 @@ struct AgentCore::Round {
   // motion
   int target = -1;                           // target being driven to
   std::vector<std::uint64_t> behaviour_ids;  // queued behaviours not yet reported
+  MotionState motion;                        // step-by-step motion and its reactions
 };
 
 // Canonical row order: addresses ascending as 32-bit numbers.

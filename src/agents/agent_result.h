@@ -22,7 +22,8 @@ struct Exclusion {
 // One decision round, from BEGIN to the end of the motion (or STOP).
 struct DecisionRecord {
   int index = 0;                           // 0-based count of BEGINs acted on
-  std::string outcome;                     // "arrived", "no-target", "stopped", "failed", ...
+  std::string outcome;                     // "arrived", "no-target", "stopped", "failed",
+                                           // "gave-up", "ledge", "unreachable", ...
   std::string detail;                      // human-readable note on the outcome
   std::string allocator;                   // registry name used
   bool distributed = false;                // ran synchronous rounds over XPREF / BID
@@ -48,6 +49,8 @@ struct DecisionRecord {
   double motion_end_s = -1;                // robot idle again after its behaviours
   double decide_wall_ms = -1;              // wall time from BEGIN to the assignment
   std::vector<BehaviorResult> behaviours;  // each queued behaviour and how it ended
+  int replans = 0;                         // plans made again after a sensor stop (map-aware
+                                           // planners, docs/motion.md "Reactions")
   net::Cell end_cell = kUnsetLocation;     // LOC set from odometry after moving (9999: lost)
   net::Dir end_dir = net::Dir::kUnknown;   // facing set from odometry after moving
 };

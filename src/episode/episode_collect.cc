@@ -139,6 +139,7 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
     ro.final_odometry = {o.x, o.y, o.yaw};
     ro.path_length_m = world.path_length(i);
     ro.stops = count_stops(ar);
+    for (const agents::DecisionRecord& d : ar.decisions) ro.replans += d.replans;
     if (!ar.decisions.empty()) {
       const agents::DecisionRecord& d = ar.decisions.back();
       idle += d.motion_end_s >= 0 ? 1 : 0;

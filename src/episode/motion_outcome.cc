@@ -65,6 +65,11 @@ std::string why(const EpisodeResult& res, const RobotOut& ro) {
   for (const FallOut& f : res.falls) {
     if (f.robot == me) return "fell at " + fmt("%.1f", f.time_s) + " s";
   }
+  // The robot ended the attempt itself after reacting to its sensors (docs/motion.md).
+  if (ro.decision_outcome == "gave-up" || ro.decision_outcome == "ledge" ||
+      ro.decision_outcome == "unreachable") {
+    return ro.decision_outcome + ": " + ro.decision_detail;
+  }
   const BehaviourOut* b = last_run(ro.behaviours);
   if (b == nullptr) {
     return ro.behaviours.empty() ? "it ran no behaviour" : "none of its behaviours ran";

@@ -59,7 +59,7 @@ struct RobotOut {
   std::optional<std::string> stopped_by;       // status of the last behaviour that ran, or null
   std::optional<double> min_robot_distance_m;  // closest to another robot (null: it was alone)
   int stops = 0;                               // behaviours that ran and ended other than NORMAL
-  int replans = 0;                             // paths planned again: planners do not replan, 0
+  int replans = 0;                             // paths planned again after sensor stops
   std::vector<BehaviourOut> behaviours;        // every behaviour it ran, in order
   std::string decision_outcome;                // its last round: "arrived", "failed", ...
   std::string decision_detail;                 // why, for a round that did not arrive

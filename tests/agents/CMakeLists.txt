@@ -16,6 +16,11 @@ garcia_add_test(agents_loopback_tests
   SOURCES robot_agent_test.cc participant_loop_test.cc agents_loopback_support.cc
   LIBS garcia_agents garcia_physics
   TIMEOUT 600)
+# Motion and sensor reactions on real physics, in lockstep on the test thread (no sockets).
+garcia_add_test(agents_motion_tests
+  SOURCES agent_motion_test.cc
+  LIBS garcia_agents garcia_physics
+  TIMEOUT 600)
 # Each robot's assignment against its allocator re-run on the matrix it recorded.
 garcia_add_test(agents_team_assignment_tests
   SOURCES team_assignment_test.cc agents_loopback_support.cc

@@ -8,6 +8,7 @@
 #include <deque>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <numbers>
 #include <queue>
@@ -83,6 +84,29 @@ class BfsPlanner : public Planner {
   }
 };
 
+// A team planner: every member alone by BfsPlanner, each one after the first waiting 2 s per
+// place in address order before it starts. Keeps every request it was given.
+class StaggeredTeamPlanner : public BfsPlanner {
+ public:
+  explicit StaggeredTeamPlanner(std::shared_ptr<std::vector<TeamPlanRequest>> seen)
+      : seen_(std::move(seen)) {}
+  bool plans_team() const override { return true; }
+  std::vector<Plan> plan_team(const TeamPlanRequest& t) const override {
+    seen_->push_back(t);
+    std::vector<Plan> out = Planner::plan_team(t);
+    for (size_t i = 0; i < out.size(); ++i) {
+      int place = 0;
+      for (const TeamMember& m : t.members) place += m.address < t.members[i].address ? 1 : 0;
+      if (place > 0)
+        out[i].steps.insert(out[i].steps.begin(), {BehaviorKind::kWheels, 2.0 * place});
+    }
+    return out;
+  }
+
+ private:
+  std::shared_ptr<std::vector<TeamPlanRequest>> seen_;
+};
+
 // Row i of the matrix (addresses ascending) takes target i: makes robots cross on purpose.
 class IdentityAllocator : public alloc::Allocator {
  public:
@@ -101,7 +125,10 @@ struct Start {
 // A World and one AgentCore per robot, run in lockstep by the test thread.
 class MotionRig {
  public:
-  MotionRig(const std::string& arena, const std::vector<Start>& starts, AgentConfig base) {
+  using PlannerFactory = std::function<std::unique_ptr<Planner>()>;
+  MotionRig(
+      const std::string& arena, const std::vector<Start>& starts, AgentConfig base,
+      PlannerFactory planner = [] { return std::make_unique<BfsPlanner>(); }) {
     registry_.add("identity", "row i takes target i",
                   [](const alloc::Params&) { return std::make_unique<IdentityAllocator>(); });
     SceneSpec scene;
@@ -121,9 +148,8 @@ class MotionRig {
       a.name = "r" + std::to_string(i);
       a.grid = world_->grid();
       a.expected_robots = static_cast<int>(starts.size());  // decide only once all are known
-      cores_.push_back(std::make_unique<AgentCore>(a, registry_,
-                                                   world_->hardware(static_cast<int>(i)),
-                                                   Rng(900 + i), std::make_unique<BfsPlanner>()));
+      cores_.push_back(std::make_unique<AgentCore>(
+          a, registry_, world_->hardware(static_cast<int>(i)), Rng(900 + i), planner()));
       cores_.back()->start(0);
     }
     starts_ = starts;
@@ -309,6 +335,38 @@ TEST(AgentMotion, TwoRobotsHeadOnOnOneRowBothReachTheOthersCell) {
   EXPECT_LT(rig.distance_to(0, {1, 5}), 0.10);
   EXPECT_LT(rig.distance_to(1, {1, 0}), 0.10);
   EXPECT_EQ(collisions_of(rig.world()), "") << "the rangers stopped both before contact";
+}
+
+TEST(AgentMotion, ATeamPlannerGetsEveryRobotOfTheDecisionAndEachFollowsItsOwnPlanWaitsIncluded) {
+  auto seen = std::make_shared<std::vector<TeamPlanRequest>>();
+  MotionRig rig("open-3x6", {{{0, 0}, net::Dir::kE}, {{2, 0}, net::Dir::kE}}, map_aware("identity"),
+                [seen] { return std::make_unique<StaggeredTeamPlanner>(seen); });
+  rig.begin({{0, 3}, {2, 3}});
+  ASSERT_TRUE(rig.run(120));
+  ASSERT_EQ(seen->size(), 2u);  // one request per robot, the same in both
+  for (const TeamPlanRequest& t : *seen) {
+    ASSERT_EQ(t.members.size(), 2u);
+    EXPECT_EQ(t.targets, (std::vector<net::Cell>{{0, 3}, {2, 3}}));
+    for (int i = 0; i < 2; ++i) {
+      const TeamMember& m = t.members[static_cast<size_t>(i)];
+      EXPECT_EQ(m.address, MotionRig::address(i));
+      EXPECT_EQ(m.start, (net::Cell{2 * i, 0}));
+      EXPECT_EQ(m.facing, net::Dir::kE);
+      EXPECT_EQ(m.target, i);
+      EXPECT_FALSE(m.start_yaw.has_value());  // the others do not know it
+    }
+  }
+  for (int i = 0; i < 2; ++i) {
+    const DecisionRecord& d = rig.decision(i);
+    EXPECT_EQ(d.outcome, "arrived") << d.detail;
+    ASSERT_FALSE(d.behaviours.empty());
+    EXPECT_EQ(d.behaviours.front().kind, i == 0 ? BehaviorKind::kMove : BehaviorKind::kWheels);
+    EXPECT_EQ(d.behaviours.front().status, BehaviorStatus::kNormal);
+  }
+  // The second robot started its first move 2 s after the first one did.
+  const double lag =
+      to_seconds(rig.decision(1).behaviours[1].started - rig.decision(0).behaviours[0].started);
+  EXPECT_NEAR(lag, 2.0, 0.1);
 }
 
 // A 5 x 5 map over a 4 x 4 table (cells (0..3, 0..3)): column 4 and row 4 are beyond the edge.

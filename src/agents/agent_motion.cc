@@ -241,7 +241,9 @@ void AgentCore::react(const BehaviorResult& b, SimNanos now) {
     reverse = std::max(0.0, d - n * pitch);
     here = grid.cell_of(m.step_start.x + n * pitch * std::cos(m.step_start.yaw),
                         m.step_start.y + n * pitch * std::sin(m.step_start.yaw));
-    if (b.status == BehaviorStatus::kStall) reverse = std::max(reverse, kStallReverseM);
+    if (b.status == BehaviorStatus::kStall || fall_stop(b.status)) {
+      reverse = std::max(reverse, kStallReverseM);  // off what it pushes / the edge, at least
+    }
   }
   const net::Cell ahead = step_cell(here, k);
   m.last_blocked = ahead;

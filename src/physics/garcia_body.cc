@@ -267,9 +267,12 @@ void GarciaBody::post_step(const mjData* d, RayCaster& rays, bool rangers_due, S
   // Behaviour outcome.
   const double t = to_seconds(now - running_->started);
   std::optional<BehaviorStatus> failure;
-  if (edges_[0]) {
+  // The edge detectors sit at the front: a backward move carries them back over the floor, so
+  // it is how a robot stopped at an edge backs off, and they do not end it.
+  const bool backing = running_->kind == BehaviorKind::kMove && running_->param < 0;
+  if (edges_[0] && !backing) {
     failure = BehaviorStatus::kFallLeft;
-  } else if (edges_[1]) {
+  } else if (edges_[1] && !backing) {
     failure = BehaviorStatus::kFallRight;
   }
   const double forward = 0.5 * (cmd_[0] + cmd_[1]);

@@ -6,7 +6,8 @@
 // wheel, closed loop on the quantized encoders (command = profile speed + gain * position
 // error); wheels runs the two wheels at given speeds for a time. A behaviour ends NORMAL when
 // its profile is done and both wheels are within tolerance; STALL when a wheel lags its
-// profile by more than stall_error; FALL_LEFT/RIGHT when an edge detector sees no floor;
+// profile by more than stall_error; FALL_LEFT/RIGHT when an edge detector (both at the front)
+// sees no floor, except in a backward move, which is how a robot backs off an edge;
 // a ranger status when a reading is non-zero and below that ranger's threshold (front rangers
 // while driving forward, rear while backward, side ones while moving at all). On any failure
 // the wheels brake (stop_decel) and the rest of the queue ends WONTEXECUTE. A new move/pivot

@@ -399,6 +399,34 @@ TEST(AgentMotion, ARobotSentBeyondTheTableEdgeStopsOnTheTableWithLedge) {
   EXPECT_LT(rig.world().true_pose(0).x, 0.75);  // the table's east edge
 }
 
+TEST(AgentMotion, AnEdgeOnTheWayIsDrivenAroundWhenAnotherWayReachesTheTarget) {
+  // The map blocks (2, 3) and knows nothing of the edge, so the first shortest path from (1, 3)
+  // to (3, 3) runs through column 4, off the table. The edge detectors stop the robot; it
+  // marks (1, 4) and takes the other way, on the table.
+  auto occ = std::make_shared<OccupancyMap>();
+  occ->rows = 5;
+  occ->cols = 5;
+  occ->cells.assign(25, 0);
+  occ->moves.assign(25 * kCompassMoves, 0);
+  occ->why.assign(25, "");
+  occ->cells[2 * 5 + 3] = 1;
+  AgentConfig a = map_aware();
+  a.occupancy = occ;
+  MotionRig rig(small_table_arena(), {{{1, 3}, net::Dir::kS}}, a);
+  rig.begin({{3, 3}});
+  ASSERT_TRUE(rig.run(120));
+  const DecisionRecord& d = rig.decision(0);
+  EXPECT_EQ(d.outcome, "arrived") << d.detail;
+  EXPECT_EQ(d.replans, 1);
+  bool edge = false;
+  for (const BehaviorResult& b : d.behaviours) {
+    edge = edge || b.status == BehaviorStatus::kFallLeft || b.status == BehaviorStatus::kFallRight;
+  }
+  EXPECT_TRUE(edge);
+  EXPECT_TRUE(rig.world().falls().empty());
+  EXPECT_LT(rig.distance_to(0, {3, 3}), 0.10);
+}
+
 TEST(AgentMotion, OpenLoopPlannersDoNotReact) {
   // thesis-grid: today's behaviour, every step queued at once, no replan after a stop.
   alloc::AllocatorRegistry registry;

@@ -208,6 +208,30 @@ TEST_F(GarciaHardwareTest, MoveTowardTableEdgeEndsWithFallAndRobotStaysOnTable) 
   EXPECT_TRUE(w->body(0).edges()[0] || w->body(0).edges()[1]);
 }
 
+TEST_F(GarciaHardwareTest, AfterAFallStopABackwardMoveBacksOffTheEdge) {
+  auto w = make_world("tabletop", {[] {
+                        RobotPlacement r;
+                        r.cell = {1, 3};
+                        r.yaw = kYawEast;
+                        return r;
+                      }()});
+  w->run_for(0.2);
+  const double z0 = w->true_z(0);
+  w->body(0).queue_move(1.0);
+  run_until_idle(*w, 0);
+  const double stopped_x = w->true_pose(0).x;
+  ASSERT_TRUE(w->body(0).edges()[0] || w->body(0).edges()[1]);
+  w->body(0).queue_move(-0.1);  // a forward move or a pivot would end FALL at once
+  run_until_idle(*w, 0);
+  auto res = w->body(0).take_results();
+  ASSERT_EQ(res.size(), 2u);
+  EXPECT_EQ(res[1].status, BehaviorStatus::kNormal) << to_string(res[1].status);
+  EXPECT_NEAR(w->true_pose(0).x, stopped_x - 0.1, 0.01);
+  EXPECT_FALSE(w->body(0).edges()[0] || w->body(0).edges()[1]);
+  EXPECT_NEAR(w->true_z(0), z0, 0.005);
+  EXPECT_TRUE(w->falls().empty());
+}
+
 TEST_F(GarciaHardwareTest, FlushAbortsTheRunningMoveAndDropsTheQueue) {
   auto w = make_world("thesis-10x8", {at(0, -1.5, kYawNorth)});
   GarciaBody& b = w->body(0);

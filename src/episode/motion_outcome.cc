@@ -68,7 +68,11 @@ std::string why(const EpisodeResult& res, const RobotOut& ro) {
   // The robot ended the attempt itself after reacting to its sensors (docs/motion.md).
   if (ro.decision_outcome == "gave-up" || ro.decision_outcome == "ledge" ||
       ro.decision_outcome == "unreachable") {
-    return ro.decision_outcome + ": " + ro.decision_detail;
+    std::string out = ro.decision_outcome + ": " + ro.decision_detail;
+    if (const CollisionOut* c = last_contact(res, ro, INFINITY)) {
+      out += "; last contact with " + other_of(*c, ro) + " at " + fmt("%.1f", c->time_s) + " s";
+    }
+    return out;
   }
   const BehaviourOut* b = last_run(ro.behaviours);
   if (b == nullptr) {

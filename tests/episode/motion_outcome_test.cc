@@ -112,6 +112,24 @@ TEST(MotionOutcomeTest, AFallAndADriftAreNamedToo) {
             "target 1 at (5, 4) not reached, 0.94 m from its centre: fell at 5.5 s");
 }
 
+TEST(MotionOutcomeTest, AnAttemptTheRobotEndedItselfGivesItsOwnReason) {
+  EpisodeResult r = two_robots_and_a_spare();
+  r.robots[1].decision_outcome = "gave-up";
+  r.robots[1].decision_detail = "gave up after 8 replans: last blocked cell (4, 4) (FRONT_LEFT)";
+  r.collisions.clear();
+  fill_motion_outcomes(&r, line_samples());
+  EXPECT_EQ(describe_not_reached(r),
+            "robot 1 (127.0.0.11): target 1 at (5, 4) not reached, 0.94 m from its centre: "
+            "gave-up: gave up after 8 replans: last blocked cell (4, 4) (FRONT_LEFT)");
+  r.robots[1].decision_outcome = "ledge";
+  r.robots[1].decision_detail = "stopped at the table edge in front of cell (5, 4)";
+  r.collisions = {{3.0, "r1", "box_a"}};
+  EXPECT_EQ(describe_not_reached(r),
+            "robot 1 (127.0.0.11): target 1 at (5, 4) not reached, 0.94 m from its centre: "
+            "ledge: stopped at the table edge in front of cell (5, 4); last contact with box_a "
+            "at 3.0 s");
+}
+
 TEST(MotionOutcomeTest, NothingToSayWhenEveryRobotReached) {
   EpisodeResult r = two_robots_and_a_spare();
   r.robots[1].distance_to_target_m = 0.02;

@@ -19,8 +19,9 @@ namespace garcia::agents {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kStallReverseM = 0.05;     // shortest reverse after a STALL
-constexpr double kCentreToleranceM = 0.01;  // this near a cell centre counts as on it
+constexpr double kStallReverseM = 0.05;       // shortest reverse after a STALL
+constexpr double kFrontRangerAheadM = 0.105;  // the Garcia's front rangers, ahead of the axle
+constexpr double kCentreToleranceM = 0.01;    // this near a cell centre counts as on it
 constexpr SimNanos kForever = std::numeric_limits<SimNanos>::max();
 
 bool front_stop(BehaviorStatus s) {
@@ -245,7 +246,23 @@ void AgentCore::react(const BehaviorResult& b, SimNanos now) {
       reverse = std::max(reverse, kStallReverseM);  // off what it pushes / the edge, at least
     }
   }
-  const net::Cell ahead = step_cell(here, k);
+  // The cell of what stopped it: a front ranger's reading puts the object on the heading
+  // (rangers 0.105 m ahead of the axle, angled 30 degrees out); a stall, at the bumper.
+  const auto rg = body_.rangers();
+  double seen_m = 0;
+  for (int i = 0; i < 2; ++i) {
+    if (rg[static_cast<size_t>(i)] > 0 && (seen_m == 0 || rg[static_cast<size_t>(i)] < seen_m)) {
+      seen_m = rg[static_cast<size_t>(i)];
+    }
+  }
+  const double reach = front_stop(b.status) && seen_m > 0
+                           ? kFrontRangerAheadM + seen_m * std::cos(kPi / 6) + 0.02
+                           : kFrontRangerAheadM + 0.05;
+  const net::Cell seen = grid.cell_of(o.x + reach * std::cos(o.yaw), o.y + reach * std::sin(o.yaw));
+  net::Cell ahead = step_cell(here, k);
+  if (forward && grid.contains(seen) && !(seen == here) && !(seen == grid.cell_of(o.x, o.y))) {
+    ahead = seen;
+  }
   m.last_blocked = ahead;
   m.last_status = b.status;
   if (fall_stop(b.status)) m.ledge = ahead;

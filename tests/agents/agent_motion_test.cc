@@ -369,6 +369,43 @@ TEST(AgentMotion, ATeamPlannerGetsEveryRobotOfTheDecisionAndEachFollowsItsOwnPla
   EXPECT_NEAR(lag, 2.0, 0.1);
 }
 
+TEST(AgentMotionBuiltIn, AstarDrivesAroundAnObstacleMissingFromTheMap) {
+  MotionRig rig("obstacles", {{{2, 0}, net::Dir::kE}}, map_aware(),
+                [] { return make_planner("astar"); });
+  rig.begin({{2, 3}});
+  ASSERT_TRUE(rig.run(120));
+  const DecisionRecord& d = rig.decision(0);
+  EXPECT_EQ(d.outcome, "arrived") << d.detail;
+  EXPECT_GE(d.replans, 1);
+  EXPECT_LT(rig.distance_to(0, {2, 3}), 0.10);
+  EXPECT_EQ(collisions_of(rig.world()), "");
+}
+
+TEST(AgentMotionBuiltIn, AstarHeadOnPairResolves) {
+  MotionRig rig("open-3x6", {{{1, 0}, net::Dir::kE}, {{1, 5}, net::Dir::kW}}, map_aware("identity"),
+                [] { return make_planner("astar"); });
+  rig.begin({{1, 5}, {1, 0}});
+  ASSERT_TRUE(rig.run(240));
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ(rig.decision(i).outcome, "arrived") << i << ": " << rig.decision(i).detail;
+  }
+  EXPECT_LT(rig.distance_to(0, {1, 5}), 0.10);
+  EXPECT_LT(rig.distance_to(1, {1, 0}), 0.10);
+}
+
+TEST(AgentMotionBuiltIn, PrioritizedSwapOnOneRowReachesWithoutContact) {
+  MotionRig rig("open-3x6", {{{1, 0}, net::Dir::kE}, {{1, 5}, net::Dir::kW}}, map_aware("identity"),
+                [] { return make_planner("prioritized"); });
+  rig.begin({{1, 5}, {1, 0}});
+  ASSERT_TRUE(rig.run(240));
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ(rig.decision(i).outcome, "arrived") << i << ": " << rig.decision(i).detail;
+  }
+  EXPECT_LT(rig.distance_to(0, {1, 5}), 0.10);
+  EXPECT_LT(rig.distance_to(1, {1, 0}), 0.10);
+  EXPECT_EQ(collisions_of(rig.world()), "");
+}
+
 // A 5 x 5 map over a 4 x 4 table (cells (0..3, 0..3)): column 4 and row 4 are beyond the edge.
 std::string small_table_arena() {
   const auto path = std::filesystem::path(::testing::TempDir()) / "reaction-table.xml";

@@ -65,6 +65,15 @@ std::string why(const EpisodeResult& res, const RobotOut& ro) {
   for (const FallOut& f : res.falls) {
     if (f.robot == me) return "fell at " + fmt("%.1f", f.time_s) + " s";
   }
+  // The robot ended the attempt itself after reacting to its sensors (docs/motion.md).
+  if (ro.decision_outcome == "gave-up" || ro.decision_outcome == "ledge" ||
+      ro.decision_outcome == "unreachable") {
+    std::string out = ro.decision_outcome + ": " + ro.decision_detail;
+    if (const CollisionOut* c = last_contact(res, ro, INFINITY)) {
+      out += "; last contact with " + other_of(*c, ro) + " at " + fmt("%.1f", c->time_s) + " s";
+    }
+    return out;
+  }
   const BehaviourOut* b = last_run(ro.behaviours);
   if (b == nullptr) {
     return ro.behaviours.empty() ? "it ran no behaviour" : "none of its behaviours ran";

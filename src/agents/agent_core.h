@@ -114,7 +114,10 @@ class AgentCore final : public Participant {
   bool step_on(SimNanos now);        // stepwise: next step / reaction; true = motion over
   void run_step(SimNanos now);       // queue the next step of the motion queue
   void arm_rangers();                // front thresholds for the running step, this tick
-  void react(const BehaviorResult& b, SimNanos now);  // a plan step ended other than NORMAL
+  void react(const BehaviorResult& b, SimNanos now);
+  // The front ranger that ended a move (`status`) sees a cell the map already blocks, or off it.
+  bool saw_known_obstacle(BehaviorStatus status, const Pose2& o,
+                          const GridSpec& grid) const;  // a plan step ended other than NORMAL
   void replan(SimNanos now);        // plan again from odometry around avoided cells
   bool count_replan(SimNanos now);  // false: the limit is reached (outcome set)
   void conclude(SimNanos now);      // LOC from odometry, outcome, back to idle

@@ -25,8 +25,9 @@ struct AgentCore::Peer {
 
 // One behaviour still to run in step-by-step motion (map-aware planners, agent_motion.cc).
 struct QueuedStep {
-  MotionStep step;    // what to queue on the body
-  bool plan = false;  // part of the plan to the target (false: a reaction, e.g. a backoff)
+  MotionStep step;           // what to queue on the body
+  bool plan = false;         // part of the plan to the target (false: a reaction, e.g. a backoff)
+  bool rangers_off = false;  // a move resumed past a known obstacle: front rangers stay off
 };
 
 // A cell the rangers or the edge detectors found blocked (PlanRequest::avoid).
@@ -50,6 +51,8 @@ struct MotionState {
   net::Cell passed_once = kUnsetLocation;  // head-on: the cell ahead of an unmarked first stop
   std::optional<net::Cell> ledge;          // the cell beyond the table edge, if one was met
   std::string outcome, detail;             // set when a reaction ends the attempt
+  int centrings = 0;                       // drives back onto the target's centre (see
+                                           // kRecentreM in agent_motion.cc)
 };
 
 struct AgentCore::Round {

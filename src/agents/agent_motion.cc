@@ -21,6 +21,7 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kStallReverseM = 0.05;       // shortest reverse after a STALL
 constexpr double kFrontRangerAheadM = 0.105;  // the Garcia's front rangers, ahead of the axle
+constexpr double kFrontRangerSideM = 0.045;   // and to either side of the centre line
 constexpr double kCentreToleranceM = 0.01;    // this near a cell centre counts as on it
 constexpr SimNanos kForever = std::numeric_limits<SimNanos>::max();
 
@@ -65,6 +66,35 @@ std::uint64_t queue_step(RobotHardware& body, const MotionStep& s) {
   return body.queue_move(s.value);
 }
 
+// A robot whose odometry puts it further than this from the centre of its cell drives back onto
+// the centre before it plans from that cell (plans run between centres, so an offset left by a
+// back-up or a stop would stay in every move after it), and once more when its plan ends in
+// the target cell off the centre. Under half the 0.10 m reach radius a run is judged by.
+constexpr double kRecentreM = 0.04;
+constexpr int kMaxCentrings = 3;  // per target: the last drives are not repeated for ever
+
+// The steps that take a robot at odometry pose `o` to the centre `c` (a pivot toward it, or away
+// from it for a reverse when it lies behind, and the drive); `yaw` becomes the heading after.
+// None when the robot is within kRecentreM.
+std::vector<MotionStep> centre_steps(const Pose2& o, Point2 c, double* yaw) {
+  *yaw = o.yaw;
+  const double dx = c.x - o.x, dy = c.y - o.y;
+  const double d = std::hypot(dx, dy);
+  if (d <= kRecentreM) return {};
+  const double bearing = std::atan2(dy, dx);
+  double turn = wrap_angle(bearing - o.yaw);
+  double dist = d;
+  if (std::abs(turn) > std::numbers::pi / 2) {  // behind: face away and back up
+    turn = wrap_angle(turn + std::numbers::pi);
+    dist = -d;
+  }
+  std::vector<MotionStep> out;
+  if (std::abs(turn) > 1e-3) out.push_back({BehaviorKind::kPivot, turn});
+  out.push_back({BehaviorKind::kMove, dist});
+  *yaw = wrap_angle(o.yaw + turn);
+  return out;
+}
+
 }  // namespace
 
 Plan AgentCore::plan_own(int target) {
@@ -101,7 +131,11 @@ Plan AgentCore::plan_own(int target) {
     std::vector<Plan> plans = planner_->plan_team(t);
     return plans.at(self);
   }
-  PlanRequest req{grid, r.own.cell, r.own.dir, r.targets.at(static_cast<size_t>(target))};
+  PlanRequest req;
+  req.grid = grid;
+  req.start = r.own.cell;
+  req.facing = r.own.dir;
+  req.target = r.targets.at(static_cast<size_t>(target));
   if (planner_->uses_map()) {
     req.start_yaw = body_.odometry().yaw;
     req.occupancy = config_.occupancy.get();
@@ -168,6 +202,19 @@ bool AgentCore::step_on(SimNanos now) {
     m.replan_after = false;
     replan(now);
   }
+  if (m.outcome.empty() && m.queue.empty() && !m.replan_after && m.centrings < kMaxCentrings) {
+    // The plan is done. In the target cell but off its centre (drift, a back-up): drive onto it.
+    const Pose2 o = body_.odometry();
+    const GridSpec grid = map_grid(config_.grid, r.map_rows, r.map_cols);
+    const net::Cell goal = r.targets.at(static_cast<size_t>(r.target));
+    double yaw = 0;
+    if (grid.cell_of(o.x, o.y) == goal) {
+      for (const MotionStep& s : centre_steps(o, grid.cell_center(goal.row, goal.col), &yaw)) {
+        m.queue.push_back({s, true});
+      }
+      if (!m.queue.empty()) ++m.centrings;
+    }
+  }
   if (m.outcome.empty() && !m.queue.empty()) {
     run_step(now);
     return false;
@@ -194,7 +241,7 @@ void AgentCore::arm_rangers() {
   const MotionState& m = round_->motion;
   double t = 0;
   if (m.running && m.running->step.kind == BehaviorKind::kMove && m.running->step.value > 0 &&
-      config_.reaction.front_threshold_m > 0) {
+      !m.running->rangers_off && config_.reaction.front_threshold_m > 0) {
     const double remaining =
         std::max(0.0, m.running->step.value - along(m.step_start, body_.odometry()));
     t = std::min(config_.reaction.front_threshold_m, remaining + kRangerArmClearanceM);
@@ -223,6 +270,25 @@ bool AgentCore::count_replan(SimNanos now) {
   return false;
 }
 
+bool AgentCore::saw_known_obstacle(BehaviorStatus status, const Pose2& o,
+                                   const GridSpec& grid) const {
+  const OccupancyMap* occ = config_.occupancy.get();
+  if (occ == nullptr || occ->empty()) return false;
+  const bool left = status == BehaviorStatus::kFrontLeft;
+  const double reading =
+      body_.rangers()[static_cast<size_t>(left ? Ranger::kFrontLeft : Ranger::kFrontRight)];
+  if (!(reading > 0)) return false;
+  // The sensor sits kFrontRangerAheadM ahead of the axle and kFrontRangerSideM to its side,
+  // its ray 30 degrees outward; the object is `reading` along the ray.
+  const double side = left ? 1.0 : -1.0;
+  const double c = std::cos(o.yaw), s = std::sin(o.yaw);
+  const double sx = o.x + kFrontRangerAheadM * c - side * kFrontRangerSideM * s;
+  const double sy = o.y + kFrontRangerAheadM * s + side * kFrontRangerSideM * c;
+  const double ray = o.yaw + side * kPi / 6;
+  const net::Cell hit = grid.cell_of(sx + reading * std::cos(ray), sy + reading * std::sin(ray));
+  return !grid.contains(hit) || occ->blocked(hit);
+}
+
 void AgentCore::react(const BehaviorResult& b, SimNanos now) {
   Round& r = *round_;
   MotionState& m = r.motion;
@@ -245,6 +311,16 @@ void AgentCore::react(const BehaviorResult& b, SimNanos now) {
     if (b.status == BehaviorStatus::kStall || fall_stop(b.status)) {
       reverse = std::max(reverse, kStallReverseM);  // off what it pushes / the edge, at least
     }
+  }
+  // A front ranger that saw a known obstacle (its ray meets a wall or a box of the map at a
+  // shallow angle, e.g. on a diagonal beside a wall) found nothing new: the plan already keeps
+  // the chassis clear of it by the map's margin, so the move goes on, its rangers off.
+  if (forward && front_stop(b.status) && saw_known_obstacle(b.status, o, grid)) {
+    const double left = b.param - std::max(0.0, along(m.step_start, o));
+    GARCIA_LOG(kDebug, "agent") << config_.address << ": " << to_string(b.status)
+                                << " sees a mapped obstacle; the move goes on (" << left << " m)";
+    if (left > 1e-3) m.queue.push_front({{BehaviorKind::kMove, left}, true, true});
+    return;
   }
   // The cell of what stopped it: a front ranger's reading puts the object on the heading
   // (rangers 0.105 m ahead of the axle, angled 30 degrees out); a stall, at the bumper.
@@ -341,14 +417,23 @@ void AgentCore::replan(SimNanos now) {
     m.detail = ledge_text(goal);
     return;
   }
-  PlanRequest req{grid, here, yaw_to_dir(o.yaw), goal};
-  req.start_yaw = o.yaw;
+  // From the centre of the cell it is in: drive there first if a stop left it off the centre.
+  double yaw = o.yaw;
+  const std::vector<MotionStep> centring =
+      centre_steps(o, grid.cell_center(here.row, here.col), &yaw);
+  PlanRequest req;
+  req.grid = grid;
+  req.start = here;
+  req.facing = yaw_to_dir(yaw);
+  req.target = goal;
+  req.start_yaw = yaw;
   req.occupancy = config_.occupancy.get();
   for (const AvoidedCell& a : m.avoided) {
     if (!(a.cell == here)) req.avoid.push_back(a.cell);
   }
   const Plan p = planner_->plan(req);
   if (p.reachable) {
+    for (const MotionStep& s : centring) m.queue.push_back({s, true});
     for (const MotionStep& s : p.steps) m.queue.push_back({s, true});
     GARCIA_LOG(kInfo, "agent") << config_.address << ": replan " << m.replans << " from "
                                << cell_text(here) << ": " << p.steps.size() << " behaviours";

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "episode/arena_occupancy.h"
 #include "episode/default_scenario.h"
 #include "episode/network_check.h"
 #include "episode/obstacle_check.h"
@@ -51,17 +52,18 @@ void apply_addresses(const ScenarioOverrides& o, NetworkSpec* n) {
 }
 
 // Cells a random robot (facing North) or target may take: those no obstacle of the arena covers
-// (every cell with a hand-built catalog, which knows no models).
+// and the occupancy map leaves free (a robot can stand and turn there without touching
+// anything), every cell with a hand-built catalog, which knows no models.
 CellFilter robot_cells(const std::string& arena, const Catalog& c) {
   if (c.models_dir.empty()) return {};
-  return [arena, dir = c.models_dir](Cell cell) {
-    return start_covered_by(arena, dir, cell, "N").empty();
+  return [arena, dir = c.models_dir, map = arena_occupancy(arena, c.models_dir)](Cell cell) {
+    return !map->blocked(cell) && start_covered_by(arena, dir, cell, "N").empty();
   };
 }
 CellFilter target_cells(const std::string& arena, const Catalog& c) {
   if (c.models_dir.empty()) return {};
-  return [arena, dir = c.models_dir](Cell cell) {
-    return target_covered_by(arena, dir, cell).empty();
+  return [arena, dir = c.models_dir, map = arena_occupancy(arena, c.models_dir)](Cell cell) {
+    return !map->blocked(cell) && target_covered_by(arena, dir, cell).empty();
   };
 }
 

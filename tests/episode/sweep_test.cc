@@ -90,7 +90,7 @@ TEST(SweepSpec, PlannerAndArenaAxesNameTheirEpisodes) {
   j["targets"] = "robots";  // one target per robot, whatever the count
   j["robots"] = {2, 4};
   const auto same = expand_sweep(parse_sweep_spec(j, "."), builtin_catalog(default_models_dir()));
-  ASSERT_EQ(same.size(), 8u);
+  ASSERT_EQ(same.size(), 4u);  // auto x 2 arenas x 2 robot counts
   for (const auto& e : same) {
     EXPECT_EQ(e.targets, e.robots) << e.id;
     EXPECT_EQ(e.scenario.targets.size(), e.scenario.robots.size()) << e.id;

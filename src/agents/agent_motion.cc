@@ -19,10 +19,11 @@ namespace garcia::agents {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kStallReverseM = 0.05;       // shortest reverse after a STALL
-constexpr double kFrontRangerAheadM = 0.105;  // the Garcia's front rangers, ahead of the axle
-constexpr double kFrontRangerSideM = 0.045;   // and to either side of the centre line
-constexpr double kCentreToleranceM = 0.01;    // this near a cell centre counts as on it
+constexpr double kStallReverseM = 0.05;        // shortest reverse after a STALL
+constexpr double kFrontRangerAheadM = 0.105;   // the Garcia's front rangers, ahead of the axle
+constexpr double kFrontRangerSideM = 0.045;    // and to either side of the centre line
+constexpr double kKnownObstacleSlackM = 0.10;  // a reading this short of a mapped obstacle is it
+constexpr double kCentreToleranceM = 0.01;     // this near a cell centre counts as on it
 constexpr SimNanos kForever = std::numeric_limits<SimNanos>::max();
 
 bool front_stop(BehaviorStatus s) {
@@ -285,8 +286,13 @@ bool AgentCore::saw_known_obstacle(BehaviorStatus status, const Pose2& o,
   const double sx = o.x + kFrontRangerAheadM * c - side * kFrontRangerSideM * s;
   const double sy = o.y + kFrontRangerAheadM * s + side * kFrontRangerSideM * c;
   const double ray = o.yaw + side * kPi / 6;
-  const net::Cell hit = grid.cell_of(sx + reading * std::cos(ray), sy + reading * std::sin(ray));
-  return !grid.contains(hit) || occ->blocked(hit);
+  // The reading is noisy and the map's cells are coarse: the point a little beyond counts too
+  // (a wall's face is a cell edge, so a reading a few centimetres short lands in a free cell).
+  for (double d : {reading, reading + kKnownObstacleSlackM}) {
+    const net::Cell hit = grid.cell_of(sx + d * std::cos(ray), sy + d * std::sin(ray));
+    if (!grid.contains(hit) || occ->blocked(hit)) return true;
+  }
+  return false;
 }
 
 void AgentCore::react(const BehaviorResult& b, SimNanos now) {
@@ -312,16 +318,6 @@ void AgentCore::react(const BehaviorResult& b, SimNanos now) {
       reverse = std::max(reverse, kStallReverseM);  // off what it pushes / the edge, at least
     }
   }
-  // A front ranger that saw a known obstacle (its ray meets a wall or a box of the map at a
-  // shallow angle, e.g. on a diagonal beside a wall) found nothing new: the plan already keeps
-  // the chassis clear of it by the map's margin, so the move goes on, its rangers off.
-  if (forward && front_stop(b.status) && saw_known_obstacle(b.status, o, grid)) {
-    const double left = b.param - std::max(0.0, along(m.step_start, o));
-    GARCIA_LOG(kDebug, "agent") << config_.address << ": " << to_string(b.status)
-                                << " sees a mapped obstacle; the move goes on (" << left << " m)";
-    if (left > 1e-3) m.queue.push_front({{BehaviorKind::kMove, left}, true, true});
-    return;
-  }
   // The cell of what stopped it: a front ranger's reading puts the object on the heading
   // (rangers 0.105 m ahead of the axle, angled 30 degrees out); a stall, at the bumper.
   const auto rg = body_.rangers();
@@ -335,6 +331,19 @@ void AgentCore::react(const BehaviorResult& b, SimNanos now) {
                            ? kFrontRangerAheadM + seen_m * std::cos(kPi / 6) + 0.02
                            : kFrontRangerAheadM + 0.05;
   const net::Cell seen = grid.cell_of(o.x + reach * std::cos(o.yaw), o.y + reach * std::sin(o.yaw));
+  // A front ranger that saw a known obstacle (its ray meets a wall or a box of the map at a
+  // shallow angle, e.g. on a diagonal beside a wall) found nothing new: the plan already keeps
+  // the chassis clear of it by the map's margin, so the move goes on, its rangers off.
+  const OccupancyMap* occ = config_.occupancy.get();
+  const bool seen_mapped =
+      occ != nullptr && !occ->empty() && (!grid.contains(seen) || occ->blocked(seen));
+  if (forward && front_stop(b.status) && (seen_mapped || saw_known_obstacle(b.status, o, grid))) {
+    const double left = b.param - std::max(0.0, along(m.step_start, o));
+    GARCIA_LOG(kDebug, "agent") << config_.address << ": " << to_string(b.status)
+                                << " sees a mapped obstacle; the move goes on (" << left << " m)";
+    if (left > 1e-3) m.queue.push_front({{BehaviorKind::kMove, left}, true, true});
+    return;
+  }
   net::Cell ahead = step_cell(here, k);
   if (forward && grid.contains(seen) && !(seen == here) && !(seen == grid.cell_of(o.x, o.y))) {
     ahead = seen;
@@ -349,8 +358,12 @@ void AgentCore::react(const BehaviorResult& b, SimNanos now) {
   auto push = [&](BehaviorKind kind, double value) {
     if (value != 0) m.queue.push_back({{kind, value}, false});
   };
+  const net::Cell goal = r.targets.at(static_cast<size_t>(r.target));
   auto mark = [&](SimNanos until, bool ledge) {
     if (!grid.contains(ahead)) return;
+    // Its own target is never avoided for a ranger stop (what it saw is beside it or passing:
+    // the backoff and the replan try again); a table edge there ends the attempt "ledge".
+    if (ahead == goal && !ledge) return;
     std::erase_if(m.avoided, [&](const AvoidedCell& a) { return a.cell == ahead; });
     m.avoided.push_back({ahead, until, ledge});
   };
@@ -368,7 +381,6 @@ void AgentCore::react(const BehaviorResult& b, SimNanos now) {
     // yields (steps aside to a free neighbour cell and waits), the other waits for it to clear
     // and goes on without marking the cell. Opposite headings always split this way.
     if (k >= 0 && k <= 3) {
-      const OccupancyMap* occ = config_.occupancy.get();
       for (int turn : {2, -2, 3, -3, 4}) {
         const int s = (k + turn + kCompassMoves) % kCompassMoves;
         const net::Cell c = step_cell(here, s);

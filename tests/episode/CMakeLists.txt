@@ -26,3 +26,11 @@ garcia_add_test(slurm_tests
   LABELS slurm
   RESOURCE_LOCK slurm_cluster)
 add_dependencies(slurm_tests arena)
+
+# Motion scenarios: 3 x 20 real episodes as arena child processes, two at a time (ports
+# 22700-22899).
+garcia_add_test(motion_scenario_tests
+  SOURCES motion_scenarios_test.cc
+  LIBS garcia_episode
+  TIMEOUT 900)
+add_dependencies(motion_scenario_tests arena)

@@ -88,7 +88,8 @@ void expect_shipped(const std::string& name, int port, const Expected& want) {
 // The episode files with a TEST below; a file added to scenarios/ must get one.
 TEST_F(ShippedTest, EveryShippedScenarioHasItsTest) {
   const std::set<std::string> covered = {"thesis-figure-24.json", "more-robots-than-targets.json",
-                                         "lossy-network.json", "realtime.json"};
+                                         "lossy-network.json", "realtime.json",
+                                         "wall-path-costs.json"};
   int episodes = 0;
   for (const fs::path& p : shipped_json()) {
     if (is_sweep_spec(p)) continue;
@@ -122,6 +123,40 @@ TEST_F(ShippedTest, RealtimeScenarioCompletes) {
   expect_shipped("realtime.json", 24206, {});
 }
 
+// A wall between robot 0 and its nearest target: on straight-line costs the optimum sends it to
+// that target (1 m away, 3.4 m around the wall), on path costs to the other one; either way the
+// robots follow the assignment and reach (scenarios/README.md).
+TEST_F(ShippedTest, WallPathCostsChangeTheOptimalAssignment) {
+  expect_shipped("wall-path-costs.json", 24208, {});
+  const fs::path p = testing::source_dir() / "scenarios" / "wall-path-costs.json";
+  for (const std::string costs : {"path", "euclidean"}) {
+    SCOPED_TRACE(costs);
+    TempDir tmp("shipped-wall-" + costs);
+    Scenario s = quick(load_scenario_file(p.string()), 24210, tmp.str());
+    s.allocator.costs = costs;
+    const EpisodeRun run = run_episode(s);
+    const EpisodeResult& r = run.result;
+    EXPECT_EQ(to_string(r.outcome), std::string("completed")) << r.reason;
+    ASSERT_EQ(r.robots.size(), 2u);
+    const int want0 = costs == "path" ? 1 : 0;  // robot 0's target
+    for (const RobotOut& ro : r.robots) {
+      SCOPED_TRACE(ro.index);
+      ASSERT_TRUE(ro.target_cell.has_value());
+      EXPECT_EQ(*ro.target_cell,
+                s.targets[static_cast<std::size_t>(ro.index == 0 ? want0 : 1 - want0)]);
+      ASSERT_TRUE(ro.distance_to_target_m.has_value());
+      EXPECT_LT(*ro.distance_to_target_m, 0.10);  // on the assigned target: it followed it
+    }
+    // cost and optimal are on the costs the robots used: path costs exceed the straight lines.
+    if (costs == "path") {
+      EXPECT_GT(r.cost.optimal_m, 2.9);
+    } else {
+      EXPECT_NEAR(r.cost.optimal_m, 2.0, 0.05);
+    }
+    EXPECT_NEAR(r.cost.chosen_m, r.cost.optimal_m, 1e-6);
+  }
+}
+
 TEST_F(ShippedTest, ShippedFilesSayWhatTheReadmeSays) {
   const fs::path dir = testing::source_dir() / "scenarios";
   const Scenario def = load_scenario_file((dir / "thesis-figure-24.json").string());
@@ -144,6 +179,8 @@ TEST_F(ShippedTest, TheSweepSpecLoadsAndExpands) {
     const Catalog catalog = builtin_catalog(GARCIA_MODELS_DIR);
     const auto episodes = expand_sweep(spec, catalog);
     std::size_t product = std::max<std::size_t>(1, spec.allocators.size()) *
+                          std::max<std::size_t>(1, spec.planners.size()) *
+                          std::max<std::size_t>(1, spec.arenas.size()) *
                           std::max<std::size_t>(1, spec.robots.size()) *
                           std::max<std::size_t>(1, spec.targets.size()) *
                           std::max<std::size_t>(1, spec.seeds.size()) *
@@ -161,8 +198,8 @@ TEST_F(ShippedTest, TheSweepSpecLoadsAndExpands) {
     EXPECT_EQ(ids.size(), episodes.size());
   }
   EXPECT_GE(specs, 1);
-  const SweepSpec s = load_sweep_spec_file(
-      (testing::source_dir() / "scenarios/sweep-allocators.json").string());
+  const SweepSpec s =
+      load_sweep_spec_file((testing::source_dir() / "scenarios/sweep-allocators.json").string());
   EXPECT_EQ(s.allocators.size(), 4u);
   EXPECT_EQ(s.seeds.size(), 5u);
   EXPECT_EQ(s.base.name, "thesis-figure-24");
@@ -262,7 +299,8 @@ TEST_F(ShippedTest, NoAgreementIsReportedWithExitStatusFour) {
   // The same through the binary.
   TempDir bin("no-agreement-bin");
   const std::string file = bin.file("s.json");
-  std::ofstream(file) << R"({"robots": [{"row": 9, "col": 1}, {"row": 9, "col": 4}, {"row": 9, "col": 6}],
+  std::ofstream(file)
+      << R"({"robots": [{"row": 9, "col": 1}, {"row": 9, "col": 4}, {"row": 9, "col": 6}],
     "targets": [{"row": 1, "col": 2}, {"row": 3, "col": 7}, {"row": 5, "col": 4}, {"row": 6, "col": 1}],
     "allocator": {"name": "coupled-selection-thesis", "params": {"max_iterations": 1}},
     "time_limit_s": 120})";

@@ -22,7 +22,7 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kStallReverseM = 0.05;        // shortest reverse after a STALL
 constexpr double kFrontRangerAheadM = 0.105;   // the Garcia's front rangers, ahead of the axle
 constexpr double kFrontRangerSideM = 0.045;    // and to either side of the centre line
-constexpr double kKnownObstacleSlackM = 0.10;  // a reading this short of a mapped obstacle is it
+constexpr double kKnownObstacleSlackM = 0.05;  // a reading this short of a mapped obstacle is it
 constexpr double kCentreToleranceM = 0.01;     // this near a cell centre counts as on it
 constexpr SimNanos kForever = std::numeric_limits<SimNanos>::max();
 
@@ -335,9 +335,7 @@ void AgentCore::react(const BehaviorResult& b, SimNanos now) {
   // shallow angle, e.g. on a diagonal beside a wall) found nothing new: the plan already keeps
   // the chassis clear of it by the map's margin, so the move goes on, its rangers off.
   const OccupancyMap* occ = config_.occupancy.get();
-  const bool seen_mapped =
-      occ != nullptr && !occ->empty() && (!grid.contains(seen) || occ->blocked(seen));
-  if (forward && front_stop(b.status) && (seen_mapped || saw_known_obstacle(b.status, o, grid))) {
+  if (forward && front_stop(b.status) && saw_known_obstacle(b.status, o, grid)) {
     const double left = b.param - std::max(0.0, along(m.step_start, o));
     GARCIA_LOG(kDebug, "agent") << config_.address << ": " << to_string(b.status)
                                 << " sees a mapped obstacle; the move goes on (" << left << " m)";
@@ -358,12 +356,8 @@ void AgentCore::react(const BehaviorResult& b, SimNanos now) {
   auto push = [&](BehaviorKind kind, double value) {
     if (value != 0) m.queue.push_back({{kind, value}, false});
   };
-  const net::Cell goal = r.targets.at(static_cast<size_t>(r.target));
   auto mark = [&](SimNanos until, bool ledge) {
     if (!grid.contains(ahead)) return;
-    // Its own target is never avoided for a ranger stop (what it saw is beside it or passing:
-    // the backoff and the replan try again); a table edge there ends the attempt "ledge".
-    if (ahead == goal && !ledge) return;
     std::erase_if(m.avoided, [&](const AvoidedCell& a) { return a.cell == ahead; });
     m.avoided.push_back({ahead, until, ledge});
   };

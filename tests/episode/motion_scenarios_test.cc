@@ -30,14 +30,16 @@ const std::set<std::string> kObstacles = {"wall_north", "wall_south", "wall_east
 // 20 seeds of `robots` robots and as many targets on `arena` with `planner`, 2 at a time.
 std::vector<SweepRow> run_seeds(const TempDir& tmp, const std::string& arena,
                                 const std::string& planner, int robots, int base_port) {
-  const json spec = {{"base",
-                      {{"arena", arena},
-                       {"robots", {{{"row", 0}, {"col", 0}}}},
-                       {"targets", {{{"row", 0}, {"col", 1}}}},
-                       {"allocator", {{"name", "hungarian"}}},
-                       {"planner", planner},
-                       {"time_limit_s", 300},
-                       {"outputs", {{"image", false}, {"messages", false}}}}},
+  // The base of scenarios/motion-planners.json, so these are that sweep's episodes (the same
+  // random cells) and the README's figures are what this test keeps.
+  json base = json::parse(
+      testing::read_file((testing::source_dir() / "scenarios/thesis-figure-24.json").string()));
+  base["outputs"]["image"] = false;
+  base["outputs"]["messages"] = false;
+  const json spec = {{"base", base},
+                     {"allocators", {"hungarian"}},
+                     {"planners", {planner}},
+                     {"arenas", {arena}},
                      {"robots", {robots}},
                      {"targets", "robots"},
                      {"seeds", {{"from", 1}, {"count", 20}}},
@@ -86,7 +88,8 @@ void expect_obstacle_free(const std::vector<SweepRow>& rows, int robots, int min
 
 TEST(MotionScenarios, AstarReachesItsTargetsOnTheObstaclesArenaWithoutTouchingAnObstacle) {
   TempDir tmp("motion-astar");
-  // 19 of 20: seed 11 deadlocks as described above (a limitation, not a tolerance for noise).
+  // 19 of 20: seed 11 deadlocks as described above (a limitation, not a tolerance for noise;
+  // the same kind of deadlock at that passage hit 2 of 20 in another draw of cells).
   expect_obstacle_free(run_seeds(tmp, "obstacles", "astar", 4, 22700), 4, 19);
 }
 

@@ -126,6 +126,14 @@ Stat describe(const std::vector<double>& v) {
   return s;
 }
 
+std::string GroupAggregate::failures_text() const {
+  std::string out;
+  for (const auto& [outcome, n] : failure_outcomes) {
+    out += (out.empty() ? "" : "; ") + outcome + " " + std::to_string(n);
+  }
+  return out;
+}
+
 double GroupAggregate::reached_pct() const {
   return robots_with_target > 0 ? 100.0 * robots_reached / robots_with_target : 0;
 }
@@ -160,6 +168,7 @@ std::vector<GroupAggregate> aggregate(const std::vector<SweepRow>& rows) {
       ++it->completed;
     } else {
       ++it->failures;
+      ++it->failure_outcomes[ran_to_outcome(r) && !outcome.empty() ? outcome : "crashed"];
     }
     if (!have) continue;
     if (outcome == "not_reached") ++it->not_reached;
@@ -197,7 +206,7 @@ void write_aggregate_csv(const std::vector<GroupAggregate>& agg, const std::stri
          "crashed,invalid,robots_reached,robots_with_target,reached_pct";
   for (const char* s : kStats)
     out << ',' << s << "_n," << s << "_mean," << s << "_sd," << s << "_ci95";
-  out << '\n';
+  out << ",failure_outcomes\n";
   for (const GroupAggregate& a : agg) {
     out << csv_field(a.allocator) << ',' << csv_field(a.planner) << ',' << csv_field(a.arena) << ','
         << a.robots << ',' << a.targets << ',' << fmt(a.loss) << ',' << a.episodes << ','
@@ -208,7 +217,7 @@ void write_aggregate_csv(const std::vector<GroupAggregate>& agg, const std::stri
                           &a.messages, &a.collisions, &a.robot_collisions, &a.path_m, &a.reach_s}) {
       out << ',' << s->n << ',' << fmt(s->mean) << ',' << fmt(s->sd) << ',' << fmt(s->ci95);
     }
-    out << '\n';
+    out << ',' << csv_field(a.failures_text()) << '\n';
   }
   if (!out) throw std::runtime_error("error writing " + path);
 }

@@ -5,6 +5,7 @@
 // failed episode is counted, never silently dropped from a mean.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,8 @@ struct GroupAggregate {
   int robots_reached = 0;      // robots that reached their target (rows with a result)
   int robots_with_target = 0;  // robots that had a target (same rows)
   double reached_pct() const;  // 100 * robots_reached / robots_with_target (0 if none)
+  std::map<std::string, int> failure_outcomes;  // failures by outcome ("crashed": no outcome)
+  std::string failures_text() const;            // "not_reached 3; time_limit 1", "" if none
   // Per-episode values over the rows that ran to an outcome.
   Stat gap_m;             // chosen - optimal assignment cost (rows with a decision)
   Stat gap_ratio;         // the same relative to the optimum

@@ -269,6 +269,8 @@ TEST(SweepSummary, CountsReachedNotReachedAndCrashedRows) {
   EXPECT_EQ(agg[0].invalid, 1);  // the not_reached row's valid false; null is not counted
   EXPECT_EQ(agg[0].robots_reached, 4);
   EXPECT_EQ(agg[0].robots_with_target, 6);
+  // Failures by outcome; the killed one has none of its own.
+  EXPECT_EQ(agg[0].failures_text(), "crashed 1; no_decision 1; not_reached 1");
 }
 
 TEST(SweepSummary, CsvCarriesReachedCountsAndNaForUnknownAgreement) {
@@ -298,6 +300,8 @@ TEST(SweepSummary, CsvCarriesReachedCountsAndNaForUnknownAgreement) {
   // 1 not_reached, 1 crashed, 1 invalid, 4 of 6 robots reached (66.7%).
   EXPECT_NE(agg.find("greedy,thesis-grid,t8,0,0,0,4,1,3,1,1,1,4,6,66.6667,"), std::string::npos)
       << agg;
+  EXPECT_NE(agg.find(",failure_outcomes\n"), std::string::npos) << agg;
+  EXPECT_NE(agg.find(",crashed 1; no_decision 1; not_reached 1\n"), std::string::npos) << agg;
 }
 
 }  // namespace

@@ -103,7 +103,7 @@ std::optional<net::ControlLoc> AgentCore::own_location() const {
 std::vector<std::string> AgentCore::known_robots() const {
   std::vector<std::string> out;
   for (const auto& [addr, peer] : peers_) out.push_back(addr);
-  std::sort(out.begin(), out.end(), address_less);
+  std::sort(out.begin(), out.end(), net::address_less);
   return out;
 }
 

@@ -80,8 +80,6 @@ struct AgentCore::Round {
   MotionState motion;                        // step-by-step motion and its reactions
 };
 
-// Canonical row order: addresses ascending as 32-bit numbers.
-bool address_less(const std::string& a, const std::string& b);
 // PREF / XPREF entries as a row by target index if they name each of 0..m-1 exactly once.
 std::optional<std::vector<double>> row_by_target(const std::vector<net::PrefEntry>& e, int m);
 

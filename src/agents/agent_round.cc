@@ -14,12 +14,6 @@
 
 namespace garcia::agents {
 
-bool address_less(const std::string& a, const std::string& b) {
-  auto x = net::parse_ipv4(a), y = net::parse_ipv4(b);
-  if (x && y && *x != *y) return *x < *y;
-  return a < b;
-}
-
 std::optional<std::vector<double>> row_by_target(const std::vector<net::PrefEntry>& e, int m) {
   if (static_cast<int>(e.size()) != m) return std::nullopt;
   std::vector<double> row(static_cast<size_t>(m), 0.0);
@@ -233,7 +227,7 @@ void AgentCore::decide(SimNanos now) {
   for (auto& [addr, peer] : peers_) {
     if (!r.excluded.count(addr)) r.rows.push_back(addr);
   }
-  std::sort(r.rows.begin(), r.rows.end(), address_less);
+  std::sort(r.rows.begin(), r.rows.end(), net::address_less);
   alloc::CostMatrix costs(static_cast<int>(r.rows.size()), m);
   for (size_t i = 0; i < r.rows.size(); ++i) {
     std::vector<double> row =

@@ -4,6 +4,7 @@ add_library(garcia_agents
   agent_core.cc
   agent_distributed.cc
   agent_motion.cc
+  agent_parking.cc
   agent_round.cc
   agent_thesis_rounds.cc
   compass.cc
@@ -24,6 +25,7 @@ add_library(garcia_agents
   planners/reservation_table.cc
   planners/space_time_search.cc
   planners/prioritized_planner.cc
+  planners/parking.cc
 )
 target_include_directories(garcia_agents PUBLIC ${CMAKE_SOURCE_DIR}/src)
 # garcia_hardware, not garcia_physics: agents reach their body only through RobotHardware and

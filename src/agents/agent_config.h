@@ -34,6 +34,7 @@ struct MotionReaction {
   double backoff_max_s = 2.0;   // upper bound
   double blocked_for_s = 20.0;  // a cell seen occupied is avoided for this long
   int max_replans = 8;          // replans per target before the attempt ends "gave-up"
+  double hold_max_s = 90.0;     // parking off a passage: longest wait before driving on
 };
 
 struct AgentConfig {

@@ -118,7 +118,10 @@ class AgentCore final : public Participant {
   // The front ranger that ended a move (`status`) sees a cell the map already blocks, or off it.
   bool saw_known_obstacle(BehaviorStatus status, const Pose2& o,
                           const GridSpec& grid) const;  // a plan step ended other than NORMAL
-  void replan(SimNanos now);        // plan again from odometry around avoided cells
+  void replan(SimNanos now);  // plan again from odometry around avoided cells
+  // Parking off a passage (agent_parking.cc): sets the waiting cell before the first plan.
+  void choose_parking(int target, SimNanos now);
+  bool hold_step(SimNanos now);     // at the waiting cell: wait more (true) or drive on (false)
   bool count_replan(SimNanos now);  // false: the limit is reached (outcome set)
   void conclude(SimNanos now);      // LOC from odometry, outcome, back to idle
   void end_round(const std::string& outcome, const std::string& detail, SimNanos now);

@@ -53,6 +53,12 @@ struct MotionState {
   std::string outcome, detail;             // set when a reaction ends the attempt
   int centrings = 0;                       // drives back onto the target's centre (see
                                            // kRecentreM in agent_motion.cc)
+  // Parking (planners/parking.h): the target is another robot's only way through, so the robot
+  // first drives to `waypoint` and waits there until those robots have reported where they
+  // ended (their LOC differs from `hold_for`'s start cell) or until `hold_until`.
+  std::optional<net::Cell> waypoint;                        // the waiting cell, while held
+  std::vector<std::pair<std::string, net::Cell>> hold_for;  // (address, start cell) per robot
+  SimNanos hold_until = 0;                                  // waits no longer than this
 };
 
 struct AgentCore::Round {

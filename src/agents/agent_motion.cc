@@ -136,7 +136,7 @@ Plan AgentCore::plan_own(int target) {
   req.grid = grid;
   req.start = r.own.cell;
   req.facing = r.own.dir;
-  req.target = r.targets.at(static_cast<size_t>(target));
+  req.target = r.motion.waypoint ? *r.motion.waypoint : r.targets.at(static_cast<size_t>(target));
   if (planner_->uses_map()) {
     req.start_yaw = body_.odometry().yaw;
     req.occupancy = config_.occupancy.get();
@@ -147,9 +147,10 @@ Plan AgentCore::plan_own(int target) {
 void AgentCore::start_motion(int target, SimNanos now) {
   Round& r = *round_;
   r.target = target;
-  Plan plan = plan_own(target);
   MotionState& m = r.motion;
   m.stepwise = planner_->uses_map() || planner_->plans_team();
+  if (m.stepwise && !planner_->plans_team()) choose_parking(target, now);
+  Plan plan = plan_own(target);
   phase_ = AgentPhase::kMoving;
   GARCIA_LOG(kInfo, "agent") << config_.address << ": going to t" << target << " ("
                              << plan.steps.size() << " behaviours"
@@ -202,6 +203,10 @@ bool AgentCore::step_on(SimNanos now) {
   if (m.outcome.empty() && m.queue.empty() && m.replan_after) {
     m.replan_after = false;
     replan(now);
+  }
+  if (m.outcome.empty() && m.queue.empty() && !m.replan_after && m.waypoint && hold_step(now)) {
+    run_step(now);  // one more wait at the waiting cell
+    return false;
   }
   if (m.outcome.empty() && m.queue.empty() && !m.replan_after && m.centrings < kMaxCentrings) {
     // The plan is done. In the target cell but off its centre (drift, a back-up): drive onto it.
@@ -407,7 +412,7 @@ void AgentCore::replan(SimNanos now) {
   MotionState& m = r.motion;
   std::erase_if(m.avoided, [&](const AvoidedCell& a) { return !a.ledge && a.until <= now; });
   const GridSpec grid = map_grid(config_.grid, r.map_rows, r.map_cols);
-  const net::Cell goal = r.targets.at(static_cast<size_t>(r.target));
+  const net::Cell goal = m.waypoint ? *m.waypoint : r.targets.at(static_cast<size_t>(r.target));
   const Pose2 o = body_.odometry();
   const net::Cell here = grid.cell_of(o.x, o.y);
   if (!grid.contains(here)) {

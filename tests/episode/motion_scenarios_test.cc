@@ -59,10 +59,11 @@ bool is_robot_name(const std::string& s) {
   return s.size() >= 2 && s[0] == 'r' && s.find_first_not_of("0123456789", 1) == std::string::npos;
 }
 
-// astar never touches an obstacle. It is one robot's planner, though: on seed 11 a robot parks on
-// its target in the only passage between the inner wall and box_b that another robot needs, and
-// that robot gives up after its replans (named in the reason). prioritized, which plans the
-// team and delays an arrival until the target can stay occupied, completes every seed.
+// Every robot reaches and none touches an obstacle. astar plans one robot at a time; a robot
+// whose target is another's only way through (seed 11: the passage between the inner wall and
+// box_b) waits on a cell off their paths until they have passed (planners/parking.h).
+// prioritized, which plans the team and delays an arrival until the target can stay occupied,
+// needs no such rule.
 void expect_obstacle_free(const std::vector<SweepRow>& rows, int robots, int min_completed) {
   int completed = 0;
   for (const SweepRow& r : rows) {
@@ -88,9 +89,7 @@ void expect_obstacle_free(const std::vector<SweepRow>& rows, int robots, int min
 
 TEST(MotionScenarios, AstarReachesItsTargetsOnTheObstaclesArenaWithoutTouchingAnObstacle) {
   TempDir tmp("motion-astar");
-  // 19 of 20: seed 11 deadlocks as described above (a limitation, not a tolerance for noise;
-  // the same kind of deadlock at that passage hit 2 of 20 in another draw of cells).
-  expect_obstacle_free(run_seeds(tmp, "obstacles", "astar", 4, 22700), 4, 19);
+  expect_obstacle_free(run_seeds(tmp, "obstacles", "astar", 4, 22700), 4, 20);
 }
 
 TEST(MotionScenarios, PrioritizedCompletesEverySeedOnTheObstaclesArena) {

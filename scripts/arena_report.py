@@ -121,6 +121,9 @@ def plot_lines(plt, out_dir, metric, label, unit, axis, series_axis, rows):
     if not numeric:
         ax.set_xticks(range(len(xs)))
         ax.set_xticklabels([str(x) for x in xs])
+    elif len(xs) <= 12:  # ticks at the values the sweep ran (robots 3 and 5, not 3.5)
+        ax.set_xticks(xs)
+        ax.set_xticklabels([f"{x:g}" for x in xs])
     ax.set_xlabel(axis)
     ax.set_ylabel(label + (f" ({unit})" if unit else ""))
     ax.set_title(f"{label} by {axis} (mean, 95% CI)")
@@ -236,12 +239,12 @@ def sweep_report(plt, d):
              f"({len(rows) - done} did not). Series: {html.escape(series_axis)}; varied axes: "
              f"{html.escape(', '.join(varied) or 'none')}. Points are means over the episodes of a "
              "condition with 95% confidence intervals (Student t); failed episodes are in the means "
-             "and counted in the table.</p>",
-             "<h2>Conditions</h2>", conditions_table(rows, [series_axis] + x_axes),
+             "and counted in the table below the plots.</p>",
              "<h2>Plots</h2><div class='plots'>"]
     for p in plots:
         parts.append(f"<img alt='{html.escape(p['file'])}' src='{embed(os.path.join(d, p['file']))}'>")
     parts.append("</div>")
+    parts += ["<h2>Conditions</h2>", conditions_table(rows, [series_axis] + x_axes)]
     return write_html(d, f"Sweep report: {os.path.basename(os.path.abspath(d))}", parts), len(plots)
 
 

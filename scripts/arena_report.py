@@ -6,7 +6,7 @@ numbers every plot was drawn from. Run by `arena report DIR`; needs python3-matp
 Sweep (DIR/summary.csv): each metric against each varied axis (planner, arena, robots, targets,
 loss), one line per allocator (or per planner when only one allocator was swept), mean over
 the episodes of each point with its 95% confidence interval (Student t over seeds and the
-other axes); with no varied axis, one bar per series. Means cover every episode that ran to an
+other axes; an axis that varies with another, as targets set to "robots", is plotted once); with no varied axis, one bar per series. Means cover every episode that ran to an
 outcome, failed ones included; a table per condition counts failures by outcome.
 Episode (DIR/result.json): the outcome, a table per robot, paths.png, and each robot's distance
 to its target over time (trajectories.csv).
@@ -222,7 +222,17 @@ def sweep_report(plt, d):
         cats = [a for a in varied if a in ("planner", "arena")]
         if cats:
             series_axis = cats[0]
-    x_axes = [a for a in varied if a != series_axis]
+    x_axes = []
+    together = {}  # axis -> the axis plotted for it (same grouping of episodes: e.g. targets
+    for a in varied:  # set to "robots" vary with them, so their plots would be copies)
+        if a == series_axis:
+            continue
+        twin = next((b for b in x_axes if len({(r[a], r[b]) for r in rows}) ==
+                     len({r[a] for r in rows}) == len({r[b] for r in rows})), None)
+        if twin:
+            together[a] = twin
+        else:
+            x_axes.append(a)
     plots = []
     for metric, label, unit in METRICS:
         if x_axes:
@@ -232,12 +242,16 @@ def sweep_report(plt, d):
             plots.append(plot_bars(plt, d, metric, label, unit, series_axis, rows))
     with open(os.path.join(d, "report-data.json"), "w") as f:
         json.dump({"kind": "sweep", "episodes": len(rows), "series_axis": series_axis,
-                   "varied_axes": varied, "plots": plots}, f, indent=1)
+                   "varied_axes": varied, "plotted_axes": x_axes, "varies_with": together,
+                   "plots": plots}, f, indent=1)
     done = sum(ran_to_outcome(r) for r in rows)
     completed = sum(r.get("outcome") == "completed" for r in rows)
     parts = [f"<p>{len(rows)} episodes, {completed} completed, {done} ran to an outcome "
              f"({len(rows) - done} did not). Series: {html.escape(series_axis)}; varied axes: "
-             f"{html.escape(', '.join(varied) or 'none')}. Points are means over the episodes of a "
+             f"{html.escape(', '.join(varied) or 'none')}"
+             + "".join(f" ({html.escape(a)} varies with {html.escape(b)}: plotted against "
+                       f"{html.escape(b)} only)" for a, b in together.items())
+             + ". Points are means over the episodes of a "
              "condition with 95% confidence intervals (Student t); failed episodes are in the means "
              "and counted in the table below the plots.</p>",
              "<h2>Plots</h2><div class='plots'>"]

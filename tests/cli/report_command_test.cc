@@ -1,7 +1,7 @@
 // Tests of src/cli/report_command.cc (and scripts/arena_report.py, which it runs): a report of
 // a real 2 allocators x 2 team sizes x 2 seeds sweep and of one episode, checked through
 // report-data.json (the numbers each plot was drawn from) and the PNG files; bad directories
-// fail with a message. Ports 22650-22669.
+// fail with a message. Ports 22650-22679 (a sweep's episode k uses base + 2k and base + 2k + 1).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -84,11 +84,41 @@ TEST(ReportCommand, SweepReportHasOnePlotPerMetricWithASeriesPerAllocator) {
   EXPECT_NE(html.find("<h2>Conditions</h2>"), std::string::npos);
 }
 
+TEST(ReportCommand, AxesThatVaryTogetherArePlottedOnce) {
+  TempDir tmp("cli-report-together");
+  const json spec = {
+      {"base",
+       json::parse(R"({"robots": [{"row": 9, "col": 1}, {"row": 9, "col": 4}, {"row": 9, "col": 6}],
+                      "targets": [{"row": 5, "col": 1}, {"row": 6, "col": 4}, {"row": 2, "col": 6}],
+                      "time_limit_s": 60, "outputs": {"image": false}})")},
+      {"allocators", {"column-decided", "hungarian"}},
+      {"robots", {2, 3}},
+      {"targets", "robots"},
+      {"seeds", {1}},
+      {"out", tmp.file("sw")},
+      {"base_port", 22670}};
+  std::ofstream(tmp.file("spec.json")) << spec.dump(2);
+  std::string out;
+  ASSERT_EQ(testing::run_command(
+                "'" + arena() + "' sweep '" + tmp.file("spec.json") + "' --quiet -j 2", &out),
+            0)
+      << out;
+  ASSERT_EQ(testing::run_command("'" + arena() + "' report '" + tmp.file("sw") + "'", &out), 0)
+      << out;
+  const json data = json::parse(testing::read_file(tmp.file("sw/report-data.json")));
+  EXPECT_EQ(data["varied_axes"], json::array({"robots", "targets"}));
+  EXPECT_EQ(data["plotted_axes"], json::array({"robots"}));
+  EXPECT_EQ(data["varies_with"], json({{"targets", "robots"}}));
+  for (const json& p : data["plots"]) EXPECT_EQ(p["axis"], "robots") << p["file"];
+  const std::string html = testing::read_file(tmp.file("sw/report.html"));
+  EXPECT_NE(html.find("targets varies with robots"), std::string::npos);
+}
+
 TEST(ReportCommand, EpisodeReportAndBadDirectories) {
   TempDir tmp("cli-report-episode");
   std::string out;
   ASSERT_EQ(testing::run_command("cd '" + tmp.str() + "' && '" + arena() +
-                                     "' run --quiet --out ep --udp-port 22660 --tcp-port 22661",
+                                     "' run --quiet --out ep --udp-port 22666 --tcp-port 22667",
                                  &out),
             0)
       << out;

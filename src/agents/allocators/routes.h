@@ -59,4 +59,16 @@ std::string route_problem_of(const Routes& routes, int robots, int tasks);
 // Tasks left over (more tasks than robots) are on no route: the next round places them.
 Routes routes_from_assignment(const Assignment& assignment);
 
+// A one-target allocator used as a route allocator: it solves problem.robot_task and each
+// robot's route is its one target (routes_from_assignment); rounds and messages carried over.
+class AssignmentRouteAllocator : public RouteAllocator {
+ public:
+  explicit AssignmentRouteAllocator(std::unique_ptr<Allocator> one_target)
+      : one_target_(std::move(one_target)) {}
+  RouteSolution solve(const RouteProblem& problem) override;  // checks the problem first
+
+ private:
+  std::unique_ptr<Allocator> one_target_;  // the wrapped solver
+};
+
 }  // namespace garcia::alloc

@@ -10,6 +10,7 @@ add_library(garcia_alloc
   coupled_selection.cc
   coupled_selection_thesis.cc
   greedy.cc
+  greedy_online.cc
   hungarian.cc
   params.cc
   plugin_channel.cc
@@ -20,6 +21,9 @@ add_library(garcia_alloc
   plugin_worker.cc
   registry.cc
   round_runner.cc
+  route_optimum.cc
+  routes.cc
+  ssi_auction.cc
 )
 target_include_directories(garcia_alloc PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(garcia_alloc PUBLIC garcia_core Eigen3::Eigen PRIVATE ${CMAKE_DL_LIBS} Threads::Threads garcia_warnings)

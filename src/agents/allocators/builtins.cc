@@ -4,10 +4,12 @@
 #include "agents/allocators/coupled_selection.h"
 #include "agents/allocators/coupled_selection_thesis.h"
 #include "agents/allocators/greedy.h"
+#include "agents/allocators/greedy_online.h"
 #include "agents/allocators/hungarian.h"
 #include "agents/allocators/params.h"
 #include "agents/allocators/registry_entry.h"
 #include "agents/allocators/round_runner.h"
+#include "agents/allocators/ssi_auction.h"
 
 namespace garcia::alloc {
 
@@ -22,8 +24,19 @@ void no_params(const Params& p, const char* name) {
 template <typename Make>
 EntryPtr centralized(const char* name, const char* description, Make make) {
   auto e = std::make_unique<AllocatorRegistry::Entry>();
-  e->info = {name, description, false, WireFormat::kXPref, "built-in"};
+  e->info = {name, description, false, WireFormat::kXPref, "built-in", false};
   e->make = [make, name](const Params& p) -> std::unique_ptr<Allocator> {
+    no_params(p, name);
+    return make();
+  };
+  return e;
+}
+
+template <typename Make>
+EntryPtr routes(const char* name, const char* description, Make make) {
+  auto e = std::make_unique<AllocatorRegistry::Entry>();
+  e->info = {name, description, false, WireFormat::kXPref, "built-in", true};
+  e->make_routes = [make, name](const Params& p) -> std::unique_ptr<RouteAllocator> {
     no_params(p, name);
     return make();
   };
@@ -47,7 +60,10 @@ std::vector<EntryPtr> builtin_entries() {
     auto e = std::make_unique<AllocatorRegistry::Entry>();
     e->info = {"coupled-selection",
                "Molnar/Starke selection equations, each robot integrating its row (XPREF rounds)",
-               true, WireFormat::kXPref, "built-in"};
+               true,
+               WireFormat::kXPref,
+               "built-in",
+               false};
     e->make = [](const Params& p) -> std::unique_ptr<Allocator> {
       const CoupledSelectionConfig c = coupled_selection_config_from(p);
       return std::make_unique<RoundRunnerAllocator>(
@@ -63,7 +79,10 @@ std::vector<EntryPtr> builtin_entries() {
     e->info = {"coupled-selection-thesis",
                "Appendix C's coupled selection as listed, plain PREF every iteration (converges "
                "only sometimes)",
-               true, WireFormat::kThesisPref, "built-in"};
+               true,
+               WireFormat::kThesisPref,
+               "built-in",
+               false};
     e->make = [](const Params& p) -> std::unique_ptr<Allocator> {
       const ThesisSelectionConfig c = thesis_selection_config_from(p);
       return std::make_unique<RoundRunnerAllocator>(
@@ -82,7 +101,10 @@ std::vector<EntryPtr> builtin_entries() {
     e->info = {"auction",
                "Bertsekas' auction with eps-scaling, distributed by BID rounds; within "
                "max(n,m)*epsilon of optimal",
-               true, WireFormat::kBid, "built-in"};
+               true,
+               WireFormat::kBid,
+               "built-in",
+               false};
     e->make = [](const Params& p) -> std::unique_ptr<Allocator> {
       return std::make_unique<AuctionAllocator>(auction_config_from(p));
     };
@@ -93,6 +115,14 @@ std::vector<EntryPtr> builtin_entries() {
   }
   list.push_back(centralized("greedy", "repeatedly the closest free robot-target pair",
                              [] { return std::make_unique<GreedyAllocator>(); }));
+  list.push_back(routes("ssi-auction",
+                        "sequential single-item auction: each round the lowest marginal-cost "
+                        "bid to insert an unsold task into a robot's route wins (minisum)",
+                        [] { return std::make_unique<SsiAuctionAllocator>(); }));
+  list.push_back(routes("greedy-online",
+                        "the online baseline: an idle robot takes the nearest unassigned task, "
+                        "played out over route length",
+                        [] { return std::make_unique<GreedyOnlineAllocator>(); }));
   return list;
 }
 

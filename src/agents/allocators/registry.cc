@@ -7,6 +7,7 @@
 namespace garcia::alloc {
 
 std::string kind_of(const AllocatorInfo& info) {
+  if (info.routes) return "routes, centralized";
   if (!info.distributed) return "centralized";
   return info.wire == WireFormat::kBid ? "distributed, BID rounds" : "distributed, XPREF rounds";
 }
@@ -28,7 +29,7 @@ std::string AllocatorRegistry::load_plugin(const std::string& path) {
                              "', which is already registered; rename it");
   const PluginDescription& d = lib->description();
   auto e = std::make_unique<Entry>();
-  e->info = {name, d.description, d.round, d.wire, path};
+  e->info = {name, d.description, d.round, d.wire, path, false};
   e->plugin = lib;
   e->make = [lib](const Params& p) { return lib->make_solver(p); };
   if (d.round) e->make_distributed = [lib](const Params& p) { return lib->make_round(p); };
@@ -42,7 +43,7 @@ void AllocatorRegistry::add(const std::string& name, const std::string& descript
     throw std::invalid_argument("allocator '" + name + "' is already registered; rename it");
   }
   auto e = std::make_unique<Entry>();
-  e->info = {name, description, false, WireFormat::kXPref, "in-process"};
+  e->info = {name, description, false, WireFormat::kXPref, "in-process", false};
   e->make = std::move(make);
   entries_.push_back(std::move(e));
 }
@@ -81,8 +82,27 @@ std::string known_names(const std::vector<std::unique_ptr<AllocatorRegistry::Ent
 
 std::unique_ptr<Allocator> AllocatorRegistry::make(const std::string& name,
                                                    const Params& params) const {
-  for (const auto& e : entries_)
-    if (e->info.name == name) return e->make(params);
+  for (const auto& e : entries_) {
+    if (e->info.name != name) continue;
+    if (!e->make)
+      throw std::invalid_argument(
+          "allocator '" + name +
+          "' plans routes (an ordered list of tasks per robot) and needs a mission, where "
+          "robots decide again as tasks are served; a one-shot decision gives each robot one "
+          "target: choose a one-target allocator (arena list allocators)");
+    return e->make(params);
+  }
+  throw std::invalid_argument("unknown allocator '" + name + "' (known: " + known_names(entries_) +
+                              ")");
+}
+
+std::unique_ptr<RouteAllocator> AllocatorRegistry::make_routes(const std::string& name,
+                                                               const Params& params) const {
+  for (const auto& e : entries_) {
+    if (e->info.name != name) continue;
+    if (e->make_routes) return e->make_routes(params);
+    return std::make_unique<AssignmentRouteAllocator>(e->make(params));
+  }
   throw std::invalid_argument("unknown allocator '" + name + "' (known: " + known_names(entries_) +
                               ")");
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "agents/allocators/allocator.h"
+#include "agents/allocators/routes.h"
 
 namespace garcia::alloc {
 
@@ -21,9 +22,11 @@ struct AllocatorInfo {
   bool distributed = false;              // true: make_distributed() works too
   WireFormat wire = WireFormat::kXPref;  // for distributed ones: how their vectors travel
   std::string source = "built-in";       // "built-in" or the plugin's path
+  bool routes = false;  // true: time-extended, gives routes (make_routes() only, not make())
 };
 
-// "centralized", "distributed, XPREF rounds" or "distributed, BID rounds" (for listings).
+// "centralized", "distributed, XPREF rounds", "distributed, BID rounds" or "routes,
+// centralized" (a time-extended allocator), for listings.
 std::string kind_of(const AllocatorInfo& info);
 
 // The built-ins, in registration order (for `arena list`).
@@ -54,8 +57,14 @@ class AllocatorRegistry {
   std::vector<AllocatorInfo> list() const;                   // built-ins then plugins
   const AllocatorInfo* find(const std::string& name) const;  // nullptr if unknown
   // A centralized solver by name (distributed ones are run through the in-process runner).
-  // Throws std::invalid_argument for an unknown name (listing the known ones) or bad params.
+  // Throws std::invalid_argument for an unknown name (listing the known ones), bad params or
+  // a route allocator (it gives routes, not one target per robot; it needs a mission).
   std::unique_ptr<Allocator> make(const std::string& name, const Params& params = {}) const;
+  // A route solver by name: a route allocator itself, or any other allocator through
+  // AssignmentRouteAllocator (one task per robot per round). Throws as make() does for an
+  // unknown name or bad params.
+  std::unique_ptr<RouteAllocator> make_routes(const std::string& name,
+                                              const Params& params = {}) const;
   // One robot's instance of a distributed allocator. Throws std::invalid_argument if the name
   // is unknown or the allocator is not distributed.
   std::unique_ptr<DistributedAllocator> make_distributed(const std::string& name,

@@ -12,8 +12,9 @@ namespace garcia::alloc {
 
 struct AllocatorRegistry::Entry {
   AllocatorInfo info;                                             // name, description
-  std::function<std::unique_ptr<Allocator>(const Params&)> make;  // centralized solver
+  std::function<std::unique_ptr<Allocator>(const Params&)> make;  // one-target solver, or {}
   std::function<std::unique_ptr<DistributedAllocator>(const Params&)> make_distributed;  // or {}
+  std::function<std::unique_ptr<RouteAllocator>(const Params&)> make_routes;  // route ones only
   std::shared_ptr<PluginLibrary> plugin;  // set for plugins: what the library exports
 };
 

@@ -14,9 +14,10 @@ TEST(Builtins, RegisteredInOrderWithDescriptions) {
     EXPECT_FALSE(i.description.empty());
     EXPECT_EQ(i.source, "built-in");
   }
-  EXPECT_EQ(names, (std::vector<std::string>{"column-decided", "column-decided-corrected",
-                                             "coupled-selection", "coupled-selection-thesis",
-                                             "hungarian", "auction", "greedy"}));
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"column-decided", "column-decided-corrected",
+                                      "coupled-selection", "coupled-selection-thesis", "hungarian",
+                                      "auction", "greedy", "ssi-auction", "greedy-online"}));
 }
 
 TEST(Builtins, EveryCorrectedAllocatorIsAlwaysValid) {
@@ -55,6 +56,47 @@ TEST(Builtins, UnknownNamesAndParamsAreRejected) {
   EXPECT_THROW(reg.make("hungarian", {{"epsilon", "1"}}), std::invalid_argument);
   EXPECT_THROW(reg.make("coupled-selection", {{"beta", "abc"}}), std::invalid_argument);
   EXPECT_NO_THROW(reg.make("coupled-selection", {{"beta", "2"}}));
+}
+
+TEST(Builtins, RouteAllocatorsAreMarkedAndMadeByName) {
+  AllocatorRegistry reg;
+  for (const std::string name : {"ssi-auction", "greedy-online"}) {
+    ASSERT_NE(reg.find(name), nullptr) << name;
+    EXPECT_TRUE(reg.find(name)->routes);
+    EXPECT_FALSE(reg.find(name)->distributed);
+    EXPECT_EQ(kind_of(*reg.find(name)), "routes, centralized");
+    EXPECT_NE(reg.make_routes(name), nullptr);
+    EXPECT_THROW(reg.make_routes(name, {{"epsilon", "1"}}), std::invalid_argument);
+    EXPECT_THROW(reg.make_distributed(name), std::invalid_argument);
+    try {  // a one-shot decision cannot run it: it says what it needs
+      reg.make(name);
+      FAIL() << name;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("plans routes"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("needs a mission"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_FALSE(reg.find("hungarian")->routes);
+  EXPECT_THROW(reg.make_routes("simplex"), std::invalid_argument);
+}
+
+TEST(Builtins, EveryOneTargetAllocatorRunsAsARouteAllocator) {
+  AllocatorRegistry reg;
+  Rng rng(77);
+  std::vector<RouteProblem> problems;
+  for (int t = 0; t < 20; ++t) {
+    const auto in = testing::random_instance(rng);
+    problems.push_back({in.costs, CostMatrix(in.m, in.m, 1.0)});
+  }
+  for (const AllocatorInfo& info : reg.list()) {
+    if (info.routes) continue;
+    auto one = reg.make(info.name);
+    auto routes = reg.make_routes(info.name);
+    for (const RouteProblem& p : problems) {
+      const RouteSolution s = routes->solve(p);
+      EXPECT_EQ(s.routes, routes_from_assignment(one->solve(p.robot_task).assignment)) << info.name;
+    }
+  }
 }
 
 }  // namespace

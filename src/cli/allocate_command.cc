@@ -1,6 +1,8 @@
 // `arena allocate`: runs one allocator on a cost matrix from a CSV file, without physics or
 // sockets, and prints the result as one JSON object. Distributed allocators are played by the
-// in-process round runner (every robot's instance, vectors rounded as on the wire).
+// in-process round runner (every robot's instance, vectors rounded as on the wire). With
+// --task-costs (required by a route allocator) it solves a route problem instead and prints
+// each robot's route, both objectives and, when small enough, the exhaustive optimum's gaps.
 #include <chrono>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -12,6 +14,7 @@
 #include "agents/allocators/costs.h"
 #include "agents/allocators/params.h"
 #include "agents/allocators/registry.h"
+#include "agents/allocators/route_optimum.h"
 #include "cli/commands.h"
 #include "core/rng.h"
 
@@ -21,12 +24,73 @@ namespace {
 struct AllocateOptions {
   std::string allocator;             // registry name
   std::string costs;                 // CSV file
+  std::string task_costs;            // CSV file of task-to-task travel: a route problem
   std::uint64_t seed = 1;            // tie-break RNG seed
   bool no_tiebreak = false;          // use the costs as given
   std::vector<std::string> plugins;  // shared libraries to load first
   std::vector<std::string> params;   // key=value
   bool list = false;                 // print the allocators instead
 };
+
+// The route problem's answer: routes, both objectives on the costs as given and, for problems
+// within the exhaustive search's limits, the optimum of each and the gap to it.
+void run_allocate_routes(const alloc::AllocatorRegistry& reg, const AllocateOptions& o,
+                         const alloc::Params& params) {
+  std::unique_ptr<alloc::RouteAllocator> solver;
+  alloc::RouteProblem given;
+  try {
+    solver = reg.make_routes(o.allocator, params);
+    given.robot_task = alloc::read_cost_csv(o.costs);
+    given.task_task = alloc::read_cost_csv(o.task_costs);
+    alloc::check_route_problem(given);
+  } catch (const std::exception& e) {  // invalid_argument or runtime_error: exit 2
+    throw CommandError(2, e.what());
+  }
+  alloc::RouteProblem used = given;
+  if (!o.no_tiebreak) {  // on the robot-to-task costs, as a robot adds it to its own row
+    Rng rng(o.seed);
+    alloc::add_tiebreak(used.robot_task, rng);
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  alloc::RouteSolution s;
+  try {
+    s = solver->solve(used);
+  } catch (const std::exception& e) {
+    throw CommandError(2, e.what());
+  }
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const int n = given.robot_task.rows(), m = given.robot_task.cols();
+  nlohmann::ordered_json j;
+  j["allocator"] = o.allocator;
+  j["routes"] = s.routes;
+  const std::string problem = alloc::route_problem_of(s.routes, n, m);
+  j["valid"] = problem.empty();
+  if (!problem.empty()) j["invalid_because"] = problem;
+  if (static_cast<int>(s.routes.size()) == n) {  // a plugin's odd answer has no cost
+    try {
+      j["cost"] = alloc::routes_cost(given, s.routes, alloc::RouteObjective::kSum);
+      j["makespan"] = alloc::routes_cost(given, s.routes, alloc::RouteObjective::kMakespan);
+    } catch (const std::invalid_argument&) {  // a task index outside the problem: no cost
+    }
+  }
+  if (problem.empty() && n <= alloc::kOptimumMaxRobots && m <= alloc::kOptimumMaxTasks) {
+    const alloc::RouteGap sum = alloc::route_gap(given, s.routes, alloc::RouteObjective::kSum);
+    const alloc::RouteGap span =
+        alloc::route_gap(given, s.routes, alloc::RouteObjective::kMakespan);
+    j["optimal_cost"] = sum.optimum;
+    j["gap"] = sum.gap;
+    j["optimal_makespan"] = span.optimum;
+    j["makespan_gap"] = span.gap;
+  }
+  j["solve_ms"] = ms;
+  j["robots"] = n;
+  j["targets"] = m;
+  j["tiebreak"] = !o.no_tiebreak;
+  j["rounds"] = s.rounds;
+  j["messages"] = s.messages;
+  std::printf("%s\n", j.dump().c_str());
+}
 
 void run_allocate(const AllocateOptions& o) {
   alloc::AllocatorRegistry reg;
@@ -47,10 +111,23 @@ void run_allocate(const AllocateOptions& o) {
   if (o.allocator.empty() || o.costs.empty())
     throw CommandError(2, "--allocator and --costs are required (see --list for the names)");
   alloc::Params params;
+  try {
+    for (const std::string& kv : o.params) alloc::parse_param_assignment(kv, params);
+  } catch (const std::invalid_argument& e) {
+    throw CommandError(2, e.what());
+  }
+  const alloc::AllocatorInfo* named = reg.find(o.allocator);
+  if (named && named->routes && o.task_costs.empty())
+    throw CommandError(2, "allocator '" + o.allocator +
+                              "' plans routes: --task-costs FILE.csv (travel between tasks, "
+                              "one row and one column per target) is required");
+  if (!o.task_costs.empty()) {
+    run_allocate_routes(reg, o, params);
+    return;
+  }
   std::unique_ptr<alloc::Allocator> solver;
   alloc::CostMatrix given;
   try {
-    for (const std::string& kv : o.params) alloc::parse_param_assignment(kv, params);
     solver = reg.make(o.allocator, params);
     given = alloc::read_cost_csv(o.costs);
   } catch (const std::invalid_argument& e) {
@@ -103,6 +180,10 @@ CLI::App* add_allocate_command(CLI::App& app) {
       "print JSON {allocator, assignment, valid, cost, solve_ms, ...}");
   cmd->add_option("--allocator", o->allocator, "allocator name (see --list)");
   cmd->add_option("--costs", o->costs, "CSV file of costs (distances), rows = robots");
+  cmd->add_option("--task-costs", o->task_costs,
+                  "CSV file of travel between targets (targets x targets): solve a route "
+                  "problem and print each robot's route {routes, valid, cost, makespan, "
+                  "optimal_cost, gap, ...}; required by route allocators");
   cmd->add_option("--seed", o->seed,
                   "seed of the tie-break (a random amount below 0.01 added "
                   "to every cost, as the thesis does)")

@@ -1,7 +1,8 @@
 // `arena bench alloc`: allocator solve times on square problems with Euclidean costs between
 // random points (n = 10, 100, 1000 by default), rounds and messages of the distributed ones,
 // and hungarian side by side with scipy.optimize.linear_sum_assignment on the same matrices
-// (written to a temporary file that a python3 child process times).
+// (written to a temporary file that a python3 child process times); then the route allocators
+// on n robots x m tasks (10 x 50 and 100 x 300 by default), CPU time, both objectives.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -12,6 +13,7 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "agents/allocators/registry.h"
@@ -29,6 +31,7 @@ struct BenchAllocOptions {
   int scipy_n = 1000;                        // size compared with scipy (0: skip)
   std::string python;                        // interpreter; "" = python3, then /usr/bin/python3
   int coupled_max_n = 100;                   // coupled selection only up to this n
+  std::vector<std::string> route_sizes = {"10x50", "100x300"};  // robots x tasks ("" : none)
 };
 
 // Euclidean distances between n random robots and n random targets.
@@ -103,6 +106,81 @@ std::string find_python(const std::string& wanted) {
     if (run_capture(quote(p) + " -c 'import scipy.optimize; print(1)' 2>/dev/null") == "1\n")
       return p;
   return "";
+}
+
+// Robots then tasks at random points; travel robot->task and task->task is the distance.
+alloc::RouteProblem random_points_routes(int n, int m, double side, Rng& rng) {
+  std::vector<double> p(static_cast<std::size_t>(2 * (n + m)));
+  for (double& v : p) v = rng.uniform(0.0, side);
+  auto dist = [&p](int a, int b) {
+    return std::hypot(
+        p[static_cast<std::size_t>(2 * a)] - p[static_cast<std::size_t>(2 * b)],
+        p[static_cast<std::size_t>(2 * a + 1)] - p[static_cast<std::size_t>(2 * b + 1)]);
+  };
+  alloc::RouteProblem rp{alloc::CostMatrix(n, m), alloc::CostMatrix(m, m)};
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j) rp.robot_task.at(i, j) = dist(i, n + j);
+  for (int a = 0; a < m; ++a)
+    for (int b = 0; b < m; ++b) rp.task_task.at(a, b) = dist(n + a, n + b);
+  return rp;
+}
+
+// "NxM" -> {N, M}; throws CommandError otherwise.
+std::pair<int, int> parse_route_size(const std::string& text) {
+  const std::size_t x = text.find('x');
+  try {
+    std::size_t used = 0;
+    if (x != std::string::npos) {
+      const int n = std::stoi(text.substr(0, x), &used);
+      if (used == x) {
+        const std::string rest = text.substr(x + 1);
+        const int m = std::stoi(rest, &used);
+        if (used == rest.size() && n >= 1 && m >= 0) return {n, m};
+      }
+    }
+  } catch (const std::exception&) {  // not numbers: the message below
+  }
+  throw CommandError(2, "--route-sizes: '" + text + "' is not ROBOTSxTASKS (e.g. 10x50)");
+}
+
+// One line per route allocator and size: CPU and wall medians, both objectives, rounds and
+// messages.
+void run_route_bench(const BenchAllocOptions& o, const alloc::AllocatorRegistry& reg) {
+  for (const std::string& size : o.route_sizes) {
+    if (size.empty()) continue;
+    const auto [n, m] = parse_route_size(size);
+    Rng rng(hash_tuple({o.seed, static_cast<std::uint64_t>(n), static_cast<std::uint64_t>(m)}));
+    std::vector<alloc::RouteProblem> problems;
+    for (int r = 0; r < o.reps; ++r) problems.push_back(random_points_routes(n, m, o.side, rng));
+    for (const std::string name : {"ssi-auction", "greedy-online"}) {
+      auto solver = reg.make_routes(name);
+      std::vector<double> ms, cpu;
+      double sum = 0, span = 0;
+      long long rounds = 0, messages = 0;
+      int valid = 0;
+      for (const alloc::RouteProblem& p : problems) {
+        const double c0 = cpu_ms();
+        const auto t0 = std::chrono::steady_clock::now();
+        const alloc::RouteSolution s = solver->solve(p);
+        cpu.push_back(cpu_ms() - c0);
+        ms.push_back(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count());
+        sum += alloc::routes_cost(p, s.routes, alloc::RouteObjective::kSum);
+        span += alloc::routes_cost(p, s.routes, alloc::RouteObjective::kMakespan);
+        rounds += s.rounds;
+        messages += s.messages;
+        valid += alloc::route_problem_of(s.routes, n, m).empty();
+      }
+      std::printf(
+          "routes=%s robots=%d tasks=%d reps=%d median_ms=%.3f median_cpu_ms=%.3f "
+          "mean_sum=%.2f mean_makespan=%.2f mean_rounds=%.1f mean_messages=%.0f valid=%d/%d\n",
+          name.c_str(), n, m, o.reps, median(ms), median(cpu), sum / o.reps, span / o.reps,
+          static_cast<double>(rounds) / o.reps, static_cast<double>(messages) / o.reps, valid,
+          o.reps);
+      std::fflush(stdout);
+    }
+  }
 }
 
 void run_bench(const BenchAllocOptions& o) {
@@ -195,6 +273,7 @@ void run_bench(const BenchAllocOptions& o) {
         median(sp_ms) / median(hung_ms), median(hung_cpu), median(sp_cpu),
         median(sp_cpu) / median(hung_cpu), worst_gap < 1e-6 ? "yes" : "NO", worst_gap);
   }
+  run_route_bench(o, reg);
 }
 
 }  // namespace
@@ -204,7 +283,8 @@ CLI::App* add_bench_alloc_command(CLI::App& bench) {
   CLI::App* cmd = bench.add_subcommand(
       "alloc",
       "Allocator solve times (square, Euclidean costs of random points), rounds and "
-      "messages of distributed ones, hungarian vs scipy's linear_sum_assignment");
+      "messages of distributed ones, hungarian vs scipy's linear_sum_assignment, and the "
+      "route allocators on robots x tasks problems");
   cmd->add_option("--sizes", o->sizes, "problem sizes n")->delimiter(',')->capture_default_str();
   cmd->add_option("--reps", o->reps, "matrices per size")->capture_default_str();
   cmd->add_option("--seed", o->seed, "seed of the random points")
@@ -216,6 +296,10 @@ CLI::App* add_bench_alloc_command(CLI::App& bench) {
   cmd->add_option("--python", o->python, "python interpreter with scipy");
   cmd->add_option("--coupled-max-n", o->coupled_max_n,
                   "run coupled-selection (every robot's instance) only up to this n")
+      ->capture_default_str();
+  cmd->add_option("--route-sizes", o->route_sizes,
+                  "route problems ROBOTSxTASKS for ssi-auction and greedy-online ('' : none)")
+      ->delimiter(',')
       ->capture_default_str();
   cmd->callback([o] { run_bench(*o); });
   return cmd;

@@ -83,6 +83,47 @@ TEST(AllocateCommand, TheListingsSharedTargetIsReportedInvalid) {
   EXPECT_EQ(none, 1);
 }
 
+// Robots at 0 and 10 on a line, tasks at 1, 2, 9 (hand-worked in ssi_auction_test.cc): the
+// auction's routes, both objectives and the exhaustive optimum's gaps.
+TEST(AllocateCommand, RouteProblemsPrintRoutesObjectivesAndGaps) {
+  TempDir tmp("alloc-routes");
+  const std::string rt = tmp.file("rt.csv"), tt = tmp.file("tt.csv"), bad = tmp.file("b.csv");
+  std::ofstream(rt) << "1, 2, 9\n9, 8, 1\n";
+  std::ofstream(tt) << "0, 1, 8\n1, 0, 7\n8, 7, 0\n";
+  std::ofstream(bad) << "0, 1\n1, 0\n";
+  const std::string files = " --costs '" + rt + "' --task-costs '" + tt + "' --no-tiebreak";
+  std::string out;
+  ASSERT_EQ(allocate("--allocator ssi-auction" + files, &out), 0) << out;
+  auto j = nlohmann::json::parse(out);
+  EXPECT_EQ(j.at("routes"), nlohmann::json::parse("[[0, 1], [2]]"));
+  EXPECT_EQ(j.at("valid"), true);
+  EXPECT_DOUBLE_EQ(j.at("cost").get<double>(), 3);
+  EXPECT_DOUBLE_EQ(j.at("makespan").get<double>(), 2);
+  EXPECT_DOUBLE_EQ(j.at("optimal_cost").get<double>(), 3);
+  EXPECT_DOUBLE_EQ(j.at("gap").get<double>(), 0);
+  EXPECT_DOUBLE_EQ(j.at("makespan_gap").get<double>(), 0);
+  EXPECT_EQ(j.at("rounds"), 3);
+  EXPECT_EQ(j.at("messages"), 6);
+  // greedy-online without the tie-break: robot 0 wins the tie for the first task.
+  ASSERT_EQ(allocate("--allocator greedy-online" + files, &out), 0) << out;
+  EXPECT_EQ(nlohmann::json::parse(out).at("routes"), nlohmann::json::parse("[[0, 1], [2]]"));
+  // A one-target allocator gives one task per robot; the third waits for another round.
+  ASSERT_EQ(allocate("--allocator hungarian" + files, &out), 0) << out;
+  j = nlohmann::json::parse(out);
+  EXPECT_EQ(j.at("routes"), nlohmann::json::parse("[[0], [2]]"));
+  EXPECT_EQ(j.at("valid"), false);
+  EXPECT_EQ(j.at("invalid_because"), "task 1 is on no route");
+  EXPECT_FALSE(j.contains("gap"));
+  // A route allocator needs the task-to-task costs, and they must fit.
+  EXPECT_EQ(allocate("--allocator ssi-auction --costs '" + rt + "'", &out), 2);
+  EXPECT_TRUE(has(out, "--task-costs FILE.csv")) << out;
+  EXPECT_EQ(
+      allocate("--allocator ssi-auction --costs '" + rt + "' --task-costs '" + bad + "'", &out), 2);
+  EXPECT_TRUE(has(out, "3 x 3 task-to-task matrix, got 2 x 2")) << out;
+  EXPECT_EQ(allocate("--allocator ssi-auction" + files + " --param epsilon=1", &out), 2);
+  EXPECT_TRUE(has(out, "epsilon")) << out;
+}
+
 TEST(AllocateCommand, BadCsvNamesFileLineAndColumn) {
   TempDir tmp("alloc-csv");
   const std::string csv = tmp.file("bad.csv");
@@ -153,7 +194,8 @@ TEST(AllocateCommand, RefusedPluginOutputExitsTwoNamingThePlugin) {
   std::ofstream(csv) << "1,2\n3,4\n";
   std::string out;
   EXPECT_EQ(allocate("--allocator-plugin '" GARCIA_BAD_OUT_OF_RANGE_PLUGIN
-                     "' --allocator bad-output --costs '" + csv + "'",
+                     "' --allocator bad-output --costs '" +
+                         csv + "'",
                      &out),
             2);
   EXPECT_TRUE(has(out, "arena: allocator plugin 'bad-output'")) << out;

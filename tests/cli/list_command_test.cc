@@ -35,6 +35,8 @@ TEST(ListCommand, AllocatorsCarryTheirKindAndPluginsTheirPath) {
   EXPECT_NE(line_of(out, "coupled-selection").find("[distributed, XPREF rounds]"),
             std::string::npos)
       << out;
+  EXPECT_NE(line_of(out, "ssi-auction").find("[routes, centralized]"), std::string::npos) << out;
+  EXPECT_NE(line_of(out, "greedy-online").find("[routes, centralized]"), std::string::npos) << out;
   EXPECT_NE(line_of(out, "nearest-bid")
                 .find("[distributed, BID rounds; plugin " GARCIA_EXAMPLE_ROUND_PLUGIN "]"),
             std::string::npos)

@@ -36,6 +36,19 @@ json good() {
                          "time_limit_s": 60})");
 }
 
+// A route allocator in a one-shot episode (no mission: one target per robot, decided once):
+// the run ends with an error saying what it needs, no robot moves and no result is written.
+TEST(RunCommand, ARouteAllocatorInAOneShotRunSaysItNeedsAMission) {
+  TempDir tmp("cli-routes-oneshot");
+  std::string out;
+  json j = good();
+  j["allocator"] = "ssi-auction";
+  EXPECT_EQ(run_scenario(tmp, j, &out, 22230), 1);
+  EXPECT_NE(out.find("allocator 'ssi-auction' plans routes"), std::string::npos) << out;
+  EXPECT_NE(out.find("needs a mission"), std::string::npos) << out;
+  EXPECT_FALSE(std::filesystem::exists(tmp.file("out/result.json")));
+}
+
 TEST(RunCommand, BrokenScenariosFailNamingTheField) {
   TempDir tmp("cli-broken");
   std::string out;

@@ -1,6 +1,7 @@
 // Google Benchmark: allocator solve time on square problems with Euclidean costs between
 // random points in a 100 x 100 cell map (n = 10, 100, 1000), and rounds/messages of the
-// distributed allocators as counters. `arena bench alloc` adds the side-by-side scipy run.
+// distributed allocators as counters; and the route allocators on n robots x m tasks (n = 10,
+// m = 50 and n = 100, m = 300). `arena bench alloc` adds the side-by-side scipy run.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -50,6 +51,52 @@ void solve(benchmark::State& state, const std::string& name) {
   }
 }
 
+// n robots and m tasks at random points of the same map; travel is the straight distance.
+const garcia::alloc::RouteProblem& route_problem(int n, int m) {
+  static std::map<std::pair<int, int>, garcia::alloc::RouteProblem> cache;
+  auto it = cache.find({n, m});
+  if (it != cache.end()) return it->second;
+  Rng rng(garcia::hash_tuple({2025, static_cast<std::uint64_t>(n), static_cast<std::uint64_t>(m)}));
+  std::vector<double> p(static_cast<std::size_t>(2 * (n + m)));
+  for (double& v : p) v = rng.uniform(0.0, 100.0);
+  auto dist = [&p](int a, int b) {  // between points a and b
+    return std::hypot(
+        p[static_cast<std::size_t>(2 * a)] - p[static_cast<std::size_t>(2 * b)],
+        p[static_cast<std::size_t>(2 * a + 1)] - p[static_cast<std::size_t>(2 * b + 1)]);
+  };
+  garcia::alloc::RouteProblem rp{CostMatrix(n, m), CostMatrix(m, m)};
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j) rp.robot_task.at(i, j) = dist(i, n + j);
+  for (int a = 0; a < m; ++a)
+    for (int b = 0; b < m; ++b) rp.task_task.at(a, b) = dist(n + a, n + b);
+  return cache.emplace(std::make_pair(n, m), std::move(rp)).first->second;
+}
+
+void solve_routes(benchmark::State& state, const std::string& name) {
+  AllocatorRegistry reg;
+  auto solver = reg.make_routes(name);
+  const auto& rp =
+      route_problem(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  garcia::alloc::RouteSolution s;
+  for (auto _ : state) {
+    s = solver->solve(rp);
+    benchmark::DoNotOptimize(s.routes.data());
+  }
+  state.counters["sum"] =
+      garcia::alloc::routes_cost(rp, s.routes, garcia::alloc::RouteObjective::kSum);
+  state.counters["makespan"] =
+      garcia::alloc::routes_cost(rp, s.routes, garcia::alloc::RouteObjective::kMakespan);
+  state.counters["rounds"] = s.rounds;
+  state.counters["messages"] = static_cast<double>(s.messages);
+}
+
+void BM_SsiAuction(benchmark::State& s) {
+  solve_routes(s, "ssi-auction");
+}
+void BM_GreedyOnline(benchmark::State& s) {
+  solve_routes(s, "greedy-online");
+}
+
 void BM_Hungarian(benchmark::State& s) {
   solve(s, "hungarian");
 }
@@ -76,6 +123,9 @@ BENCHMARK(BM_ColumnDecided)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMill
 BENCHMARK(BM_ColumnDecidedCorrected)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
 // Every robot's instance integrates its row from the whole matrix: O(n^2 m) per round.
 BENCHMARK(BM_CoupledSelection)->Arg(10)->Arg(100)->Unit(benchmark::kMillisecond);
+// Route allocators: {robots, tasks}.
+BENCHMARK(BM_SsiAuction)->Args({10, 50})->Args({100, 300})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GreedyOnline)->Args({10, 50})->Args({100, 300})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

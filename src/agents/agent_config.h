@@ -50,8 +50,11 @@ struct AgentConfig {
   double beacon_max_s = 20.0;       // longest (listing: 5 + rand()%15 < 20 s)
   double query_interval_s = 1.0;    // ask WHERE / WHAT again after this long (listing: 1 s)
   double answer_timeout_s = 30.0;   // sim s after which a silent robot is left out of a round
-  int expected_robots = 0;          // team size (self included) to wait for; 0: whoever is known
-  bool tiebreak = true;             // add the thesis's random amount below 0.01 to each distance
+  // > 0: a robot unheard for this long (sim s) is left out of a round at once and does not count
+  // toward expected_robots (a mission's silence timeout; a failed robot leaves the team). 0: off.
+  double drop_silent_s = 0;
+  int expected_robots = 0;  // team size (self included) to wait for; 0: whoever is known
+  bool tiebreak = true;     // add the thesis's random amount below 0.01 to each distance
   // A BEGIN within this many sim seconds of the last one acted on, with MAP, LOC and TAR as
   // they were then and that round run to its end, is a re-send of it (a host repeating its
   // setup under loss): ignored. After STOP or a failed round a BEGIN always decides again.

@@ -128,6 +128,7 @@ void AgentCore::beacon(SimNanos now) {
 
 void AgentCore::learn(const std::string& address, SimNanos now) {
   auto [it, inserted] = peers_.try_emplace(address);
+  it->second.last_heard = now;
   if (!inserted) return;
   it->second.first_heard = now;
   it->second.order = learned_++;
@@ -139,7 +140,7 @@ void AgentCore::learn(const std::string& address, SimNanos now) {
 }
 
 void AgentCore::on_message(const net::Message& m, net::Transport via, SimNanos now) {
-  if (finished()) return;
+  if (finished() || !powered_) return;
   if (m.sender == config_.address) return;  // our own broadcast coming back
   ++result_.messages_handled;
   if (net::is_control(m.body)) {
@@ -306,9 +307,36 @@ void AgentCore::on_failure(const std::string& what, SimNanos now) noexcept {
 }
 
 void AgentCore::on_tick(SimNanos now) {
-  if (finished()) return;
+  if (finished() || !powered_) return;
   if (now >= next_beacon_) beacon(now);
   advance(now);
+}
+
+void AgentCore::power_off(SimNanos now) {
+  if (!powered_ || finished()) return;
+  body_.flush();
+  if (round_) end_round("failed", "powered off (fail event)", now);
+  outbox_.clear();  // what it had not sent yet never leaves
+  pending_loc_.reset();
+  powered_ = false;
+  GARCIA_LOG(kInfo, "agent") << config_.address << ": powered off at " << to_seconds(now) << " s";
+}
+
+void AgentCore::power_on(SimNanos now) {
+  if (powered_ || finished()) return;
+  powered_ = true;
+  const Pose2 odo = body_.odometry();
+  const Cell c = config_.grid.cell_of(odo.x, odo.y);
+  GridSpec map = config_.grid;
+  if (map_rows_ > 0) map.rows = map_rows_;
+  if (map_cols_ > 0) map.cols = map_cols_;
+  if (map.contains(c)) {
+    loc_ = net::ControlLoc{net::Cell{c.row, c.col}, yaw_to_dir(odo.yaw)};
+    result_.final_cell = loc_->cell;
+    result_.final_dir = loc_->dir;
+  }
+  beacon(now);  // the others learn it is back (and where) from this
+  GARCIA_LOG(kInfo, "agent") << config_.address << ": powered on at " << to_seconds(now) << " s";
 }
 
 void AgentCore::end_round(const std::string& outcome, const std::string& detail, SimNanos now) {

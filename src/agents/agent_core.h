@@ -69,6 +69,15 @@ class AgentCore final : public Participant {
   // body's queue is flushed, and the robot waits for the next BEGIN.
   void on_failure(const std::string& what, SimNanos now) noexcept override;
 
+  // Power lost (a scenario's fail event): the body's queue is flushed (it stops), a round in
+  // progress ends "failed", and until power_on the robot sends nothing and ignores every
+  // message and timer, as a switched-off robot.
+  void power_off(SimNanos now);
+  // Power back (recover): LOC from its odometry (where it stopped), a beacon at once, and it
+  // answers and joins rounds again.
+  void power_on(SimNanos now);
+  bool powered() const { return powered_; }  // false between power_off and power_on
+
   AgentPhase phase() const { return phase_; }                             // where the round is
   bool finished() const override { return phase_ == AgentPhase::kQuit; }  // QUIT seen
   const AgentResult& result() const { return result_; }                   // what it did so far
@@ -92,6 +101,7 @@ class AgentCore final : public Participant {
   void apply_host_location(const net::ControlLoc& loc);
   void advance(SimNanos now);  // runs the phase machine as far as it can go
   bool setup_ready() const;
+  bool silent(const Peer& peer, SimNanos now) const;  // unheard for drop_silent_s (if > 0)
   void enter_locations(SimNanos now);
   void enter_prefs(SimNanos now);
   std::vector<double> own_target_costs() const;  // PREF values by config_.costs (pref_costs.h)
@@ -158,6 +168,7 @@ class AgentCore final : public Participant {
   Rng tiebreak_rng_;                   // tie-break amounts
   Rng reaction_rng_;                   // backoff waits after a sensor stop
   int decisions_ = 0;                  // BEGINs acted on
+  bool powered_ = true;                // false: switched off by a fail event
   AgentResult result_;
 };
 

@@ -17,6 +17,7 @@ namespace garcia::agents {
 
 struct AgentCore::Peer {
   SimNanos first_heard = 0;                          // sim time it was first heard of
+  SimNanos last_heard = 0;                           // sim time of its last message
   int order = 0;                                     // 0 for the first robot learnt, 1, ...
   std::optional<net::ControlLoc> loc;                // from BEACON|..|LOC or Q|..|LOC
   std::optional<std::vector<net::PrefEntry>> pref;   // last PREF, as parsed off the wire

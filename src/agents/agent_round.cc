@@ -43,6 +43,10 @@ net::Body round_trip(const std::string& self, const net::Body& body,
 
 }  // namespace
 
+bool AgentCore::silent(const Peer& peer, SimNanos now) const {
+  return config_.drop_silent_s > 0 && now >= peer.last_heard + from_seconds(config_.drop_silent_s);
+}
+
 bool AgentCore::setup_ready() const {
   return loc_ && loc_->cell.row != net::kUnsetCell && map_rows_ > 0 && map_cols_ > 0 &&
          !targets_.empty();
@@ -62,6 +66,11 @@ void AgentCore::advance(SimNanos now) {
       // CheckRobotsLocs(): WHERE of every robot whose location is unknown, until all are known.
       std::vector<std::string> missing;
       for (auto& [addr, peer] : peers_) {
+        if (!r.excluded.count(addr) && silent(peer, now)) {
+          r.excluded.insert(addr);
+          r.rec.excluded.push_back({addr, "silent"});
+          continue;
+        }
         if (r.excluded.count(addr) || peer.loc) continue;
         if (now >= std::max(r.phase_started, peer.first_heard) + timeout) {
           r.excluded.insert(addr);
@@ -71,6 +80,9 @@ void AgentCore::advance(SimNanos now) {
         missing.push_back(addr);
       }
       int team = 1 + static_cast<int>(peers_.size() - r.excluded.size());
+      // Dropping silent robots: every robot heard of counts toward the team size (a failed
+      // one has been heard; waiting for it would hold every round for the answer timeout).
+      if (config_.drop_silent_s > 0) team = 1 + static_cast<int>(peers_.size());
       bool team_ok = team >= config_.expected_robots || now >= r.phase_started + timeout;
       if (missing.empty() && team_ok) {
         r.rec.expected_missing = std::max(0, config_.expected_robots - team);
@@ -203,6 +215,11 @@ bool AgentCore::prefs_complete(SimNanos now) {
   for (auto& [addr, peer] : peers_) {
     if (r.excluded.count(addr)) continue;
     if (peer_row(peer, m)) continue;
+    if (silent(peer, now)) {
+      r.excluded.insert(addr);
+      r.rec.excluded.push_back({addr, "silent"});
+      continue;
+    }
     if (now >= std::max(r.phase_started, peer.first_heard) + timeout) {
       r.excluded.insert(addr);
       r.rec.excluded.push_back(

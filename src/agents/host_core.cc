@@ -157,10 +157,38 @@ void HostCore::on_failure(const std::string& what, SimNanos) noexcept {
   }
 }
 
+void HostCore::feed_round(SimNanos now) {
+  if (!feed_) return;
+  if (begin_at_ >= 0) {
+    if (now < begin_at_) return;
+    broadcast(net::ControlBegin{});
+    for (const auto& r : script_.robots) send_tcp(r.address, net::ControlBegin{});
+    begin_at_ = -1;
+    GARCIA_LOG(kInfo, "host") << "round " << feed_rounds_ + 1 << ": BEGIN at " << to_seconds(now)
+                              << " s";
+    return;
+  }
+  const std::optional<std::vector<net::Cell>> targets = feed_(now);
+  if (!targets) return;
+  for (const auto& t : *targets) check_cell(t, "target");
+  targets_ = *targets;
+  // TAR to each scripted robot now; BEGIN at the next tick, both ways, so one lost datagram
+  // cannot leave a robot out of the round.
+  for (const auto& r : script_.robots) {
+    if (!targets_.empty()) send_tcp(r.address, net::ControlTar{targets_});
+  }
+  ++feed_rounds_;
+  begin_at_ = now + 1;
+  GARCIA_LOG(kInfo, "host") << "round " << feed_rounds_ + 1 << ": TAR of " << targets_.size()
+                            << " targets at " << to_seconds(now) << " s";
+}
+
 void HostCore::on_tick(SimNanos now) {
   switch (phase_) {
     case ScriptPhase::kNone:
+      return;
     case ScriptPhase::kDone:
+      feed_round(now);
       return;
     case ScriptPhase::kWaitRobots: {
       std::vector<std::string> missing = missing_robots();
@@ -196,6 +224,7 @@ void HostCore::on_tick(SimNanos now) {
     case ScriptPhase::kResend:
       if (now >= phase_started_ + from_seconds(script_.resend_for_s)) {
         phase_ = ScriptPhase::kDone;
+        feed_round(now);
         return;
       }
       if (now < next_resend_) return;

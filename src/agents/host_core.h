@@ -11,6 +11,7 @@
 // thread over a net Endpoint; HostConsole drives it from the menu.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,6 +53,12 @@ struct HostScript {
   double resend_interval_s = 1.0;     // between repeats
 };
 
+// A mission's next round (docs/missions.md, on-idle): asked on every tick once the script has
+// sent its BEGIN; returns the targets of a new round (sent as TAR to each robot, then BEGIN by
+// UDP broadcast and TCP to each one tick later, so every robot has the TAR when BEGIN comes) or
+// nullopt for no round now.
+using RoundFeed = std::function<std::optional<std::vector<net::Cell>>(SimNanos now)>;
+
 enum class ScriptPhase { kNone, kWaitRobots, kSettle, kResend, kDone };  // where a script is
 
 class HostCore final : public Participant {
@@ -76,6 +83,7 @@ class HostCore final : public Participant {
   void send_tcp(const std::string& to, net::Body body);     // 't': CONTROL by TCP to one robot
   void send_tcp_all(const net::Body& body);                 // 'a': CONTROL by TCP to each robot
   void run_script(HostScript script, SimNanos now);         // start a script (validated)
+  void set_round_feed(RoundFeed feed) { feed_ = std::move(feed); }  // rounds after the script
 
   const std::string& address() const { return address_; }              // own IPv4
   const std::vector<TrackedRobot>& robots() const { return robots_; }  // in discovery order
@@ -85,6 +93,7 @@ class HostCore final : public Participant {
   ScriptPhase script_phase() const { return phase_; }                  // kDone once BEGIN went out
   std::vector<std::string> missing_robots() const;  // scripted robots never heard
   int resends() const { return resends_; }          // setup + BEGIN repeats sent by the script
+  int feed_rounds() const { return feed_rounds_; }  // rounds the feed started (TAR + BEGIN)
 
  private:
   TrackedRobot* find(const std::string& address);
@@ -97,9 +106,13 @@ class HostCore final : public Participant {
   HostScript script_;
   ScriptPhase phase_ = ScriptPhase::kNone;
   SimNanos phase_started_ = 0;
-  SimNanos next_resend_ = 0;    // kResend: when to repeat next
-  int resends_ = 0;             // repeats sent
-  void send_setup_and_begin();  // one round of the script's messages, UDP and TCP
+  SimNanos next_resend_ = 0;      // kResend: when to repeat next
+  int resends_ = 0;               // repeats sent
+  RoundFeed feed_;                // mission rounds after the script (empty: none)
+  int feed_rounds_ = 0;           // rounds it started
+  SimNanos begin_at_ = -1;        // a fed round's BEGIN is due then (-1: none due)
+  void feed_round(SimNanos now);  // ask the feed; announce a round if it gives one
+  void send_setup_and_begin();    // one round of the script's messages, UDP and TCP
 };
 
 }  // namespace garcia::agents

@@ -5,7 +5,7 @@ namespace garcia::agents {
 RobotAgent::RobotAgent(AgentConfig config, net::EndpointConfig endpoint,
                        net::EndpointServices services, const alloc::AllocatorRegistry& registry,
                        RobotHardware& body, const SimClock& clock, LockstepGate* gate, Rng rng)
-    : address_(config.address) {
+    : address_(config.address), clock_(&clock) {
   if (services.clock == nullptr) services.clock = &clock;
   endpoint.address = config.address;
   endpoint.format = config.format;
@@ -40,6 +40,17 @@ AgentPhase RobotAgent::phase() const {
   return core_->phase();
 }
 
+void RobotAgent::set_powered(bool on) {
+  // No wake: what it queued (a beacon when it comes back) goes out with the next tick's
+  // work, which the gate signals to every participant, so in lockstep it leaves at one tick.
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (on) {
+    core_->power_on(clock_->now());
+  } else {
+    core_->power_off(clock_->now());
+  }
+}
+
 AgentResult RobotAgent::result() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return core_->result();
@@ -54,6 +65,11 @@ RobotAgent::Progress RobotAgent::progress() const {
   if (!d.empty()) {
     p.last_target = d.back().own_target;
     p.last_arrived = d.back().outcome == "arrived";
+    const int t = d.back().own_target;
+    if (t >= 0 && static_cast<std::size_t>(t) < d.back().targets.size()) {
+      p.last_target_cell = d.back().targets[static_cast<std::size_t>(t)];
+    }
+    p.last_motion_end_s = d.back().motion_end_s;
   }
   return p;
 }

@@ -29,17 +29,22 @@ class RobotAgent {
   RobotAgent(const RobotAgent&) = delete;
   RobotAgent& operator=(const RobotAgent&) = delete;
 
-  void start();                // joins the gate (busy) and starts the thread; once
-  void stop();                 // ends the thread (without QUIT) and joins it; idempotent
-  bool finished() const;       // the thread has ended (QUIT or stop())
-  AgentPhase phase() const;    // where its decision round is (a snapshot)
+  void start();              // joins the gate (busy) and starts the thread; once
+  void stop();               // ends the thread (without QUIT) and joins it; idempotent
+  bool finished() const;     // the thread has ended (QUIT or stop())
+  AgentPhase phase() const;  // where its decision round is (a snapshot)
+  // A fail (false) or recover (true) event at the clock's time (AgentCore::power_off /
+  // power_on); in lockstep call it while the agent is parked (the World's tick callback).
+  void set_powered(bool on);
   AgentResult result() const;  // what it did so far (a snapshot)
   // Where it is, cheaply (no copy of the decision records): for a progress line every tick.
   struct Progress {
-    AgentPhase phase = AgentPhase::kIdle;  // as phase()
-    int decisions = 0;                     // decisions ended so far
-    int last_target = -1;                  // the last ended decision's own target (-1: none)
-    bool last_arrived = false;             // the last ended decision's outcome is "arrived"
+    AgentPhase phase = AgentPhase::kIdle;         // as phase()
+    int decisions = 0;                            // decisions ended so far
+    int last_target = -1;                         // the last ended decision's own target (-1: none)
+    bool last_arrived = false;                    // the last ended decision's outcome is "arrived"
+    net::Cell last_target_cell = kUnsetLocation;  // that target's cell (9999: none)
+    double last_motion_end_s = -1;                // when its motion ended (-1: it never moved)
   };
   Progress progress() const;
   const std::string& address() const { return address_; }  // own IPv4
@@ -48,6 +53,7 @@ class RobotAgent {
 
  private:
   std::string address_;
+  const SimClock* clock_;                  // the time of set_powered
   mutable std::mutex mutex_;               // guards core_ (the loop holds it while the core works)
   std::unique_ptr<AgentCore> core_;        // the decision logic
   std::unique_ptr<ParticipantLoop> loop_;  // the thread, the endpoint, the gate

@@ -8,6 +8,10 @@ add_library(garcia_episode
   episode_collect.cc
   episode_rig.cc
   json_fields.cc
+  mission_driver.cc
+  mission_json.cc
+  mission_result.cc
+  mission_tracker.cc
   motion_outcome.cc
   network_check.cc
   obstacle_check.cc

@@ -63,6 +63,7 @@ void place_random_targets(Scenario* s, const GridSpec& grid, int count, const Ce
   std::vector<Cell> taken;
   for (const auto& r : s->robots) taken.push_back(r.cell);
   s->targets = random_free_cells(grid, taken, count, usable, &rng, "--targets");
+  s->timing.clear();  // new cells: every one known at the start and served on arrival
 }
 
 }  // namespace garcia::episode

@@ -24,7 +24,7 @@ using CellFilter = std::function<bool(Cell)>;
 void place_random_robots(Scenario* s, const GridSpec& grid, int count,
                          const CellFilter& usable = {});
 // Replace the targets with `count` targets at distinct random cells that `usable` accepts and no
-// robot occupies.
+// robot occupies (their timing is dropped: each is known at the start).
 void place_random_targets(Scenario* s, const GridSpec& grid, int count,
                           const CellFilter& usable = {});
 

@@ -11,6 +11,7 @@
 #include "episode/catalog.h"
 #include "episode/episode_collect.h"
 #include "episode/episode_rig.h"
+#include "episode/mission_driver.h"
 #include "episode/network_check.h"
 #include "episode/planner_choice.h"
 #include "episode/result_json.h"
@@ -26,6 +27,7 @@ EpisodeRun run_episode(const Scenario& scenario, const EpisodeOptions& options) 
   check_scenario(scenario);
   check_against(scenario, builtin_catalog(models));
   check_network(scenario);
+  check_mission_support(scenario);
   // The planner "auto" stands for is the one that runs and that result.json records.
   Scenario s = scenario;
   s.planner = choose_planner(s.planner, *arena_occupancy(s.arena, models));

@@ -8,6 +8,8 @@
 
 #include "core/log.h"
 #include "episode/assignment_cost.h"
+#include "episode/mission_json.h"
+#include "episode/mission_result.h"
 #include "episode/motion_outcome.h"
 #include "episode/records_json.h"
 
@@ -121,6 +123,8 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
   res.rtf = wall_s > 0 ? res.sim_time_s / wall_s : 0;
   res.watchdog_fires = rig.gate.stats().watchdog_fires;
 
+  const bool mission = is_mission(s);
+  std::vector<agents::AgentResult> results;
   std::vector<std::vector<TargetChoice>> views;
   int idle = 0;     // robots idle again after their last decision (motion ended)
   int decided = 0;  // robots whose last round derived an assignment and did not fail
@@ -128,6 +132,7 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
   int iterations = 0;
   for (int i = 0; i < n; ++i) {
     const agents::AgentResult ar = rig.agents[static_cast<std::size_t>(i)]->result();
+    results.push_back(ar);
     RobotOut ro;
     ro.index = i;
     ro.address = addresses[static_cast<std::size_t>(i)];
@@ -144,7 +149,16 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
       const agents::DecisionRecord& d = ar.decisions.back();
       idle += d.motion_end_s >= 0 ? 1 : 0;
       decided += d.outcome != "failed" && d.decided_s >= 0 ? 1 : 0;
-      if (d.own_target >= 0) {
+      if (mission && !external && d.own_target >= 0) {
+        // A mission round's TAR lists the open targets only: name the scenario's index.
+        const int j = scenario_target(s, d);
+        if (j >= 0) {
+          ro.target = j;
+          ro.target_cell = s.targets[static_cast<std::size_t>(j)];
+          const Point2 c = grid.cell_center(ro.target_cell->row, ro.target_cell->col);
+          ro.distance_to_target_m = std::hypot(p.x - c.x, p.y - c.y);
+        }
+      } else if (d.own_target >= 0) {
         ro.target = d.own_target;
         const std::vector<Cell> targets = external ? d.targets : s.targets;
         if (static_cast<std::size_t>(d.own_target) < targets.size()) {
@@ -215,7 +229,30 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
   }
   fill_motion_outcomes(&res, run.trajectory);
 
-  if (!completed) {
+  const MissionTracker tracker = rig.mission->tracker();
+  MissionInputs mi;
+  mi.scenario = &s;
+  mi.agents = results;
+  mi.targets = tracker.targets();
+  mi.trajectory = &run.trajectory;
+  for (int i = 0; i < n; ++i) mi.path_length_m.push_back(world.path_length(i));
+  mi.end_s = res.sim_time_s;
+  mi.failed_s = rig.mission->failed_s();
+  mi.failed_for_s = rig.mission->failed_for_s(mi.end_s);
+  mi.messages = res.messages.total;
+  res.mission = mission_out(mi);
+
+  if (s.mission.replan != Replan::kNone && !external) {
+    // A mission ends by its targets: every one served or cancelled, or the time limit.
+    if (completed) {
+      res.outcome = Outcome::kCompleted;
+      res.reason = "";
+    } else {
+      res.outcome = Outcome::kTimeLimit;
+      res.reason = "time limit of " + std::to_string(s.time_limit_s) +
+                   " s reached: " + tracker.describe_open();
+    }
+  } else if (!completed) {
     res.outcome = Outcome::kTimeLimit;
     int quit = 0;
     for (auto& a : rig.agents) quit += a->result().quit ? 1 : 0;

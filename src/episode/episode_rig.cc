@@ -7,6 +7,7 @@
 #include "agents/agent_rng.h"
 #include "core/rng.h"
 #include "episode/arena_occupancy.h"
+#include "episode/mission_json.h"
 #include "episode/scenario_json.h"
 #include "episode/scene_spec.h"
 #include "physics/scene_builder.h"
@@ -60,6 +61,8 @@ Rig::Rig(const Scenario& s, const EpisodeOptions& options, const std::string& mo
   world = std::make_unique<World>(build_scene(scene_spec_of(s, models_dir)), wc, &gate);
   const GridSpec grid = world->grid();
   occupancy = arena_occupancy(s.arena, models_dir);
+  mission = std::make_unique<MissionDriver>(s, grid);
+  const bool replans = s.mission.replan != Replan::kNone;
 
   net::MessageTap::Options tap_options;
   if (s.outputs.messages) {
@@ -100,6 +103,12 @@ Rig::Rig(const Scenario& s, const EpisodeOptions& options, const std::string& mo
     ac.occupancy = occupancy;
     ac.costs = s.allocator.costs;
     ac.expected_robots = external ? host_options.expected_robots : n;
+    if (is_mission(s)) {
+      ac.answer_timeout_s = s.mission.silence_timeout_s;
+      ac.drop_silent_s = s.mission.silence_timeout_s;  // a failed robot leaves the team
+    }
+    // Rounds of a mission may repeat a TAR (nothing was served): every BEGIN decides again.
+    if (replans) ac.repeat_begin_window_s = 0;
     agents.push_back(std::make_unique<agents::RobotAgent>(
         ac, endpoint(ac.address), services, registry, world->hardware(i), world->clock(), &gate,
         agents::agent_rng(s.seed, i)));
@@ -111,7 +120,7 @@ Rig::Rig(const Scenario& s, const EpisodeOptions& options, const std::string& mo
     const RobotSpec& r = s.robots[static_cast<std::size_t>(i)];
     script.robots.push_back({addresses[static_cast<std::size_t>(i)], r.cell, facing_of(r.facing)});
   }
-  script.targets = s.targets;
+  script.targets = is_mission(s) ? mission->initial_targets() : s.targets;
   // Under loss the host repeats its setup and BEGIN for a while (the robots ignore copies), so
   // a lost MAP, LOC, TAR or BEGIN is made good; a lossless run sends each once, as the thesis.
   if (s.network.loss > 0) script.resend_for_s = kLossResendForS;
@@ -131,8 +140,14 @@ RigRun run_rig(Rig& rig, const Scenario& s, const EpisodeOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   if (rig.host) rig.host->start();
   for (auto& a : rig.agents) a->start();
+  const Replan replan = s.mission.replan;
+  MissionDriver& mission = *rig.mission;
   if (rig.host) {
-    rig.host->with_core([&](agents::HostCore& h, SimNanos now) { h.run_script(rig.script, now); });
+    rig.host->with_core([&](agents::HostCore& h, SimNanos now) {
+      if (replan == Replan::kOnIdle)
+        h.set_round_feed([&mission](SimNanos) { return mission.take_round(); });
+      h.run_script(rig.script, now);
+    });
   }
 
   // Done = every robot idle after a decision (external host: every robot quit). Checked in the
@@ -145,9 +160,21 @@ RigRun run_rig(Rig& rig, const Scenario& s, const EpisodeOptions& options) {
     // its last decision gave one); arrived: its last decision ended "arrived". A failed
     // decision settles a robot but neither decides nor arrives it, on the progress line.
     int settled = 0, decided = 0, arrived = 0, quit = 0;
-    for (auto& a : rig.agents) {
+    std::vector<RobotTick> ticks;
+    std::vector<agents::AgentPhase> phases;
+    for (int i = 0; i < n; ++i) {
+      auto& a = rig.agents[static_cast<std::size_t>(i)];
       quit += a->finished() ? 1 : 0;
       const agents::RobotAgent::Progress p = a->progress();
+      const Pose2 truth = w.true_pose(i);
+      RobotTick t;
+      t.truth = {truth.x, truth.y};
+      t.moving = p.phase == agents::AgentPhase::kMoving || p.phase == agents::AgentPhase::kStopping;
+      t.decisions = p.decisions;
+      if (p.last_target_cell != kUnsetLocation) t.last_target = p.last_target_cell;
+      t.last_motion_end_s = p.last_motion_end_s;
+      ticks.push_back(t);
+      phases.push_back(p.phase);
       if (p.phase == agents::AgentPhase::kMoving || p.phase == agents::AgentPhase::kStopping) {
         ++decided;
       } else if (p.phase == agents::AgentPhase::kIdle && p.decisions > 0) {
@@ -156,7 +183,17 @@ RigRun run_rig(Rig& rig, const Scenario& s, const EpisodeOptions& options) {
         arrived += p.last_arrived ? 1 : 0;
       }
     }
-    done = external ? quit == n : settled == n;
+    for (const EventSpec& e : mission.on_tick(w.clock().now_s(), ticks, phases)) {
+      // Every agent is parked here (lockstep): the switch takes effect at the next tick.
+      rig.agents[static_cast<std::size_t>(e.robot)]->set_powered(e.kind == EventKind::kRecover);
+    }
+    if (external) {
+      done = quit == n;
+    } else if (replan == Replan::kNone) {
+      done = settled == n && !mission.service_pending();
+    } else {
+      done = mission.finished();
+    }
     if (options.on_progress) {
       const auto now = std::chrono::steady_clock::now();
       if (done || now - last_report >= options.progress_every) {

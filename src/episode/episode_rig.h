@@ -13,6 +13,7 @@
 #include "agents/robot_agent.h"
 #include "core/lockstep_gate.h"
 #include "episode/episode.h"
+#include "episode/mission_driver.h"
 #include "episode/network_check.h"
 #include "net/directory.h"
 #include "net/tap.h"
@@ -34,6 +35,7 @@ struct Rig {
   std::vector<std::string> addresses;                       // robot i's address
   agents::HostScript script;                                // MAP/LOC/TAR the host announces
   std::shared_ptr<const agents::OccupancyMap> occupancy;    // the arena's map, every robot's
+  std::unique_ptr<MissionDriver> mission;                   // served targets, on-idle rounds
 
   // Builds the scene and every endpoint of `s` (models from `models_dir`); starts nothing.
   Rig(const Scenario& s, const EpisodeOptions& options, const std::string& models_dir);
@@ -44,7 +46,8 @@ struct Rig {
 
 // How the run ended.
 struct RigRun {
-  bool completed = false;  // every robot idle after a decision (external: every robot quit)
+  bool completed = false;  // every robot idle after a decision (external: every robot quit;
+                           // a mission with a replan policy: every target served or cancelled)
   double wall_s = 0;       // wall time from the start of the threads to the end
 };
 

@@ -104,6 +104,39 @@ struct CostOut {
   double gap_ratio = 0;  // gap / optimal (0 when optimal is 0)
 };
 
+// A mission's per-target record (docs/missions.md): times in simulated seconds.
+struct MissionTargetOut {
+  int index = 0;                           // scenario target index
+  double appear_s = 0;                     // when it became known
+  std::optional<double> first_assigned_s;  // first decision that gave it to a robot (null: none)
+  int reassigned = 0;                      // later rounds that gave it to a robot again
+  std::optional<double> served_s;          // service complete (null: never)
+  std::optional<int> served_by;            // robot index that served it
+};
+
+// A mission's per-robot record.
+struct MissionRobotOut {
+  int index = 0;                   // robot index
+  std::vector<int> tasks;          // target indices it was sent to, in order (one per decision)
+  double distance_m = 0;           // ground-truth path length
+  double wasted_m = 0;             // of it, driven toward targets it did not serve on that drive
+  double idle_s = 0;               // time neither driving toward a target nor failed
+  std::optional<double> failed_s;  // sim time it failed (null: never)
+};
+
+// The mission section: one round for a one-shot run.
+struct MissionOut {
+  std::vector<MissionTargetOut> targets;      // by target index
+  std::vector<MissionRobotOut> robots;        // by robot index
+  std::optional<double> makespan_s;           // last service time (null: nothing served)
+  std::optional<double> latency_mean_s;       // appear -> served, over served targets
+  std::optional<double> latency_max_s;        // the longest of them
+  std::optional<double> wait_mean_s;          // appear -> first assignment, over assigned ones
+  int rounds = 0;                             // decision rounds the team ran
+  int interruptions = 0;                      // rounds that flushed robots mid-motion
+  std::optional<double> messages_per_served;  // messages.total / served targets
+};
+
 struct EpisodeResult {
   Scenario scenario;                   // as run (after command-line overrides)
   Outcome outcome = Outcome::kFailed;  // how it ended
@@ -125,6 +158,7 @@ struct EpisodeResult {
   double wall_time_s = 0;                      // wall-clock length
   double rtf = 0;                              // sim_time_s / wall_time_s
   std::uint64_t watchdog_fires = 0;            // lockstep ticks forced by the gate watchdog
+  MissionOut mission;                          // tasks over time (docs/missions.md)
 };
 
 }  // namespace garcia::episode

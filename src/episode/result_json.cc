@@ -68,6 +68,36 @@ json assignment_array(const std::vector<std::optional<int>>& a) {
   return out;
 }
 
+json mission_json(const MissionOut& m) {
+  json targets = json::array();
+  for (const MissionTargetOut& t : m.targets) {
+    targets.push_back({{"index", t.index},
+                       {"appear_s", t.appear_s},
+                       {"first_assigned_s", opt(t.first_assigned_s)},
+                       {"reassigned", t.reassigned},
+                       {"served_s", opt(t.served_s)},
+                       {"served_by", opt(t.served_by)}});
+  }
+  json robots = json::array();
+  for (const MissionRobotOut& r : m.robots) {
+    robots.push_back({{"index", r.index},
+                      {"tasks", r.tasks},
+                      {"distance_m", r.distance_m},
+                      {"wasted_m", r.wasted_m},
+                      {"idle_s", r.idle_s},
+                      {"failed_s", opt(r.failed_s)}});
+  }
+  return json{{"targets", targets},
+              {"robots", robots},
+              {"makespan_s", opt(m.makespan_s)},
+              {"latency_mean_s", opt(m.latency_mean_s)},
+              {"latency_max_s", opt(m.latency_max_s)},
+              {"wait_mean_s", opt(m.wait_mean_s)},
+              {"rounds", m.rounds},
+              {"interruptions", m.interruptions},
+              {"messages_per_served", opt(m.messages_per_served)}};
+}
+
 }  // namespace
 
 json to_json(const EpisodeResult& r) {
@@ -141,6 +171,7 @@ json to_json(const EpisodeResult& r) {
       {"wall_time_s", r.wall_time_s},
       {"rtf", r.rtf},
       {"watchdog_fires", r.watchdog_fires},
+      {"mission", mission_json(r.mission)},
   };
 }
 

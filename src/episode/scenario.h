@@ -68,6 +68,38 @@ struct OutputSpec {
   double sample_period_s = 0.05;  // trajectory sampling period (simulated seconds)
 };
 
+// When a target becomes known and how long it must be held (a mission, docs/missions.md).
+struct TargetTiming {
+  double appear_s = 0;   // simulated time at which it becomes known (0: at the start)
+  double service_s = 0;  // how long a robot must stay on it for it to count as served
+};
+
+// How a mission re-decides (docs/missions.md).
+enum class Replan {
+  kNone,        // one decision round, as the thesis (the default)
+  kOnIdle,      // the host sends the open targets (TAR) and BEGIN again when the team is idle
+  kAutonomous,  // an idle robot starts the next round itself, no host after setup
+  kOnChange,    // a new or cancelled target, a failed or recovered robot interrupts every robot
+};
+
+// The mission policy block.
+struct MissionSpec {
+  Replan replan = Replan::kNone;  // when the team decides again
+  double serve_radius_m = 0;      // a target is held within this of its centre (0: reach radius)
+  double silence_timeout_s = 30;  // sim s unheard after which a robot leaves the others' teams
+};
+
+// One event on the simulated timeline.
+enum class EventKind { kFail, kRecover, kStall, kCancel, kLoss };
+struct EventSpec {
+  double at_s = 0;  // simulated time it happens
+  EventKind kind = EventKind::kFail;
+  int robot = -1;    // fail, recover, stall: the robot index
+  int target = -1;   // cancel: the target index
+  double for_s = 0;  // stall, loss: how long
+  double p = 0;      // loss: drop probability of every datagram and message
+};
+
 struct Scenario {
   std::string name = "thesis-figure-24";  // free text, copied into result.json
   std::string arena = "thesis-10x8";      // arena model <models>/arenas/<name>.xml; its grid
@@ -84,6 +116,18 @@ struct Scenario {
   double reach_radius_m = 0.10;           // a robot reached its target when its ground-truth
                                           // centre ends this close to the target cell's centre
   OutputSpec outputs;                     // files written
+  std::vector<TargetTiming> timing;       // per target (empty, or one per target: all 0 = static)
+  MissionSpec mission;                    // replan policy (none: the one-shot run)
+  std::vector<EventSpec> events;          // failures, stalls, cancels, loss bursts, by at_s
 };
+
+// Target j's timing (the defaults when `timing` has no entry for it).
+inline TargetTiming timing_of(const Scenario& s, std::size_t j) {
+  return j < s.timing.size() ? s.timing[j] : TargetTiming{};
+}
+// The radius a mission judges service by: mission.serve_radius_m, or reach_radius_m if 0.
+inline double serve_radius(const Scenario& s) {
+  return s.mission.serve_radius_m > 0 ? s.mission.serve_radius_m : s.reach_radius_m;
+}
 
 }  // namespace garcia::episode

@@ -12,6 +12,7 @@
 #include "agents/allocators/registry.h"
 #include "agents/pref_costs.h"
 #include "episode/json_fields.h"
+#include "episode/mission_json.h"
 #include "episode/obstacle_check.h"
 #include "episode/planner_choice.h"
 #include "episode/records_json.h"
@@ -192,6 +193,7 @@ void check_scenario(const Scenario& s) {
   if (!(o.sample_period_s >= 0.002 && o.sample_period_s <= 10)) {
     bad("outputs.sample_period_s", "must be in [0.002, 10] seconds");
   }
+  check_mission(s);
 }
 
 Scenario parse_scenario(const json& j) {
@@ -206,8 +208,12 @@ Scenario parse_scenario(const json& j) {
     s.robots.push_back(rs);
   }
   const auto targets = r.array("targets", true);
+  std::vector<TargetTiming> timing(targets.size());
   for (std::size_t i = 0; i < targets.size(); ++i) {
-    s.targets.push_back(read_cell(*targets[i], index_path("targets", i), false, nullptr));
+    s.targets.push_back(read_target(*targets[i], index_path("targets", i), &timing[i]));
+  }
+  for (const TargetTiming& t : timing) {
+    if (t.appear_s != 0 || t.service_s != 0) s.timing = timing;  // else: a static target set
   }
   if (r.has("allocator")) {
     const json& aj = r.raw("allocator");
@@ -287,6 +293,7 @@ Scenario parse_scenario(const json& j) {
     o.get("sample_period_s", &s.outputs.sample_period_s);
     o.reject_unknown();
   }
+  read_mission(r, &s);
   r.reject_unknown();
   check_scenario(s);
   return s;
@@ -364,7 +371,7 @@ json to_json(const Scenario& s) {
   }
   json targets = json::array();
   for (const auto& t : s.targets) targets.push_back(to_json(t));
-  return json{
+  json out{
       {"name", s.name},
       {"arena", s.arena},
       {"robots", robots},
@@ -399,6 +406,8 @@ json to_json(const Scenario& s) {
         {"image_height", s.outputs.image_height},
         {"sample_period_s", s.outputs.sample_period_s}}},
   };
+  mission_to_json(s, &out);
+  return out;
 }
 
 }  // namespace garcia::episode

@@ -45,7 +45,7 @@ bool is_robot(const json& name, std::size_t robots) {
 // Per-episode values gathered for a group before they are described.
 struct Samples {
   std::vector<double> gap_m, gap_ratio, decision_sim_s, decision_wall_s, messages, collisions,
-      robot_collisions, path_m, reach_s;
+      robot_collisions, path_m, reach_s, makespan_s, latency_mean_s, wasted_m;
 };
 
 void add_episode(const json& j, Samples* s) {
@@ -62,6 +62,15 @@ void add_episode(const json& j, Samples* s) {
   s->robot_collisions.push_back(m.robot_collisions);
   if (m.path_m >= 0) s->path_m.push_back(m.path_m);
   if (m.reach_s >= 0) s->reach_s.push_back(m.reach_s);
+  push(&s->makespan_s, field(j, "mission", "makespan_s"));
+  push(&s->latency_mean_s, field(j, "mission", "latency_mean_s"));
+  if (j.contains("mission") && j["mission"].is_object()) {
+    double wasted = 0;
+    for (const json& r : j["mission"].value("robots", json::array())) {
+      wasted += r.value("wasted_m", 0.0);
+    }
+    s->wasted_m.push_back(wasted);
+  }
 }
 
 int reached_count(const json& j, const char* key) {
@@ -192,6 +201,9 @@ std::vector<GroupAggregate> aggregate(const std::vector<SweepRow>& rows) {
     a.robot_collisions = describe(s.robot_collisions);
     a.path_m = describe(s.path_m);
     a.reach_s = describe(s.reach_s);
+    a.makespan_s = describe(s.makespan_s);
+    a.latency_mean_s = describe(s.latency_mean_s);
+    a.wasted_m = describe(s.wasted_m);
   }
   return agg;
 }
@@ -201,7 +213,7 @@ void write_aggregate_csv(const std::vector<GroupAggregate>& agg, const std::stri
   if (!out) throw std::runtime_error("cannot write " + path);
   static const char* kStats[] = {"gap_m",    "gap_ratio",  "decision_sim_s",   "decision_wall_s",
                                  "messages", "collisions", "robot_collisions", "path_m",
-                                 "reach_s"};
+                                 "reach_s",  "makespan_s", "latency_mean_s",   "wasted_m"};
   out << "allocator,planner,arena,robots,targets,loss,episodes,completed,failures,not_reached,"
          "crashed,invalid,robots_reached,robots_with_target,reached_pct";
   for (const char* s : kStats)
@@ -214,7 +226,8 @@ void write_aggregate_csv(const std::vector<GroupAggregate>& agg, const std::stri
         << a.invalid << ',' << a.robots_reached << ',' << a.robots_with_target << ','
         << fmt(a.reached_pct());
     for (const Stat* s : {&a.gap_m, &a.gap_ratio, &a.decision_sim_s, &a.decision_wall_s,
-                          &a.messages, &a.collisions, &a.robot_collisions, &a.path_m, &a.reach_s}) {
+                          &a.messages, &a.collisions, &a.robot_collisions, &a.path_m, &a.reach_s,
+                          &a.makespan_s, &a.latency_mean_s, &a.wasted_m}) {
       out << ',' << s->n << ',' << fmt(s->mean) << ',' << fmt(s->sd) << ',' << fmt(s->ci95);
     }
     out << ',' << csv_field(a.failures_text()) << '\n';

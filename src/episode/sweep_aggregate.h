@@ -49,6 +49,9 @@ struct GroupAggregate {
   Stat robot_collisions;  // of which between two robots
   Stat path_m;            // mean metres driven per robot with a target
   Stat reach_s;           // mean arrival time of the robots that reached (rows with one)
+  Stat makespan_s;        // mission: the last service time (rows that served a target)
+  Stat latency_mean_s;    // mission: mean appear-to-served time (same rows)
+  Stat wasted_m;          // mission: travel toward targets a drive did not serve, whole team
 };
 
 // What one episode's result.json gives the aggregate beyond its summary fields.

@@ -51,6 +51,21 @@ double max_distance(const json& result) {
   return worst;
 }
 
+// result.json's mission.<key> as a CSV field: "" when null or absent.
+std::string mission_field(const json& j, const char* key) {
+  if (!j.contains("mission") || !j["mission"].is_object()) return "";
+  const json& m = j["mission"];
+  return m.contains(key) && m[key].is_number() ? fmt(m[key].get<double>()) : "";
+}
+
+// Wasted travel of the whole team (mission.robots[].wasted_m summed).
+double team_wasted(const json& j) {
+  double sum = 0;
+  if (!j.contains("mission") || !j["mission"].is_object()) return 0;
+  for (const json& r : j["mission"].value("robots", json::array())) sum += r.value("wasted_m", 0.0);
+  return sum;
+}
+
 }  // namespace
 
 bool ran_to_outcome(const SweepRow& r) {
@@ -74,7 +89,9 @@ void write_summary_csv(const std::vector<SweepRow>& rows, const std::string& pat
          "cost_chosen_m,cost_optimal_m,cost_gap_m,cost_gap_ratio,decision_iterations,"
          "decision_sim_s,decision_wall_s,messages,bytes,dropped,collisions,falls,"
          "max_distance_to_target_m,sim_time_s,wall_time_s,rtf,dir,reached,with_target,planner,"
-         "arena,robot_collisions,path_m,reach_s\n";
+         "arena,robot_collisions,path_m,reach_s,makespan_s,latency_mean_s,latency_max_s,wait_mean_"
+         "s,"
+         "wasted_m,rounds,interruptions,messages_per_served\n";
   for (const SweepRow& r : rows) {
     const SweepEpisode& e = r.episode;
     const json& j = r.result;
@@ -109,8 +126,15 @@ void write_summary_csv(const std::vector<SweepRow>& rows, const std::string& pat
       const EpisodeMetrics m = episode_metrics(j);
       out << m.robot_collisions << ',' << (m.path_m >= 0 ? fmt(m.path_m) : "") << ','
           << (m.reach_s >= 0 ? fmt(m.reach_s) : "");
+      for (const char* k : {"makespan_s", "latency_mean_s", "latency_max_s", "wait_mean_s"}) {
+        out << ',' << mission_field(j, k);
+      }
+      out << ',' << fmt(team_wasted(j));
+      for (const char* k : {"rounds", "interruptions", "messages_per_served"}) {
+        out << ',' << mission_field(j, k);
+      }
     } else {
-      out << ",,";
+      out << ",,,,,,,,,,";
     }
     out << '\n';
   }

@@ -258,6 +258,67 @@ TEST(AgentCore, ThreeRobotsFourTargetsAgreeAndArrive) {
   }
 }
 
+TEST(AgentCore, APoweredOffRobotGoesSilentLeavesTheTeamAndRejoins) {
+  Team t;
+  AgentConfig cfg;
+  cfg.allocator = "hungarian";
+  cfg.expected_robots = 3;
+  cfg.drop_silent_s = 5;
+  cfg.repeat_begin_window_s = 0;
+  for (int i = 0; i < 3; ++i) t.add(addr(i), cfg);
+  t.run(3);
+  t.setup({{9, 0}, {9, 4}, {9, 7}}, {{0, 0}, {2, 5}, {5, 2}});
+  t.run(0.1);
+  t.control_all(net::ControlBegin{});
+  t.run(10, [&] { return t.cores[2]->phase() == AgentPhase::kMoving; });
+  ASSERT_EQ(t.cores[2]->phase(), AgentPhase::kMoving);
+  t.cores[2]->power_off(t.now);
+  EXPECT_FALSE(t.cores[2]->powered());
+  EXPECT_TRUE(t.bodies[2]->idle());  // the body stops
+  const Pose2 stopped = t.bodies[2]->pose();
+  ASSERT_EQ(t.cores[2]->result().decisions.size(), 1u);
+  EXPECT_EQ(t.cores[2]->result().decisions[0].outcome, "failed");
+  EXPECT_LT(t.cores[2]->result().decisions[0].motion_end_s, 0);
+  const std::uint64_t handled = t.cores[2]->result().messages_handled;
+  t.host_seen.clear();
+  t.run(120, [&] { return t.all_done(); });
+  ASSERT_TRUE(t.all_done());
+  // A second round: robots 0 and 1 leave robot 2 out once it has been silent for 5 s.
+  t.control_all(net::ControlTar{{{2, 5}, {5, 2}}});
+  t.run(0.1);
+  t.control_all(net::ControlBegin{});
+  auto two_done = [&] {
+    for (int i = 0; i < 2; ++i) {
+      const AgentCore& c = *t.cores[static_cast<size_t>(i)];
+      if (c.result().decisions.size() < 2 || c.phase() != AgentPhase::kIdle) return false;
+    }
+    return true;
+  };
+  t.run(60, two_done);
+  ASSERT_TRUE(two_done());
+  for (int i = 0; i < 2; ++i) {
+    const DecisionRecord& d = t.cores[static_cast<size_t>(i)]->result().decisions.at(1);
+    ASSERT_EQ(d.excluded.size(), 1u);
+    EXPECT_EQ(d.excluded[0].address, addr(2));
+    EXPECT_EQ(d.excluded[0].reason, "silent");
+    EXPECT_EQ(d.robots.size(), 2u);
+    EXPECT_EQ(d.expected_missing, 0);  // a silent robot was heard of: no waiting for it
+  }
+  for (const auto& m : t.host_seen) EXPECT_NE(m.sender, addr(2)) << "a switched-off robot sent";
+  EXPECT_EQ(t.cores[2]->result().messages_handled, handled);
+  EXPECT_EQ(t.cores[2]->result().decisions.size(), 1u);  // it ignored the BEGIN
+  EXPECT_EQ(t.bodies[2]->pose().x, stopped.x);
+  EXPECT_EQ(t.bodies[2]->pose().y, stopped.y);
+  // Back on: it beacons at once with the cell its odometry gives.
+  t.host_seen.clear();
+  t.cores[2]->power_on(t.now);
+  ASSERT_FALSE(t.cores[2]->take_outbox().empty());
+  const Pose2 o = t.bodies[2]->pose();
+  const Cell c = t.cores[2]->config().grid.cell_of(o.x, o.y);
+  ASSERT_TRUE(t.cores[2]->own_location().has_value());
+  EXPECT_EQ(t.cores[2]->own_location()->cell, c);
+}
+
 TEST(AgentCore, ARobotThatLostBeginIsPulledInByAPeersWhat) {
   for (const char* allocator : {"column-decided-corrected", "auction"}) {
     Team t;

@@ -1,13 +1,19 @@
-# Episode layer tests. Network tests use ports 22000-22199, 22310-22359 (loss, plugins) and
-# 24200-24299 (shipped scenarios) on loopback, distinct per TEST case.
+# Episode layer tests. Network tests use ports 22000-22199, 22310-22359 (loss, plugins),
+# 22400-22499 (missions) and 24200-24299 (shipped scenarios) on loopback, distinct per TEST case.
 garcia_add_test(episode_tests
   SOURCES scenario_json_test.cc overrides_test.cc records_json_test.cc episode_test.cc
           paths_image_test.cc sweep_test.cc shipped_scenarios_test.cc loss_recovery_test.cc
           plugin_episode_test.cc obstacle_check_test.cc motion_outcome_test.cc
           sweep_aggregate_test.cc
           arena_occupancy_test.cc assignment_cost_test.cc planner_choice_test.cc
+          mission_json_test.cc mission_tracker_test.cc mission_result_test.cc
   LIBS garcia_episode
   TIMEOUT 600)
+# Missions with real physics and sockets (ports 22400-22499).
+garcia_add_test(mission_tests
+  SOURCES mission_driver_test.cc
+  LIBS garcia_episode
+  TIMEOUT 900)
 # The sweep tests exec the arena binary; the plugin tests load the example and a bad plugin.
 add_dependencies(episode_tests arena garcia_example_allocator garcia_test_bad_out_of_range_plugin
                  garcia_example_round_allocator garcia_test_round_crash_plugin)

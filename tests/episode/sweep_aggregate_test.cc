@@ -100,5 +100,36 @@ TEST(SweepAggregate, CsvHasOneRowPerGroupWithEveryAxis) {
   EXPECT_NE(csv.find(",2,3,1.41421,12.706,"), std::string::npos) << csv;
 }
 
+TEST(SweepAggregate, MissionTotalsAreDescribedOverTheRowsThatHaveThem) {
+  std::vector<SweepRow> rows = {row("astar", 1, "completed", {{1, 5}}, json::array()),
+                                row("astar", 2, "completed", {{1, 5}}, json::array()),
+                                row("astar", 3, "time_limit", {{1, -1}}, json::array())};
+  rows[0].result["mission"] = {{"makespan_s", 100.0},
+                               {"latency_mean_s", 40.0},
+                               {"robots", json::array({{{"wasted_m", 1.5}}, {{"wasted_m", 0.5}}})}};
+  rows[1].result["mission"] = {{"makespan_s", 120.0},
+                               {"latency_mean_s", 50.0},
+                               {"robots", json::array({{{"wasted_m", 0.0}}})}};
+  rows[2].result["mission"] = {{"makespan_s", nullptr},  // nothing served
+                               {"latency_mean_s", nullptr},
+                               {"robots", json::array({{{"wasted_m", 3.0}}})}};
+  const std::vector<GroupAggregate> agg = aggregate(rows);
+  ASSERT_EQ(agg.size(), 1u);
+  EXPECT_EQ(agg[0].makespan_s.n, 2);
+  EXPECT_DOUBLE_EQ(agg[0].makespan_s.mean, 110);
+  EXPECT_DOUBLE_EQ(agg[0].latency_mean_s.mean, 45);
+  EXPECT_EQ(agg[0].wasted_m.n, 3);  // the team's sum per episode, the unfinished one included
+  EXPECT_DOUBLE_EQ(agg[0].wasted_m.mean, (2.0 + 0.0 + 3.0) / 3);
+  testing::TempDir tmp("aggregate-mission");
+  write_aggregate_csv(agg, tmp.file("aggregate.csv"));
+  const std::string csv = testing::read_file(tmp.file("aggregate.csv"));
+  EXPECT_NE(csv.find(",makespan_s_n,makespan_s_mean,makespan_s_sd,makespan_s_ci95,"),
+            std::string::npos)
+      << csv;
+  EXPECT_NE(csv.find(",wasted_m_n,wasted_m_mean,wasted_m_sd,wasted_m_ci95,failure_outcomes"),
+            std::string::npos)
+      << csv;
+}
+
 }  // namespace
 }  // namespace garcia::episode

@@ -1,0 +1,53 @@
+// A mission's run-time side in an episode (docs/missions.md): the tracker of served targets, the
+// cancel events, and, under replan on-idle, the built-in host's next round. The World's tick
+// callback (every agent parked in lockstep) feeds it; the host thread asks it for a round on
+// its next tick (HostCore::set_round_feed), so what the host sends depends only on the ticks.
+#pragma once
+
+#include <mutex>
+#include <optional>
+#include <vector>
+
+#include "agents/agent_core.h"
+#include "episode/mission_tracker.h"
+#include "episode/scenario.h"
+
+namespace garcia::episode {
+
+// Throws std::invalid_argument naming the field when the scenario asks for a part of missions
+// this build does not run (a replan policy or an event kind).
+void check_mission_support(const Scenario& s);
+
+class MissionDriver {
+ public:
+  MissionDriver(const Scenario& s, const GridSpec& grid);
+
+  // World thread, tick callback: the events due (cancels applied here; the fail and recover
+  // events returned, for the caller to power the robots off and on), the tracker, and whether
+  // an on-idle round is due (every working robot idle since the last round began, no service
+  // running, a target open).
+  std::vector<EventSpec> on_tick(double now_s, const std::vector<RobotTick>& robots,
+                                 const std::vector<agents::AgentPhase>& phases);
+  // Host thread: the cells of the round due (taken once), else nullopt.
+  std::optional<std::vector<Cell>> take_round();
+  bool finished() const;                      // every target served or cancelled
+  bool service_pending() const;               // a robot is holding a target for its service_s
+  MissionTracker tracker() const;             // a copy of the tracker's state
+  std::vector<Cell> initial_targets() const;  // the targets known at t = 0 (the first TAR)
+  std::vector<std::optional<double>> failed_s() const;   // robot i's first failure (null: none)
+  std::vector<double> failed_for_s(double end_s) const;  // robot i's time failed up to end_s
+
+ private:
+  mutable std::mutex mutex_;  // the World thread writes, the host thread takes rounds
+  Scenario scenario_;
+  MissionTracker tracker_;
+  std::size_t next_event_ = 0;            // events before it have happened
+  std::optional<std::vector<Cell>> due_;  // a round for the host to send
+  std::vector<int> decisions_at_round_;   // robot i's ended decisions when the last round began
+  double round_at_s_ = 0;                 // when the last round was handed to the host
+  std::vector<std::optional<double>> failed_since_;  // robot i failed then (null: working)
+  std::vector<std::optional<double>> first_failed_;  // robot i's first failure
+  std::vector<double> failed_total_;                 // robot i's finished failed spans
+};
+
+}  // namespace garcia::episode

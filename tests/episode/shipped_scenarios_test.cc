@@ -89,7 +89,9 @@ void expect_shipped(const std::string& name, int port, const Expected& want) {
 TEST_F(ShippedTest, EveryShippedScenarioHasItsTest) {
   const std::set<std::string> covered = {"thesis-figure-24.json", "more-robots-than-targets.json",
                                          "lossy-network.json", "realtime.json",
-                                         "wall-path-costs.json"};
+                                         "wall-path-costs.json",
+                                         // missions: mission_driver_test.cc runs them
+                                         "mission-12-tasks.json", "robot-failure.json"};
   int episodes = 0;
   for (const fs::path& p : shipped_json()) {
     if (is_sweep_spec(p)) continue;

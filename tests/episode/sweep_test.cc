@@ -289,7 +289,7 @@ TEST(SweepSummary, CsvCarriesReachedCountsAndNaForUnknownAgreement) {
   EXPECT_NE(lines[2].find(",1,3,thesis-grid,t8,0,,"), std::string::npos) << lines[2];
   EXPECT_NE(lines[3].find(",n/a,n/a,"), std::string::npos) << lines[3];
   // ... then the mission totals (makespan_s .. messages_per_served), empty without a result.
-  EXPECT_EQ(lines[4].substr(lines[4].size() - 30), ",,,thesis-grid,t8,,,,,,,,,,,,,") << lines[4];
+  EXPECT_EQ(lines[4].substr(lines[4].size() - 28), ",,,thesis-grid,t8,,,,,,,,,,,") << lines[4];
   EXPECT_NE(lines[0].find(",reach_s,makespan_s,latency_mean_s,latency_max_s,wait_mean_s,"
                           "wasted_m,rounds,interruptions,messages_per_served"),
             std::string::npos)

@@ -11,6 +11,7 @@ add_library(garcia_alloc
   coupled_selection_thesis.cc
   greedy.cc
   hungarian.cc
+  hungarian_scan.cc
   params.cc
   plugin_channel.cc
   plugin_loader.cc

@@ -1,7 +1,8 @@
 // Optimal min-sum assignment (linear sum assignment), rectangular: our own implementation of
 // the Jonker-Volgenant method (column reduction, reduction transfer, augmenting row
-// reduction, then shortest augmenting paths with Dijkstra over dense rows). A problem with more
-// robots than targets is solved transposed; one with fewer is padded with zero-cost rows.
+// reduction, then shortest augmenting paths with Dijkstra over dense rows). A problem with
+// more robots than targets is solved transposed; one with fewer is solved as it is (rows
+// m wide, no padding), starting from zero column duals.
 #pragma once
 
 #include "agents/allocators/allocator.h"

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <vector>
 
 #include "agents/allocators/hungarian.h"
 #include "agents/allocators/round_runner.h"
@@ -26,6 +28,32 @@ TEST(Auction, WithinNEpsilonOfOptimal) {
       EXPECT_LE(total_cost(in.costs, s.assignment), opt + size * eps + 1e-9)
           << in.n << "x" << in.m << " eps " << eps;
     }
+  }
+}
+
+// Spatial costs (robots and targets uniform in a 10 x 10 square, Euclidean distances), with
+// eps-scaling as `arena bench alloc` runs it at n = 1000: the optimum within N * eps, no
+// better than it, square and rectangular both ways.
+TEST(Auction, SpatialCostsWithinNEpsilonWithScaling) {
+  Rng rng(37);
+  AuctionConfig cfg;  // epsilon 1e-3, from epsilon_start 1 by factors of 8
+  for (const auto& [n, m] : std::vector<std::pair<int, int>>{{150, 150}, {120, 150}, {150, 120}}) {
+    std::vector<double> rx, ry;
+    for (int i = 0; i < n; ++i) rx.push_back(rng.uniform(0, 10)), ry.push_back(rng.uniform(0, 10));
+    CostMatrix c(n, m);
+    for (int j = 0; j < m; ++j) {
+      const double tx = rng.uniform(0, 10), ty = rng.uniform(0, 10);
+      for (int i = 0; i < n; ++i)
+        c.at(i, j) =
+            std::hypot(rx[static_cast<std::size_t>(i)] - tx, ry[static_cast<std::size_t>(i)] - ty);
+    }
+    const Solution s = AuctionAllocator(cfg).solve(c);
+    ASSERT_TRUE(s.converged) << n << "x" << m;
+    ASSERT_TRUE(is_valid(s.assignment, n, m)) << validity_problem(s.assignment, n, m);
+    EXPECT_GT(s.rounds, 1);
+    const double opt = total_cost(c, hungarian_assignment(c)), got = total_cost(c, s.assignment);
+    EXPECT_LE(got, opt + std::max(n, m) * cfg.epsilon + 1e-9) << n << "x" << m;
+    EXPECT_GE(got, opt - 1e-9) << n << "x" << m;
   }
 }
 

@@ -1,7 +1,10 @@
-// `arena bench alloc`: allocator solve times on square problems with Euclidean costs between
-// random points (n = 10, 100, 1000 by default), rounds and messages of the distributed ones,
-// and hungarian side by side with scipy.optimize.linear_sum_assignment on the same matrices
-// (written to a temporary file that a python3 child process times).
+// `arena bench alloc`: allocator solve times on square problems of two families, spatial
+// (Euclidean distances between robots and targets uniform in a square: the instances robots
+// produce) and uniform (i.i.d. costs), at n = 10, 100, 1000 by default, with rounds and
+// messages of the distributed ones; then hungarian side by side with
+// scipy.optimize.linear_sum_assignment on the same matrices (n = 1000 and 2000 by default):
+// per matrix, best of k runs of ours, then best of k in a python3 child on that matrix
+// (written to a temporary file), matrix after matrix, with the load average beside them.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -9,11 +12,12 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "agents/allocators/hungarian.h"
+#include "agents/allocators/hungarian_scan.h"
 #include "agents/allocators/registry.h"
 #include "cli/commands.h"
 #include "core/rng.h"
@@ -22,17 +26,19 @@ namespace garcia::cli {
 namespace {
 
 struct BenchAllocOptions {
-  std::vector<int> sizes = {10, 100, 1000};  // n (square problems)
-  int reps = 5;                              // matrices per size
-  std::uint64_t seed = 1;                    // point RNG seed
-  double side = 100.0;                       // points uniform in [0, side)^2 (cell units)
-  int scipy_n = 1000;                        // size compared with scipy (0: skip)
-  std::string python;                        // interpreter; "" = python3, then /usr/bin/python3
-  int coupled_max_n = 100;                   // coupled selection only up to this n
+  std::vector<int> sizes = {10, 100, 1000};                    // n for every allocator
+  std::vector<std::string> families = {"spatial", "uniform"};  // cost families
+  int reps = 5;                                                // matrices per size
+  std::uint64_t seed = 1;                                      // matrix RNG seed
+  double side = 100.0;  // spatial: points in [0, side)^2; uniform: costs in [0, side)
+  std::vector<int> scipy_sizes = {1000, 2000};  // sizes compared with scipy (0: none)
+  int best_of = 3;                              // runs per matrix in the comparison
+  std::string python;                           // interpreter; "" = python3, then /usr/bin/python3
+  int coupled_max_n = 100;                      // coupled selection only up to this n
 };
 
-// Euclidean distances between n random robots and n random targets.
-alloc::CostMatrix random_points_costs(int n, double side, Rng& rng) {
+// Euclidean distances between n robots and n targets uniform in [0, side)^2.
+alloc::CostMatrix spatial_costs(int n, double side, Rng& rng) {
   std::vector<double> p(static_cast<std::size_t>(4 * n));
   for (double& v : p) v = rng.uniform(0.0, side);
   alloc::CostMatrix c(n, n);
@@ -47,10 +53,35 @@ alloc::CostMatrix random_points_costs(int n, double side, Rng& rng) {
   return c;
 }
 
+alloc::CostMatrix uniform_costs(int n, double side, Rng& rng) {  // i.i.d. in [0, side)
+  alloc::CostMatrix c(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) c.at(i, j) = rng.uniform(0.0, side);
+  return c;
+}
+
+// The bench's matrices of one family and size: the same for every allocator and for scipy.
+std::vector<alloc::CostMatrix> matrices(const BenchAllocOptions& o, const std::string& family,
+                                        int n) {
+  const std::uint64_t tag = family == "spatial" ? 1 : 2;
+  Rng rng(hash_tuple({o.seed, static_cast<std::uint64_t>(n), tag}));
+  std::vector<alloc::CostMatrix> mats;
+  for (int r = 0; r < o.reps; ++r)
+    mats.push_back(family == "spatial" ? spatial_costs(n, o.side, rng)
+                                       : uniform_costs(n, o.side, rng));
+  return mats;
+}
+
 double cpu_ms() {  // this process's CPU time: fairer than wall time on a busy machine
   timespec t{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
   return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+}
+
+double wall_ms() {
+  return std::chrono::duration<double, std::milli>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
 }
 
 double median(std::vector<double> v) {
@@ -59,22 +90,31 @@ double median(std::vector<double> v) {
   return v.size() % 2 ? v[k] : 0.5 * (v[k - 1] + v[k]);
 }
 
-// Times linear_sum_assignment on each matrix of a raw float64 file; prints JSON.
+std::string load_average() {  // "1-min 5-min 15-min", or "?" where /proc is missing
+  std::ifstream in("/proc/loadavg");
+  double a = 0, b = 0, c = 0;
+  if (!(in >> a >> b >> c)) return "?";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.2f/%.2f/%.2f", a, b, c);
+  return buf;
+}
+
+// Times linear_sum_assignment `k` times on the n x n float64 matrix of a raw file; prints
+// JSON with the best wall and CPU times and the optimum's cost.
 constexpr const char* kScipyScript = R"PY(
 import json, sys, time
 import numpy as np
 from scipy.optimize import linear_sum_assignment
-path, n, reps = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
-data = np.fromfile(path, dtype=np.float64).reshape(reps, n, n)
-out = {"scipy": __import__("scipy").__version__, "ms": [], "cpu_ms": [], "cost": []}
-for k in range(reps):
-    c = np.ascontiguousarray(data[k])
+path, n, k = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
+c = np.ascontiguousarray(np.fromfile(path, dtype=np.float64).reshape(n, n))
+ms, cpu = [], []
+for _ in range(k):
     t0, p0 = time.perf_counter(), time.process_time()
     r, col = linear_sum_assignment(c)
-    out["cpu_ms"].append((time.process_time() - p0) * 1000.0)
-    out["ms"].append((time.perf_counter() - t0) * 1000.0)
-    out["cost"].append(float(c[r, col].sum()))
-print(json.dumps(out))
+    cpu.append((time.process_time() - p0) * 1000.0)
+    ms.append((time.perf_counter() - t0) * 1000.0)
+print(json.dumps({"scipy": __import__("scipy").__version__, "ms": min(ms), "cpu_ms": min(cpu),
+                  "cost": float(c[r, col].sum())}))
 )PY";
 
 std::string run_capture(const std::string& cmd) {
@@ -105,96 +145,125 @@ std::string find_python(const std::string& wanted) {
   return "";
 }
 
-void run_bench(const BenchAllocOptions& o) {
-  if (o.reps < 1) throw CommandError(2, "--reps must be >= 1");
+// Every allocator on the family's matrices of size n: one line each.
+void bench_allocators(const BenchAllocOptions& o, const std::string& family, int n) {
   alloc::AllocatorRegistry reg;
   const std::vector<std::string> names = {
       "hungarian",        "auction", "greedy", "column-decided", "column-decided-corrected",
       "coupled-selection"};
-  std::vector<int> sizes = o.sizes;
-  if (o.scipy_n > 0 && std::find(sizes.begin(), sizes.end(), o.scipy_n) == sizes.end())
-    sizes.push_back(o.scipy_n);
-  for (int n : sizes) {
-    if (n < 1) throw CommandError(2, "--sizes must be >= 1");
-    Rng rng(hash_tuple({o.seed, static_cast<std::uint64_t>(n)}));
-    std::vector<alloc::CostMatrix> mats;
-    for (int r = 0; r < o.reps; ++r) mats.push_back(random_points_costs(n, o.side, rng));
-    std::vector<double> hung_ms, hung_cpu, hung_cost;
-    for (const std::string& name : names) {
-      if (name == "coupled-selection" && n > o.coupled_max_n) continue;
-      auto solver = reg.make(name);
-      std::vector<double> ms, cpu;
-      double cost = 0;
-      long long rounds = 0, messages = 0;
-      int valid = 0;
-      for (const alloc::CostMatrix& c : mats) {
-        const double c0 = cpu_ms();
-        const auto t0 = std::chrono::steady_clock::now();
-        const alloc::Solution s = solver->solve(c);
-        cpu.push_back(cpu_ms() - c0);
-        ms.push_back(
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
-                .count());
-        const double tc = alloc::total_cost(c, s.assignment);
-        cost += tc;
-        rounds += s.rounds;
-        messages += s.messages;
-        valid += alloc::is_valid(s.assignment, n, n);
-        if (name == "hungarian") hung_cost.push_back(tc);
-      }
-      if (name == "hungarian") {
-        hung_ms = ms;
-        hung_cpu = cpu;
-      }
-      std::printf(
-          "alloc=%s n=%d reps=%d median_ms=%.3f median_cpu_ms=%.3f min_ms=%.3f mean_cost=%.4f "
-          "valid=%d/%d",
-          name.c_str(), n, o.reps, median(ms), median(cpu), *std::min_element(ms.begin(), ms.end()),
-          cost / o.reps, valid, o.reps);
-      if (reg.find(name)->distributed)
-        std::printf(" mean_rounds=%.1f mean_messages=%.0f", static_cast<double>(rounds) / o.reps,
-                    static_cast<double>(messages) / o.reps);
-      std::printf("\n");
-      std::fflush(stdout);
+  const std::vector<alloc::CostMatrix> mats = matrices(o, family, n);
+  for (const std::string& name : names) {
+    if (name == "coupled-selection" && n > o.coupled_max_n) continue;
+    auto solver = reg.make(name);
+    std::vector<double> ms, cpu;
+    double cost = 0;
+    long long rounds = 0, messages = 0;
+    int valid = 0;
+    for (const alloc::CostMatrix& c : mats) {
+      const double c0 = cpu_ms(), t0 = wall_ms();
+      const alloc::Solution s = solver->solve(c);
+      cpu.push_back(cpu_ms() - c0);
+      ms.push_back(wall_ms() - t0);
+      cost += alloc::total_cost(c, s.assignment);
+      rounds += s.rounds;
+      messages += s.messages;
+      valid += alloc::is_valid(s.assignment, n, n);
     }
-    if (n != o.scipy_n) continue;
-    const std::string python = find_python(o.python);
-    if (python.empty()) {
-      std::printf("scipy: not available (install python3-scipy or pass --python)\n");
-      continue;
+    std::printf(
+        "alloc=%s family=%s n=%d reps=%d median_ms=%.3f median_cpu_ms=%.3f min_ms=%.3f "
+        "mean_cost=%.4f valid=%d/%d",
+        name.c_str(), family.c_str(), n, o.reps, median(ms), median(cpu),
+        *std::min_element(ms.begin(), ms.end()), cost / o.reps, valid, o.reps);
+    if (reg.find(name)->distributed)
+      std::printf(" mean_rounds=%.1f mean_messages=%.0f", static_cast<double>(rounds) / o.reps,
+                  static_cast<double>(messages) / o.reps);
+    std::printf("\n");
+    std::fflush(stdout);
+  }
+}
+
+// Hungarian and scipy on the same matrices, interleaved matrix by matrix, best of k each.
+void compare_with_scipy(const BenchAllocOptions& o, const std::string& python,
+                        const std::string& family, int n) {
+  const std::string load_before = load_average();
+  const std::vector<alloc::CostMatrix> mats = matrices(o, family, n);
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() /
+      ("arena_bench_alloc_" + family + "_" + std::to_string(n) + "_" + std::to_string(o.seed) +
+       "_" + std::to_string(static_cast<long long>(wall_ms())) + ".f64");
+  std::vector<double> ours_ms, ours_cpu, sp_ms, sp_cpu, ratio_cpu;
+  std::string version = "?";
+  double worst_gap = 0;
+  for (const alloc::CostMatrix& c : mats) {
+    double best_ms = 1e300, best_cpu = 1e300, cost = 0;
+    for (int k = 0; k < o.best_of; ++k) {
+      const double c0 = cpu_ms(), t0 = wall_ms();
+      const alloc::Assignment a = alloc::hungarian_assignment(c);
+      best_cpu = std::min(best_cpu, cpu_ms() - c0);
+      best_ms = std::min(best_ms, wall_ms() - t0);
+      cost = alloc::total_cost(c, a);
     }
-    const std::filesystem::path file =
-        std::filesystem::temp_directory_path() /
-        ("arena_bench_alloc_" + std::to_string(n) + "_" + std::to_string(o.seed) + ".f64");
     {
       std::ofstream out(file, std::ios::binary);
-      for (const alloc::CostMatrix& c : mats)
-        out.write(reinterpret_cast<const char*>(c.data().data()),
-                  static_cast<std::streamsize>(c.data().size() * sizeof(double)));
+      out.write(reinterpret_cast<const char*>(c.data().data()),
+                static_cast<std::streamsize>(c.data().size() * sizeof(double)));
     }
     const std::string reply =
         run_capture(quote(python) + " -c " + quote(kScipyScript) + " " + quote(file.string()) +
-                    " " + std::to_string(n) + " " + std::to_string(o.reps));
-    std::filesystem::remove(file);
+                    " " + std::to_string(n) + " " + std::to_string(o.best_of));
     const nlohmann::json j = nlohmann::json::parse(reply, nullptr, false);
-    if (j.is_discarded() || !j.contains("ms")) {
+    if (j.is_discarded() || !j.contains("ms") || !j.contains("cost")) {
+      std::filesystem::remove(file);
       std::printf("scipy: the python child failed: %s\n", reply.c_str());
-      continue;
+      return;
     }
-    const std::vector<double> sp_ms = j["ms"].get<std::vector<double>>();
-    const std::vector<double> sp_cpu = j["cpu_ms"].get<std::vector<double>>();
-    const std::vector<double> sp_cost = j["cost"].get<std::vector<double>>();
-    double worst_gap = 0;
-    for (std::size_t k = 0; k < sp_cost.size() && k < hung_cost.size(); ++k)
-      worst_gap = std::max(worst_gap, std::fabs(sp_cost[k] - hung_cost[k]));
-    std::printf(
-        "scipy_compare n=%d reps=%d scipy=%s hungarian_median_ms=%.3f scipy_median_ms=%.3f "
-        "speedup_wall=%.2f hungarian_median_cpu_ms=%.3f scipy_median_cpu_ms=%.3f "
-        "speedup_cpu=%.2f same_optimum=%s max_cost_gap=%.3g\n",
-        n, o.reps, j.value("scipy", std::string("?")).c_str(), median(hung_ms), median(sp_ms),
-        median(sp_ms) / median(hung_ms), median(hung_cpu), median(sp_cpu),
-        median(sp_cpu) / median(hung_cpu), worst_gap < 1e-6 ? "yes" : "NO", worst_gap);
+    version = j.value("scipy", std::string("?"));
+    ours_ms.push_back(best_ms);
+    ours_cpu.push_back(best_cpu);
+    sp_ms.push_back(j["ms"].get<double>());
+    sp_cpu.push_back(j["cpu_ms"].get<double>());
+    ratio_cpu.push_back(sp_cpu.back() / best_cpu);
+    worst_gap = std::max(worst_gap, std::fabs(j["cost"].get<double>() - cost));
   }
+  std::filesystem::remove(file);
+  std::printf(
+      "scipy_compare family=%s n=%d matrices=%d best_of=%d scipy=%s kernel=%s "
+      "hungarian_median_ms=%.3f scipy_median_ms=%.3f speedup_wall=%.2f "
+      "hungarian_median_cpu_ms=%.3f scipy_median_cpu_ms=%.3f speedup_cpu=%.2f "
+      "speedup_cpu_worst_matrix=%.2f same_optimum=%s max_cost_gap=%.3g loadavg=%s..%s\n",
+      family.c_str(), n, o.reps, o.best_of, version.c_str(), alloc::scan_kernel_name(),
+      median(ours_ms), median(sp_ms), median(sp_ms) / median(ours_ms), median(ours_cpu),
+      median(sp_cpu), median(sp_cpu) / median(ours_cpu),
+      *std::min_element(ratio_cpu.begin(), ratio_cpu.end()),
+      worst_gap < 1e-6 * std::max(1.0, static_cast<double>(n)) ? "yes" : "NO", worst_gap,
+      load_before.c_str(), load_average().c_str());
+  std::fflush(stdout);
+}
+
+void run_bench(const BenchAllocOptions& o) {
+  if (o.reps < 1) throw CommandError(2, "--reps must be >= 1");
+  if (o.best_of < 1) throw CommandError(2, "--best-of must be >= 1");
+  for (const std::string& f : o.families)
+    if (f != "spatial" && f != "uniform")
+      throw CommandError(2, "--families: unknown family '" + f + "' (spatial, uniform)");
+  for (int n : o.sizes)
+    if (n < 1) throw CommandError(2, "--sizes must be >= 1");
+  for (int n : o.scipy_sizes)
+    if (n < 0) throw CommandError(2, "--scipy-n must be >= 0");
+  std::printf("loadavg=%s\n", load_average().c_str());
+  for (const std::string& family : o.families)
+    for (int n : o.sizes) bench_allocators(o, family, n);
+  std::vector<int> compared;
+  for (int n : o.scipy_sizes)
+    if (n > 0) compared.push_back(n);
+  if (compared.empty()) return;
+  const std::string python = find_python(o.python);
+  if (python.empty()) {
+    std::printf("scipy: not available (install python3-scipy or pass --python)\n");
+    return;
+  }
+  for (const std::string& family : o.families)
+    for (int n : compared) compare_with_scipy(o, python, family, n);
 }
 
 }  // namespace
@@ -203,15 +272,24 @@ CLI::App* add_bench_alloc_command(CLI::App& bench) {
   auto o = std::make_shared<BenchAllocOptions>();
   CLI::App* cmd = bench.add_subcommand(
       "alloc",
-      "Allocator solve times (square, Euclidean costs of random points), rounds and "
-      "messages of distributed ones, hungarian vs scipy's linear_sum_assignment");
-  cmd->add_option("--sizes", o->sizes, "problem sizes n")->delimiter(',')->capture_default_str();
+      "Allocator solve times on spatial (Euclidean) and uniform random square problems, "
+      "rounds and messages of distributed ones, hungarian vs scipy's linear_sum_assignment");
+  cmd->add_option("--sizes", o->sizes, "problem sizes n for every allocator")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--families", o->families, "cost families: spatial, uniform")
+      ->delimiter(',')
+      ->capture_default_str();
   cmd->add_option("--reps", o->reps, "matrices per size")->capture_default_str();
-  cmd->add_option("--seed", o->seed, "seed of the random points")
+  cmd->add_option("--seed", o->seed, "seed of the matrices")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--side", o->side, "points uniform in [0, side)^2")->capture_default_str();
-  cmd->add_option("--scipy-n", o->scipy_n, "size compared with scipy (0: skip)")
+  cmd->add_option("--side", o->side, "spatial: points in [0, side)^2; uniform: costs in [0, side)")
+      ->capture_default_str();
+  cmd->add_option("--scipy-n", o->scipy_sizes, "sizes compared with scipy (0: none)")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--best-of", o->best_of, "runs per matrix, each side, in the scipy comparison")
       ->capture_default_str();
   cmd->add_option("--python", o->python, "python interpreter with scipy");
   cmd->add_option("--coupled-max-n", o->coupled_max_n,

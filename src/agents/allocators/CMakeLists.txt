@@ -12,6 +12,7 @@ add_library(garcia_alloc
   greedy.cc
   greedy_online.cc
   hungarian.cc
+  hungarian_scan.cc
   params.cc
   plugin_channel.cc
   plugin_loader.cc

@@ -13,6 +13,7 @@ add_library(garcia_physics
   contact_monitor.cc
   demo_drive.cc
   garcia_body.cc
+  wheel_motor.cc
   obstacle_probe.cc
   occupancy_grid.cc
   physics_bench.cc

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "physics/odometry.h"
+#include "physics/wheel_motor.h"
 
 namespace garcia {
 namespace {
@@ -232,7 +233,19 @@ void GarciaBody::pre_step(mjData* d, SimNanos now, double dt) {
     for (int s = 0; s < 2; ++s) cmd_[s] = approach(cmd_[s], 0.0, cfg_.stop_decel * dt);
   }
   const double r = cfg_.wheel_diameter / 2;
-  for (int s = 0; s < 2; ++s) d->ctrl[ids_.actuator[s]] = cmd_[s] / r;
+  for (int s = 0; s < 2; ++s) {
+    target_[s] = cmd_[s] / r;
+    if (ids_.actuator[s] >= 0) d->ctrl[ids_.actuator[s]] = target_[s];
+  }
+}
+
+void GarciaBody::apply_motors(mjData* d) const {
+  for (int s = 0; s < 2; ++s) {
+    if (ids_.actuator[s] >= 0) continue;  // MuJoCo's actuator runs the servo
+    const int dof = ids_.wheel_dof[s];
+    d->qfrc_applied[dof] =
+        wheel_motor_torque(ids_.motor[s], target_[s], d->qpos[ids_.wheel_qpos[s]], d->qvel[dof]);
+  }
 }
 
 void GarciaBody::post_step(const mjData* d, RayCaster& rays, bool rangers_due, SimNanos now) {

@@ -75,6 +75,9 @@ class GarciaBody final : public RobotHardware {
 
   // --- World thread only ---
   void pre_step(mjData* d, SimNanos now, double dt);  // apply the inbox, run the controller
+  // Before every physics step: the wheel servo torques into qfrc_applied (no-op when the scene
+  // drives the wheels with MuJoCo actuators instead).
+  void apply_motors(mjData* d) const;
   // Read encoders/edges (and rangers if `rangers_due`), update odometry and behaviours.
   void post_step(const mjData* d, RayCaster& rays, bool rangers_due, SimNanos now);
   const RobotIds& ids() const { return ids_; }  // model ids of this robot
@@ -126,6 +129,7 @@ class GarciaBody final : public RobotHardware {
   std::array<double, 2> sref_{};    // wheels: integrated position reference
   std::array<double, 2> vref_{};    // current reference speed per wheel, m/s
   std::array<double, 2> cmd_{};     // last commanded wheel speed, m/s
+  std::array<double, 2> target_{};  // servo target per wheel, rad/s (cmd_ / wheel radius)
   std::array<double, 2> travel_{};  // wheel travel at the last post_step
 };
 

@@ -309,8 +309,13 @@ std::string compose_scene_xml(const SceneSpec& spec, GridSpec* grid_out) {
   option->SetAttribute("solver", "CG");
   const int n = static_cast<int>(robots.size());
   const int extra = std::max(0, spec.extra_contacts_per_robot);
+  // Measured (`arena bench physics`, maxuse_con / maxuse_efc): robots on the floor use exactly
+  // 3 contacts and 7 rows each (wheels condim 3 = 3 rows in the elliptic cone, caster condim 1 =
+  // 1 row); the rest is for walls and other robots (3 rows per contact) plus a fixed reserve
+  // for a few box-box collisions (up to 8 contacts each). MuJoCo 2.2.2 allocates njmax x nv
+  // and njmax x njmax arrays, so every row per robot costs memory that grows as N^2.
   const int nconmax = 64 + n * (3 + extra);
-  const int njmax = 256 + n * (2 * 3 + 1 + 3 * extra);  // wheels 3 rows, caster 1, others 3
+  const int njmax = 256 + n * (2 * 3 + 1 + 3 * extra);
   XMLElement* size = child(arena, root, "size", true);
   size->SetAttribute("nconmax", nconmax);
   size->SetAttribute("njmax", njmax);
@@ -347,6 +352,10 @@ std::string compose_scene_xml(const SceneSpec& spec, GridSpec* grid_out) {
     for (const char* section : {"actuator", "sensor", "tendon", "equality", "contact"}) {
       XMLElement* ts = troot->FirstChildElement(section);
       if (ts == nullptr) continue;
+      // Applied torque: the World runs the actuators' servo itself (physics/wheel_motor.h).
+      if (spec.wheels == WheelDrive::kAppliedTorque && std::strcmp(section, "actuator") == 0) {
+        continue;
+      }
       XMLElement* s = child(arena, root, section, false);
       for (XMLElement* c = ts->FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) {
         XMLElement* copy = c->DeepClone(&arena)->ToElement();
@@ -387,6 +396,11 @@ Scene build_scene(const SceneSpec& spec) {
   const mjModel* m = scene.model.get();
 
   const std::vector<RobotPlacement> robots = check_placements(spec, scene.grid, spec.arena);
+  // The servo of each wheel, as the template's own actuators compile (same gains either way).
+  const std::string robot_path = (fs::path(models_dir) / "garcia.xml").string();
+  const char* motors[2] = {"left_motor", "right_motor"};
+  const WheelMotorParams motor[2] = {read_wheel_motor(robot_path, motors[0]),
+                                     read_wheel_motor(robot_path, motors[1])};
   auto id = [&](mjtObj type, const std::string& name) {
     int i = mj_name2id(m, type, name.c_str());
     if (i < 0) {
@@ -404,13 +418,15 @@ Scene build_scene(const SceneSpec& spec) {
     r.qpos_adr = m->jnt_qposadr[root];
     r.dof_adr = m->jnt_dofadr[root];
     const char* wheels[2] = {"left_wheel", "right_wheel"};
-    const char* motors[2] = {"left_motor", "right_motor"};
     const char* edges[2] = {"edge_left", "edge_right"};
     for (int s = 0; s < 2; ++s) {
       const int j = id(mjOBJ_JOINT, pre + wheels[s]);
       r.wheel_qpos[s] = m->jnt_qposadr[j];
       r.wheel_dof[s] = m->jnt_dofadr[j];
-      r.actuator[s] = id(mjOBJ_ACTUATOR, pre + motors[s]);
+      if (spec.wheels == WheelDrive::kMujocoActuators) {
+        r.actuator[s] = id(mjOBJ_ACTUATOR, pre + motors[s]);
+      }
+      r.motor[s] = motor[s];
       r.edge_site[s] = id(mjOBJ_SITE, pre + edges[s]);
     }
     for (int k = 0; k < kNumRangers; ++k) r.ranger_site[k] = id(mjOBJ_SITE, pre + kRangerSites[k]);

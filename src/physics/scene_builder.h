@@ -12,6 +12,7 @@
 #include "physics/grid.h"
 #include "physics/mujoco_ptr.h"
 #include "physics/robot_hardware.h"
+#include "physics/wheel_motor.h"
 
 namespace garcia {
 
@@ -24,14 +25,21 @@ struct RobotPlacement {
                               // inside the map; cell is then ignored)
 };
 
+// How the wheels are driven. Both run the same velocity servo with the model's gains.
+enum class WheelDrive {
+  kAppliedTorque,   // the World computes the servo torque (physics/wheel_motor.h): no actuators
+  kMujocoActuators  // the model's <actuator> section, copied per robot (nu x nv moment matrix)
+};
+
 // What to compose.
 struct SceneSpec {
   std::string arena = "thesis-10x8";   // arena name (models/arenas/<name>.xml, or open-RxC) or path
   std::vector<RobotPlacement> robots;  // one per robot
   std::string models_dir;              // empty = default_models_dir()
   double timestep = 0.005;             // physics step, seconds (written into <option>)
-  int extra_contacts_per_robot = 2;    // average contacts per robot beyond its 3 ground ones
+  int extra_contacts_per_robot = 1;    // average contacts per robot beyond its 3 ground ones
                                        // (walls, other robots): sizes nconmax and njmax
+  WheelDrive wheels = WheelDrive::kAppliedTorque;  // wheel motors (same dynamics either way)
 };
 
 // Ids of one robot's parts in the compiled model.
@@ -42,7 +50,8 @@ struct RobotIds {
   int dof_adr = -1;                   // free joint's first dof
   int wheel_qpos[2] = {-1, -1};       // {left, right} hinge qpos address
   int wheel_dof[2] = {-1, -1};        // {left, right} hinge dof address
-  int actuator[2] = {-1, -1};         // {left, right} velocity actuator
+  int actuator[2] = {-1, -1};         // {left, right} velocity actuator; -1 = applied torque
+  WheelMotorParams motor[2];          // {left, right} servo, from the template's actuators
   int chassis_geom = -1;              // the chassis box geom
   int ranger_site[kNumRangers] = {};  // sites in Ranger order
   int edge_site[2] = {-1, -1};        // {left, right} edge detector sites

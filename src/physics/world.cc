@@ -1,6 +1,7 @@
 #include "physics/world.h"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -15,8 +16,24 @@ double yaw_of(const mjtNum* q) {  // q = (w, x, y, z)
 
 MjDataPtr make_data(const mjModel* m) {
   if (m == nullptr) throw std::invalid_argument("World needs a compiled scene (model is null)");
+  // MuJoCo 2.2.2 sizes several constraint arrays densely whatever the Jacobian setting:
+  // efc_J, efc_JT and their column indices (njmax x nv) and efc_AR (njmax x njmax); its buffer
+  // size is an int, so it cannot exceed 2 GiB.
+  const double dense_mb =
+      (static_cast<double>(m->njmax) * m->nv * 24 + static_cast<double>(m->njmax) * m->njmax * 12 +
+       static_cast<double>(m->nu) * m->nv * 8 + static_cast<double>(m->nstack) * sizeof(mjtNum)) /
+      (1024.0 * 1024.0);
   MjDataPtr d(mj_makeData(m));
-  if (!d) throw std::runtime_error("MuJoCo could not allocate the simulation data");
+  if (!d) {
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "MuJoCo could not allocate the simulation data: nv=%d dofs and a budget of "
+                  "njmax=%d constraint rows need about %.0f MB of dense arrays (njmax x nv, "
+                  "njmax x njmax, stack) and MuJoCo 2.2.2 allocates at most 2048 MB in one "
+                  "mjData; use fewer robots in one scene",
+                  m->nv, m->njmax, dense_mb);
+    throw std::runtime_error(buf);
+  }
   return d;
 }
 
@@ -85,6 +102,7 @@ void World::tick() {
   for (auto& b : bodies_) b->pre_step(d, now, dt);
   const SimNanos step_ns = tick_ / substeps_;
   for (int s = 0; s < substeps_; ++s) {
+    for (auto& b : bodies_) b->apply_motors(d);  // the wheel servos, from this step's speeds
     mj_step(m, d);
     ++steps_;
     contacts_.scan(d, now + (s + 1) * step_ns);

@@ -2,7 +2,8 @@
 // clock and the step order. One control tick (control_period, e.g. 10 ms) is, in this order:
 //   1. gate: await_quiescence() (lockstep: every agent parked, no message in flight)
 //   2. act: each body applies its inbox (queued behaviours, flush, place) and sets its motors
-//   3. physics: control_period / timestep MuJoCo steps; contacts and falls are scanned each step
+//   3. physics: control_period / timestep MuJoCo steps, each after the wheel servos set their
+//      torques (GarciaBody::apply_motors); contacts and falls are scanned each step
 //   4. sense: encoders, odometry, edge detectors every tick, IR rangers every ranger_every ticks;
 //      behaviours finish (NORMAL, STALL, FALL, ranger...)
 //   5. record: path length, MuJoCo warnings

@@ -11,21 +11,28 @@ namespace garcia::cli {
 namespace {
 
 struct BenchCliOptions {
-  PhysicsBenchOptions bench;  // what to run
-  std::string rays = "grid";  // grid or mujoco
+  PhysicsBenchOptions bench;      // what to run
+  std::string rays = "grid";      // grid or mujoco
+  std::string wheels = "torque";  // torque (the World's servo) or actuators (MuJoCo's)
 };
 
 void run_bench(BenchCliOptions o) {
   if (o.bench.robots < 1) throw CommandError(2, "--robots must be >= 1");
   if (!(o.bench.seconds > 0)) throw CommandError(2, "--seconds must be > 0");
+  if (o.bench.extra_contacts < 0) throw CommandError(2, "--extra-contacts must be >= 0");
   o.bench.rays = o.rays == "mujoco" ? RayMode::kMujoco : RayMode::kGrid;
+  o.bench.wheels =
+      o.wheels == "actuators" ? WheelDrive::kMujocoActuators : WheelDrive::kAppliedTorque;
   const PhysicsBenchResult r = run_physics_bench(o.bench);
   std::printf(
-      "robots=%d arena=%s rays=%s ranger_every=%d sim_s=%.2f wall_s=%.3f cpu_s=%.3f "
-      "build_s=%.3f nv=%d ngeom=%d nconmax=%d njmax=%d ray_casts=%llu "
-      "ray_geom_tests=%llu collisions=%zu mujoco_warnings=%d\n",
-      o.bench.robots, o.bench.arena.c_str(), o.rays.c_str(), o.bench.ranger_every, r.sim_s,
-      r.wall_s, r.cpu_s, r.build_s, r.nv, r.ngeom, r.nconmax, r.njmax,
+      "robots=%d arena=%s rays=%s ranger_every=%d extra_contacts=%d sim_s=%.2f wall_s=%.3f "
+      "cpu_s=%.3f "
+      "build_s=%.3f wheels=%s nv=%d nu=%d ngeom=%d nconmax=%d njmax=%d maxuse_con=%d "
+      "maxuse_efc=%d data_mb=%.1f ray_casts=%llu ray_geom_tests=%llu collisions=%zu "
+      "mujoco_warnings=%d\n",
+      o.bench.robots, o.bench.arena.c_str(), o.rays.c_str(), o.bench.ranger_every,
+      o.bench.extra_contacts, r.sim_s, r.wall_s, r.cpu_s, r.build_s, o.wheels.c_str(), r.nv, r.nu,
+      r.ngeom, r.nconmax, r.njmax, r.maxuse_con, r.maxuse_efc, r.data_mb,
       static_cast<unsigned long long>(r.ray_casts),
       static_cast<unsigned long long>(r.ray_geom_tests), r.collisions, r.mujoco_warnings);
   // rtf: simulated seconds per wall second; rtf_cpu: per CPU second of this process (equal on
@@ -46,6 +53,15 @@ CLI::App* add_bench_physics_command(CLI::App& bench) {
   cmd->add_option("--rays", opts->rays, "grid (broad phase) or mujoco (mj_ray, every geom)")
       ->capture_default_str()
       ->check(CLI::IsMember({"grid", "mujoco"}));
+  cmd->add_option("--wheels", opts->wheels,
+                  "torque (the servo written as joint torque) or actuators (MuJoCo's velocity "
+                  "actuators, an nu x nv moment matrix); same servo and gains")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"torque", "actuators"}));
+  cmd->add_option("--extra-contacts", opts->bench.extra_contacts,
+                  "constraint budget: contacts per robot beyond its 3 with the floor (walls, "
+                  "other robots); MuJoCo 2.2.2's memory grows as N^2 with it")
+      ->capture_default_str();
   cmd->add_option("--ranger-every", opts->bench.ranger_every,
                   "IR ranger refresh period, control ticks")
       ->capture_default_str()

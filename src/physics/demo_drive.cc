@@ -5,14 +5,18 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "physics/generated_arena.h"
+
 namespace garcia {
 
 std::vector<RobotPlacement> spread_placements(const GridSpec& grid, int n) {
   if (n < 0) throw std::invalid_argument("robot count must be >= 0");
   if (n > grid.rows * grid.cols) {
     throw std::invalid_argument("cannot place " + std::to_string(n) + " robots on a " +
-                                grid.describe() + " (" + std::to_string(grid.rows * grid.cols) +
-                                " cells)");
+                                grid.describe() + ": at most " +
+                                std::to_string(grid.rows * grid.cols) +
+                                " fit (one per cell); a larger arena is open-RxC (R, C up to " +
+                                std::to_string(kMaxGeneratedSide) + ")");
   }
   std::vector<RobotPlacement> out;
   if (n == 0) return out;

@@ -30,11 +30,13 @@ double peak_rss_mb() {
 PhysicsBenchResult run_physics_bench(const PhysicsBenchOptions& o) {
   if (o.robots < 1) throw std::invalid_argument("robot count must be >= 1");
   if (!(o.seconds > 0)) throw std::invalid_argument("benchmark seconds must be > 0");
+  if (o.extra_contacts < 0) throw std::invalid_argument("extra contacts must be >= 0");
   SceneSpec spec;
   spec.arena = o.arena;
   spec.models_dir = o.models_dir.empty() ? default_models_dir() : o.models_dir;
-  spec.robots =
-      spread_placements(arena_grid(o.arena, spec.models_dir), o.robots);
+  spec.robots = spread_placements(arena_grid(o.arena, spec.models_dir), o.robots);
+  spec.wheels = o.wheels;
+  spec.extra_contacts_per_robot = o.extra_contacts;
   WorldConfig cfg;
   cfg.ray_mode = o.rays;
   cfg.ranger_every = o.ranger_every;
@@ -62,6 +64,12 @@ PhysicsBenchResult run_physics_bench(const PhysicsBenchOptions& o) {
   r.ngeom = world.model()->ngeom;
   r.nconmax = world.model()->nconmax;
   r.njmax = world.model()->njmax;
+  r.nu = world.model()->nu;
+  r.maxuse_con = world.data()->maxuse_con;
+  r.maxuse_efc = world.data()->maxuse_efc;
+  r.data_mb = (static_cast<double>(world.data()->nbuffer) +
+               static_cast<double>(world.data()->nstack) * sizeof(mjtNum)) /
+              (1024.0 * 1024.0);
   r.ray_casts = st.ray_casts;
   r.ray_geom_tests = st.ray_geom_tests;
   r.collisions = world.collisions().size();

@@ -7,16 +7,19 @@
 #include <string>
 
 #include "physics/ray_caster.h"
+#include "physics/scene_builder.h"
 
 namespace garcia {
 
 struct PhysicsBenchOptions {
-  int robots = 4;                    // how many
-  double seconds = 10;               // simulated seconds measured
-  std::string arena = "open-40x40";  // arena name or file
-  RayMode rays = RayMode::kGrid;     // broad phase or mj_ray
-  int ranger_every = 4;              // IR ranger refresh, control ticks
-  std::string models_dir;            // empty = default_models_dir()
+  int robots = 4;                                             // how many
+  double seconds = 10;                                        // simulated seconds measured
+  std::string arena = "open-40x40";                           // arena name or file
+  RayMode rays = RayMode::kGrid;                              // broad phase or mj_ray
+  int ranger_every = 4;                                       // IR ranger refresh, control ticks
+  WheelDrive wheels = WheelDrive::kAppliedTorque;             // wheel motors
+  int extra_contacts = SceneSpec{}.extra_contacts_per_robot;  // constraint budget per robot
+  std::string models_dir;                                     // empty = default_models_dir()
 };
 
 struct PhysicsBenchResult {
@@ -29,6 +32,10 @@ struct PhysicsBenchResult {
   double peak_rss_mb = 0;            // peak resident memory of the process, MB
   int nv = 0, ngeom = 0;             // model size
   int nconmax = 0, njmax = 0;        // constraint budget
+  int nu = 0;                        // actuators (0 when the World drives the wheels itself)
+  int maxuse_con = 0;                // most contacts in any step
+  int maxuse_efc = 0;                // most constraint rows in any step
+  double data_mb = 0;                // mjData's buffer and stack, MB
   std::uint64_t ray_casts = 0;       // rays cast
   std::uint64_t ray_geom_tests = 0;  // narrow-phase ray tests
   std::size_t collisions = 0;        // collision episodes recorded

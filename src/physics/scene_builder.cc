@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -208,6 +209,25 @@ std::vector<RobotPlacement> check_placements(const SceneSpec& spec, const GridSp
   return out;
 }
 
+// Why MuJoCo 2.2.2 could not allocate the scene's mjData, and how many robots would fit: it
+// sizes efc_J, efc_JT and their column indices as njmax x nv and efc_AR as njmax x njmax
+// (24 nv + 12 njmax bytes per row) in one buffer whose size is an int (< 2 GiB).
+std::string data_limit_note(const SceneSpec& spec) {
+  const int extra = std::max(0, spec.extra_contacts_per_robot);
+  auto bytes = [&](double n) {
+    const double njmax = 256 + n * (2 * 3 + 1 + 3 * extra), nv = 8 * n;  // 8 dofs per Garcia
+    const double nbody = 3 * n + 64;
+    return njmax * (24 * nv + 12 * njmax) + 8 * (100000 + 200 * njmax + nbody * nbody / 2);
+  };
+  int fit = 0;
+  while (bytes(fit + 1) < 2147483647.0 * 0.98) ++fit;
+  return "; MuJoCo 2.2.2 allocates dense constraint arrays (njmax x nv and njmax x njmax, about " +
+         std::to_string(static_cast<long long>(bytes(static_cast<double>(spec.robots.size())) /
+                                               (1024 * 1024))) +
+         " MB here) in one buffer of less than 2048 MB: about " + std::to_string(fit) +
+         " robots fit in one scene with " + std::to_string(extra) + " extra contact(s) per robot";
+}
+
 }  // namespace
 
 std::string default_models_dir() {
@@ -321,7 +341,12 @@ std::string compose_scene_xml(const SceneSpec& spec, GridSpec* grid_out) {
   size->SetAttribute("njmax", njmax);
   // MuJoCo's automatic stack is ~5 (njmax + nv)^2 numbers (GBs at 400 robots); CG needs ~70 per
   // constraint row (measured with mjData::maxuse_stack), so allow 200 per row.
-  size->SetAttribute("nstack", 100000 + 200 * njmax);
+  // Its collision broad phase also takes about one int per body pair from the stack (nbody^2
+  // / 2 ints, found at 1,000 robots: "Stack overflow" while compiling), so allow nbody^2 / 2
+  // numbers for that (3 bodies per robot, a reserve for the arena's).
+  const long long nbody = 3LL * n + 64;
+  size->SetAttribute("nstack",
+                     static_cast<std::int64_t>(100000 + 200LL * njmax + nbody * nbody / 2));
 
   // Defaults and assets of the template, once.
   if (XMLElement* tdef = troot->FirstChildElement("default")) {
@@ -389,9 +414,11 @@ Scene build_scene(const SceneSpec& spec) {
   scene.model.reset(mj_loadXML(kFile, vfs.get(), error, sizeof error));
   mj_deleteVFS(vfs.get());
   if (!scene.model) {
+    std::string why;
+    if (std::strstr(error, "could not create mjData") != nullptr) why = data_limit_note(spec);
     throw std::runtime_error("arena '" + spec.arena + "' with " +
                              std::to_string(spec.robots.size()) +
-                             " robots does not compile in MuJoCo: " + error);
+                             " robots does not compile in MuJoCo: " + error + why);
   }
   const mjModel* m = scene.model.get();
 

@@ -1,6 +1,8 @@
 <!-- The Acroname Garcia, as a template: the scene composer (src/physics/scene_builder.cc) copies
-     the body "garcia" and the actuators once per robot, prefixing every name with "rN/", and
-     copies <default> and <asset> once. Units: metres, kilograms, seconds. Orientations are
+     the body "garcia" once per robot, prefixing every name with "rN/", and copies <default> and
+     <asset> once. The <actuator> section defines the wheel servos: by default the World runs
+     that servo itself with these gains (src/physics/wheel_motor.h) and the actuators are not
+     copied; SceneSpec::wheels = kMujocoActuators copies them per robot. Units: metres, kilograms, seconds. Orientations are
      quaternions only, so the model does not depend on the arena's compiler angle setting.
 
      Frame: the body origin is the midpoint of the wheel axle at axle height; x forward, y left,

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -208,6 +209,25 @@ std::vector<RobotPlacement> check_placements(const SceneSpec& spec, const GridSp
   return out;
 }
 
+// Why MuJoCo 2.2.2 could not allocate the scene's mjData, and how many robots would fit: it
+// sizes efc_J, efc_JT and their column indices as njmax x nv and efc_AR as njmax x njmax
+// (24 nv + 12 njmax bytes per row) in one buffer whose size is an int (< 2 GiB).
+std::string data_limit_note(const SceneSpec& spec) {
+  const int extra = std::max(0, spec.extra_contacts_per_robot);
+  auto bytes = [&](double n) {
+    const double njmax = 256 + n * (2 * 3 + 1 + 3 * extra), nv = 8 * n;  // 8 dofs per Garcia
+    const double nbody = 3 * n + 64;
+    return njmax * (24 * nv + 12 * njmax) + 8 * (100000 + 200 * njmax + nbody * nbody / 2);
+  };
+  int fit = 0;
+  while (bytes(fit + 1) < 2147483647.0 * 0.98) ++fit;
+  return "; MuJoCo 2.2.2 allocates dense constraint arrays (njmax x nv and njmax x njmax, about " +
+         std::to_string(static_cast<long long>(bytes(static_cast<double>(spec.robots.size())) /
+                                               (1024 * 1024))) +
+         " MB here) in one buffer of less than 2048 MB: about " + std::to_string(fit) +
+         " robots fit in one scene with " + std::to_string(extra) + " extra contact(s) per robot";
+}
+
 }  // namespace
 
 std::string default_models_dir() {
@@ -309,14 +329,24 @@ std::string compose_scene_xml(const SceneSpec& spec, GridSpec* grid_out) {
   option->SetAttribute("solver", "CG");
   const int n = static_cast<int>(robots.size());
   const int extra = std::max(0, spec.extra_contacts_per_robot);
+  // Measured (`arena bench physics`, maxuse_con / maxuse_efc): robots on the floor use exactly
+  // 3 contacts and 7 rows each (wheels condim 3 = 3 rows in the elliptic cone, caster condim 1 =
+  // 1 row); the rest is for walls and other robots (3 rows per contact) plus a fixed reserve
+  // for a few box-box collisions (up to 8 contacts each). MuJoCo 2.2.2 allocates njmax x nv
+  // and njmax x njmax arrays, so every row per robot costs memory that grows as N^2.
   const int nconmax = 64 + n * (3 + extra);
-  const int njmax = 256 + n * (2 * 3 + 1 + 3 * extra);  // wheels 3 rows, caster 1, others 3
+  const int njmax = 256 + n * (2 * 3 + 1 + 3 * extra);
   XMLElement* size = child(arena, root, "size", true);
   size->SetAttribute("nconmax", nconmax);
   size->SetAttribute("njmax", njmax);
   // MuJoCo's automatic stack is ~5 (njmax + nv)^2 numbers (GBs at 400 robots); CG needs ~70 per
   // constraint row (measured with mjData::maxuse_stack), so allow 200 per row.
-  size->SetAttribute("nstack", 100000 + 200 * njmax);
+  // Its collision broad phase also takes about one int per body pair from the stack (nbody^2
+  // / 2 ints, found at 1,000 robots: "Stack overflow" while compiling), so allow nbody^2 / 2
+  // numbers for that (3 bodies per robot, a reserve for the arena's).
+  const long long nbody = 3LL * n + 64;
+  size->SetAttribute("nstack",
+                     static_cast<std::int64_t>(100000 + 200LL * njmax + nbody * nbody / 2));
 
   // Defaults and assets of the template, once.
   if (XMLElement* tdef = troot->FirstChildElement("default")) {
@@ -347,6 +377,10 @@ std::string compose_scene_xml(const SceneSpec& spec, GridSpec* grid_out) {
     for (const char* section : {"actuator", "sensor", "tendon", "equality", "contact"}) {
       XMLElement* ts = troot->FirstChildElement(section);
       if (ts == nullptr) continue;
+      // Applied torque: the World runs the actuators' servo itself (physics/wheel_motor.h).
+      if (spec.wheels == WheelDrive::kAppliedTorque && std::strcmp(section, "actuator") == 0) {
+        continue;
+      }
       XMLElement* s = child(arena, root, section, false);
       for (XMLElement* c = ts->FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) {
         XMLElement* copy = c->DeepClone(&arena)->ToElement();
@@ -380,13 +414,20 @@ Scene build_scene(const SceneSpec& spec) {
   scene.model.reset(mj_loadXML(kFile, vfs.get(), error, sizeof error));
   mj_deleteVFS(vfs.get());
   if (!scene.model) {
+    std::string why;
+    if (std::strstr(error, "could not create mjData") != nullptr) why = data_limit_note(spec);
     throw std::runtime_error("arena '" + spec.arena + "' with " +
                              std::to_string(spec.robots.size()) +
-                             " robots does not compile in MuJoCo: " + error);
+                             " robots does not compile in MuJoCo: " + error + why);
   }
   const mjModel* m = scene.model.get();
 
   const std::vector<RobotPlacement> robots = check_placements(spec, scene.grid, spec.arena);
+  // The servo of each wheel, as the template's own actuators compile (same gains either way).
+  const std::string robot_path = (fs::path(models_dir) / "garcia.xml").string();
+  const char* motors[2] = {"left_motor", "right_motor"};
+  const WheelMotorParams motor[2] = {read_wheel_motor(robot_path, motors[0]),
+                                     read_wheel_motor(robot_path, motors[1])};
   auto id = [&](mjtObj type, const std::string& name) {
     int i = mj_name2id(m, type, name.c_str());
     if (i < 0) {
@@ -404,13 +445,15 @@ Scene build_scene(const SceneSpec& spec) {
     r.qpos_adr = m->jnt_qposadr[root];
     r.dof_adr = m->jnt_dofadr[root];
     const char* wheels[2] = {"left_wheel", "right_wheel"};
-    const char* motors[2] = {"left_motor", "right_motor"};
     const char* edges[2] = {"edge_left", "edge_right"};
     for (int s = 0; s < 2; ++s) {
       const int j = id(mjOBJ_JOINT, pre + wheels[s]);
       r.wheel_qpos[s] = m->jnt_qposadr[j];
       r.wheel_dof[s] = m->jnt_dofadr[j];
-      r.actuator[s] = id(mjOBJ_ACTUATOR, pre + motors[s]);
+      if (spec.wheels == WheelDrive::kMujocoActuators) {
+        r.actuator[s] = id(mjOBJ_ACTUATOR, pre + motors[s]);
+      }
+      r.motor[s] = motor[s];
       r.edge_site[s] = id(mjOBJ_SITE, pre + edges[s]);
     }
     for (int k = 0; k < kNumRangers; ++k) r.ranger_site[k] = id(mjOBJ_SITE, pre + kRangerSites[k]);

@@ -24,7 +24,9 @@ namespace fs = std::filesystem;
 EpisodeRun run_episode(const Scenario& scenario, const EpisodeOptions& options) {
   const std::string models = options.models_dir.empty() ? default_models_dir() : options.models_dir;
   check_scenario(scenario);
-  check_against(scenario, builtin_catalog(models));
+  Catalog catalog = builtin_catalog(models);
+  for (const InProcessAllocator& a : options.allocators) catalog.allocators.push_back(a.name);
+  check_against(scenario, catalog);
   check_network(scenario);
   // The planner "auto" stands for is the one that runs and that result.json records.
   Scenario s = scenario;

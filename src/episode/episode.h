@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "agents/allocators/registry.h"
 #include "episode/paths_image.h"
 #include "episode/result.h"
 #include "episode/scenario.h"
@@ -29,12 +30,21 @@ struct EpisodeProgress {
   int arrived = 0;    // robots idle after their decision
 };
 
+// A centralized allocator made in this process (a language binding's, a test's): the run
+// registers it beside the built-ins, so the scenario may name it as it names a plugin's.
+struct InProcessAllocator {
+  std::string name;                        // what scenario.allocator.name says
+  std::string description;                 // one line, for listings
+  alloc::AllocatorRegistry::Factory make;  // one instance per robot and round
+};
+
 struct EpisodeOptions {
   std::string models_dir;  // empty: the default models directory
   // Called on the World thread about every `progress_every` of wall time (may be empty).
   std::function<void(const EpisodeProgress&)> on_progress;
   std::chrono::milliseconds progress_every{250};  // wall time between progress reports
   std::chrono::milliseconds watchdog{2000};       // lockstep gate watchdog (wall time)
+  std::vector<InProcessAllocator> allocators;     // known to the checks and every robot
 };
 
 // What run_episode() produced: the result and the sampled ground-truth/odometry trajectories.
@@ -43,12 +53,12 @@ struct EpisodeRun {
   std::vector<TrajectorySample> trajectory;  // for trajectories.csv and paths.png
 };
 
-// Runs the scenario (checked first, check_scenario, check_against the built-in catalog and
-// check_network: throws std::invalid_argument naming the field or option, e.g. for an external
-// host with the lockstep clock or a broadcast address that misses a robot). The scenario's
-// network block says who hosts (network.host) and who may command the robots. Writes
-// <outputs.dir>/messages.jsonl while it runs when outputs.messages. Throws std::runtime_error when
-// sockets cannot be bound (e.g. the ports are taken).
+// Runs the scenario (checked first: check_scenario, check_against the built-in catalog plus the
+// names of options.allocators, and check_network: throws std::invalid_argument naming the field
+// or option, e.g. for an external host with the lockstep clock or a broadcast address that misses
+// a robot). The scenario's network block says who hosts (network.host) and who may command the
+// robots. Writes <outputs.dir>/messages.jsonl while it runs when outputs.messages. Throws
+// std::runtime_error when sockets cannot be bound (e.g. the ports are taken).
 EpisodeRun run_episode(const Scenario& scenario, const EpisodeOptions& options = {});
 
 // Writes result.json and, as the scenario's outputs ask, trajectories.csv and paths.png into

@@ -53,6 +53,8 @@ Rig::Rig(const Scenario& s, const EpisodeOptions& options, const std::string& mo
   for (int i = 0; i < n; ++i) addresses.push_back(robot_address(s.network, i));
   // A user allocator: every robot of the run finds it in the registry by its name.
   if (!s.allocator.plugin.empty()) registry.load_plugin(s.allocator.plugin);
+  for (const InProcessAllocator& a : options.allocators)
+    registry.add(a.name, a.description, a.make);
 
   WorldConfig wc;
   wc.seed = s.seed;

@@ -1,19 +1,17 @@
 // `arena allocate`: runs one allocator on a cost matrix from a CSV file, without physics or
 // sockets, and prints the result as one JSON object. Distributed allocators are played by the
 // in-process round runner (every robot's instance, vectors rounded as on the wire).
-#include <chrono>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "agents/allocators/allocate_once.h"
 #include "agents/allocators/cost_csv.h"
-#include "agents/allocators/costs.h"
 #include "agents/allocators/params.h"
 #include "agents/allocators/registry.h"
 #include "cli/commands.h"
-#include "core/rng.h"
 
 namespace garcia::cli {
 namespace {
@@ -46,49 +44,25 @@ void run_allocate(const AllocateOptions& o) {
   }
   if (o.allocator.empty() || o.costs.empty())
     throw CommandError(2, "--allocator and --costs are required (see --list for the names)");
-  alloc::Params params;
-  std::unique_ptr<alloc::Allocator> solver;
-  alloc::CostMatrix given;
+  alloc::AllocateRequest request;
+  request.allocator = o.allocator;
+  if (o.no_tiebreak)
+    request.tiebreak_seed.reset();
+  else
+    request.tiebreak_seed = o.seed;
   try {
-    for (const std::string& kv : o.params) alloc::parse_param_assignment(kv, params);
-    solver = reg.make(o.allocator, params);
-    given = alloc::read_cost_csv(o.costs);
+    for (const std::string& kv : o.params) alloc::parse_param_assignment(kv, request.params);
+    request.costs = alloc::read_cost_csv(o.costs);
   } catch (const std::invalid_argument& e) {
     throw CommandError(2, e.what());
   } catch (const std::runtime_error& e) {
     throw CommandError(2, e.what());
   }
-  alloc::CostMatrix used = given;
-  if (!o.no_tiebreak) {
-    Rng rng(o.seed);
-    alloc::add_tiebreak(used, rng);
-  }
-  const auto t0 = std::chrono::steady_clock::now();
-  alloc::Solution s;
-  try {
-    s = solver->solve(used);
-  } catch (const std::exception& e) {  // e.g. a plugin's refused output: exit 2 as at load
-    throw CommandError(2, e.what());
-  }
-  const double ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  const alloc::AllocatorInfo* info = reg.find(o.allocator);
   nlohmann::ordered_json j;
-  j["allocator"] = o.allocator;
-  j["assignment"] = s.assignment;
-  const std::string problem = alloc::validity_problem(s.assignment, given.rows(), given.cols());
-  j["valid"] = problem.empty();
-  if (!problem.empty()) j["invalid_because"] = problem;
-  j["cost"] = alloc::total_cost(given, s.assignment);  // on the costs as given
-  j["solve_ms"] = ms;
-  j["robots"] = given.rows();
-  j["targets"] = given.cols();
-  j["tiebreak"] = !o.no_tiebreak;
-  if (info && info->distributed) {
-    j["rounds"] = s.rounds;
-    j["messages"] = s.messages;
-    j["converged"] = s.converged;
-    j["agreed"] = s.agreed;
+  try {
+    j = alloc::allocate_once(reg, request);
+  } catch (const std::exception& e) {  // unknown name, bad params, a plugin's refused output
+    throw CommandError(2, e.what());
   }
   std::printf("%s\n", j.dump().c_str());
 }

@@ -1,6 +1,7 @@
 # garcia_alloc: allocators (centralized and distributed), the registry and plugin loading.
 # Depends on core only: no physics, no net.
 add_library(garcia_alloc
+  allocate_once.cc
   auction.cc
   builtins.cc
   column_decided.cc
@@ -22,7 +23,7 @@ add_library(garcia_alloc
   round_runner.cc
 )
 target_include_directories(garcia_alloc PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(garcia_alloc PUBLIC garcia_core Eigen3::Eigen PRIVATE ${CMAKE_DL_LIBS} Threads::Threads garcia_warnings)
+target_link_libraries(garcia_alloc PUBLIC garcia_core Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE ${CMAKE_DL_LIBS} Threads::Threads garcia_warnings)
 # garcia-plugin-worker: runs allocator plugins for arena, which execs it (when it sits beside
 # arena) in place of itself because it starts much faster (plugin_worker_main.cc).
 add_executable(garcia-plugin-worker plugin_worker_main.cc)

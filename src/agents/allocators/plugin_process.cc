@@ -1,5 +1,6 @@
 #include "agents/allocators/plugin_process.h"
 
+#include <dlfcn.h>
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
@@ -32,15 +33,27 @@ struct WorkerHook {
 };
 const WorkerHook worker_hook;
 
-// The program a worker runs: garcia-plugin-worker beside this one, else this one.
+// "<dir>/garcia-plugin-worker" when that is an executable, else "".
+std::string helper_in_dir_of(const std::string& file) {
+  const std::size_t slash = file.rfind('/');
+  if (slash == std::string::npos) return "";
+  const std::string helper = file.substr(0, slash + 1) + "garcia-plugin-worker";
+  return ::access(helper.c_str(), X_OK) == 0 ? helper : "";
+}
+
+// The program a worker runs: garcia-plugin-worker beside this program, else beside the shared
+// library holding this code (a language binding loaded into an interpreter), else this program.
 std::string worker_program() {
   char self[4096];
   const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
   if (n > 0) {
-    std::string dir(self, static_cast<std::size_t>(n));
-    dir.resize(dir.rfind('/') + 1);
-    const std::string helper = dir + "garcia-plugin-worker";
-    if (::access(helper.c_str(), X_OK) == 0) return helper;
+    const std::string helper = helper_in_dir_of(std::string(self, static_cast<std::size_t>(n)));
+    if (!helper.empty()) return helper;
+  }
+  Dl_info info{};
+  if (::dladdr(reinterpret_cast<void*>(&helper_in_dir_of), &info) != 0 && info.dli_fname) {
+    const std::string helper = helper_in_dir_of(info.dli_fname);
+    if (!helper.empty()) return helper;
   }
   return "/proc/self/exe";
 }

@@ -1,7 +1,8 @@
 // One plugin worker process (plugin_worker.h) seen from the host: started with
 // GARCIA_ALLOC_PLUGIN_WORKER set by executing garcia-plugin-worker when it sits beside this
-// program, else this program again (/proc/self/exe), so that plugin code never runs in the
-// host. Every call has a wall-clock limit; a worker that dies (signal, exit) or misses
+// program or beside the shared library holding this code (the Python module), else this
+// program again (/proc/self/exe), so that plugin code never runs in the host.
+// Every call has a wall-clock limit; a worker that dies (signal, exit) or misses
 // the limit (then it is killed) turns the call into a std::runtime_error saying which. After
 // such an error the worker is gone and every later call throws too. One call at a time.
 #pragma once

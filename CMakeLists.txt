@@ -14,6 +14,7 @@ endif()
 option(GARCIA_WERROR "Treat compiler warnings as errors" OFF)
 option(GARCIA_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GARCIA_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(GARCIA_BUILD_PYTHON "Build the garcia_arena Python package (pybind11)" ON)
 
 # Warning set shared by every target of the project (added per target, not globally,
 # so that system headers and third-party code are not affected).
@@ -46,6 +47,23 @@ add_subdirectory(src/agents)
 add_subdirectory(src/render)
 add_subdirectory(src/episode)
 add_subdirectory(src/cli)
+
+# The garcia_arena Python package: Debian's interpreter (python3-dev, python3-numpy), not
+# whichever python3 comes first on PATH, unless -DPython3_EXECUTABLE names another.
+if(GARCIA_BUILD_PYTHON)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.10 REQUIRED CONFIG)
+  # Where `cmake --install` puts the package, relative to the prefix: the directory Debian's
+  # python3 searches under /usr/local (another interpreter: e.g. lib/python3.11/site-packages).
+  set(GARCIA_PYTHON_INSTALL_DIR
+      "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
+      CACHE STRING "Install directory of the garcia_arena package, relative to the prefix")
+  add_subdirectory(src/python)
+endif()
 add_subdirectory(examples)
 
 if(GARCIA_BUILD_TESTS)

@@ -14,6 +14,8 @@ PKGS=(
   ffmpeg
   # arena report draws its plots with it (called as a child process)
   python3-matplotlib python3-numpy
+  # the garcia_arena Python package: bindings, headers, NumPy arrays, its tests (ctest runs pytest)
+  pybind11-dev python3-dev python3-pytest
   # the Slurm sweep tests start a single-node cluster (slurmctld, slurmd, munged) of their own
   slurm-wlm munge
   # libmujoco-dev's CMake target lists /usr/include/libqhull_r, which only this package makes.

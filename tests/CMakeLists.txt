@@ -37,5 +37,9 @@ add_subdirectory(fuzz)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/realnet/CMakeLists.txt)
   add_subdirectory(realnet)
 endif()
+# The garcia_arena Python package (pytest).
+if(GARCIA_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 # The thesis's own robot program, transcribed, as a peer of this project's robots (loopback).
 add_subdirectory(thesis)

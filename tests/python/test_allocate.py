@@ -1,0 +1,57 @@
+"""allocate() agrees with `arena allocate` on the same matrix and seed, for every built-in
+allocator, and list_allocators() names what `arena allocate --list` names. No sockets."""
+
+import json
+
+import numpy as np
+import pytest
+
+import garcia_arena as ga
+from conftest import arena
+
+BUILT_IN = [a["name"] for a in ga.list_allocators() if a["source"] == "built-in"]
+
+
+def write_csv(path, m):
+    path.write_text("\n".join(",".join(repr(float(v)) for v in row) for row in m) + "\n")
+    return str(path)
+
+
+def test_list_allocators_matches_the_cli_listing():
+    code, out, err = arena("allocate", "--list")
+    assert code == 0, err
+    names = [line.split()[0] for line in out.splitlines() if line.strip()]
+    assert [a["name"] for a in ga.list_allocators()] == names
+    assert "hungarian" in names and "column-decided" in names
+    for a in ga.list_allocators():
+        assert a["kind"] in ("centralized", "distributed, XPREF rounds", "distributed, BID rounds")
+
+
+@pytest.mark.parametrize("name", BUILT_IN)
+@pytest.mark.parametrize("shape", [(4, 4), (3, 6), (6, 3)])
+def test_allocate_agrees_with_the_cli(name, shape, tmp_path):
+    rng = np.random.default_rng(sum(shape) * 1009 + len(name))
+    m = rng.uniform(0.5, 9.0, size=shape)
+    csv = write_csv(tmp_path / "costs.csv", m)
+    for seed, extra in ((5, []), (None, ["--no-tiebreak"])):
+        args = ["allocate", "--allocator", name, "--costs", csv] + extra
+        if seed is not None:
+            args += ["--seed", str(seed)]
+        code, out, err = arena(*args)
+        assert code == 0, err
+        cli = json.loads(out)
+        py = ga.allocate(name, m, seed=seed or 1, tiebreak=seed is not None)
+        assert py["solve_ms"] >= 0
+        del cli["solve_ms"], py["solve_ms"]
+        assert py == cli
+        assert list(py) == list(cli)  # same fields, same order
+        assert len(py["assignment"]) == shape[0]
+
+
+def test_allocate_takes_any_numeric_matrix_layout():
+    m = np.array([[4, 1, 3], [2, 0, 5], [3, 2, 2]])  # integers, converted
+    a = ga.allocate("hungarian", m, tiebreak=False)
+    assert a["assignment"] == [1, 0, 2] and a["cost"] == 5.0
+    b = ga.allocate("hungarian", np.asfortranarray(m.T).T, tiebreak=False)  # not C-contiguous
+    assert b["assignment"] == a["assignment"]
+    assert ga.allocate("hungarian", m.tolist(), tiebreak=False)["assignment"] == [1, 0, 2]

@@ -56,8 +56,8 @@ def test_trajectories_array_is_trajectories_csv(tmp_path):
         assert np.allclose(mine[-1, 2:4], [final["x"], final["y"]], atol=0.01)  # stopped at the end
 
 
-def test_run_without_out_writes_nothing(tmp_path):
-    os.chdir(tmp_path)
+def test_run_without_out_writes_nothing(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
     s = with_ports(ga.default_scenario(), PORT + 4)
     run = ga.run(s)
     assert run.outcome == "completed", run.summary

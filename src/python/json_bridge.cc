@@ -11,10 +11,10 @@ py::object to_python(const nlohmann::ordered_json& j) {
 }
 
 nlohmann::json from_python(const py::handle& o, const std::string& what) {
-  // json.dumps calls `default` for what it cannot write itself: NumPy scalars become their
-  // Python number (.item()), anything else is a TypeError naming the type.
+  // json.dumps calls `default` for what it cannot write itself: NumPy scalars and arrays become
+  // Python numbers and lists (.tolist()), anything else is a TypeError naming the type.
   py::cpp_function as_plain([what](py::handle v) -> py::object {
-    if (py::hasattr(v, "item") && py::hasattr(v, "dtype")) return v.attr("item")();
+    if (py::hasattr(v, "tolist") && py::hasattr(v, "dtype")) return v.attr("tolist")();
     throw py::type_error(what + ": a " + std::string(py::str(v.get_type().attr("__name__"))) +
                          " is not JSON (use dict, list, str, int, float, bool or None)");
   });

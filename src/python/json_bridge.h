@@ -1,6 +1,6 @@
 // Python objects <-> nlohmann::json, through Python's own json module (dumps / loads), so a
 // dict reaches the C++ parsers exactly as the same JSON in a file would: same fields, same
-// errors. NumPy scalars are taken as the numbers they hold.
+// errors. NumPy scalars and arrays are taken as the numbers and lists they hold.
 #pragma once
 
 #include <pybind11/pybind11.h>

@@ -77,3 +77,13 @@ def test_load_scenario_gives_the_full_form_and_check_scenario_keeps_it():
     assert ga.check_scenario(scenario_path("thesis-figure-24.json")) == s
     d = ga.default_scenario()
     assert d["name"] == "thesis-figure-24" and len(d["robots"]) == 3 and len(d["targets"]) == 4
+
+
+def test_numpy_numbers_in_a_scenario_dict_are_taken_as_numbers():
+    s = ga.load_scenario(scenario_path("thesis-figure-24.json"))
+    s["seed"] = np.uint64(9)
+    s["reach_radius_m"] = np.float32(0.25)
+    s["targets"][0] = {"row": np.int64(2), "col": np.int32(3)}
+    checked = ga.check_scenario(s)
+    assert checked["seed"] == 9 and checked["reach_radius_m"] == 0.25
+    assert checked["targets"][0] == {"row": 2, "col": 3}

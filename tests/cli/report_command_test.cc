@@ -29,18 +29,19 @@ bool is_png(const std::string& path) {
   return in && std::string(sig, 8) == std::string("\x89PNG\r\n\x1a\n", 8);
 }
 
+// Three robots and targets on the thesis map, no image: the base of the test sweeps.
+json small_base() {
+  return json::parse(
+      R"({"robots": [{"row": 9, "col": 1}, {"row": 9, "col": 4}, {"row": 9, "col": 6}],
+                      "targets": [{"row": 5, "col": 1}, {"row": 6, "col": 4}, {"row": 2, "col": 6}],
+                      "time_limit_s": 60, "outputs": {"image": false}})");
+}
+
 TEST(ReportCommand, SweepReportHasOnePlotPerMetricWithASeriesPerAllocator) {
   TempDir tmp("cli-report");
-  const json spec = {
-      {"base",
-       json::parse(R"({"robots": [{"row": 9, "col": 1}, {"row": 9, "col": 4}, {"row": 9, "col": 6}],
-                      "targets": [{"row": 5, "col": 1}, {"row": 6, "col": 4}, {"row": 2, "col": 6}],
-                      "time_limit_s": 60, "outputs": {"image": false}})")},
-      {"allocators", {"column-decided", "hungarian"}},
-      {"robots", {2, 3}},
-      {"seeds", {1, 2}},
-      {"out", tmp.file("sw")},
-      {"base_port", 22650}};
+  const json spec = {{"base", small_base()},  {"allocators", {"column-decided", "hungarian"}},
+                     {"robots", {2, 3}},      {"seeds", {1, 2}},
+                     {"out", tmp.file("sw")}, {"base_port", 22650}};
   std::ofstream(tmp.file("spec.json")) << spec.dump(2);
   std::string out;
   ASSERT_EQ(testing::run_command(
@@ -86,17 +87,10 @@ TEST(ReportCommand, SweepReportHasOnePlotPerMetricWithASeriesPerAllocator) {
 
 TEST(ReportCommand, AxesThatVaryTogetherArePlottedOnce) {
   TempDir tmp("cli-report-together");
-  const json spec = {
-      {"base",
-       json::parse(R"({"robots": [{"row": 9, "col": 1}, {"row": 9, "col": 4}, {"row": 9, "col": 6}],
-                      "targets": [{"row": 5, "col": 1}, {"row": 6, "col": 4}, {"row": 2, "col": 6}],
-                      "time_limit_s": 60, "outputs": {"image": false}})")},
-      {"allocators", {"column-decided", "hungarian"}},
-      {"robots", {2, 3}},
-      {"targets", "robots"},
-      {"seeds", {1}},
-      {"out", tmp.file("sw")},
-      {"base_port", 22670}};
+  const json spec = {{"base", small_base()}, {"allocators", {"column-decided", "hungarian"}},
+                     {"robots", {2, 3}},     {"targets", "robots"},
+                     {"seeds", {1}},         {"out", tmp.file("sw")},
+                     {"base_port", 22670}};
   std::ofstream(tmp.file("spec.json")) << spec.dump(2);
   std::string out;
   ASSERT_EQ(testing::run_command(

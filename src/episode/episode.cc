@@ -56,6 +56,23 @@ void write_episode_outputs(const EpisodeRun& run, const PathsImageOptions& image
 
 std::string one_line_summary(const EpisodeResult& r) {
   char buf[512];
+  if (r.scenario.mission.replan != Replan::kNone) {  // tasks over time: the mission's totals
+    const MissionOut& m = r.mission;
+    const auto served = std::count_if(m.targets.begin(), m.targets.end(),
+                                      [](const MissionTargetOut& t) { return t.served_s; });
+    std::snprintf(buf, sizeof buf,
+                  "%s: %zu robots, %zu targets, served %td of %zu in %d rounds, makespan %.1f s, "
+                  "latency mean %.1f s (max %.1f s), %.1f s sim in %.2f s wall (%.1fx), %llu "
+                  "messages, %zu collisions, %zu falls",
+                  to_string(r.outcome), r.robots.size(), r.scenario.targets.size(), served,
+                  m.targets.size(), m.rounds, m.makespan_s.value_or(0),
+                  m.latency_mean_s.value_or(0), m.latency_max_s.value_or(0), r.sim_time_s,
+                  r.wall_time_s, r.rtf, static_cast<unsigned long long>(r.messages.total),
+                  r.collisions.size(), r.falls.size());
+    std::string out = buf;
+    if (!r.reason.empty()) out += " -- " + r.reason;
+    return out;
+  }
   std::snprintf(
       buf, sizeof buf,
       "%s: %zu robots, %zu targets, reached %d of %d, agreement %s, valid %s, cost %.2f m "

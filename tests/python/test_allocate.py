@@ -9,7 +9,9 @@ import pytest
 import garcia_arena as ga
 from conftest import arena
 
-BUILT_IN = [a["name"] for a in ga.list_allocators() if a["source"] == "built-in"]
+BUILT_IN = [a["name"] for a in ga.list_allocators()
+            if a["source"] == "built-in" and not a["kind"].startswith("routes")]
+ROUTES = [a["name"] for a in ga.list_allocators() if a["kind"].startswith("routes")]
 
 
 def write_csv(path, m):
@@ -24,7 +26,17 @@ def test_list_allocators_matches_the_cli_listing():
     assert [a["name"] for a in ga.list_allocators()] == names
     assert "hungarian" in names and "column-decided" in names
     for a in ga.list_allocators():
-        assert a["kind"] in ("centralized", "distributed, XPREF rounds", "distributed, BID rounds")
+        assert a["kind"] in ("centralized", "distributed, XPREF rounds", "distributed, BID rounds",
+                             "routes, centralized")
+    assert "ssi-auction" in ROUTES and "greedy-online" in ROUTES
+
+
+@pytest.mark.parametrize("name", ROUTES)
+def test_a_route_allocator_on_one_matrix_is_refused_with_a_reason(name):
+    # routes need travel between tasks too: they run in missions (and `arena allocate
+    # --task-costs`), not on a robots x targets matrix alone
+    with pytest.raises(ValueError, match="plans routes"):
+        ga.allocate(name, np.ones((3, 3)))
 
 
 @pytest.mark.parametrize("name", BUILT_IN)

@@ -72,7 +72,12 @@ def test_load_scenario_gives_the_full_form_and_check_scenario_keeps_it():
     s = ga.load_scenario(scenario_path("thesis-figure-24.json"))
     schema = json.load(open(os.path.join(os.environ["GARCIA_SOURCE_DIR"], "schemas",
                                          "scenario.schema.json")))
-    assert set(s) == set(schema["properties"])  # every field written out
+    # every field written out, but the mission block and events: written only when a scenario
+    # sets them (a one-shot scenario keeps its form)
+    assert set(s) == set(schema["properties"]) - {"mission", "events"}
+    m = ga.load_scenario(scenario_path("mission-12-tasks.json"))
+    assert m["mission"]["replan"] == "on-idle" and "appear_s" in m["targets"][-1]
+    assert ga.check_scenario(m) == m
     assert ga.check_scenario(s) == s
     assert ga.check_scenario(scenario_path("thesis-figure-24.json")) == s
     d = ga.default_scenario()

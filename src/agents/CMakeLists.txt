@@ -6,6 +6,7 @@ add_library(garcia_agents
   agent_motion.cc
   agent_parking.cc
   agent_round.cc
+  agent_routes.cc
   agent_thesis_rounds.cc
   compass.cc
   host_console.cc

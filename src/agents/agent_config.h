@@ -37,6 +37,13 @@ struct MotionReaction {
   double hold_max_s = 90.0;     // parking off a passage: longest wait before driving on
 };
 
+// A task's service time (a mission target's service_s): a robot driving a route of several
+// tasks holds the task's cell this long before driving on to the next.
+struct TaskService {
+  net::Cell cell;        // the task's cell
+  double service_s = 0;  // simulated seconds to hold it
+};
+
 struct AgentConfig {
   std::string address;  // own IPv4 (field 1 of every message it sends), required
   std::string name;     // body name for logs and the result, e.g. "r0"
@@ -61,6 +68,10 @@ struct AgentConfig {
   // setup under loss): ignored. After STOP or a failed round a BEGIN always decides again.
   double repeat_begin_window_s = 30.0;
   net::FormatOptions format;  // how its messages are written (the endpoint uses the same)
+  // A mission that replans: a centralized allocator gives each robot a route (make_routes;
+  // one-target allocators give a route of one task) and the robot drives it task by task.
+  bool routes = false;
+  std::vector<TaskService> task_service;  // hold times of the tasks (none listed: 0 s)
 };
 
 // A message the agent wants sent: broadcast by UDP, or by TCP to one robot (`to`).

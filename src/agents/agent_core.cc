@@ -27,6 +27,8 @@ const char* phase_name(AgentPhase p) {
       return "moving";
     case AgentPhase::kStopping:
       return "stopping";
+    case AgentPhase::kServing:
+      return "serving";
     case AgentPhase::kQuit:
       return "quit";
   }
@@ -67,8 +69,12 @@ AgentCore::AgentCore(AgentConfig config, const alloc::AllocatorRegistry& registr
   distributed_ = info->distributed;
   wire_ = info->wire;
   // Build one instance now so that bad parameters fail here, not in the middle of a round.
+  // A mission that replans runs centralized allocators as route solvers (route allocators
+  // need it: make() refuses them).
   if (distributed_) {
     (void)registry_.make_distributed(config_.allocator, config_.allocator_params);
+  } else if (config_.routes) {
+    (void)registry_.make_routes(config_.allocator, config_.allocator_params);
   } else {
     (void)registry_.make(config_.allocator, config_.allocator_params);
   }
@@ -246,7 +252,18 @@ void AgentCore::handle_robot(const net::Message& m, SimNanos now) {
   } else if (auto* l = std::get_if<net::QueryLoc>(&m.body)) {
     peer.loc = net::ControlLoc{l->cell, l->dir};
   } else if (auto* p = std::get_if<net::QueryPref>(&m.body)) {
-    peer.pref = p->entries;
+    // A PREF that comes when no decision is collecting them (a late answer to a WHAT of the
+    // round just decided) would be taken for the next round's when that one has as many
+    // targets: dropped. A peer of a round we have not begun yet is asked again by WHAT.
+    const bool collecting = phase_ == AgentPhase::kWaitSetup ||
+                            phase_ == AgentPhase::kWaitLocations ||
+                            phase_ == AgentPhase::kWaitPrefs || phase_ == AgentPhase::kRounds;
+    if (collecting) {
+      peer.pref = p->entries;
+    } else {
+      GARCIA_LOG(kDebug, "agent") << config_.address << ": PREF from " << m.sender
+                                  << " ignored while " << phase_name(phase_);
+    }
   } else if (auto* x = std::get_if<net::QueryIterPref>(&m.body)) {
     auto row = row_by_target(x->entries, static_cast<int>(x->entries.size()));
     if (!row) {

@@ -45,6 +45,7 @@ enum class AgentPhase {
   kRounds,         // distributed allocator: exchanging XPREF / BID / per-iteration PREF rounds
   kMoving,         // behaviours queued; waiting for the body to be idle
   kStopping,       // STOP flushed the behaviours; waiting for the body to be idle
+  kServing,        // on a task of its route: holding the cell for its service time, then on
   kQuit,           // QUIT: the agent is finished
 };
 const char* phase_name(AgentPhase p);  // "idle", "wait-setup", ...
@@ -107,6 +108,12 @@ class AgentCore final : public Participant {
   std::vector<double> own_target_costs() const;  // PREF values by config_.costs (pref_costs.h)
   bool prefs_complete(SimNanos now);
   void decide(SimNanos now);
+  // Routes (agent_routes.cc): the task-to-task costs by the PREF's cost rule, the route
+  // allocator, the first task; then each arrival holds the task and drives on to the next.
+  void decide_routes(const alloc::CostMatrix& costs, SimNanos now);
+  alloc::CostMatrix task_costs() const;  // m x m travel between the round's targets
+  bool next_leg(SimNanos now);           // arrived: record the leg, hold, next (false: none)
+  void serve_on(SimNanos now);           // kServing: drive to the next task once held
   void publish_round_vector(int round, const std::vector<double>& v, const std::string& to);
   std::vector<double> wire_round_trip(int round, const std::vector<double>& v) const;
   void on_round_vector(const std::string& from, int round, std::vector<double> v);

@@ -83,6 +83,9 @@ struct AgentCore::Round {
   std::vector<double> final_outgoing;            // when done: answer to later-round queries
   // motion
   int target = -1;                           // target being driven to
+  std::vector<int> route;                    // routes: own tasks in order (route[leg] = target)
+  std::size_t leg = 0;                       // routes: the task being driven to or held
+  SimNanos serve_until = 0;                  // kServing: when to drive on
   std::vector<std::uint64_t> behaviour_ids;  // queued behaviours not yet reported
   MotionState motion;                        // step-by-step motion and its reactions
 };

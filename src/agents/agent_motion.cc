@@ -147,6 +147,7 @@ Plan AgentCore::plan_own(int target) {
 void AgentCore::start_motion(int target, SimNanos now) {
   Round& r = *round_;
   r.target = target;
+  r.rec.drive_start_s = to_seconds(now);
   MotionState& m = r.motion;
   m.stepwise = planner_->uses_map() || planner_->plans_team();
   if (m.stepwise && !planner_->plans_team()) choose_parking(target, now);
@@ -509,7 +510,7 @@ void AgentCore::conclude(SimNanos now) {
     end_round("blocked", "a behaviour did not end NORMAL", now);
   } else if (!loc_ || !(loc_->cell == want)) {
     end_round("off-target", "odometry cell differs from the target cell", now);
-  } else {
+  } else if (!next_leg(now)) {  // a route's next task, if any, after holding this one
     end_round("arrived", "", now);
   }
 }

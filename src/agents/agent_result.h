@@ -53,6 +53,10 @@ struct DecisionRecord {
                                            // planners, docs/motion.md "Reactions")
   net::Cell end_cell = kUnsetLocation;     // LOC set from odometry after moving (9999: lost)
   net::Dir end_dir = net::Dir::kUnknown;   // facing set from odometry after moving
+  // Routes (a mission's time-extended allocator): one record per task driven, in order.
+  std::vector<int> route;     // this robot's route from the decision (indices of targets)
+  int leg = 0;                // position of own_target on that route (0: the first task)
+  double drive_start_s = -1;  // when the drive to own_target began (-1: it never moved)
 };
 
 // Everything one agent reports at the end of a run.

@@ -127,6 +127,9 @@ void AgentCore::advance(SimNanos now) {
     case AgentPhase::kStopping:
       finish_motion(now);
       return;
+    case AgentPhase::kServing:
+      serve_on(now);
+      return;
     case AgentPhase::kIdle:
     case AgentPhase::kQuit:
       return;
@@ -254,6 +257,10 @@ void AgentCore::decide(SimNanos now) {
     r.rec.costs.push_back(row);
   }
   r.rec.robots = r.rows;
+  if (!distributed_ && config_.routes) {
+    decide_routes(costs, now);
+    return;
+  }
   if (!distributed_) {
     auto solver = registry_.make(config_.allocator, config_.allocator_params);
     alloc::Solution s = solver->solve(costs);

@@ -109,6 +109,12 @@ Rig::Rig(const Scenario& s, const EpisodeOptions& options, const std::string& mo
     }
     // Rounds of a mission may repeat a TAR (nothing was served): every BEGIN decides again.
     if (replans) ac.repeat_begin_window_s = 0;
+    // A mission that replans: routes (several tasks per robot), each task held for its service.
+    ac.routes = replans;
+    for (std::size_t j = 0; replans && j < s.targets.size(); ++j) {
+      ac.task_service.push_back(agents::TaskService{net::Cell{s.targets[j].row, s.targets[j].col},
+                                                    timing_of(s, j).service_s});
+    }
     agents.push_back(std::make_unique<agents::RobotAgent>(
         ac, endpoint(ac.address), services, registry, world->hardware(i), world->clock(), &gate,
         agents::agent_rng(s.seed, i)));

@@ -81,22 +81,25 @@ MissionOut mission_out(const MissionInputs& in) {
     for (const agents::DecisionRecord& d : in.agents[i].decisions) {
       const int j = scenario_target(s, d);
       if (j < 0 || d.decided_s < 0) continue;
+      if (d.leg > 0 && d.drive_start_s < 0) continue;  // a route's later task, never driven
       r.tasks.push_back(j);
       MissionTargetOut& t = out.targets[static_cast<std::size_t>(j)];
       if (!t.first_assigned_s || d.decided_s < *t.first_assigned_s)
         t.first_assigned_s = d.decided_s;
       rounds_of[static_cast<std::size_t>(j)].insert(round_of(starts, d.begin_s));
       // A drive ends with its motion, or when the robot failed on it, or with the run.
+      // A route's later task is driven from the end of the previous one's service.
+      const double start = d.leg > 0 ? d.drive_start_s : d.decided_s;
       double end = d.motion_end_s >= 0 ? d.motion_end_s : in.end_s;
-      if (d.motion_end_s < 0 && r.failed_s && *r.failed_s >= d.decided_s) end = *r.failed_s;
-      driving += std::max(0.0, end - d.decided_s);
+      if (d.motion_end_s < 0 && r.failed_s && *r.failed_s >= start) end = *r.failed_s;
+      driving += std::max(0.0, end - start);
       // This drive served the target when its service began at this motion's end.
       const bool served =
           t.served_by && *t.served_by == static_cast<int>(i) && d.motion_end_s >= 0 &&
           std::abs(*t.served_s -
                    (d.motion_end_s + timing_of(s, static_cast<std::size_t>(j)).service_s)) < 1e-6;
       if (!served && in.trajectory != nullptr) {
-        r.wasted_m += driven(*in.trajectory, static_cast<int>(i), d.decided_s, end);
+        r.wasted_m += driven(*in.trajectory, static_cast<int>(i), start, end);
       }
     }
     const double failed_for = i < in.failed_for_s.size() ? in.failed_for_s[i] : 0;

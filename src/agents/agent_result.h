@@ -57,6 +57,8 @@ struct DecisionRecord {
   std::vector<int> route;     // this robot's route from the decision (indices of targets)
   int leg = 0;                // position of own_target on that route (0: the first task)
   double drive_start_s = -1;  // when the drive to own_target began (-1: it never moved)
+  std::vector<std::vector<int>> routes;         // every row's route (the decision's plan)
+  std::vector<std::vector<double>> task_costs;  // the task-to-task matrix it was solved on
 };
 
 // Everything one agent reports at the end of a run.

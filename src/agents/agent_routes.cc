@@ -41,6 +41,11 @@ void AgentCore::decide_routes(const alloc::CostMatrix& costs, SimNanos now) {
   Round& r = *round_;
   auto solver = registry_.make_routes(config_.allocator, config_.allocator_params);
   alloc::RouteProblem problem{costs, task_costs()};
+  for (int a = 0; a < problem.task_task.rows(); ++a) {
+    std::vector<double> row;
+    for (int b = 0; b < problem.task_task.cols(); ++b) row.push_back(problem.task_task.at(a, b));
+    r.rec.task_costs.push_back(std::move(row));
+  }
   alloc::RouteSolution s = solver->solve(problem);
   const int n = static_cast<int>(r.rows.size());
   const int m = static_cast<int>(r.targets.size());
@@ -74,6 +79,7 @@ void AgentCore::decide_routes(const alloc::CostMatrix& costs, SimNanos now) {
   r.route = s.routes.at(static_cast<std::size_t>(r.rec.self_row));
   r.leg = 0;
   r.rec.route = r.route;
+  r.rec.routes = s.routes;
   r.rec.rounds = s.rounds;
   r.rec.messages = s.messages;
   r.rec.own_target = r.route.empty() ? -1 : r.route.front();

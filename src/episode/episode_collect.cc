@@ -9,6 +9,7 @@
 #include "core/log.h"
 #include "episode/assignment_cost.h"
 #include "episode/mission_json.h"
+#include "episode/mission_optimum.h"
 #include "episode/mission_result.h"
 #include "episode/motion_outcome.h"
 #include "episode/records_json.h"
@@ -241,6 +242,7 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
   mi.failed_for_s = rig.mission->failed_for_s(mi.end_s);
   mi.messages = res.messages.total;
   res.mission = mission_out(mi);
+  res.mission.optimum = mission_optimum(s, results);
 
   if (s.mission.replan != Replan::kNone && !external) {
     // A mission ends by its targets: every one served or cancelled, or the time limit.

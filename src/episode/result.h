@@ -125,6 +125,19 @@ struct MissionRobotOut {
 };
 
 // The mission section: one round for a one-shot run.
+// A plan against the exhaustive optimum of one objective (route-cost units: the PREF's).
+struct RouteGapOut {
+  double cost = 0;       // the plan's
+  double optimum = 0;    // the best plan's
+  double gap = 0;        // cost - optimum
+  double gap_ratio = 0;  // gap / optimum (0 when the optimum is 0)
+};
+// The first round's routes against the optimum (small static missions, mission_optimum.h).
+struct MissionOptimumOut {
+  RouteGapOut sum;       // sum of route lengths
+  RouteGapOut makespan;  // the longest route
+};
+
 struct MissionOut {
   std::vector<MissionTargetOut> targets;      // by target index
   std::vector<MissionRobotOut> robots;        // by robot index
@@ -135,6 +148,7 @@ struct MissionOut {
   int rounds = 0;                             // decision rounds the team ran
   int interruptions = 0;                      // rounds that flushed robots mid-motion
   std::optional<double> messages_per_served;  // messages.total / served targets
+  std::optional<MissionOptimumOut> optimum;   // small static missions only (else not written)
 };
 
 struct EpisodeResult {

@@ -87,15 +87,23 @@ json mission_json(const MissionOut& m) {
                       {"idle_s", r.idle_s},
                       {"failed_s", opt(r.failed_s)}});
   }
-  return json{{"targets", targets},
-              {"robots", robots},
-              {"makespan_s", opt(m.makespan_s)},
-              {"latency_mean_s", opt(m.latency_mean_s)},
-              {"latency_max_s", opt(m.latency_max_s)},
-              {"wait_mean_s", opt(m.wait_mean_s)},
-              {"rounds", m.rounds},
-              {"interruptions", m.interruptions},
-              {"messages_per_served", opt(m.messages_per_served)}};
+  json out{{"targets", targets},
+           {"robots", robots},
+           {"makespan_s", opt(m.makespan_s)},
+           {"latency_mean_s", opt(m.latency_mean_s)},
+           {"latency_max_s", opt(m.latency_max_s)},
+           {"wait_mean_s", opt(m.wait_mean_s)},
+           {"rounds", m.rounds},
+           {"interruptions", m.interruptions},
+           {"messages_per_served", opt(m.messages_per_served)}};
+  if (m.optimum) {
+    const auto gap = [](const RouteGapOut& g) {
+      return json{
+          {"cost", g.cost}, {"optimum", g.optimum}, {"gap", g.gap}, {"gap_ratio", g.gap_ratio}};
+    };
+    out["optimum"] = json{{"sum", gap(m.optimum->sum)}, {"makespan", gap(m.optimum->makespan)}};
+  }
+  return out;
 }
 
 }  // namespace

@@ -75,5 +75,44 @@ TEST_F(MissionRoutesTest, TwelveTasksOnIdleServeEveryTargetOnceWithRouteAllocato
   }
 }
 
+// A small static mission (3 robots, the 4 targets known at 0): the first round's routes are
+// compared with the exhaustive optimum on the matrices the robots solved; the 12-task mission
+// (targets appear later) has no optimum section.
+TEST_F(MissionRoutesTest, SmallStaticMissionReportsTheGapToTheExhaustiveOptimum) {
+  TempDir tmp("mission-routes-optimum");
+  Scenario s = shipped("mission-12-tasks.json", 22510, tmp.str());
+  s.targets.resize(4);
+  s.timing.resize(std::min<std::size_t>(s.timing.size(), 4));
+  s.allocator.name = "ssi-auction";
+  s.planner = "astar";
+  const EpisodeRun run = run_episode(s);
+  const EpisodeResult& r = run.result;
+  ASSERT_EQ(r.outcome, Outcome::kCompleted) << r.reason;
+  ASSERT_TRUE(r.mission.optimum.has_value());
+  for (const RouteGapOut* g : {&r.mission.optimum->sum, &r.mission.optimum->makespan}) {
+    EXPECT_GT(g->optimum, 0);
+    EXPECT_GE(g->cost, g->optimum - 1e-9);
+    EXPECT_NEAR(g->gap, g->cost - g->optimum, 1e-9);
+    EXPECT_NEAR(g->gap_ratio, g->gap / g->optimum, 1e-9);
+  }
+  // The longest route is never longer than all routes together.
+  EXPECT_LE(r.mission.optimum->makespan.optimum, r.mission.optimum->sum.optimum + 1e-9);
+  write_episode_outputs(run);
+  EXPECT_EQ(testing::schema_errors("result.schema.json", tmp.file("result.json")), "");
+  const nlohmann::json j = to_json(r);
+  ASSERT_TRUE(j["mission"].contains("optimum"));
+  EXPECT_DOUBLE_EQ(j["mission"]["optimum"]["sum"]["cost"].get<double>(),
+                   r.mission.optimum->sum.cost);
+
+  Scenario later = shipped("mission-12-tasks.json", 22512, tmp.str());
+  later.allocator.name = "ssi-auction";
+  later.targets.resize(8);  // 8 targets but some appear after 0: not static
+  later.timing.resize(std::min<std::size_t>(later.timing.size(), 8));
+  later.time_limit_s = 30;  // the first round has decided and driven; the run need not end
+  const EpisodeResult r2 = run_episode(later).result;
+  EXPECT_FALSE(r2.mission.optimum.has_value());
+  EXPECT_FALSE(to_json(r2)["mission"].contains("optimum"));
+}
+
 }  // namespace
 }  // namespace garcia::episode

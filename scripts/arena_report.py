@@ -3,7 +3,7 @@
 are embedded, it opens from disk), one PNG per plot beside it, and report-data.json with the
 numbers every plot was drawn from. Run by `arena report DIR`; needs python3-matplotlib.
 
-Sweep (DIR/summary.csv): each metric against each varied axis (planner, arena, robots, targets,
+Sweep (DIR/summary.csv): each metric (and, for missions, makespan, latency, wasted travel) against each varied axis (planner, arena, robots, targets,
 loss), one line per allocator (or per planner when only one allocator was swept), mean over
 the episodes of each point with its 95% confidence interval (Student t over seeds and the
 other axes; an axis that varies with another, as targets set to "robots", is plotted once); with no varied axis, one bar per series. Means cover every episode that ran to an
@@ -32,6 +32,12 @@ METRICS = [
     ("collisions", "collisions per episode", ""),
     ("path_m", "metres driven per robot", "m"),
     ("reach_s", "time to reach", "s"),
+]
+# Plotted too when the sweep ran missions (some episode took more than one round).
+MISSION_METRICS = [
+    ("makespan_s", "mission makespan", "s"),
+    ("latency_mean_s", "task latency, appear to served (mean)", "s"),
+    ("wasted_m", "wasted travel (team)", "m"),
 ]
 NUMERIC_AXES = {"robots", "targets", "loss"}
 AXES = ["planner", "arena", "robots", "targets", "loss"]
@@ -63,7 +69,7 @@ def episode_metrics(row):
     out = {}
     reached, of = number(row.get("reached")), number(row.get("with_target"))
     out["reached_pct"] = 100.0 * reached / of if reached is not None and of else None
-    for col, _, _ in METRICS:
+    for col, _, _ in METRICS + MISSION_METRICS:
         if col != "reached_pct":
             out[col] = number(row.get(col))
     return out
@@ -234,7 +240,8 @@ def sweep_report(plt, d):
         else:
             x_axes.append(a)
     plots = []
-    for metric, label, unit in METRICS:
+    missions = any((number(r.get("rounds")) or 0) > 1 for r in rows)
+    for metric, label, unit in METRICS + (MISSION_METRICS if missions else []):
         if x_axes:
             for axis in x_axes:
                 plots.append(plot_lines(plt, d, metric, label, unit, axis, series_axis, rows))

@@ -19,12 +19,7 @@ using testing::TempDir;
 class MissionEpisodeTest : public testing::NoMujocoWarnings {};
 
 Scenario shipped(const std::string& name, int udp, const std::string& dir) {
-  Scenario s = load_scenario_file((testing::source_dir() / "scenarios" / name).string());
-  s.network.udp_port = udp;
-  s.network.tcp_port = udp + 1;
-  s.outputs.dir = dir;
-  s.outputs.image = false;
-  return s;
+  return testing::shipped_scenario(name, udp, dir);
 }
 
 // Every target served once, by a robot that was sent to it; the totals agree with the targets.

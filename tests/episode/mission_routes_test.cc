@@ -19,12 +19,7 @@ using testing::TempDir;
 class MissionRoutesTest : public testing::NoMujocoWarnings {};
 
 Scenario shipped(const std::string& name, int udp, const std::string& dir) {
-  Scenario s = load_scenario_file((testing::source_dir() / "scenarios" / name).string());
-  s.network.udp_port = udp;
-  s.network.tcp_port = udp + 1;
-  s.outputs.dir = dir;
-  s.outputs.image = false;
-  return s;
+  return testing::shipped_scenario(name, udp, dir);
 }
 
 // Under a route allocator every target appearing at 0 is on someone's route in the first

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "episode/catalog.h"
+#include "episode/scenario_json.h"
 
 namespace garcia::episode::testing {
 
@@ -109,6 +110,16 @@ inline std::string read_file(const std::string& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+// A shipped scenario (scenarios/NAME) on ports udp, udp + 1, writing into `dir`, no image.
+inline Scenario shipped_scenario(const std::string& name, int udp, const std::string& dir) {
+  Scenario s = load_scenario_file((source_dir() / "scenarios" / name).string());
+  s.network.udp_port = udp;
+  s.network.tcp_port = udp + 1;
+  s.outputs.dir = dir;
+  s.outputs.image = false;
+  return s;
 }
 
 }  // namespace garcia::episode::testing

@@ -37,19 +37,30 @@ json small_base() {
                       "time_limit_s": 60, "outputs": {"image": false}})");
 }
 
+// Writes `spec` (its "out" is tmp's "sw"), runs `arena sweep` on it and `arena report` on the
+// sweep directory; returns the report's output, or "" after recording why it failed.
+std::string sweep_and_report(TempDir& tmp, const json& spec) {
+  std::ofstream(tmp.file("spec.json")) << spec.dump(2);
+  std::string out;
+  if (testing::run_command("'" + arena() + "' sweep '" + tmp.file("spec.json") + "' --quiet -j 2",
+                           &out) != 0) {
+    ADD_FAILURE() << "arena sweep failed: " << out;
+    return "";
+  }
+  if (testing::run_command("'" + arena() + "' report '" + tmp.file("sw") + "'", &out) != 0) {
+    ADD_FAILURE() << "arena report failed: " << out;
+    return "";
+  }
+  return out;
+}
+
 TEST(ReportCommand, SweepReportHasOnePlotPerMetricWithASeriesPerAllocator) {
   TempDir tmp("cli-report");
   const json spec = {{"base", small_base()},  {"allocators", {"column-decided", "hungarian"}},
                      {"robots", {2, 3}},      {"seeds", {1, 2}},
                      {"out", tmp.file("sw")}, {"base_port", 22650}};
-  std::ofstream(tmp.file("spec.json")) << spec.dump(2);
-  std::string out;
-  ASSERT_EQ(testing::run_command(
-                "'" + arena() + "' sweep '" + tmp.file("spec.json") + "' --quiet -j 2", &out),
-            0)
-      << out;
-  ASSERT_EQ(testing::run_command("'" + arena() + "' report '" + tmp.file("sw") + "'", &out), 0)
-      << out;
+  const std::string out = sweep_and_report(tmp, spec);
+  ASSERT_FALSE(out.empty());
   EXPECT_NE(out.find("report.html"), std::string::npos) << out;
   const json data = json::parse(testing::read_file(tmp.file("sw/report-data.json")));
   EXPECT_EQ(data["kind"], "sweep");
@@ -91,14 +102,8 @@ TEST(ReportCommand, AxesThatVaryTogetherArePlottedOnce) {
                      {"robots", {2, 3}},     {"targets", "robots"},
                      {"seeds", {1}},         {"out", tmp.file("sw")},
                      {"base_port", 22670}};
-  std::ofstream(tmp.file("spec.json")) << spec.dump(2);
-  std::string out;
-  ASSERT_EQ(testing::run_command(
-                "'" + arena() + "' sweep '" + tmp.file("spec.json") + "' --quiet -j 2", &out),
-            0)
-      << out;
-  ASSERT_EQ(testing::run_command("'" + arena() + "' report '" + tmp.file("sw") + "'", &out), 0)
-      << out;
+  const std::string out = sweep_and_report(tmp, spec);
+  ASSERT_FALSE(out.empty());
   const json data = json::parse(testing::read_file(tmp.file("sw/report-data.json")));
   EXPECT_EQ(data["varied_axes"], json::array({"robots", "targets"}));
   EXPECT_EQ(data["plotted_axes"], json::array({"robots"}));

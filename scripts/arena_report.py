@@ -3,7 +3,7 @@
 are embedded, it opens from disk), one PNG per plot beside it, and report-data.json with the
 numbers every plot was drawn from. Run by `arena report DIR`; needs python3-matplotlib.
 
-Sweep (DIR/summary.csv): each metric (and, for missions, makespan, latency, wasted travel) against each varied axis (planner, arena, robots, targets,
+Sweep (DIR/summary.csv): each metric (and, for missions, makespan, latency, wasted travel) against each varied axis (replan, planner, arena, robots, targets,
 loss), one line per allocator (or per planner when only one allocator was swept), mean over
 the episodes of each point with its 95% confidence interval (Student t over seeds and the
 other axes; an axis that varies with another, as targets set to "robots", is plotted once); with no varied axis, one bar per series. Means cover every episode that ran to an
@@ -40,7 +40,7 @@ MISSION_METRICS = [
     ("wasted_m", "wasted travel (team)", "m"),
 ]
 NUMERIC_AXES = {"robots", "targets", "loss"}
-AXES = ["planner", "arena", "robots", "targets", "loss"]
+AXES = ["replan", "planner", "arena", "robots", "targets", "loss"]
 
 
 def stat(values):
@@ -225,7 +225,7 @@ def sweep_report(plt, d):
     varied = [a for a in AXES if len({r[a] for r in rows}) > 1]
     series_axis = "allocator"
     if len({r["allocator"] for r in rows}) == 1:
-        cats = [a for a in varied if a in ("planner", "arena")]
+        cats = [a for a in varied if a in ("replan", "planner", "arena")]
         if cats:
             series_axis = cats[0]
     x_axes = []

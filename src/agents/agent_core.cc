@@ -298,7 +298,11 @@ void AgentCore::stop(SimNanos now) {
     phase_ = AgentPhase::kStopping;
     return;
   }
-  if (phase_ != AgentPhase::kStopping) end_round("stopped", "STOP before moving", now);
+  if (phase_ == AgentPhase::kServing) {
+    end_round("stopped", "STOP while holding a task of its route", now);
+  } else if (phase_ != AgentPhase::kStopping) {
+    end_round("stopped", "STOP before moving", now);
+  }
 }
 
 net::ParseContext AgentCore::parse_context() const {

@@ -127,6 +127,9 @@ class AgentCore final : public Participant {
   // Motion (agent_motion.cc): plan, queue, react to what the sensors report, conclude.
   void start_motion(int target, SimNanos now);
   Plan plan_own(int target);         // this robot's plan from the round's start
+  // Before the first plan: steps onto the centre of its cell (and, for a plan that assumes
+  // the LOC's compass facing, onto that facing) when odometry puts it off (a STOP, a push).
+  std::vector<MotionStep> onto_own_cell();
   void finish_motion(SimNanos now);  // collect results; step on; conclude when idle
   bool step_on(SimNanos now);        // stepwise: next step / reaction; true = motion over
   void run_step(SimNanos now);       // queue the next step of the motion queue

@@ -60,6 +60,7 @@ struct MotionState {
   std::optional<net::Cell> waypoint;                        // the waiting cell, while held
   std::vector<std::pair<std::string, net::Cell>> hold_for;  // (address, start cell) per robot
   SimNanos hold_until = 0;                                  // waits no longer than this
+  std::optional<double> start_yaw;  // the first plan's heading after driving onto its cell
 };
 
 struct AgentCore::Round {

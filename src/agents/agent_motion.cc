@@ -73,6 +73,9 @@ std::uint64_t queue_step(RobotHardware& body, const MotionStep& s) {
 // the target cell off the centre. Under half the 0.10 m reach radius a run is judged by.
 constexpr double kRecentreM = 0.04;
 constexpr int kMaxCentrings = 3;  // per target: the last drives are not repeated for ever
+// A plan that assumes the compass facing of the robot's LOC (thesis-grid, direct) starts with a
+// pivot onto that facing when the robot is further off it than this (a STOP mid-pivot).
+constexpr double kRealignRad = 5.0 * std::numbers::pi / 180.0;
 
 // The steps that take a robot at odometry pose `o` to the centre `c` (a pivot toward it, or away
 // from it for a reverse when it lies behind, and the drive); `yaw` becomes the heading after.
@@ -97,6 +100,30 @@ std::vector<MotionStep> centre_steps(const Pose2& o, Point2 c, double* yaw) {
 }
 
 }  // namespace
+
+std::vector<MotionStep> AgentCore::onto_own_cell() {
+  Round& r = *round_;
+  if (planner_->plans_team()) return {};  // team plans are timed from the cells as they are
+  const GridSpec grid = map_grid(config_.grid, r.map_rows, r.map_cols);
+  if (!grid.contains(r.own.cell)) return {};
+  const Pose2 o = body_.odometry();
+  double yaw = o.yaw;
+  std::vector<MotionStep> out =
+      centre_steps(o, grid.cell_center(r.own.cell.row, r.own.cell.col), &yaw);
+  if (planner_->uses_map()) {
+    r.motion.start_yaw = yaw;  // map-aware plans start from the real heading, after the drive
+  } else {
+    const double turn = wrap_angle(dir_to_yaw(r.own.dir) - yaw);
+    if (std::abs(turn) > kRealignRad || (!out.empty() && std::abs(turn) > 1e-3)) {
+      out.push_back({BehaviorKind::kPivot, turn});
+    }
+  }
+  if (!out.empty()) {
+    GARCIA_LOG(kInfo, "agent") << config_.address << ": off the centre of " << cell_text(r.own.cell)
+                               << " or its facing: " << out.size() << " behaviours back first";
+  }
+  return out;
+}
 
 Plan AgentCore::plan_own(int target) {
   Round& r = *round_;
@@ -138,7 +165,7 @@ Plan AgentCore::plan_own(int target) {
   req.facing = r.own.dir;
   req.target = r.motion.waypoint ? *r.motion.waypoint : r.targets.at(static_cast<size_t>(target));
   if (planner_->uses_map()) {
-    req.start_yaw = body_.odometry().yaw;
+    req.start_yaw = r.motion.start_yaw ? *r.motion.start_yaw : body_.odometry().yaw;
     req.occupancy = config_.occupancy.get();
   }
   return planner_->plan(req);
@@ -151,7 +178,10 @@ void AgentCore::start_motion(int target, SimNanos now) {
   MotionState& m = r.motion;
   m.stepwise = planner_->uses_map() || planner_->plans_team();
   if (m.stepwise && !planner_->plans_team()) choose_parking(target, now);
+  const std::vector<MotionStep> back = onto_own_cell();
   Plan plan = plan_own(target);
+  m.start_yaw.reset();
+  plan.steps.insert(plan.steps.begin(), back.begin(), back.end());
   phase_ = AgentPhase::kMoving;
   GARCIA_LOG(kInfo, "agent") << config_.address << ": going to t" << target << " ("
                              << plan.steps.size() << " behaviours"

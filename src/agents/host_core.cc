@@ -158,6 +158,15 @@ void HostCore::on_failure(const std::string& what, SimNanos) noexcept {
 }
 
 void HostCore::feed_round(SimNanos now) {
+  if (begin_at_ < 0 && stop_feed_ && stop_feed_(now)) {
+    // Both ways, as BEGIN: one lost datagram must not leave a robot driving on.
+    broadcast(net::ControlStop{});
+    for (const auto& r : script_.robots) send_tcp(r.address, net::ControlStop{});
+    ++feed_stops_;
+    GARCIA_LOG(kInfo, "host") << "STOP " << feed_stops_ << " at " << to_seconds(now)
+                              << " s: the mission changed";
+    return;
+  }
   if (!feed_) return;
   if (begin_at_ >= 0) {
     if (now < begin_at_) return;

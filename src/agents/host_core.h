@@ -59,6 +59,11 @@ struct HostScript {
 // nullopt for no round now.
 using RoundFeed = std::function<std::optional<std::vector<net::Cell>>(SimNanos now)>;
 
+// on-change (docs/missions.md): asked on every tick before the round feed; true = interrupt the
+// team now (STOP by UDP broadcast and by TCP to each robot; the next round follows from the
+// round feed once the robots are idle).
+using StopFeed = std::function<bool(SimNanos now)>;
+
 enum class ScriptPhase { kNone, kWaitRobots, kSettle, kResend, kDone };  // where a script is
 
 class HostCore final : public Participant {
@@ -84,6 +89,7 @@ class HostCore final : public Participant {
   void send_tcp_all(const net::Body& body);                 // 'a': CONTROL by TCP to each robot
   void run_script(HostScript script, SimNanos now);         // start a script (validated)
   void set_round_feed(RoundFeed feed) { feed_ = std::move(feed); }  // rounds after the script
+  void set_stop_feed(StopFeed feed) { stop_feed_ = std::move(feed); }  // interrupts (on-change)
 
   const std::string& address() const { return address_; }              // own IPv4
   const std::vector<TrackedRobot>& robots() const { return robots_; }  // in discovery order
@@ -94,6 +100,7 @@ class HostCore final : public Participant {
   std::vector<std::string> missing_robots() const;  // scripted robots never heard
   int resends() const { return resends_; }          // setup + BEGIN repeats sent by the script
   int feed_rounds() const { return feed_rounds_; }  // rounds the feed started (TAR + BEGIN)
+  int feed_stops() const { return feed_stops_; }    // STOPs the stop feed asked for
 
  private:
   TrackedRobot* find(const std::string& address);
@@ -110,6 +117,8 @@ class HostCore final : public Participant {
   int resends_ = 0;               // repeats sent
   RoundFeed feed_;                // mission rounds after the script (empty: none)
   int feed_rounds_ = 0;           // rounds it started
+  StopFeed stop_feed_;            // interrupts after the script (empty: none)
+  int feed_stops_ = 0;            // STOPs it sent
   SimNanos begin_at_ = -1;        // a fed round's BEGIN is due then (-1: none due)
   void feed_round(SimNanos now);  // ask the feed; announce a round if it gives one
   void send_setup_and_begin();    // one round of the script's messages, UDP and TCP

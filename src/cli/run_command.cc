@@ -114,6 +114,13 @@ CLI::App* add_run_command(CLI::App& app) {
                   "Planner: thesis-grid, direct, astar or prioritized (`arena list planners`), or "
                   "auto: astar on an arena whose "
                   "occupancy map blocks a cell, else thesis-grid; default: the scenario's, auto");
+  cmd->add_option("--replan", a->overrides.replan,
+                  "Mission replan policy (mission.replan, docs/missions.md): none (one decision, "
+                  "the thesis), on-idle (the host sends the open targets and BEGIN again when the "
+                  "team is idle), on-change (as on-idle, and a new or cancelled target or a failed "
+                  "or recovered robot makes the host STOP the team and decide again); default: "
+                  "the scenario's, none")
+      ->check(CLI::IsMember({"none", "on-idle", "autonomous", "on-change"}));
   cmd->add_option("--costs", a->overrides.costs,
                   "What robots rank targets by (allocator.costs): euclidean, the straight-line "
                   "cell distance (the thesis), or path, the planner's path cost in metres of "

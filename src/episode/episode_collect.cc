@@ -171,7 +171,11 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
       ro.view = view_of(d, addresses);
       views.push_back(ro.view);
       if (d.motion_end_s >= 0) ro.arrival_s = d.motion_end_s;
-      for (const BehaviorResult& b : d.behaviours) ro.behaviours.push_back(behaviour_out(b));
+      // Every behaviour it ran, over every round (a mission's STOPs show as ABORT in the
+      // rounds they cut short), in order.
+      for (const agents::DecisionRecord& each : ar.decisions) {
+        for (const BehaviorResult& b : each.behaviours) ro.behaviours.push_back(behaviour_out(b));
+      }
       if (d.begin_s >= 0 && (first_begin < 0 || d.begin_s < first_begin)) first_begin = d.begin_s;
       if (external) {
         // The host's LOC placed the robot: its start is where it stood at BEGIN, and the
@@ -239,6 +243,7 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
   for (int i = 0; i < n; ++i) mi.path_length_m.push_back(world.path_length(i));
   mi.end_s = res.sim_time_s;
   mi.failed_s = rig.mission->failed_s();
+  mi.interruptions = rig.mission->interruptions();
   mi.failed_for_s = rig.mission->failed_for_s(mi.end_s);
   mi.messages = res.messages.total;
   res.mission = mission_out(mi);

@@ -152,8 +152,10 @@ RigRun run_rig(Rig& rig, const Scenario& s, const EpisodeOptions& options) {
   MissionDriver& mission = *rig.mission;
   if (rig.host) {
     rig.host->with_core([&](agents::HostCore& h, SimNanos now) {
-      if (replan == Replan::kOnIdle)
+      if (replan == Replan::kOnIdle || replan == Replan::kOnChange)
         h.set_round_feed([&mission](SimNanos) { return mission.take_round(); });
+      if (replan == Replan::kOnChange)
+        h.set_stop_feed([&mission](SimNanos) { return mission.take_stop(); });
       h.run_script(rig.script, now);
     });
   }

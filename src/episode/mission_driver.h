@@ -1,5 +1,6 @@
 // A mission's run-time side in an episode (docs/missions.md): the tracker of served targets, the
-// cancel events, and, under replan on-idle, the built-in host's next round. The World's tick
+// cancel events, and, under replan on-idle and on-change, the built-in host's next round (and,
+// under on-change, the STOP that interrupts the team when the mission changes). The World's tick
 // callback (every agent parked in lockstep) feeds it; the host thread asks it for a round on
 // its next tick (HostCore::set_round_feed), so what the host sends depends only on the ticks.
 #pragma once
@@ -30,6 +31,9 @@ class MissionDriver {
                                  const std::vector<agents::AgentPhase>& phases);
   // Host thread: the cells of the round due (taken once), else nullopt.
   std::optional<std::vector<Cell>> take_round();
+  // Host thread, on-change: true once when the team is to be interrupted (STOP to every robot).
+  bool take_stop();
+  int interruptions() const;  // STOPs that flushed at least one robot mid-motion
   bool finished() const;                      // every target served or cancelled
   bool service_pending() const;               // a robot is holding a target for its service_s
   MissionTracker tracker() const;             // a copy of the tracker's state
@@ -45,6 +49,20 @@ class MissionDriver {
   std::optional<std::vector<Cell>> due_;  // a round for the host to send
   std::vector<int> decisions_at_round_;   // robot i's ended decisions when the last round began
   double round_at_s_ = 0;                 // when the last round was handed to the host
+  double last_tick_s_ = -1;               // the previous tick (appearances since then)
+  bool change_pending_ = false;           // on-change: appear/cancel/fail/recover not acted on
+  bool stop_due_ = false;                 // on-change: a STOP for the host to send
+  int interruptions_ = 0;                 // STOPs that flushed robots mid-motion
+  int served_at_round_ = 0;               // targets served when the last round was handed
+  std::vector<Point2> truth_at_round_;    // robots' ground truth then (empty: no round yet)
+  int still_rounds_ = 0;                  // rounds in a row that changed nothing
+  double still_since_s_ = -1;             // when the latest such round was seen to be still
+  int served_count() const;               // targets served so far
+  // The round rule's last check: true when the last round served a target, moved a robot or
+  // the mission changed since; else true only once the back-off wait has passed.
+  bool round_changed_something(double now_s, const std::vector<RobotTick>& robots);
+  // on-change: interrupt the team if a change is pending and it is busy (deciding, driving).
+  void interrupt_if_changed(const std::vector<agents::AgentPhase>& phases);
   std::vector<std::optional<double>> failed_since_;  // robot i failed then (null: working)
   std::vector<std::optional<double>> first_failed_;  // robot i's first failure
   std::vector<double> failed_total_;                 // robot i's finished failed spans

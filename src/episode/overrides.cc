@@ -4,6 +4,7 @@
 
 #include "episode/arena_occupancy.h"
 #include "episode/default_scenario.h"
+#include "episode/mission_json.h"
 #include "episode/network_check.h"
 #include "episode/obstacle_check.h"
 #include "episode/scenario_json.h"
@@ -81,6 +82,14 @@ Scenario apply_overrides(Scenario s, const ScenarioOverrides& o, const Catalog& 
   }
   s.allocator.costs = costs;
   if (o.planner) s.planner = *o.planner;
+  if (o.replan) {
+    const std::optional<Replan> r = parse_replan(*o.replan);
+    if (!r) {
+      throw std::invalid_argument("--replan: '" + *o.replan +
+                                  "' is not one of none, on-idle, autonomous, on-change");
+    }
+    s.mission.replan = *r;
+  }
   if (o.arena) s.arena = *o.arena;
   if (o.seed) s.seed = *o.seed;
   if (o.out) s.outputs.dir = *o.out;

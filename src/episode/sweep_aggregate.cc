@@ -153,13 +153,15 @@ std::vector<GroupAggregate> aggregate(const std::vector<SweepRow>& rows) {
   for (const SweepRow& r : rows) {
     const SweepEpisode& e = r.episode;
     auto it = std::find_if(agg.begin(), agg.end(), [&](const GroupAggregate& a) {
-      return a.allocator == e.allocator && a.planner == e.planner && a.arena == e.arena &&
+      return a.allocator == e.allocator && a.replan == e.replan && a.planner == e.planner &&
+             a.arena == e.arena &&
              a.robots == e.robots && a.targets == e.targets && a.loss == e.loss;
     });
     if (it == agg.end()) {
       GroupAggregate g;
       g.allocator = e.allocator;
       g.planner = e.planner;
+      g.replan = e.replan;
       g.arena = e.arena;
       g.robots = e.robots;
       g.targets = e.targets;
@@ -218,7 +220,7 @@ void write_aggregate_csv(const std::vector<GroupAggregate>& agg, const std::stri
          "crashed,invalid,robots_reached,robots_with_target,reached_pct";
   for (const char* s : kStats)
     out << ',' << s << "_n," << s << "_mean," << s << "_sd," << s << "_ci95";
-  out << ",failure_outcomes\n";
+  out << ",failure_outcomes,replan\n";
   for (const GroupAggregate& a : agg) {
     out << csv_field(a.allocator) << ',' << csv_field(a.planner) << ',' << csv_field(a.arena) << ','
         << a.robots << ',' << a.targets << ',' << fmt(a.loss) << ',' << a.episodes << ','
@@ -230,7 +232,7 @@ void write_aggregate_csv(const std::vector<GroupAggregate>& agg, const std::stri
                           &a.makespan_s, &a.latency_mean_s, &a.wasted_m}) {
       out << ',' << s->n << ',' << fmt(s->mean) << ',' << fmt(s->sd) << ',' << fmt(s->ci95);
     }
-    out << ',' << csv_field(a.failures_text()) << '\n';
+    out << ',' << csv_field(a.failures_text()) << ',' << csv_field(a.replan) << '\n';
   }
   if (!out) throw std::runtime_error("error writing " + path);
 }
@@ -243,6 +245,7 @@ std::string format_aggregate_table(const std::vector<GroupAggregate>& agg) {
     }
     return false;
   };
+  const bool v_replan = !agg.empty() && varies([](const auto& a) { return a.replan; });
   const bool v_planner = !agg.empty() && varies([](const auto& a) { return a.planner; });
   const bool v_arena = !agg.empty() && varies([](const auto& a) { return a.arena; });
   const bool v_robots = !agg.empty() && varies([](const auto& a) { return a.robots; });
@@ -252,6 +255,7 @@ std::string format_aggregate_table(const std::vector<GroupAggregate>& agg) {
   std::size_t width = 5;
   for (const GroupAggregate& a : agg) {
     std::string n = a.allocator;
+    if (v_replan) n += " " + a.replan;
     if (v_planner) n += " " + a.planner;
     if (v_arena) n += " " + a.arena;
     if (v_robots) n += " r" + std::to_string(a.robots);

@@ -1,5 +1,5 @@
 // The aggregate of a sweep: one group per combination of axis values other than the seed
-// (allocator, planner, arena, robots, targets, loss), so every varied axis gets its own rows
+// (allocator, replan, planner, arena, robots, targets, loss), so every varied axis gets its own rows
 // and the seeds are the replicates. Counts cover every row; means, standard deviations and 95%
 // confidence half-widths cover every episode that ran to an outcome (completed or not), so a
 // failed episode is counted, never silently dropped from a mean.
@@ -25,6 +25,7 @@ Stat describe(const std::vector<double>& values);  // the Stat of `values`
 struct GroupAggregate {
   // The group: the axis values its rows share.
   std::string allocator, planner, arena;
+  std::string replan;  // mission.replan of its rows
   int robots = 0, targets = 0;
   double loss = 0;
   // Counts over every row of the group.

@@ -11,6 +11,7 @@
 #include "episode/arena_occupancy.h"
 #include "episode/default_scenario.h"
 #include "episode/json_fields.h"
+#include "episode/mission_json.h"
 #include "episode/overrides.h"
 #include "episode/planner_choice.h"
 #include "episode/records_json.h"
@@ -64,7 +65,7 @@ std::string format_loss(double loss) {
 
 // The axis values of one point of the product (0 robots/targets: keep the base's).
 struct PointAxes {
-  std::string allocator, planner, arena;
+  std::string allocator, replan, planner, arena;
   int robots = 0, targets = 0;
   std::uint64_t seed = 0;
   double loss = 0;
@@ -86,6 +87,7 @@ SweepEpisode make_point(const SweepSpec& spec, const Catalog& catalog,
   char id[64];
   std::snprintf(id, sizeof id, "%04d", k);
   std::string axes = "-" + p.allocator;
+  if (!spec.replans.empty()) axes += "-" + p.replan;
   if (!spec.planners.empty()) axes += "-" + p.planner;
   if (!spec.arenas.empty()) axes += "-" + p.arena;
   e.id = std::string(id) + axes + "-r" + std::to_string(e.robots) + "-t" +
@@ -108,6 +110,7 @@ SweepEpisode make_point(const SweepSpec& spec, const Catalog& catalog,
     o.allocator_plugin = it->second;
   }
   if (p.planner != b.planner) o.planner = p.planner;
+  o.replan = p.replan;
   if (p.arena != b.arena) o.arena = p.arena;
   o.seed = p.seed;
   o.loss = p.loss;
@@ -123,6 +126,7 @@ SweepEpisode make_point(const SweepSpec& spec, const Catalog& catalog,
     throw std::invalid_argument(std::string(err.what()) + " (sweep point " + e.id + ")");
   }
   e.arena = e.scenario.arena;
+  e.replan = to_string(e.scenario.mission.replan);
   // "auto" as the episode will resolve it, so rows and groups name the planner that runs.
   e.planner = e.scenario.planner;
   if (e.planner == kAutoPlanner && !catalog.models_dir.empty()) {
@@ -159,6 +163,9 @@ SweepSpec parse_sweep_spec(const json& j, const std::string& spec_dir) {
   for (std::string& p : s.allocator_plugins) {
     if (std::filesystem::path(p).is_relative()) p = (std::filesystem::path(spec_dir) / p).string();
   }
+  s.replans = read_list<std::string>(r, "replans", [](const std::string& a, auto& f) {
+    if (!parse_replan(a)) bad(f, "'" + a + "' is not one of none, on-idle, autonomous, on-change");
+  });
   s.planners = read_list<std::string>(r, "planners", [](const std::string& a, auto& f) {
     if (a.empty()) bad(f, "must not be empty");
   });
@@ -226,6 +233,8 @@ std::vector<SweepEpisode> expand_sweep(const SweepSpec& spec, const Catalog& cat
       allocators.push_back(name);
     }
   }
+  const std::vector<std::string> replans =
+      spec.replans.empty() ? std::vector<std::string>{to_string(b.mission.replan)} : spec.replans;
   const std::vector<std::string> planners =
       spec.planners.empty() ? std::vector<std::string>{b.planner} : spec.planners;
   const std::vector<std::string> arenas =
@@ -239,20 +248,21 @@ std::vector<SweepEpisode> expand_sweep(const SweepSpec& spec, const Catalog& cat
       spec.loss.empty() ? std::vector<double>{b.network.loss} : spec.loss;
 
   // The product, last axis fastest: an odometer over the axis sizes.
-  const std::size_t sizes[] = {allocators.size(), planners.size(), arenas.size(), robots.size(),
-                               targets.size(),    seeds.size(),    losses.size()};
+  const std::size_t sizes[] = {allocators.size(), replans.size(), planners.size(),
+                               arenas.size(),     robots.size(),  targets.size(),
+                               seeds.size(),      losses.size()};
   std::size_t total = 1;
   for (std::size_t n : sizes) total *= n;
   std::vector<SweepEpisode> out;
   for (std::size_t k = 0; k < total; ++k) {
-    std::size_t idx[7];
+    std::size_t idx[8];
     std::size_t rest = k;
-    for (int a = 6; a >= 0; --a) {
+    for (int a = 7; a >= 0; --a) {
       idx[a] = rest % sizes[a];
       rest /= sizes[a];
     }
-    PointAxes p{allocators[idx[0]], planners[idx[1]], arenas[idx[2]], robots[idx[3]],
-                targets[idx[4]],    seeds[idx[5]],    losses[idx[6]]};
+    PointAxes p{allocators[idx[0]], replans[idx[1]], planners[idx[2]], arenas[idx[3]],
+                robots[idx[4]],     targets[idx[5]], seeds[idx[6]],    losses[idx[7]]};
     if (spec.targets_as_robots) {
       p.targets = p.robots > 0 ? p.robots : static_cast<int>(b.robots.size());
     }

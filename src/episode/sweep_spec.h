@@ -1,5 +1,5 @@
-// A sweep: the cartesian product allocators x planners x arenas x robot counts x target counts
-// x seeds x loss rates over a base scenario (schemas/sweep.schema.json). Each point becomes one
+// A sweep: the cartesian product allocators x replan policies x planners x arenas x robot counts
+// x target counts x seeds x loss rates over a base scenario (schemas/sweep.schema.json). Each point becomes one
 // episode scenario with its own UDP/TCP ports and its own loopback address block, so parallel
 // episodes never hear each other (UDP broadcast on loopback reaches every socket bound to the
 // port).
@@ -22,6 +22,7 @@ struct SweepSpec {
   std::vector<std::string> allocators;  // empty: the base's allocator only
   // User allocators: each plugin's allocator joins the allocators axis under its own name.
   std::vector<std::string> allocator_plugins;  // shared libraries (relative: to the spec)
+  std::vector<std::string> replans;            // mission.replan policies; empty: the base's only
   std::vector<std::string> planners;           // planner names; empty: the base's planner only
   std::vector<std::string> arenas;             // arena names; empty: the base's arena only
   std::vector<int> robots;           // robot counts (random free cells); empty: base robots
@@ -41,6 +42,7 @@ struct SweepEpisode {
   std::string id;         // directory name: "0003-column-decided-r3-t4-s1-l0.1", with
                           // "-astar-obstacles" after the allocator when those axes are given
   std::string allocator;  // axis values of this point
+  std::string replan;     // mission.replan as a name ("none", "on-idle", ...)
   std::string planner;    // the planner the scenario names ("auto" resolves per arena)
   std::string arena;
   int robots = 0;
@@ -55,8 +57,9 @@ struct SweepEpisode {
 SweepSpec parse_sweep_spec(const nlohmann::json& j, const std::string& spec_dir);
 SweepSpec load_sweep_spec_file(const std::string& path);  // read and parse a file
 
-// Expand into episodes (product order: allocator, planner, arena, robots, targets, seed, loss;
-// the last varies fastest; the id names planner and arena only when the spec lists them); every
+// Expand into episodes (product order: allocator, replan, planner, arena, robots, targets, seed,
+// loss; the last varies fastest; the id names replan, planner and arena only when the spec lists
+// them); every
 // point is checked against `catalog`. Throws if a point cannot be built (an unknown allocator, too
 // many robots for the map, ports run out).
 std::vector<SweepEpisode> expand_sweep(const SweepSpec& spec, const Catalog& catalog);

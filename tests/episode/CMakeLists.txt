@@ -1,5 +1,5 @@
 # Episode layer tests. Network tests use ports 22000-22199, 22310-22359 (loss, plugins),
-# 22400-22549 (missions) and 24200-24299 (shipped scenarios) on loopback, distinct per TEST case.
+# 22400-22549 and 27400-27499 (missions) and 24200-24299 (shipped scenarios) on loopback, distinct per TEST case.
 garcia_add_test(episode_tests
   SOURCES scenario_json_test.cc overrides_test.cc records_json_test.cc episode_test.cc
           paths_image_test.cc sweep_test.cc shipped_scenarios_test.cc loss_recovery_test.cc
@@ -7,11 +7,12 @@ garcia_add_test(episode_tests
           sweep_aggregate_test.cc
           arena_occupancy_test.cc assignment_cost_test.cc planner_choice_test.cc
           mission_json_test.cc mission_tracker_test.cc mission_result_test.cc
+          mission_driver_unit_test.cc
   LIBS garcia_episode
   TIMEOUT 600)
-# Missions with real physics and sockets (ports 22400-22549).
+# Missions with real physics and sockets (ports 22400-22549, 27400-27499).
 garcia_add_test(mission_tests
-  SOURCES mission_driver_test.cc mission_routes_test.cc
+  SOURCES mission_driver_test.cc mission_routes_test.cc mission_on_change_test.cc
   LIBS garcia_episode
   TIMEOUT 900)
 # The sweep tests exec the arena binary; the plugin tests load the example and a bad plugin.

@@ -9,6 +9,7 @@
 #include "episode/mission_json.h"
 #include "episode/result_json.h"
 #include "episode/scenario_json.h"
+#include "mission_checks.h"
 #include "test_support.h"
 
 namespace garcia::episode {
@@ -20,36 +21,6 @@ class MissionEpisodeTest : public testing::NoMujocoWarnings {};
 
 Scenario shipped(const std::string& name, int udp, const std::string& dir) {
   return testing::shipped_scenario(name, udp, dir);
-}
-
-// Every target served once, by a robot that was sent to it; the totals agree with the targets.
-void expect_all_served_once(const EpisodeResult& r) {
-  const MissionOut& m = r.mission;
-  ASSERT_EQ(m.targets.size(), r.scenario.targets.size());
-  int tasks = 0, reassigned = 0;
-  for (const MissionRobotOut& ro : m.robots) tasks += static_cast<int>(ro.tasks.size());
-  double last = 0;
-  for (const MissionTargetOut& t : m.targets) {
-    ASSERT_TRUE(t.served_s.has_value()) << "target " << t.index << " never served";
-    ASSERT_TRUE(t.served_by.has_value());
-    ASSERT_TRUE(t.first_assigned_s.has_value());
-    EXPECT_GE(*t.first_assigned_s, t.appear_s) << "target " << t.index << " assigned early";
-    EXPECT_GE(*t.served_s, *t.first_assigned_s);
-    const auto& seq = m.robots[static_cast<std::size_t>(*t.served_by)].tasks;
-    EXPECT_NE(std::find(seq.begin(), seq.end(), t.index), seq.end())
-        << "target " << t.index << " served by robot " << *t.served_by << " not sent there";
-    reassigned += t.reassigned;
-    last = std::max(last, *t.served_s);
-  }
-  // Each assignment is a first one or a counted re-assignment (two robots never held one
-  // target in one round).
-  EXPECT_EQ(tasks, static_cast<int>(m.targets.size()) + reassigned);
-  ASSERT_TRUE(m.makespan_s.has_value());
-  EXPECT_DOUBLE_EQ(*m.makespan_s, last);
-  EXPECT_LE(*m.makespan_s, r.sim_time_s + 1e-9);
-  ASSERT_TRUE(m.messages_per_served.has_value());
-  EXPECT_DOUBLE_EQ(*m.messages_per_served,
-                   static_cast<double>(r.messages.total) / static_cast<double>(m.targets.size()));
 }
 
 TEST_F(MissionEpisodeTest, OneShotRunHasOneRoundMission) {
@@ -88,7 +59,7 @@ TEST_F(MissionEpisodeTest, TwelveTasksOnIdleServeEveryTargetOnceWithEachAllocato
     const EpisodeRun run = run_episode(s);
     const EpisodeResult& r = run.result;
     ASSERT_EQ(r.outcome, Outcome::kCompleted) << r.reason;
-    expect_all_served_once(r);
+    testing::expect_all_served_once(r);
     // 3 robots, 12 targets: at least four rounds; targets appearing at 120 s are served after.
     EXPECT_GE(r.mission.rounds, 4);
     EXPECT_GE(*r.mission.makespan_s, 120.0);
@@ -153,7 +124,7 @@ TEST_F(MissionEpisodeTest, AFailedRobotsTargetIsServedByAnother) {
   EXPECT_GT(*t.served_s, 6.0);
   EXPECT_GT(failed.wasted_m, 0.1);  // it drove toward the target it never served
   EXPECT_LT(failed.idle_s, 6.0);    // the time it was switched off is not idle time
-  expect_all_served_once(r);
+  testing::expect_all_served_once(r);
   EXPECT_GE(r.mission.rounds, 2);
   // The failed robot stopped where it was: it never reached a target cell.
   EXPECT_FALSE(r.robots[1].reached.value_or(false));

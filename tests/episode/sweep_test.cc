@@ -117,6 +117,34 @@ TEST(SweepSpec, PlannerAndArenaAxesNameTheirEpisodes) {
   }
 }
 
+TEST(SweepSpec, ReplanAxisSetsTheMissionPolicyAndNamesTheEpisodes) {
+  json j = spec_2x2x2("sw");
+  j["allocators"] = {"hungarian"};
+  j["robots"] = {3};
+  j["seeds"] = {1, 2};
+  j["replans"] = {"on-idle", "on-change"};
+  const auto eps = expand_sweep(parse_sweep_spec(j, "."), builtin_catalog(default_models_dir()));
+  ASSERT_EQ(eps.size(), 4u);  // replan slower than seed
+  EXPECT_EQ(eps[0].id, "0000-hungarian-on-idle-r3-t3-s1-l0");
+  EXPECT_EQ(eps[3].id, "0003-hungarian-on-change-r3-t3-s2-l0");
+  EXPECT_EQ(eps[1].replan, "on-idle");
+  EXPECT_EQ(eps[2].replan, "on-change");
+  EXPECT_EQ(eps[0].scenario.mission.replan, Replan::kOnIdle);
+  EXPECT_EQ(eps[2].scenario.mission.replan, Replan::kOnChange);
+  j.erase("replans");  // not swept: the base's policy, and the id does not name it
+  const auto base = expand_sweep(parse_sweep_spec(j, "."), builtin_catalog(default_models_dir()));
+  EXPECT_EQ(base[0].replan, "none");
+  EXPECT_EQ(base[0].id, "0000-hungarian-r3-t3-s1-l0");
+  j["replans"] = {"on-idle", "whenever"};
+  try {
+    parse_sweep_spec(j, ".");
+    ADD_FAILURE() << "replan 'whenever' was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("replans[1]"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("on-change"), std::string::npos) << e.what();
+  }
+}
+
 TEST(SweepSpec, BadSpecsNameTheField) {
   auto error_of = [](const json& j) -> std::string {
     try {
@@ -289,9 +317,10 @@ TEST(SweepSummary, CsvCarriesReachedCountsAndNaForUnknownAgreement) {
   EXPECT_NE(lines[2].find(",1,3,thesis-grid,t8,0,,"), std::string::npos) << lines[2];
   EXPECT_NE(lines[3].find(",n/a,n/a,"), std::string::npos) << lines[3];
   // ... then the mission totals (makespan_s .. messages_per_served), empty without a result.
-  EXPECT_EQ(lines[4].substr(lines[4].size() - 28), ",,,thesis-grid,t8,,,,,,,,,,,") << lines[4];
+  // ... and last the replan policy (empty: the hand-made rows name none).
+  EXPECT_EQ(lines[4].substr(lines[4].size() - 29), ",,,thesis-grid,t8,,,,,,,,,,,,") << lines[4];
   EXPECT_NE(lines[0].find(",reach_s,makespan_s,latency_mean_s,latency_max_s,wait_mean_s,"
-                          "wasted_m,rounds,interruptions,messages_per_served"),
+                          "wasted_m,rounds,interruptions,messages_per_served,replan"),
             std::string::npos)
       << lines[0];
   write_aggregate_csv(aggregate(rows), tmp.file("aggregate.csv"));
@@ -305,8 +334,8 @@ TEST(SweepSummary, CsvCarriesReachedCountsAndNaForUnknownAgreement) {
   // 1 not_reached, 1 crashed, 1 invalid, 4 of 6 robots reached (66.7%).
   EXPECT_NE(agg.find("greedy,thesis-grid,t8,0,0,0,4,1,3,1,1,1,4,6,66.6667,"), std::string::npos)
       << agg;
-  EXPECT_NE(agg.find(",failure_outcomes\n"), std::string::npos) << agg;
-  EXPECT_NE(agg.find(",crashed 1; no_decision 1; not_reached 1\n"), std::string::npos) << agg;
+  EXPECT_NE(agg.find(",failure_outcomes,replan\n"), std::string::npos) << agg;
+  EXPECT_NE(agg.find(",crashed 1; no_decision 1; not_reached 1,\n"), std::string::npos) << agg;
 }
 
 }  // namespace

@@ -1,0 +1,42 @@
+// Checks shared by the mission tests (tests/episode/mission_*_test.cc) on a finished run.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "episode/episode.h"
+
+namespace garcia::episode::testing {
+
+// Every target served once, by a robot that was sent to it; the totals agree with the targets.
+inline void expect_all_served_once(const EpisodeResult& r) {
+  const MissionOut& m = r.mission;
+  ASSERT_EQ(m.targets.size(), r.scenario.targets.size());
+  int tasks = 0, reassigned = 0;
+  for (const MissionRobotOut& ro : m.robots) tasks += static_cast<int>(ro.tasks.size());
+  double last = 0;
+  for (const MissionTargetOut& t : m.targets) {
+    ASSERT_TRUE(t.served_s.has_value()) << "target " << t.index << " never served";
+    ASSERT_TRUE(t.served_by.has_value());
+    ASSERT_TRUE(t.first_assigned_s.has_value());
+    EXPECT_GE(*t.first_assigned_s, t.appear_s) << "target " << t.index << " assigned early";
+    EXPECT_GE(*t.served_s, *t.first_assigned_s);
+    const auto& seq = m.robots[static_cast<std::size_t>(*t.served_by)].tasks;
+    EXPECT_NE(std::find(seq.begin(), seq.end(), t.index), seq.end())
+        << "target " << t.index << " served by robot " << *t.served_by << " not sent there";
+    reassigned += t.reassigned;
+    last = std::max(last, *t.served_s);
+  }
+  // Each assignment is a first one or a counted re-assignment (two robots never held one
+  // target in one round).
+  EXPECT_EQ(tasks, static_cast<int>(m.targets.size()) + reassigned);
+  ASSERT_TRUE(m.makespan_s.has_value());
+  EXPECT_DOUBLE_EQ(*m.makespan_s, last);
+  EXPECT_LE(*m.makespan_s, r.sim_time_s + 1e-9);
+  ASSERT_TRUE(m.messages_per_served.has_value());
+  EXPECT_DOUBLE_EQ(*m.messages_per_served,
+                   static_cast<double>(r.messages.total) / static_cast<double>(m.targets.size()));
+}
+
+}  // namespace garcia::episode::testing

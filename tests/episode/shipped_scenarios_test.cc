@@ -181,6 +181,7 @@ TEST_F(ShippedTest, TheSweepSpecLoadsAndExpands) {
     const Catalog catalog = builtin_catalog(GARCIA_MODELS_DIR);
     const auto episodes = expand_sweep(spec, catalog);
     std::size_t product = std::max<std::size_t>(1, spec.allocators.size()) *
+                          std::max<std::size_t>(1, spec.replans.size()) *
                           std::max<std::size_t>(1, spec.planners.size()) *
                           std::max<std::size_t>(1, spec.arenas.size()) *
                           std::max<std::size_t>(1, spec.robots.size()) *

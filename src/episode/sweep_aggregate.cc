@@ -267,17 +267,35 @@ std::string format_aggregate_table(const std::vector<GroupAggregate>& agg) {
   std::string out;
   char line[512];
   const int w = static_cast<int>(width);
-  std::snprintf(line, sizeof line, "%-*s %8s %9s %8s %11s %8s %8s %10s %9s %8s %9s %10s %8s\n", w,
-                "group", "episodes", "completed", "reached%", "not_reached", "crashed", "invalid",
-                "gap_m", "gap_ci95", "path_m", "reach_s", "collisions", "robot-robot");
+  // A mission sweep (any group replans) is compared by the mission's totals: its one-shot
+  // columns (gap, reach time) would describe each mission's last round only.
+  const bool missions = std::any_of(agg.begin(), agg.end(), [](const GroupAggregate& a) {
+    return !a.replan.empty() && a.replan != "none";
+  });
+  if (missions) {
+    std::snprintf(line, sizeof line, "%-*s %8s %9s %8s %8s %10s %9s %10s %9s %10s %8s\n", w,
+                  "group", "episodes", "completed", "crashed", "invalid", "makespan_s", "ci95",
+                  "latency_s", "ci95", "wasted_m", "ci95");
+  } else {
+    std::snprintf(line, sizeof line, "%-*s %8s %9s %8s %11s %8s %8s %10s %9s %8s %9s %10s %8s\n",
+                  w, "group", "episodes", "completed", "reached%", "not_reached", "crashed",
+                  "invalid", "gap_m", "gap_ci95", "path_m", "reach_s", "collisions", "robot-robot");
+  }
   out += line;
   for (std::size_t i = 0; i < agg.size(); ++i) {
     const GroupAggregate& a = agg[i];
-    std::snprintf(line, sizeof line,
-                  "%-*s %8d %9d %8.1f %11d %8d %8d %10.3f %9.3f %8.2f %9.1f %10.2f %8.2f\n", w,
-                  names[i].c_str(), a.episodes, a.completed, a.reached_pct(), a.not_reached,
-                  a.crashed, a.invalid, a.gap_m.mean, a.gap_m.ci95, a.path_m.mean, a.reach_s.mean,
-                  a.collisions.mean, a.robot_collisions.mean);
+    if (missions) {
+      std::snprintf(line, sizeof line, "%-*s %8d %9d %8d %8d %10.1f %9.1f %10.2f %9.2f %10.2f %8.2f\n",
+                    w, names[i].c_str(), a.episodes, a.completed, a.crashed, a.invalid,
+                    a.makespan_s.mean, a.makespan_s.ci95, a.latency_mean_s.mean,
+                    a.latency_mean_s.ci95, a.wasted_m.mean, a.wasted_m.ci95);
+    } else {
+      std::snprintf(line, sizeof line,
+                    "%-*s %8d %9d %8.1f %11d %8d %8d %10.3f %9.3f %8.2f %9.1f %10.2f %8.2f\n", w,
+                    names[i].c_str(), a.episodes, a.completed, a.reached_pct(), a.not_reached,
+                    a.crashed, a.invalid, a.gap_m.mean, a.gap_m.ci95, a.path_m.mean,
+                    a.reach_s.mean, a.collisions.mean, a.robot_collisions.mean);
+    }
     out += line;
   }
   return out;

@@ -131,5 +131,38 @@ TEST(SweepAggregate, MissionTotalsAreDescribedOverTheRowsThatHaveThem) {
       << csv;
 }
 
+// Replan policies are an axis: one group each, named in the table, whose columns are the
+// mission's totals (makespan, latency, wasted travel) rather than the last round's gap.
+TEST(SweepAggregate, ReplanPoliciesGroupApartAndTheTableShowsMissionTotals) {
+  std::vector<SweepRow> rows;
+  for (const char* replan : {"on-idle", "on-change"}) {
+    for (std::uint64_t seed : {1, 2}) {
+      SweepRow r = row("astar", seed, "completed", {{1, 5}}, json::array());
+      r.episode.replan = replan;
+      const double makespan = std::string(replan) == "on-idle" ? 130.0 : 120.0;
+      r.result["mission"] = {{"makespan_s", makespan + static_cast<double>(seed)},
+                             {"latency_mean_s", 20.0},
+                             {"robots", json::array({{{"wasted_m", 0.25}}})}};
+      rows.push_back(r);
+    }
+  }
+  const std::vector<GroupAggregate> agg = aggregate(rows);
+  ASSERT_EQ(agg.size(), 2u);
+  EXPECT_EQ(agg[0].replan, "on-idle");
+  EXPECT_DOUBLE_EQ(agg[0].makespan_s.mean, 131.5);
+  EXPECT_EQ(agg[1].replan, "on-change");
+  EXPECT_DOUBLE_EQ(agg[1].makespan_s.mean, 121.5);
+  const std::string table = format_aggregate_table(agg);
+  EXPECT_NE(table.find("makespan_s"), std::string::npos) << table;
+  EXPECT_EQ(table.find("gap_m"), std::string::npos) << table;
+  EXPECT_NE(table.find("hungarian on-change"), std::string::npos) << table;
+  EXPECT_NE(table.find("121.5"), std::string::npos) << table;
+  testing::TempDir tmp("aggregate-replan");
+  write_aggregate_csv(agg, tmp.file("aggregate.csv"));
+  const std::string csv = testing::read_file(tmp.file("aggregate.csv"));
+  EXPECT_NE(csv.find(",failure_outcomes,replan\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",on-change\n"), std::string::npos) << csv;
+}
+
 }  // namespace
 }  // namespace garcia::episode

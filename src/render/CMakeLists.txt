@@ -12,6 +12,7 @@ add_library(garcia_render
   path_scene.cc
   png_io.cc
   render_size.cc
+  target_marks.cc
   top_down_renderer.cc
   view_layout.cc
 )

@@ -43,7 +43,9 @@ struct FrameSequenceReport {
 };
 
 // Renders the scene at start, start + 1/fps, ..., end (the last frame exactly at end) with
-// paths growing over time and the simulated time in the title strip (PathScene::show_clock). Throws std::invalid_argument for a bad fps or too many frames.
+// paths growing over time, targets as they stood at each frame's time (target_marks.h: shown
+// from appear_s, open, served, cancelled) and the simulated time in the title strip
+// (PathScene::show_clock). Throws std::invalid_argument for a bad fps or too many frames.
 FrameSequenceReport render_frame_sequence(TopDownRenderer& renderer, const PathScene& scene,
                                           const mjData* data, const FrameSequenceOptions& opts);
 

@@ -5,8 +5,10 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 
 #include "render/hatching.h"
+#include "render/target_marks.h"
 
 namespace garcia::render {
 namespace {
@@ -25,9 +27,71 @@ Marks marks_for(const RenderOptions& opts) {
   return {w, std::max(1.0, std::round(w / 3.0))};
 }
 
-// The label of target i.
+// The name of target i.
 std::string target_label(const PathScene& s, std::size_t i) {
   return s.targets[i].label.empty() ? std::to_string(i) : s.targets[i].label;
+}
+
+// A label box in pixels (left, top, right, bottom), padding included.
+struct Box {
+  double u0, v0, u1, v1;
+  bool overlaps(const Box& o) const { return u0 < o.u1 && o.u0 < u1 && v0 < o.v1 && o.v0 < v1; }
+};
+
+// Top-left corner of the text box (width x th, `pad` around it) of a label beside a ring at c:
+// upper right, upper left, lower right, lower left at `off` from the centre, the first inside
+// [0, right] x [0, bottom] that overlaps no box in `placed` (else the first inside, else upper
+// right).
+PixelPoint place_label(PixelPoint c, double off, double width, double th, double pad, double right,
+                       double bottom, const std::vector<Box>& placed) {
+  const std::array<PixelPoint, 4> at = {{{c.u + off, c.v - off - th},
+                                         {c.u - off - width, c.v - off - th},
+                                         {c.u + off, c.v + off},
+                                         {c.u - off - width, c.v + off}}};
+  auto box = [&](PixelPoint q) {
+    return Box{q.u - pad, q.v - pad, q.u + width + pad, q.v + th + pad};
+  };
+  auto inside = [&](const Box& b) {
+    return b.u0 >= 0 && b.v0 >= 0 && b.u1 <= right && b.v1 <= bottom;
+  };
+  for (const PixelPoint& q : at) {
+    const Box b = box(q);
+    if (inside(b) &&
+        std::none_of(placed.begin(), placed.end(), [&](const Box& o) { return o.overlaps(b); })) {
+      return q;
+    }
+  }
+  for (const PixelPoint& q : at) {
+    if (inside(box(q))) return q;
+  }
+  return at[0];
+}
+
+// The legend's key rows: what each symbol means, only those the scene uses beyond the first
+// three (a scene without a mission's verdicts keeps start, end, target[, blocked]).
+enum class Key { kStart, kEnd, kTarget, kServed, kOpen, kCancelled, kFailed, kBlocked };
+
+std::vector<Key> legend_keys(const PathScene& s) {
+  bool plain = s.targets.empty(), judged = false, cancelled = false, failed = false;
+  for (const TargetMark& t : s.targets) {
+    plain |= !t.judged;
+    judged |= t.judged;
+    cancelled |= t.judged && t.cancelled_s.has_value() && !t.served_s;
+  }
+  for (const RobotTrack& r : s.robots) failed |= !r.failures.empty();
+  std::vector<Key> keys = {Key::kStart, Key::kEnd};
+  if (plain) keys.push_back(Key::kTarget);
+  if (judged) keys.insert(keys.end(), {Key::kServed, Key::kOpen});
+  if (cancelled) keys.push_back(Key::kCancelled);
+  if (failed) keys.push_back(Key::kFailed);
+  if (!s.blocked.empty()) keys.push_back(Key::kBlocked);
+  return keys;
+}
+
+const char* key_text(Key k) {
+  static const char* const kText[] = {"start", "end",       "target", "served",
+                                      "open",  "cancelled", "failed", "blocked"};
+  return kText[static_cast<int>(k)];
 }
 
 // Pixel points of a track up to `until`, dropping points closer than half a pixel to the
@@ -85,8 +149,7 @@ int legend_width_px(const PathScene& scene, const MjText& text, const RenderOpti
   const int h = text.height();
   int widest = text.width(kLegendTitle);
   for (const RobotTrack& r : scene.robots) widest = std::max(widest, text.width(r.name));
-  for (const char* k : {"start", "end", "target"}) widest = std::max(widest, text.width(k));
-  if (!scene.blocked.empty()) widest = std::max(widest, text.width("blocked"));
+  for (Key k : legend_keys(scene)) widest = std::max(widest, text.width(key_text(k)));
   return h + h + h / 2 + widest + h;  // pad, swatch, gap, text, pad
 }
 
@@ -104,9 +167,9 @@ ViewLayout overlay_layout(const PathScene& scene, const MjText& text, const Rend
                         title_height_px(scene, text), grid_margin_px(text, opts));
 }
 
-std::vector<PixelRect> draw_overlays(const PathScene& scene, double until, const ViewLayout& layout,
-                                     const RenderOptions& opts, const OverlayPainter& p,
-                                     const MjText& text) {
+OverlayPlaces draw_overlays(const PathScene& scene, double until, const ViewLayout& layout,
+                            const RenderOptions& opts, const OverlayPainter& p,
+                            const MjText& text) {
   const GridSpec& g = scene.grid;
   const ViewMapping& v = layout.view;
   const Marks m = marks_for(opts);
@@ -139,12 +202,22 @@ std::vector<PixelRect> draw_overlays(const PathScene& scene, double until, const
     p.fill_rect(nw.u - lw, vv - half, se.u + lw, vv + half);
   }
 
-  // Target rings.
+  // Target rings, each as it stood at `until`.
+  auto robot_colour = [&](int i) {
+    const bool known = i >= 0 && static_cast<std::size_t>(i) < scene.robots.size();
+    return known ? scene.robots[static_cast<std::size_t>(i)].color.value_or(palette_color(i))
+                 : opts.target;
+  };
   const double ring_out = std::max(3.0 * m.w, 0.32 * g.square * ppm);
   const double ring_in = ring_out - std::max(2.0, 0.6 * m.w);
-  p.color(opts.target);
-  for (const TargetMark& t : scene.targets) {
-    p.ring(v.world_to_pixel(g.cell_center_x(t.col), g.cell_center_y(t.row)), ring_in, ring_out);
+  OverlayPlaces places;
+  places.targets.resize(scene.targets.size());
+  for (std::size_t i = 0; i < scene.targets.size(); ++i) {
+    const TargetMark& t = scene.targets[i];
+    TargetPlace& tp = places.targets[i];
+    tp.look = target_look(t, until);
+    tp.centre = v.world_to_pixel(g.cell_center_x(t.col), g.cell_center_y(t.row));
+    draw_target_ring(p, tp.centre, ring_in, ring_out, tp.look, robot_colour(t.served_by), opts);
   }
 
   // Paths, then their markers on top of every path.
@@ -157,24 +230,59 @@ std::vector<PixelRect> draw_overlays(const PathScene& scene, double until, const
   }
   for (std::size_t i = 0; i < scene.robots.size(); ++i) {
     if (shown[i].empty()) continue;
-    const Rgb8 col = scene.robots[i].color.value_or(palette_color(static_cast<int>(i)));
+    const RobotTrack& r = scene.robots[i];
+    const Rgb8 col = r.color.value_or(palette_color(static_cast<int>(i)));
     const PoseSample& a = shown[i].front();
     const PoseSample& b = shown[i].back();
     start_marker(p, v.world_to_pixel(a.x, a.y), col, m);
-    end_marker(p, v.world_to_pixel(b.x, b.y), b.yaw, col, m);
+    // A robot switched off at `until` ends in its cross, not an arrow.
+    if (!failed_at(r, until)) end_marker(p, v.world_to_pixel(b.x, b.y), b.yaw, col, m);
+    for (const Failure& f : r.failures) {
+      if (f.at_s > until) break;
+      const std::vector<PoseSample> upto = track_until(r, f.at_s);
+      if (upto.empty()) continue;
+      draw_cross(p, v.world_to_pixel(upto.back().x, upto.back().y), 3.0 * m.w, m.w, m.outline, col,
+                 kOutline);
+    }
   }
 
-  // Target label boxes (upper right of each ring).
+  // Target label boxes (upper right of each ring, or the next corner where that runs past the
+  // map's panel or into a label placed before); a served one starts with a square of the
+  // server's colour.
   const int th = text.height();
   const double pad = std::max(1.0, th / 8.0);
+  const double right_edge = layout.legend.width > 0 ? layout.legend.x : opts.size.width;
+  const double sq = std::round(0.6 * th);  // the served square's side
   std::vector<PixelPoint> label_at(scene.targets.size());
+  std::vector<std::string> label_text(scene.targets.size());
+  std::vector<Box> placed;
   for (std::size_t i = 0; i < scene.targets.size(); ++i) {
-    const TargetMark& t = scene.targets[i];
-    const PixelPoint c = v.world_to_pixel(g.cell_center_x(t.col), g.cell_center_y(t.row));
-    label_at[i] = {c.u + 0.72 * ring_out, c.v - 0.72 * ring_out - th};
+    TargetPlace& tp = places.targets[i];
+    if (tp.look == TargetLook::kHidden) continue;
+    label_text[i] = target_text(scene.targets[i], target_label(scene, i), tp.look);
+    const PixelPoint c = tp.centre;
+    const double sw = tp.look == TargetLook::kServed ? sq + th / 4.0 : 0.0;
+    const double width = sw + text.width(label_text[i]);
+    const PixelPoint at =
+        place_label(c, 0.72 * ring_out, width, th, pad, right_edge, opts.size.height, placed);
+    const double u0 = at.u, v0 = at.v, u1 = u0 + width;
+    placed.push_back({u0 - pad, v0 - pad, u1 + pad, v0 + th + pad});
+    label_at[i] = {u0 + sw, v0};
+    tp.label = {static_cast<int>(std::lround(u0 - pad)), static_cast<int>(std::lround(v0 - pad)),
+                static_cast<int>(std::lround(u1 - u0 + 2 * pad)),
+                static_cast<int>(std::lround(th + 2 * pad))};
     p.color(opts.panel);
-    p.fill_rect(label_at[i].u - pad, label_at[i].v - pad,
-                label_at[i].u + text.width(target_label(scene, i)) + pad, label_at[i].v + th + pad);
+    p.fill_rect(u0 - pad, v0 - pad, u1 + pad, v0 + th + pad);
+    if (sw > 0) {
+      const int side = static_cast<int>(sq);
+      tp.swatch = {static_cast<int>(std::lround(u0)),
+                   static_cast<int>(std::lround(v0 + (th - sq) / 2.0)), side, side};
+      const PixelRect& q = tp.swatch;
+      p.color(kOutline);
+      p.fill_rect(q.x - 1, q.y - 1, q.x + side + 1, q.y + side + 1);
+      p.color(robot_colour(scene.targets[i].served_by));
+      p.fill_rect(q.x, q.y, q.x + side, q.y + side);
+    }
   }
 
   // Legend panel, swatches and key symbols.
@@ -192,7 +300,8 @@ std::vector<PixelRect> draw_overlays(const PathScene& scene, double until, const
                                       0.0, std::floor((L.y + L.height - 1.5 * th - ly0) / row_h)))
                                 : 0;
   const std::size_t n_robots = scene.robots.size();
-  const std::size_t n_keys = scene.blocked.empty() ? 3 : 4;  // start, end, target[, blocked]
+  const std::vector<Key> keys = legend_keys(scene);
+  const std::size_t n_keys = keys.size();
   const bool overflow = n_robots + n_keys + 1 > slots && slots >= n_keys + 2;
   const std::size_t listed = overflow ? slots - n_keys - 2 : n_robots;
   const std::size_t key_row = listed + (overflow ? 1 : 0) + 1;
@@ -210,27 +319,54 @@ std::vector<PixelRect> draw_overlays(const PathScene& scene, double until, const
       p.color(scene.robots[i].color.value_or(palette_color(static_cast<int>(i))));
       p.fill_rect(sw.x, sw.y, sw.x + sw.width, sw.y + sw.height);
     }
-    const PixelPoint k0{lx + th / 2.0, row_top(key_row) + th / 2.0};
-    p.color(kKey);
-    p.fill_disc(k0, th / 3.0);
-    const auto head = arrow({k0.u, k0.v + row_h}, 0.0, 0.8 * th, 1.0);
-    p.fill_convex(head);
-    p.ring({k0.u, k0.v + 2 * row_h}, th / 2.0 - std::max(1.5, th / 8.0), th / 2.0);
-    if (n_keys == 4) {  // a hatched square, with the cells' own line spacing where it fits
-      const double kv = row_top(key_row + 3);
-      p.color(kOutline);
-      p.fill_rect(lx - 1, kv - 1, lx + th + 1, kv + th + 1);
-      p.color(opts.panel);
-      p.fill_rect(lx, kv, lx + th, kv + th);
-      p.color(opts.hatch);
-      hatch_rect(p, lx, kv, lx + th, kv + th, std::min(hatch_spacing_px(cell_px), th / 3.0),
-                 hatch_width_px(cell_px));
+    RenderOptions key_opts = opts;  // the target symbols in the key colour
+    key_opts.target = kKey;
+    const double k_out = th / 2.0, k_in = k_out - std::max(1.5, th / 8.0);
+    for (std::size_t k = 0; k < n_keys; ++k) {
+      const double kv = row_top(key_row + k);
+      const PixelPoint kc{lx + th / 2.0, kv + th / 2.0};
+      p.color(kKey);
+      switch (keys[k]) {
+        case Key::kStart:
+          p.fill_disc(kc, th / 3.0);
+          break;
+        case Key::kEnd: {
+          const auto head = arrow(kc, 0.0, 0.8 * th, 1.0);
+          p.fill_convex(head);
+          break;
+        }
+        case Key::kTarget:
+          draw_target_ring(p, kc, k_in, k_out, TargetLook::kPlain, kKey, key_opts);
+          break;
+        case Key::kServed:
+          draw_target_ring(p, kc, k_in, k_out, TargetLook::kServed, kKey, key_opts);
+          break;
+        case Key::kOpen:
+          draw_target_ring(p, kc, k_in, k_out, TargetLook::kOpen, kKey, key_opts);
+          break;
+        case Key::kCancelled:
+          draw_target_ring(p, kc, k_in, k_out, TargetLook::kCancelled, kKey, key_opts);
+          break;
+        case Key::kFailed:
+          draw_cross(p, kc, th / 3.0, std::max(1.5, th / 6.0), 0.0, kKey, kKey);
+          break;
+        case Key::kBlocked:  // a hatched square, with the cells' own line spacing where it fits
+          p.color(kOutline);
+          p.fill_rect(lx - 1, kv - 1, lx + th + 1, kv + th + 1);
+          p.color(opts.panel);
+          p.fill_rect(lx, kv, lx + th, kv + th);
+          p.color(opts.hatch);
+          hatch_rect(p, lx, kv, lx + th, kv + th, std::min(hatch_spacing_px(cell_px), th / 3.0),
+                     hatch_width_px(cell_px));
+          break;
+      }
     }
   }
 
   // Text last: MuJoCo's text call changes the GL state the shapes above rely on.
   for (std::size_t i = 0; i < scene.targets.size(); ++i) {
-    text.draw(target_label(scene, i), label_at[i].u, label_at[i].v, opts.text);
+    if (places.targets[i].look == TargetLook::kHidden) continue;
+    text.draw(label_text[i], label_at[i].u, label_at[i].v, opts.text);
   }
   if (opts.grid_numbers) {
     // Label every step-th row and column when the labels would overlap (a 40-column map at
@@ -273,12 +409,12 @@ std::vector<PixelRect> draw_overlays(const PathScene& scene, double until, const
       text.draw(text.fit("and " + std::to_string(n_robots - listed) + " more", tw), lx,
                 row_top(listed), opts.text);
     }
-    const char* keys[] = {"start", "end", "target", "blocked"};
     for (std::size_t k = 0; k < n_keys; ++k) {
-      text.draw(keys[k], tx, row_top(key_row + k), opts.text);
+      text.draw(key_text(keys[k]), tx, row_top(key_row + k), opts.text);
     }
   }
-  return swatches;
+  places.legend_swatches = std::move(swatches);
+  return places;
 }
 
 }  // namespace garcia::render

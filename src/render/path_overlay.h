@@ -9,6 +9,7 @@
 #include "render/overlay_painter.h"
 #include "render/path_scene.h"
 #include "render/render_options.h"
+#include "render/target_marks.h"
 #include "render/view_layout.h"
 
 namespace garcia::render {
@@ -21,10 +22,16 @@ double grid_margin_px(const MjText& text, const RenderOptions& opts);  // band f
 // The layout render() uses for this scene, size and font.
 ViewLayout overlay_layout(const PathScene& scene, const MjText& text, const RenderOptions& opts);
 
-// Draws everything on the current framebuffer; paths up to time `until`. Returns the legend
-// swatch rectangle of each robot (empty rectangles without a legend).
-std::vector<PixelRect> draw_overlays(const PathScene& scene, double until, const ViewLayout& layout,
-                                     const RenderOptions& opts, const OverlayPainter& paint,
-                                     const MjText& text);
+// Where draw_overlays() put the marks a caller may look for.
+struct OverlayPlaces {
+  std::vector<PixelRect> legend_swatches;  // robots[i]'s (empty: no legend, or past its rows)
+  std::vector<TargetPlace> targets;        // targets[j]'s look, ring centre, label and swatch
+};
+
+// Draws everything on the current framebuffer as at time `until`: paths up to it, targets as
+// they stood then (target_marks.h), a cross where a robot failed by then.
+OverlayPlaces draw_overlays(const PathScene& scene, double until, const ViewLayout& layout,
+                            const RenderOptions& opts, const OverlayPainter& paint,
+                            const MjText& text);
 
 }  // namespace garcia::render

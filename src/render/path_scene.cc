@@ -95,6 +95,19 @@ void validate_scene(const PathScene& s) {
                                   ") lies outside the " + std::to_string(g.rows) + "x" +
                                   std::to_string(g.cols) + " grid");
     }
+    const std::string where = "render: targets[" + std::to_string(i) + "]";
+    if (!std::isfinite(t.appear_s) || (t.served_s && !std::isfinite(*t.served_s)) ||
+        (t.cancelled_s && !std::isfinite(*t.cancelled_s))) {
+      throw std::invalid_argument(where +
+                                  " has a time (appear_s, served_s or cancelled_s) that "
+                                  "is not finite");
+    }
+    if (t.served_s &&
+        (t.served_by < 0 || static_cast<std::size_t>(t.served_by) >= s.robots.size())) {
+      throw std::invalid_argument(where + ".served_by: " + std::to_string(t.served_by) +
+                                  " is not a robot index (0.." +
+                                  std::to_string(static_cast<long>(s.robots.size()) - 1) + ")");
+    }
   }
   for (std::size_t i = 0; i < s.blocked.size(); ++i) {
     const BlockedCell& b = s.blocked[i];
@@ -119,6 +132,20 @@ void validate_scene(const PathScene& s) {
                                     std::to_string(k) +
                                     " goes back in time (t=" + std::to_string(p.t) + " after " +
                                     std::to_string(r.samples[k - 1].t) + ")");
+      }
+    }
+    for (std::size_t k = 0; k < r.failures.size(); ++k) {
+      const Failure& f = r.failures[k];
+      const std::string where =
+          "render: " + where_robot(i, r) + " failures[" + std::to_string(k) + "]";
+      if (!std::isfinite(f.at_s) || std::isnan(f.recovered_s) || !(f.recovered_s > f.at_s)) {
+        throw std::invalid_argument(where + ": at_s must be finite and recovered_s after it (got " +
+                                    std::to_string(f.at_s) + ", " + std::to_string(f.recovered_s) +
+                                    ")");
+      }
+      if (k > 0 && f.at_s < r.failures[k - 1].recovered_s) {
+        throw std::invalid_argument(where + " fails at " + std::to_string(f.at_s) +
+                                    " before the failure before it recovered");
       }
     }
   }

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "render/gl_context.h"
 #include "render/mj_text.h"
@@ -257,7 +258,9 @@ RenderedFrame TopDownRenderer::render(const PathScene& scene, const mjData* data
   }
 
   const OverlayPainter paint(size);
-  out.legend_swatches = draw_overlays(scene, until, out.layout, s.opts, paint, text);
+  OverlayPlaces places = draw_overlays(scene, until, out.layout, s.opts, paint, text);
+  out.legend_swatches = std::move(places.legend_swatches);
+  out.targets = std::move(places.targets);
   out.image = read_back(s.con, size, s.opts.page, s.rgba);
   return out;
 }

@@ -19,6 +19,7 @@
 #include "render/image.h"
 #include "render/path_scene.h"
 #include "render/render_options.h"
+#include "render/target_marks.h"
 #include "render/view_layout.h"
 
 namespace garcia::render {
@@ -27,6 +28,7 @@ struct RenderedFrame {
   Image image;                             // the picture, top row first
   ViewLayout layout;                       // world <-> pixel mapping and panel rectangles
   std::vector<PixelRect> legend_swatches;  // swatch of robots[i] (empty: past what the legend fits)
+  std::vector<TargetPlace> targets;        // how targets[j] was drawn and where (target_marks.h)
 };
 
 class TopDownRenderer {

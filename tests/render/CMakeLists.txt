@@ -7,6 +7,7 @@ garcia_add_test(render_tests
     path_scene_test.cc
     png_io_test.cc
     render_size_test.cc
+    target_marks_test.cc
     top_down_renderer_test.cc
     view_layout_test.cc
   LIBS garcia_render

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "episode/mission_marks.h"
 #include "episode/paths_image.h"
 #include "episode/records_json.h"
 #include "episode/scenario_json.h"
@@ -44,15 +45,18 @@ void render_dir(const RenderArgs& a) {
     o.width = size.width;
     o.height = size.height;
   }
+  // The mission's verdicts (served times, cancels, failures); absent in an older result.json.
+  const std::optional<episode::MissionOut> mission = episode::read_mission_marks(result);
+  const episode::MissionOut* marks = mission ? &*mission : nullptr;
   const std::string png = a.out ? *a.out : (dir / "paths.png").string();
-  episode::write_paths_png(s, samples, png, o);
+  episode::write_paths_png(s, samples, png, o, marks);
   std::printf("wrote %s\n", png.c_str());
   if (a.frames) {
     render::FrameSequenceOptions f;
     f.dir = (dir / "frames").string();
     f.fps = a.fps;
     if (render::find_program("ffmpeg")) f.mp4 = (dir / "episode.mp4").string();
-    const render::FrameSequenceReport r = episode::write_frames(s, samples, f, o);
+    const render::FrameSequenceReport r = episode::write_frames(s, samples, f, o, marks);
     std::printf("wrote %d frames (%.1f..%.1f s) into %s/\n", r.frames, r.start, r.end,
                 f.dir.c_str());
     if (r.mp4_written) {

@@ -10,6 +10,7 @@ add_library(garcia_episode
   json_fields.cc
   mission_driver.cc
   mission_json.cc
+  mission_marks.cc
   mission_optimum.cc
   mission_result.cc
   mission_tracker.cc

@@ -50,7 +50,8 @@ void write_episode_outputs(const EpisodeRun& run, const PathsImageOptions& image
   write_result_json(run.result, s.outputs.dir);
   if (s.outputs.trajectories) write_trajectories_csv(run.trajectory, s.outputs.dir);
   if (s.outputs.image) {
-    write_paths_png(s, run.trajectory, (fs::path(s.outputs.dir) / "paths.png").string(), image);
+    write_paths_png(s, run.trajectory, (fs::path(s.outputs.dir) / "paths.png").string(), image,
+                    &run.result.mission);
   }
 }
 

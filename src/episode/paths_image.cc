@@ -3,6 +3,7 @@
 #include <numbers>
 
 #include "episode/arena_occupancy.h"
+#include "episode/mission_marks.h"
 #include "episode/planner_choice.h"
 #include "episode/scenario_json.h"
 #include "episode/scene_spec.h"
@@ -15,7 +16,8 @@ namespace garcia::episode {
 
 render::PathScene make_path_scene(const Scenario& s, const GridSpec& grid,
                                   const std::vector<TrajectorySample>& samples,
-                                  const agents::OccupancyMap* occupancy) {
+                                  const agents::OccupancyMap* occupancy,
+                                  const MissionOut* mission) {
   render::PathScene scene;
   scene.grid = grid;
   if (occupancy != nullptr && occupancy->rows == grid.rows && occupancy->cols == grid.cols) {
@@ -43,6 +45,7 @@ render::PathScene make_path_scene(const Scenario& s, const GridSpec& grid,
   scene.title = s.name + " - " + s.allocator.name + ", " + planner + ", " +
                 std::to_string(s.robots.size()) + " robots x " + std::to_string(s.targets.size()) +
                 " targets, seed " + std::to_string(s.seed);
+  if (mission != nullptr) apply_mission_marks(&scene, s, *mission);
   return scene;
 }
 
@@ -71,31 +74,33 @@ render::RenderOptions render_options(const Scenario& s, const PathsImageOptions&
 
 }  // namespace
 
-render::ViewLayout write_paths_png(const Scenario& s, const std::vector<TrajectorySample>& samples,
-                                   const std::string& png_path, const PathsImageOptions& o) {
+render::RenderedFrame write_paths_png(const Scenario& s,
+                                      const std::vector<TrajectorySample>& samples,
+                                      const std::string& png_path, const PathsImageOptions& o,
+                                      const MissionOut* mission) {
   Scene scene = compose(s, o.models_dir);
   MjDataPtr data(mj_makeData(scene.model.get()));
   mj_forward(scene.model.get(), data.get());
   render::TopDownRenderer renderer(scene.model.get(), render_options(s, o));
   const auto map = arena_occupancy(s.arena, o.models_dir);
-  const render::RenderedFrame f = renderer.render(
-      with_bodies(make_path_scene(s, scene.grid, samples, map.get()), scene), data.get());
+  render::RenderedFrame f = renderer.render(
+      with_bodies(make_path_scene(s, scene.grid, samples, map.get(), mission), scene), data.get());
   render::write_png(png_path, f.image);
-  return f.layout;
+  return f;
 }
 
 render::FrameSequenceReport write_frames(const Scenario& s,
                                          const std::vector<TrajectorySample>& samples,
                                          const render::FrameSequenceOptions& frames,
-                                         const PathsImageOptions& o) {
+                                         const PathsImageOptions& o, const MissionOut* mission) {
   Scene scene = compose(s, o.models_dir);
   MjDataPtr data(mj_makeData(scene.model.get()));
   mj_forward(scene.model.get(), data.get());
   render::TopDownRenderer renderer(scene.model.get(), render_options(s, o));
   const auto map = arena_occupancy(s.arena, o.models_dir);
   return render::render_frame_sequence(
-      renderer, with_bodies(make_path_scene(s, scene.grid, samples, map.get()), scene), data.get(),
-      frames);
+      renderer, with_bodies(make_path_scene(s, scene.grid, samples, map.get(), mission), scene),
+      data.get(), frames);
 }
 
 }  // namespace garcia::episode

@@ -57,7 +57,7 @@ TEST(PathsImage, EachPathHasItsColourAndTheBackgroundIsElsewhere) {
     }
   }
   const std::string png = tmp.file("paths.png");
-  const render::ViewLayout layout = write_paths_png(s, samples, png);
+  const render::ViewLayout layout = write_paths_png(s, samples, png).layout;
   const render::Image img = render::read_png(png);
   ASSERT_EQ(img.width, s.outputs.image_width);
   ASSERT_EQ(img.height, s.outputs.image_height);

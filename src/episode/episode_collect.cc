@@ -125,6 +125,9 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
   res.watchdog_fires = rig.gate.stats().watchdog_fires;
 
   const bool mission = is_mission(s);
+  // A mission that replans keeps the scenario's targets as the ground truth, whoever hosts:
+  // the tracker judges them, and an external host's later TARs list only the open ones.
+  const bool replans = s.mission.replan != Replan::kNone;
   std::vector<agents::AgentResult> results;
   std::vector<std::vector<TargetChoice>> views;
   int idle = 0;     // robots idle again after their last decision (motion ended)
@@ -150,7 +153,7 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
       const agents::DecisionRecord& d = ar.decisions.back();
       idle += d.motion_end_s >= 0 ? 1 : 0;
       decided += d.outcome != "failed" && d.decided_s >= 0 ? 1 : 0;
-      if (mission && !external && d.own_target >= 0) {
+      if (mission && (!external || replans) && d.own_target >= 0) {
         // A mission round's TAR lists the open targets only: name the scenario's index.
         const int j = scenario_target(s, d);
         if (j >= 0) {
@@ -174,10 +177,12 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
       for (const BehaviorResult& b : d.behaviours) ro.behaviours.push_back(behaviour_out(b));
       if (d.begin_s >= 0 && (first_begin < 0 || d.begin_s < first_begin)) first_begin = d.begin_s;
       if (external) {
-        // The host's LOC placed the robot: its start is where it stood at BEGIN, and the
-        // targets are the host's TAR list (cost and paths.png use them).
-        ro.start = cell_at(world.trajectory(), grid, i, d.begin_s, ro.start);
-        if (res.scenario.targets != d.targets && !d.targets.empty()) {
+        // The host's LOC placed the robot: its start is where it stood at BEGIN (a mission's
+        // first), and the targets of a one-shot run are the host's TAR list (cost and
+        // paths.png use them).
+        const double begin_s = replans ? ar.decisions.front().begin_s : d.begin_s;
+        ro.start = cell_at(world.trajectory(), grid, i, begin_s, ro.start);
+        if (!replans && res.scenario.targets != d.targets && !d.targets.empty()) {
           res.scenario.targets = d.targets;
         }
         res.scenario.robots[static_cast<std::size_t>(i)].cell = ro.start;
@@ -244,11 +249,15 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
   res.mission = mission_out(mi);
   res.mission.optimum = mission_optimum(s, results);
 
-  if (s.mission.replan != Replan::kNone && !external) {
-    // A mission ends by its targets: every one served or cancelled, or the time limit.
-    if (completed) {
+  if (replans) {
+    // A mission ends by its targets: every one served or cancelled, or the time limit. Under
+    // an external host the run ends by QUIT, and the tracker says whether that was the end.
+    if (completed && (!external || tracker.all_done())) {
       res.outcome = Outcome::kCompleted;
-      res.reason = "";
+      res.reason = external ? "ended by QUIT from the external host" : "";
+    } else if (completed) {
+      res.outcome = Outcome::kNotReached;
+      res.reason = "the external host sent QUIT with " + tracker.describe_open();
     } else {
       res.outcome = Outcome::kTimeLimit;
       res.reason = "time limit of " + std::to_string(s.time_limit_s) +

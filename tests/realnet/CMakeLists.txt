@@ -61,3 +61,13 @@ garcia_add_test(realnet_external_host_tests
   TIMEOUT 400)
 target_compile_definitions(realnet_external_host_tests PRIVATE ${REALNET_DEFS})
 add_dependencies(realnet_external_host_tests thesis_host arena)
+
+# An on-idle mission under thesis_host --rounds 2 on loopback (no namespaces, no root): every
+# target served by ground truth in two rounds, and one round only leaving two open. Ports
+# 27210-27213.
+garcia_add_test(realnet_mission_host_tests
+  SOURCES mission_host_test.cc
+  LIBS garcia_core nlohmann_json::nlohmann_json mujoco::mujoco
+  TIMEOUT 400)
+target_compile_definitions(realnet_mission_host_tests PRIVATE ${REALNET_DEFS})
+add_dependencies(realnet_mission_host_tests thesis_host arena)

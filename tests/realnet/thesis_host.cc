@@ -6,8 +6,13 @@
 //   it watches beacons (BEACON|ip|LOC|r|c|d) until every robot reports a new LOC on a target
 //   (or a timeout), then QUIT by broadcast. It writes a JSON report of what it saw.
 //
+//   --rounds N drives a mission as an operator would: after the robots arrived, the next
+//   round's TAR lists the targets no robot has stood on yet, then BEGIN again, until none is
+//   left or N rounds have run (the `on-idle` policy of docs/missions.md, from outside).
+//
 // Exit status: 0 when the robots arrived, 1 on timeout or a failed send, 2 on bad arguments.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <charconv>
 #include <fstream>
 #include <iostream>
@@ -44,6 +49,15 @@ struct Robot {
   std::string last_dir;          // last direction beaconed
   bool loc_after_begin = false;  // a LOC beacon arrived after BEGIN
   double arrived_s = -1;         // when its last LOC became a target cell (after BEGIN)
+};
+
+// One decision round the host ran (--rounds).
+struct Round {
+  std::vector<Cell> targets;  // its TAR
+  double begin_s = -1;        // BEGIN sent
+  double end_s = -1;          // arrival seen (or the timeout)
+  bool arrived = false;       // every robot that could stood on a distinct target of the TAR
+  std::vector<Cell> reached;  // targets of the TAR robots stood on at its end
 };
 
 bool parse_int(const std::string& s, int* out) {
@@ -158,6 +172,26 @@ class Host {
            std::min(robots.size(), std::set<Cell>(targets.begin(), targets.end()).size());
   }
 
+  // The targets of this round robots stand on (LOC beaconed after BEGIN).
+  std::vector<Cell> reached_cells() const {
+    std::set<Cell> reached;
+    const std::set<Cell> goal(targets.begin(), targets.end());
+    for (const Robot& r : robots) {
+      if (r.loc_after_begin && goal.count(r.last_loc)) reached.insert(r.last_loc);
+    }
+    return {reached.begin(), reached.end()};
+  }
+
+  // A new round: the LOCs heard so far belong to the last one.
+  void new_round(const std::vector<Cell>& round_targets) {
+    targets = round_targets;
+    begun = false;
+    for (Robot& r : robots) {
+      r.loc_after_begin = false;
+      r.arrived_s = -1;
+    }
+  }
+
  private:
   void handle(std::string_view message) {
     const auto f = realnet::split_fields(message);
@@ -229,7 +263,7 @@ int main(int argc, char** argv) {
   int udp_port = 8025, tcp_port = 8100, rows = 0, cols = 0;
   std::vector<std::string> robot_specs, target_specs;
   double discover_s = 30, timeout_s = 120, gap_s = 0.3, settle_s = 0, tcp_retry_s = 10;
-  int beacons = 1;
+  int beacons = 1, rounds = 1;
   bool quit = true, quit_tcp = false;
   app.add_option("--ip", ip, "own address (field 1 of every CONTROL message)")->required();
   app.add_option("--broadcast", broadcast, "broadcast address for MAP/BEGIN/QUIT")->required();
@@ -246,7 +280,11 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 100));
   app.add_option("--timeout", timeout_s, "s to wait after BEGIN for the robots to arrive");
   app.add_option("--gap", gap_s, "s between the setup steps (the thesis's user typed them)");
-  app.add_option("--settle", settle_s, "s the arrival must hold before QUIT");
+  app.add_option("--settle", settle_s, "s the arrival must hold before QUIT (or the next round)");
+  app.add_option("--rounds", rounds,
+                 "rounds at most: after an arrival, TAR the targets no robot stood on yet and "
+                 "BEGIN again, until none is left")
+      ->check(CLI::Range(1, 100));
   app.add_option("--tcp-retry", tcp_retry_s, "s to retry a refused TCP connect");
   app.add_flag("!--no-quit", quit, "do not send QUIT at the end");
   app.add_flag("--quit-tcp", quit_tcp, "also send QUIT to each robot by TCP");
@@ -284,19 +322,44 @@ int main(int argc, char** argv) {
           tcp_retry_s);
     }
     host.pump(after(gap_s), [] { return false; });
-    std::string tar = "TAR|" + std::to_string(targets.size());
-    for (const Cell& c : targets) tar += "|" + std::to_string(c.row) + "|" + std::to_string(c.col);
-    for (const Robot& r : host.robots) ok &= host.tcp(r, tar, tcp_retry_s);
-    host.pump(after(gap_s), [] { return false; });
-    host.broadcast("BEGIN");
-    host.begun = true;
-    const double begin_s = host.now_s();
-    // 5. Watch the beacons until every robot stands on a distinct target (held for --settle).
-    const auto deadline = after(timeout_s);
+    // 3-5 once per round: TAR, BEGIN, watch the beacons until every robot that can stands on
+    // a distinct target of the TAR (held for --settle); the next TAR leaves out what was reached.
+    std::vector<Round> done_rounds;
+    std::vector<Cell> open = targets;
     bool arrived = false;
-    while (!arrived && host.pump(deadline, [&] { return host.arrived(); })) {
-      arrived = host.pump(after(settle_s), [&] { return !host.arrived(); }) == false;
+    double begin_s = -1;
+    while (!open.empty() && static_cast<int>(done_rounds.size()) < rounds) {
+      host.new_round(open);
+      Round round;
+      round.targets = open;
+      std::string tar = "TAR|" + std::to_string(open.size());
+      for (const Cell& c : open) tar += "|" + std::to_string(c.row) + "|" + std::to_string(c.col);
+      for (const Robot& r : host.robots) ok &= host.tcp(r, tar, tcp_retry_s);
+      host.pump(after(gap_s), [] { return false; });
+      host.broadcast("BEGIN");
+      host.begun = true;
+      round.begin_s = host.now_s();
+      if (begin_s < 0) begin_s = round.begin_s;
+      const auto deadline = after(timeout_s);
+      arrived = false;
+      while (!arrived && host.pump(deadline, [&] { return host.arrived(); })) {
+        arrived = host.pump(after(settle_s), [&] { return !host.arrived(); }) == false;
+      }
+      round.end_s = host.now_s();
+      round.arrived = arrived;
+      round.reached = host.reached_cells();
+      done_rounds.push_back(round);
+      if (!arrived) break;
+      std::vector<Cell> left;
+      for (const Cell& c : open) {
+        if (std::find(round.reached.begin(), round.reached.end(), c) == round.reached.end()) {
+          left.push_back(c);
+        }
+      }
+      open = left;
     }
+    std::size_t reached_total = 0;
+    for (const Round& r : done_rounds) reached_total += r.reached.size();
     if (!ok)
       outcome = "send-failed";
     else if (!arrived)
@@ -323,7 +386,18 @@ int main(int argc, char** argv) {
     report["begin_s"] = begin_s;
     report["end_s"] = arrived_at_s;
     report["arrived"] = arrived;
-    report["targets_reached"] = host.targets_reached();
+    report["targets_reached"] = reached_total;
+    report["rounds"] = json::array();
+    for (const Round& r : done_rounds) {
+      json j = {{"begin_s", r.begin_s}, {"end_s", r.end_s}, {"arrived", r.arrived}};
+      j["targets"] = json::array();
+      for (const Cell& c : r.targets) j["targets"].push_back(cell_json(c));
+      j["reached"] = json::array();
+      for (const Cell& c : r.reached) j["reached"].push_back(cell_json(c));
+      report["rounds"].push_back(j);
+    }
+    report["open_targets"] = json::array();
+    for (const Cell& c : open) report["open_targets"].push_back(cell_json(c));
     report["outcome"] = outcome;
     report["robots"] = json::array();
     for (const Robot& r : host.robots) {

@@ -82,9 +82,11 @@ std::optional<MissionOut> read_mission_marks(const nlohmann::json& result) {
     t.index = static_cast<int>(j);
     t.served_s = optional_number(targets[j], "served_s", path);
     const std::optional<double> by = optional_number(targets[j], "served_by", path);
-    if (t.served_s && (!by || *by < 0 || *by != static_cast<int>(*by))) {
-      throw std::invalid_argument("render: result.json " + join_path(path, "served_by") +
-                                  " must be a robot index when served_s is set");
+    const bool index = by && *by >= 0 && *by < 1e6 && *by == std::floor(*by);
+    if ((t.served_s && !index) || (by && !index)) {
+      throw std::invalid_argument(
+          "render: result.json " + join_path(path, "served_by") +
+          " must be a robot index (a whole number from 0), given with served_s");
     }
     if (by) t.served_by = static_cast<int>(*by);
     out.targets.push_back(t);

@@ -177,6 +177,14 @@ TEST(RunCommand, DefaultRunWritesTheOutputsAndRenderRedraws) {
   EXPECT_TRUE(std::filesystem::exists(tmp.file("out/frames/frame_00000.png"))) << out;
   EXPECT_EQ(testing::run_command("'" + arena() + "' render '" + tmp.str() + "'", &out), 1);
   EXPECT_NE(out.find("result.json"), std::string::npos) << out;
+  // The mission section's verdicts are drawn; a malformed one is refused naming the field.
+  json result = json::parse(testing::read_file(tmp.file("out/result.json")));
+  result["mission"]["targets"][0]["served_by"] = "r0";
+  std::ofstream(tmp.file("out/result.json")) << result.dump();
+  EXPECT_EQ(testing::run_command("'" + arena() + "' render '" + tmp.file("out") + "'", &out), 1);
+  EXPECT_NE(out.find("mission.targets[0].served_by must be a number or null, not a string"),
+            std::string::npos)
+      << out;
 }
 
 TEST(SweepCommand, WritesSummaryAndAggregate) {

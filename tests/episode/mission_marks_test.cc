@@ -132,8 +132,9 @@ TEST(MissionMarks, BadMissionFieldsAreNamed) {
   j = {{"mission",
         {{"targets", json::array({{{"served_s", nullptr}}, {{"served_s", 4.0}}})},
          {"robots", json::array({ok_robot})}}}};
-  EXPECT_NE(message(j).find("mission.targets[1].served_by must be a robot index"),
-            std::string::npos)
+  EXPECT_NE(
+      message(j).find("mission.targets[1].served_by must be a robot index (a whole number from 0)"),
+      std::string::npos)
       << message(j);
   j = {{"mission", {{"targets", json::array()}, {"robots", json::array({{{"failed_s", true}}})}}}};
   EXPECT_NE(message(j).find("mission.robots[0].failed_s"), std::string::npos) << message(j);

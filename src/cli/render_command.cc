@@ -73,8 +73,9 @@ void render_dir(const RenderArgs& a) {
 CLI::App* add_render_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "render",
-      "Redraw paths.png (top-down arena, grid, numbered targets, each robot's path in its own "
-      "colour with start/end markers and a legend) from a result directory; OSMesa, no display");
+      "Redraw paths.png (top-down arena, grid, numbered targets as the mission section judged "
+      "them, each robot's path in its own colour with start/end markers and a legend) from a "
+      "result directory; OSMesa, no display");
   auto a = std::make_shared<RenderArgs>();
   cmd->add_option("dir", a->dir, "Result directory of `arena run` (result.json, trajectories.csv)")
       ->required()

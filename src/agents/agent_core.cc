@@ -138,7 +138,9 @@ void AgentCore::learn(const std::string& address, SimNanos now) {
   if (!inserted) return;
   it->second.first_heard = now;
   it->second.order = learned_++;
-  result_.known_robots = known_robots();
+  // Kept sorted by insertion (known_robots() sorts the whole list: N times N log N parses).
+  std::vector<std::string>& known = result_.known_robots;
+  known.insert(std::upper_bound(known.begin(), known.end(), address, net::address_less), address);
   GARCIA_LOG(kDebug, "agent") << config_.address << ": learned of robot " << address;
   // A robot heard of while waiting for PREFs gets ours too, so it can count us (docs/protocol.md:
   // PREF goes to every known robot).
@@ -215,6 +217,8 @@ void AgentCore::begin_round(SimNanos now, bool pulled_in) {
   round_->rec.begin_s = to_seconds(now);
   round_->rec.pulled_in = pulled_in;
   round_->wall_begin = std::chrono::steady_clock::now();
+  round_->rec.begin_wall_s =
+      std::chrono::duration<double>(round_->wall_begin.time_since_epoch()).count();
   round_->phase_started = now;
   last_round_.reset();
   last_begin_ = now;
@@ -259,7 +263,7 @@ void AgentCore::handle_robot(const net::Message& m, SimNanos now) {
                             phase_ == AgentPhase::kWaitLocations ||
                             phase_ == AgentPhase::kWaitPrefs || phase_ == AgentPhase::kRounds;
     if (collecting) {
-      peer.pref = p->entries;
+      peer.set_pref(p->entries);
     } else {
       GARCIA_LOG(kDebug, "agent") << config_.address << ": PREF from " << m.sender
                                   << " ignored while " << phase_name(phase_);
@@ -323,6 +327,17 @@ void AgentCore::on_failure(const std::string& what, SimNanos now) noexcept {
   }
 }
 
+TickNeed AgentCore::tick_need() const {
+  // Mirrors on_tick(): what it would do at a tick, given no message comes before it.
+  if (finished() || !powered_) return TickNeed{kNoTickNeeded, false};  // power_on wakes it
+  if (!round_) return TickNeed{next_beacon_, false};  // advance() has nothing to do
+  const bool open_loop = (phase_ == AgentPhase::kMoving || phase_ == AgentPhase::kStopping) &&
+                         !round_->motion.stepwise && !round_->behaviour_ids.empty();
+  // finish_motion() only takes the body's results and waits for the queued ones.
+  if (open_loop) return TickNeed{next_beacon_, true};
+  return TickNeed{};
+}
+
 void AgentCore::on_tick(SimNanos now) {
   if (finished() || !powered_) return;
   if (now >= next_beacon_) beacon(now);
@@ -366,7 +381,7 @@ void AgentCore::end_round(const std::string& outcome, const std::string& detail,
   result_.decisions.push_back(round_->rec);
   // ResetAllRobotsPrefs(.., true): the next decision starts from fresh preferences.
   for (auto& [addr, peer] : peers_) {
-    peer.pref.reset();
+    peer.set_pref(std::nullopt);
     peer.round_vectors.clear();
   }
   if (own_pref_) last_pref_ = own_pref_;

@@ -66,6 +66,9 @@ class AgentCore final : public Participant {
   void on_tick(SimNanos now) override;               // timers, body completion
   std::vector<Outgoing> take_outbox() override;      // messages queued since the last call
   net::ParseContext parse_context() const override;  // limits from the last MAP
+  // Idle: the next beacon. Driving open loop: the next beacon, or when the body reports.
+  // Anything else (a round collecting answers, stepwise motion, serving): every tick.
+  TickNeed tick_need() const override;
   // An allocator, plugin or planner threw: the round (if any) ends "failed" with `what`, the
   // body's queue is flushed, and the robot waits for the next BEGIN.
   void on_failure(const std::string& what, SimNanos now) noexcept override;
@@ -119,7 +122,11 @@ class AgentCore final : public Participant {
   void on_round_vector(const std::string& from, int round, std::vector<double> v);
   void try_advance_rounds(SimNanos now);
   // Appendix C's exchange (WireFormat::kThesisPref, agent_thesis_rounds.cc).
-  std::optional<std::vector<double>> peer_row(const Peer& peer, int m) const;  // by key/position
+  // A peer's PREF as a row of m values (by key, or by position for kThesisPref), null if it
+  // has none that fits; computed once per PREF (Peer caches it).
+  const std::vector<double>* peer_row(const Peer& peer, int m) const;
+  std::optional<std::vector<double>> thesis_row(const std::vector<net::PrefEntry>& pref,
+                                                int m) const;  // peer_row's rule, uncached
   void enter_thesis_prefs(SimNanos now);  // initial PREF 1 - d/d_max, in target order
   void decide_thesis(SimNanos now);       // rows: others as learnt, self last
   void try_thesis_iteration(SimNanos now);

@@ -20,8 +20,21 @@ struct AgentCore::Peer {
   SimNanos last_heard = 0;                           // sim time of its last message
   int order = 0;                                     // 0 for the first robot learnt, 1, ...
   std::optional<net::ControlLoc> loc;                // from BEACON|..|LOC or Q|..|LOC
-  std::optional<std::vector<net::PrefEntry>> pref;   // last PREF, as parsed off the wire
   std::map<int, std::vector<double>> round_vectors;  // distributed: round -> its vector
+  // The last PREF, as parsed off the wire; set and cleared only through set_pref().
+  const std::optional<std::vector<net::PrefEntry>>& pref() const { return pref_; }
+  void set_pref(std::optional<std::vector<net::PrefEntry>> p) {
+    pref_ = std::move(p);
+    row_for_ = -1;
+  }
+  // AgentCore::peer_row's answer for m targets, kept until the PREF changes: the round asks
+  // for every peer's row after every message, which would otherwise rebuild N rows of m
+  // values N times a tick.
+  mutable int row_for_ = -1;                        // m the row below is for (-1: none yet)
+  mutable std::optional<std::vector<double>> row_;  // the row, or nullopt if it does not fit
+
+ private:
+  std::optional<std::vector<net::PrefEntry>> pref_;
 };
 
 // One behaviour still to run in step-by-step motion (map-aware planners, agent_motion.cc).
@@ -67,9 +80,15 @@ struct AgentCore::Round {
   SimNanos phase_started = 0;                        // entry into the current waiting phase
   SimNanos next_query = 0;                           // when to ask WHERE / WHAT / nudge again
   std::chrono::steady_clock::time_point wall_begin;  // for decide_wall_ms
-  int map_rows = 0, map_cols = 0;                    // snapshot at the start of the decision
-  std::vector<net::Cell> targets;                    // snapshot
-  net::ControlLoc own;                               // snapshot of own LOC
+  // The assignment is known: its wall time, from this round's BEGIN and on the steady clock.
+  void stamp_decided() {
+    const auto now = std::chrono::steady_clock::now();
+    rec.decide_wall_ms = std::chrono::duration<double, std::milli>(now - wall_begin).count();
+    rec.decided_wall_s = std::chrono::duration<double>(now.time_since_epoch()).count();
+  }
+  int map_rows = 0, map_cols = 0;  // snapshot at the start of the decision
+  std::vector<net::Cell> targets;  // snapshot
+  net::ControlLoc own;             // snapshot of own LOC
   std::vector<double> own_row;     // own PREF values as on the wire, by target (kThesisPref: the
                                    // current row as computed, unrounded, as Appendix C keeps it)
   std::set<std::string> excluded;  // left out of this decision

@@ -147,9 +147,7 @@ void AgentCore::finish_distributed(const alloc::Step& step, SimNanos now) {
   r.rec.own_target = stuck ? -1 : step.own_target;
   r.rec.converged = step.converged;
   r.rec.decided_s = to_seconds(now);
-  r.rec.decide_wall_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - r.wall_begin)
-          .count();
+  r.stamp_decided();
   std::string view;  // "127.0.0.10->t2 127.0.0.11->t-1 ..." in row order
   for (size_t i = 0; i < r.rows.size() && i < step.assignment.size(); ++i) {
     view += (i ? " " : "") + r.rows[i] + "->t" + std::to_string(step.assignment[i]);

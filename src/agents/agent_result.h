@@ -48,6 +48,8 @@ struct DecisionRecord {
   double decided_s = -1;                   // assignment known
   double motion_end_s = -1;                // robot idle again after its behaviours
   double decide_wall_ms = -1;              // wall time from BEGIN to the assignment
+  double begin_wall_s = -1;    // BEGIN acted on, steady clock (s since its epoch; not written)
+  double decided_wall_s = -1;  // assignment known, the same clock (-1: never)
   std::vector<BehaviorResult> behaviours;  // each queued behaviour and how it ended
   int replans = 0;                         // plans made again after a sensor stop (map-aware
                                            // planners, docs/motion.md "Reactions")

@@ -226,8 +226,8 @@ bool AgentCore::prefs_complete(SimNanos now) {
     if (now >= std::max(r.phase_started, peer.first_heard) + timeout) {
       r.excluded.insert(addr);
       r.rec.excluded.push_back(
-          {addr, peer.pref ? "PREF does not match the " + std::to_string(m) + " targets"
-                           : "no PREF answer"});
+          {addr, peer.pref() ? "PREF does not match the " + std::to_string(m) + " targets"
+                             : "no PREF answer"});
       continue;
     }
     complete = false;
@@ -251,7 +251,7 @@ void AgentCore::decide(SimNanos now) {
   alloc::CostMatrix costs(static_cast<int>(r.rows.size()), m);
   for (size_t i = 0; i < r.rows.size(); ++i) {
     std::vector<double> row =
-        r.rows[i] == config_.address ? r.own_row : *row_by_target(*peers_.at(r.rows[i]).pref, m);
+        r.rows[i] == config_.address ? r.own_row : *row_by_target(*peers_.at(r.rows[i]).pref(), m);
     if (r.rows[i] == config_.address) r.rec.self_row = static_cast<int>(i);
     for (int j = 0; j < m; ++j) costs.at(static_cast<int>(i), j) = row[static_cast<size_t>(j)];
     r.rec.costs.push_back(row);
@@ -271,9 +271,7 @@ void AgentCore::decide(SimNanos now) {
     r.rec.converged = s.converged;
     r.rec.own_target = s.assignment.at(static_cast<size_t>(r.rec.self_row));
     r.rec.decided_s = to_seconds(now);
-    r.rec.decide_wall_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - r.wall_begin)
-            .count();
+    r.stamp_decided();
     if (r.rec.own_target < 0) {
       end_round("no-target", "the allocator gave this robot no target", now);
       return;

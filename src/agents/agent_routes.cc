@@ -84,9 +84,7 @@ void AgentCore::decide_routes(const alloc::CostMatrix& costs, SimNanos now) {
   r.rec.messages = s.messages;
   r.rec.own_target = r.route.empty() ? -1 : r.route.front();
   r.rec.decided_s = to_seconds(now);
-  r.rec.decide_wall_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - r.wall_begin)
-          .count();
+  r.stamp_decided();
   if (r.rec.own_target < 0) {
     end_round("no-target", "the allocator gave this robot no task", now);
     return;

@@ -32,14 +32,23 @@ net::QueryPref thesis_pref(const std::vector<double>& row) {
 
 }  // namespace
 
-std::optional<std::vector<double>> AgentCore::peer_row(const Peer& peer, int m) const {
-  if (!peer.pref) return std::nullopt;
-  if (wire_ != alloc::WireFormat::kThesisPref) return row_by_target(*peer.pref, m);
+const std::vector<double>* AgentCore::peer_row(const Peer& peer, int m) const {
+  if (!peer.pref()) return nullptr;
+  if (peer.row_for_ != m) {
+    peer.row_for_ = m;
+    peer.row_ = thesis_row(*peer.pref(), m);
+  }
+  return peer.row_ ? &*peer.row_ : nullptr;
+}
+
+std::optional<std::vector<double>> AgentCore::thesis_row(const std::vector<net::PrefEntry>& pref,
+                                                         int m) const {
+  if (wire_ != alloc::WireFormat::kThesisPref) return row_by_target(pref, m);
   // FillPrefMatrix reads the pairs by position. The listing would take fewer pairs than
   // targets (the rest of its row stays as it was) or crash on more; we wait for a fitting one.
-  if (static_cast<int>(peer.pref->size()) != m) return std::nullopt;
+  if (static_cast<int>(pref.size()) != m) return std::nullopt;
   std::vector<double> row;
-  for (const auto& e : *peer.pref) row.push_back(e.value);
+  for (const auto& e : pref) row.push_back(e.value);
   return row;
 }
 
@@ -94,8 +103,8 @@ void AgentCore::try_thesis_iteration(SimNanos now) {
       received.push_back(r.own_row);
       continue;
     }
-    if (auto row = peer_row(peers_.at(addr), m)) {
-      received.push_back(std::move(*row));
+    if (const std::vector<double>* row = peer_row(peers_.at(addr), m)) {
+      received.push_back(*row);
     } else {
       missing.push_back(addr);
     }
@@ -129,7 +138,7 @@ void AgentCore::try_thesis_iteration(SimNanos now) {
   }
   // ResetAllRobotsPrefs(): every other robot's next row must be a new PREF.
   for (const auto& addr : r.rows) {
-    if (addr != config_.address) peers_.at(addr).pref.reset();
+    if (addr != config_.address) peers_.at(addr).set_pref(std::nullopt);
   }
   ++r.current;
   if (step.done) {

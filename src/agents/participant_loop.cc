@@ -34,7 +34,10 @@ ParticipantLoop::~ParticipantLoop() {
 
 void ParticipantLoop::start() {
   if (thread_.joinable() || finished_) return;
-  if (options_.gate) gate_id_ = options_.gate->join(options_.name);
+  if (options_.gate) {
+    gate_id_ = options_.gate->join(options_.name);
+    if (options_.waker) options_.gate->set_waker(gate_id_, options_.waker);
+  }
   {
     // On the caller's thread, at the clock's current time: when the thread gets to run must
     // not shift the participant's timers (a realtime clock may already be ticking).
@@ -48,6 +51,10 @@ void ParticipantLoop::start() {
 void ParticipantLoop::wake() {
   const std::uint64_t one = 1;
   [[maybe_unused]] ssize_t n = ::write(wake_fd_, &one, sizeof one);
+}
+
+void ParticipantLoop::request_tick() {
+  if (options_.gate && gate_id_ >= 0) options_.gate->request_tick(gate_id_);
 }
 
 void ParticipantLoop::stop() {
@@ -102,7 +109,7 @@ void ParticipantLoop::pump() {
   endpoint_->set_parse_context(ctx);
 }
 
-void ParticipantLoop::step(bool ticked) {
+void ParticipantLoop::step(bool ticked, bool ready) {
   const SimNanos now = options_.now();
   std::vector<net::Incoming> in;
   if (batch_) {
@@ -116,14 +123,14 @@ void ParticipantLoop::step(bool ticked) {
     }
     pump();  // also what another thread queued through the owner (wake())
     std::lock_guard<std::mutex> lock(endpoint_mutex_);
-    in = endpoint_->drain(now);
+    in = endpoint_->drain(now, ready);
     batch_->hold(in);
     endpoint_->mark_handled(in);  // delivered: the clock may advance; handled next tick
     return;
   }
   {
     std::lock_guard<std::mutex> lock(endpoint_mutex_);
-    in = endpoint_->drain(now);
+    in = endpoint_->drain(now, ready);
   }
   {
     std::lock_guard<std::mutex> lock(core_mutex_);
@@ -142,11 +149,16 @@ void ParticipantLoop::run() {
   pump();  // what start() queued
   const int tick_fd = gate ? gate->tick_fd(gate_id_) : -1;
   while (!stop_) {
+    TickNeed need;
     {
       std::lock_guard<std::mutex> lock(core_mutex_);
       if (core_.finished()) break;
+      need = core_.tick_need();
     }
-    if (gate) gate->park(gate_id_);
+    // Messages held for the next tick need it; otherwise the core says when it has work, and
+    // the World does not wake us before (a message still does, through the poll below).
+    if (batch_ && batch_->pending()) need = TickNeed{};
+    if (gate) gate->park_until(gate_id_, need.at, need.on_body);
     pollfd fds[3] = {{-1, POLLIN, 0}, {wake_fd_, POLLIN, 0}, {tick_fd, POLLIN, 0}};
     {
       std::lock_guard<std::mutex> lock(endpoint_mutex_);
@@ -170,7 +182,10 @@ void ParticipantLoop::run() {
       ticked = true;
       if (gate->is_shut_down()) break;
     }
-    step(ticked);
+    // The endpoint's sockets are read only when its epoll fd said so: a tick alone costs no
+    // socket system calls. What arrives after the poll keeps that fd readable, so the next
+    // poll returns at once and it is read in the same tick.
+    step(ticked, (fds[0].revents & POLLIN) != 0);
   }
   {
     // Close the sockets now: senders stop counting messages to us, and whatever is still

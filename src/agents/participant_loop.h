@@ -36,6 +36,9 @@ struct LoopOptions {
   std::string log_tag = "agent";  // log channel
   std::function<SimNanos()> now;  // the participant's clock (required)
   LockstepGate* gate = nullptr;   // null: no gate; the loop wakes every 10 ms of wall time
+  // Lockstep: asked by the World after a tick's physics while the core parks with
+  // TickNeed::on_body (e.g. "the body has results"); runs on the World thread. May be empty.
+  std::function<bool()> waker;
 };
 
 class ParticipantLoop {
@@ -51,15 +54,16 @@ class ParticipantLoop {
   void start();           // joins the gate (busy), starts the core now, then the thread; once
   void stop();            // ends the thread and joins it; idempotent, any thread
   void wake();            // another thread changed the core: send its outbox now
+  void request_tick();    // the World changed the core: run on_tick at the next tick
   bool finished() const;  // the thread has ended (the core finished, stop(), a fatal error)
   net::EndpointStats endpoint_stats() const;  // counters (also after exit)
   const net::EndpointConfig& endpoint_config() const { return config_; }  // as opened
   std::uint64_t failures() const { return failures_; }  // exceptions caught from the core
 
  private:
-  void run();              // the thread body
-  void step(bool ticked);  // one wake-up's work
-  void pump();             // send the outbox, refresh parse limits
+  void run();                          // the thread body
+  void step(bool ticked, bool ready);  // one wake-up's work (ready: the endpoint is readable)
+  void pump();                         // send the outbox, refresh parse limits
   void guarded(const std::function<void()>& f, SimNanos now);  // core call, exceptions caught
 
   Participant& core_;

@@ -15,6 +15,8 @@ RobotAgent::RobotAgent(AgentConfig config, net::EndpointConfig endpoint,
   lo.log_tag = "agent";
   lo.now = [&clock] { return clock.now(); };
   lo.gate = gate;
+  // Driving open loop, the core has nothing to do until the body reports (tick_need()).
+  lo.waker = [&body] { return body.has_results(); };
   loop_ = std::make_unique<ParticipantLoop>(
       *core_, mutex_, std::make_unique<net::Endpoint>(std::move(endpoint), services), lo);
 }
@@ -43,12 +45,15 @@ AgentPhase RobotAgent::phase() const {
 void RobotAgent::set_powered(bool on) {
   // No wake: what it queued (a beacon when it comes back) goes out with the next tick's
   // work, which the gate signals to every participant, so in lockstep it leaves at one tick.
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (on) {
-    core_->power_on(clock_->now());
-  } else {
-    core_->power_off(clock_->now());
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (on) {
+      core_->power_on(clock_->now());
+    } else {
+      core_->power_off(clock_->now());
+    }
   }
+  loop_->request_tick();  // parked until later (or for good, while off): the next tick now
 }
 
 AgentResult RobotAgent::result() const {

@@ -29,6 +29,7 @@ class TickBatch {
   void hold(const std::vector<net::Incoming>& in);
   // The messages of the previous tick, in the fixed order; empties the batch.
   std::vector<net::Incoming> take();
+  bool pending() const { return !held_.empty(); }  // messages held for the next tick
 
  private:
   bool lockstep_;                    // batching on (lockstep clock)

@@ -15,8 +15,8 @@ namespace garcia {
 
 LockstepGate::LockstepGate(Options options) : options_(options) {
   if (!(options_.rtf > 0)) {
-    throw std::invalid_argument("realtime factor must be > 0 (got " +
-                                std::to_string(options_.rtf) + "); use e.g. --rtf 1");
+    throw std::invalid_argument("realtime factor must be > 0 (got " + std::to_string(options_.rtf) +
+                                "); use e.g. --rtf 1");
   }
 }
 
@@ -30,13 +30,20 @@ LockstepGate::ParticipantId LockstepGate::join(std::string name) {
   int fd = ::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
   if (fd < 0) throw std::runtime_error(std::string("eventfd: ") + std::strerror(errno));
   std::lock_guard<std::mutex> lock(mutex_);
-  participants_.push_back(Participant{std::move(name), fd, true, false});
+  Participant p;
+  p.name = std::move(name);
+  p.event_fd = fd;
+  p.active = true;
+  participants_.push_back(std::move(p));
+  ++busy_;  // a participant starts busy
   return static_cast<ParticipantId>(participants_.size() - 1);
 }
 
 void LockstepGate::leave(ParticipantId id) {
   std::lock_guard<std::mutex> lock(mutex_);
-  participants_.at(static_cast<size_t>(id)).active = false;
+  Participant& p = participants_.at(static_cast<size_t>(id));
+  if (p.active && !p.parked) --busy_;
+  p.active = false;
   cv_.notify_all();
 }
 
@@ -53,14 +60,34 @@ void LockstepGate::consume_tick(ParticipantId id) {
 }
 
 void LockstepGate::park(ParticipantId id) {
+  park_until(id, 0, false);
+}
+
+void LockstepGate::park_until(ParticipantId id, SimNanos wake_at, bool watch) {
   std::lock_guard<std::mutex> lock(mutex_);
-  participants_.at(static_cast<size_t>(id)).parked = true;
+  Participant& p = participants_.at(static_cast<size_t>(id));
+  if (p.active && !p.parked) --busy_;
+  p.parked = true;
+  p.wake_at = wake_at;
+  p.watch = watch;
   if (quiescent_locked()) cv_.notify_all();
+}
+
+void LockstepGate::set_waker(ParticipantId id, std::function<bool()> waker) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  participants_.at(static_cast<size_t>(id)).waker = std::move(waker);
+}
+
+void LockstepGate::request_tick(ParticipantId id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  participants_.at(static_cast<size_t>(id)).requested = true;  // kept across a park_until
 }
 
 void LockstepGate::unpark(ParticipantId id) {
   std::lock_guard<std::mutex> lock(mutex_);
-  participants_.at(static_cast<size_t>(id)).parked = false;
+  Participant& p = participants_.at(static_cast<size_t>(id));
+  if (p.active && p.parked) ++busy_;
+  p.parked = false;
 }
 
 void LockstepGate::message_sent(int count) {
@@ -77,11 +104,8 @@ void LockstepGate::message_handled(int count) {
 }
 
 bool LockstepGate::quiescent_locked() const {
-  if (in_flight_ > 0) return false;
-  for (const auto& p : participants_) {
-    if (p.active && !p.parked) return false;
-  }
-  return true;
+  // O(1): park() and message_handled() ask this for every participant and message.
+  return in_flight_ <= 0 && busy_ == 0;
 }
 
 bool LockstepGate::await_quiescence() {
@@ -118,14 +142,29 @@ void LockstepGate::release_tick(SimNanos now) {
       stats_.lag_s = std::chrono::duration<double>(wall_now - due).count();
     }
   }
-  std::lock_guard<std::mutex> lock(mutex_);
-  ++stats_.ticks;
-  const std::uint64_t one = 1;
-  for (auto& p : participants_) {
-    if (!p.active) continue;
-    p.parked = false;
-    [[maybe_unused]] ssize_t n = ::write(p.event_fd, &one, sizeof one);
+  std::vector<int> wake;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++stats_.ticks;
+    wake.reserve(participants_.size());
+    const bool everyone = options_.mode == ClockMode::kRealtime;
+    for (auto& p : participants_) {
+      if (!p.active) continue;
+      const bool due = everyone || !p.parked || p.requested || p.wake_at <= now ||
+                       (p.watch && p.waker && p.waker());
+      if (!due) continue;  // parked until later: not woken, not waited for
+      if (p.parked) ++busy_;
+      p.parked = false;
+      p.wake_at = 0;
+      p.watch = false;
+      p.requested = false;
+      wake.push_back(p.event_fd);
+    }
   }
+  // Signalled outside the lock: each woken thread unparks at once, and must not find the gate
+  // still held by this loop. The fds stay open until the gate is destroyed.
+  const std::uint64_t one = 1;
+  for (const int fd : wake) [[maybe_unused]] ssize_t n = ::write(fd, &one, sizeof one);
 }
 
 void LockstepGate::shutdown() {
@@ -133,7 +172,8 @@ void LockstepGate::shutdown() {
   shutdown_ = true;
   const std::uint64_t one = 1;
   for (auto& p : participants_) {
-    if (p.event_fd >= 0) [[maybe_unused]] ssize_t n = ::write(p.event_fd, &one, sizeof one);
+    if (p.event_fd >= 0) [[maybe_unused]]
+      ssize_t n = ::write(p.event_fd, &one, sizeof one);
   }
   cv_.notify_all();
 }

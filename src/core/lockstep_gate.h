@@ -12,7 +12,13 @@
 //         if tick_fd readable: gate.consume_tick(id), run due timers;
 //         handle every readable message, then gate.message_handled() for each counted one;
 //         gate.park(id);                  // nothing more to do now
+//         (or gate.park_until(id, t, watch): nothing until sim time t, see below)
 //   gate.leave(id);
+// A participant with nothing to do for a while (an idle robot until its next beacon, a robot
+// driving open loop until its body reports) parks until a sim time: the World then does not
+// signal its tick fd until that time, or until its waker says yes after a tick's physics, or
+// request_tick(). A message still wakes it through its own poll. Lockstep only: in realtime
+// every tick is signalled to everyone.
 // Protocol for a sender to an in-process endpoint: gate.message_sent(k) BEFORE the send, k the
 // number of in-process receivers that will get a copy; if the send fails, message_handled(k).
 #pragma once
@@ -20,6 +26,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -59,16 +66,24 @@ class LockstepGate {
   int tick_fd(ParticipantId id) const;   // eventfd, readable once a tick has been released
   void consume_tick(ParticipantId id);   // clear tick_fd's readiness
   void park(ParticipantId id);           // nothing more to do at the current sim time
-  void unpark(ParticipantId id);         // busy again without a tick (rarely needed)
-  void message_sent(int count = 1);      // count in-flight messages (before sending)
-  void message_handled(int count = 1);   // a counted message was handled (or lost)
+  // Nothing more to do before sim time `wake_at` (0: the next tick); with `watch`, also wake at
+  // the first tick after which the participant's waker returns true.
+  void park_until(ParticipantId id, SimNanos wake_at, bool watch);
+  // Called by release_tick on the World thread, under the gate's lock, for a participant
+  // parked with `watch` (e.g. "my body has finished a behaviour"). Must not call the gate.
+  void set_waker(ParticipantId id, std::function<bool()> waker);
+  void request_tick(ParticipantId id);  // signal it at the next tick whatever it parked until
+  void unpark(ParticipantId id);        // busy again without a tick (rarely needed)
+  void message_sent(int count = 1);     // count in-flight messages (before sending)
+  void message_handled(int count = 1);  // a counted message was handled (or lost)
 
   // --- World side (one thread) ---
   // lockstep: block until quiescent or the watchdog fires (then log and return false).
   // realtime: return true at once. Returns true also after shutdown().
   bool await_quiescence();
-  // Publish that a tick happened at sim time `now`: every participant is marked busy and its
-  // tick_fd signalled. realtime: first sleep until the wall clock reaches now / rtf.
+  // Publish that a tick happened at sim time `now`: every participant due at `now` (realtime:
+  // every participant) is marked busy and its tick_fd signalled; one parked until later stays
+  // parked. realtime: first sleep until the wall clock reaches now / rtf.
   void release_tick(SimNanos now);
   void shutdown();            // stop waiting for anyone, wake everyone
   bool is_shut_down() const;  // shutdown() was called
@@ -77,10 +92,14 @@ class LockstepGate {
 
  private:
   struct Participant {
-    std::string name;     // for watchdog messages
-    int event_fd = -1;    // signalled on every tick
-    bool active = false;  // joined and not left
-    bool parked = false;  // nothing more to do at the current time
+    std::string name;             // for watchdog messages
+    int event_fd = -1;            // signalled on every tick
+    bool active = false;          // joined and not left
+    bool parked = false;          // nothing more to do at the current time
+    SimNanos wake_at = 0;         // parked: the first tick time it is due (0: the next tick)
+    bool watch = false;           // parked: also due when `waker` says so
+    bool requested = false;       // request_tick(): due at the next tick
+    std::function<bool()> waker;  // set_waker
   };
   bool quiescent_locked() const;  // all active parked and nothing in flight
 
@@ -89,6 +108,7 @@ class LockstepGate {
   std::condition_variable cv_;
   std::vector<Participant> participants_;
   std::int64_t in_flight_ = 0;
+  int busy_ = 0;  // active participants not parked
   bool shutdown_ = false;
   Stats stats_;
   std::chrono::steady_clock::time_point wall_start_;

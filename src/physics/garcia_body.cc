@@ -92,6 +92,11 @@ std::vector<BehaviorResult> GarciaBody::take_results() {
   return out;
 }
 
+bool GarciaBody::has_results() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return !results_.empty();
+}
+
 void GarciaBody::set_speed(double mps) {
   require_finite(mps, "speed");
   if (mps <= 0) throw std::invalid_argument("speed must be > 0 m/s");

@@ -62,6 +62,7 @@ class GarciaBody final : public RobotHardware {
   void flush() override;
   bool idle() const override;
   std::vector<BehaviorResult> take_results() override;
+  bool has_results() const override;
   void set_speed(double mps) override;
   double speed() const override;
   void set_ranger_threshold(Ranger r, double metres) override;

@@ -67,6 +67,8 @@ class RobotHardware {
   virtual void flush() = 0;       // running one ends ABORT, queued ones WONTEXECUTE
   virtual bool idle() const = 0;  // nothing running and nothing queued
   virtual std::vector<BehaviorResult> take_results() = 0;  // finished since the last call
+  // Something for take_results() now (does not take it). Default: "maybe", always true.
+  virtual bool has_results() const { return true; }
 
   // --- settings ---
   virtual void set_speed(double mps) = 0;  // cruise speed for move/pivot, clamped to max

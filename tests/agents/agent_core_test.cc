@@ -409,6 +409,45 @@ TEST(AgentCore, APeerThatFinishedStillAnswersALateWhatWithItsPref) {
   expect_agreement(t, 2, 2);
 }
 
+// The round reads each peer's PREF as a row once per PREF (agent_core_internal.h caches it): a
+// PREF that does not fit the targets and is then replaced by one that does must be read anew,
+// and the matrix must hold the replacement's values.
+TEST(AgentCore, AReplacedPrefIsReadAgainNotFromTheCache) {
+  Team t;
+  AgentConfig cfg;
+  cfg.allocator = "hungarian";
+  cfg.expected_robots = 2;
+  cfg.tiebreak = false;
+  AgentCore& a = t.add(addr(0), cfg);
+  // The peer is not simulated: its messages are put into robot 0's inbox by hand.
+  auto from_peer = [&](net::Body b, net::Transport via) {
+    t.inbox[addr(0)].push_back({net::Message{addr(1), std::move(b)}, via});
+  };
+  from_peer(net::Beacon{net::ControlLoc{{9, 7}, net::Dir::kN}}, net::Transport::kUdp);
+  t.control(addr(0), net::ControlMap{10, 8}, net::Transport::kUdp);
+  t.control(addr(0), net::ControlLoc{{9, 0}, net::Dir::kN});
+  t.control(addr(0), net::ControlTar{{{8, 0}, {3, 6}}});
+  t.tick();
+  t.control(addr(0), net::ControlBegin{}, net::Transport::kUdp);
+  t.run(0.1, [&] { return a.phase() == AgentPhase::kWaitPrefs; });
+  ASSERT_EQ(a.phase(), AgentPhase::kWaitPrefs);
+  // Three pairs for two targets: not a row of this round.
+  from_peer(net::QueryPref{{{1.0f, "t0", 0}, {2.0f, "t1", 1}, {3.0f, "t2", 2}}},
+            net::Transport::kTcp);
+  t.tick();
+  t.tick();
+  EXPECT_EQ(a.phase(), AgentPhase::kWaitPrefs);
+  // The same peer's next PREF fits: the round completes, on its values.
+  from_peer(net::QueryPref{{{0.5f, "t1", 1}, {7.25f, "t0", 0}}}, net::Transport::kTcp);
+  t.run(60, [&] { return t.all_done(); });
+  ASSERT_TRUE(t.all_done());
+  const DecisionRecord& d = a.result().decisions.at(0);
+  ASSERT_EQ(d.costs.size(), 2u);
+  EXPECT_EQ(d.costs[1], (std::vector<double>{7.25, 0.5}));  // the peer's row (127.0.0.11)
+  EXPECT_EQ(d.assignment, (alloc::Assignment{0, 1}));
+  EXPECT_TRUE(d.excluded.empty());
+}
+
 TEST(AgentCore, FiveRobotsThreeTargetsLeaveTwoWithout) {
   for (const char* allocator : {"hungarian", "column-decided-corrected", "auction", "greedy"}) {
     SCOPED_TRACE(allocator);

@@ -1,13 +1,12 @@
 #include "core/lockstep_gate.h"
 
+#include <gtest/gtest.h>
 #include <poll.h>
 
 #include <atomic>
 #include <chrono>
 #include <thread>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "core/sim_clock.h"
 
@@ -81,6 +80,37 @@ TEST(LockstepGate, LeftParticipantIsNotWaitedFor) {
 
 // Plain threads as agents: each has a timer every 7 ticks; the world ticks 100 times. Every
 // agent must see every tick exactly once and in order, whatever the thread timing.
+// The gate counts busy participants instead of scanning them: every way in and out of "busy"
+// (join, park twice, unpark, a tick, leave while busy or parked) must keep the count right.
+TEST(LockstepGate, BusyCountFollowsParkUnparkTickAndLeave) {
+  LockstepGate gate({ClockMode::kLockstep, 1.0, 30ms});
+  auto a = gate.join("a");
+  auto b = gate.join("b");
+  EXPECT_FALSE(gate.await_quiescence());  // both start busy
+  gate.park(a);
+  gate.park(a);  // a second park changes nothing
+  EXPECT_FALSE(gate.await_quiescence());
+  gate.park(b);
+  EXPECT_TRUE(gate.await_quiescence());
+  gate.unpark(a);
+  gate.unpark(a);
+  EXPECT_FALSE(gate.await_quiescence());
+  gate.leave(a);  // busy when it left: no longer waited for
+  EXPECT_TRUE(gate.await_quiescence());
+  gate.release_tick(10'000'000);  // b is busy again
+  EXPECT_FALSE(gate.await_quiescence());
+  gate.park(b);
+  EXPECT_TRUE(gate.await_quiescence());
+  gate.leave(b);  // parked when it left
+  gate.park(b);   // a late park of a participant that left counts for nothing
+  gate.unpark(b);
+  EXPECT_TRUE(gate.await_quiescence());
+  auto c = gate.join("c");
+  EXPECT_FALSE(gate.await_quiescence());
+  gate.park(c);
+  EXPECT_TRUE(gate.await_quiescence());
+}
+
 TEST(LockstepGate, AgentsSeeEveryTickInOrder) {
   LockstepGate gate({ClockMode::kLockstep, 1.0, 5000ms});
   SimClock clock;

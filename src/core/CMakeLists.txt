@@ -2,6 +2,7 @@
 add_library(garcia_core
   lockstep_gate.cc
   log.cc
+  process_stats.cc
 )
 target_include_directories(garcia_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(garcia_core PUBLIC Threads::Threads PRIVATE garcia_warnings)

@@ -66,6 +66,9 @@ struct Endpoint::Impl {
   std::unique_ptr<UdpSocket> udp;  // 0.0.0.0:udp_port
   std::unique_ptr<TcpServer> tcp;  // address:tcp_port
   Reassembler parts;               // TARC / PREFC / XPREFC parts received
+  // The read-timeout deadline the timer is armed for (nullopt: disarmed), so that a drain
+  // with nothing new makes no timer system calls.
+  std::optional<TcpServer::Clock::time_point> armed;
 };
 
 Endpoint::Endpoint(EndpointConfig config, EndpointServices services)
@@ -244,12 +247,16 @@ void Endpoint::handle_bytes(std::string_view bytes, std::size_t size, bool trunc
   out->push_back(std::move(a));
 }
 
-std::vector<Incoming> Endpoint::drain(SimNanos now) {
+std::vector<Incoming> Endpoint::drain(SimNanos now, bool ready) {
   last_now_ = now;
-  std::uint64_t expirations = 0;
-  while (::read(impl_->timer.get(), &expirations, sizeof expirations) > 0) {
-  }
   std::vector<Arrival> arrivals;
+  if (!ready) return deliver(arrivals, now);  // nothing readable: only held messages now due
+  if (impl_->armed) {
+    std::uint64_t expirations = 0;
+    while (::read(impl_->timer.get(), &expirations, sizeof expirations) > 0) {
+      impl_->armed.reset();  // a one-shot timer that fired is disarmed
+    }
+  }
   InProcessDirectory* dir = services_.directory;
   if (impl_->udp) {
     while (std::optional<Datagram> d = impl_->udp->receive()) {
@@ -324,14 +331,17 @@ std::vector<Incoming> Endpoint::deliver(std::vector<Arrival>& arrivals, SimNanos
 }
 
 void Endpoint::arm_timer() {
+  const std::optional<TcpServer::Clock::time_point> d = impl_->tcp->next_deadline();
+  if (d == impl_->armed) return;  // already armed for it (or disarmed and nothing to time)
   itimerspec spec{};
-  if (std::optional<TcpServer::Clock::time_point> d = impl_->tcp->next_deadline()) {
+  if (d) {
     auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(d->time_since_epoch()).count();
     ns = std::max<std::int64_t>(ns, 1);
     spec.it_value.tv_sec = ns / 1'000'000'000;
     spec.it_value.tv_nsec = ns % 1'000'000'000;
   }
   ::timerfd_settime(impl_->timer.get(), TFD_TIMER_ABSTIME, &spec, nullptr);
+  impl_->armed = d;
 }
 
 void Endpoint::mark_handled(const Incoming& m) {

@@ -106,8 +106,10 @@ class Endpoint {
   int poll_fd() const;  // an epoll fd: readable (POLLIN) when drain() has something to do
 
   // Read everything readable, apply fault injection, release held messages due at `now`,
-  // and return the deliverable messages in deterministic order.
-  std::vector<Incoming> drain(SimNanos now);
+  // and return the deliverable messages in deterministic order. `ready` false: the caller's
+  // poll found poll_fd() not readable, so no socket is read (no system call); only held
+  // messages due at `now` are released.
+  std::vector<Incoming> drain(SimNanos now, bool ready = true);
   void mark_handled(const Incoming& m);                // the owner is done with it
   void mark_handled(const std::vector<Incoming>& ms);  // each of them
   std::optional<SimNanos> next_held_due() const;       // earliest delayed message, if any

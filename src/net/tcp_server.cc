@@ -38,7 +38,7 @@ TcpServer::TcpServer(std::uint32_t address, std::uint16_t port, int epoll_fd, Op
 
 TcpServer::~TcpServer() = default;  // Fds close; closing removes them from the epoll set
 
-void TcpServer::accept_pending(Clock::time_point now) {
+void TcpServer::accept_pending(Clock::time_point now, std::vector<TcpMessage>* done) {
   while (conns_.size() < options_.max_connections) {
     sockaddr_in peer{};
     socklen_t len = sizeof peer;
@@ -53,13 +53,26 @@ void TcpServer::accept_pending(Clock::time_point now) {
     c->peer = ntohl(peer.sin_addr.s_addr);
     c->peer_seq = accepted_[c->peer]++;
     c->deadline = now + options_.read_timeout;
-    c->bytes.reserve(64);
+    // A one-shot sender has usually written and closed by now: read it at once, so a burst
+    // of connections holds one descriptor at a time and never enters the epoll set.
+    TcpMessage m;
+    if (read_some(*c, &m)) {
+      done->push_back(finish(*c, std::move(m)));
+      continue;  // the Fd closes here
+    }
     epoll_event ev{};
     ev.events = EPOLLIN | EPOLLRDHUP;
     ev.data.fd = fd;
     ::epoll_ctl(epoll_fd_, EPOLL_CTL_ADD, fd, &ev);
     conns_.push_back(std::move(c));
   }
+}
+
+TcpMessage TcpServer::finish(Conn& c, TcpMessage m) {
+  m.bytes = std::move(c.bytes);
+  m.peer = c.peer;
+  m.peer_seq = c.peer_seq;
+  return m;
 }
 
 bool TcpServer::read_some(Conn& c, TcpMessage* out) {
@@ -84,7 +97,8 @@ bool TcpServer::read_some(Conn& c, TcpMessage* out) {
 }
 
 std::vector<TcpMessage> TcpServer::poll(Clock::time_point now) {
-  accept_pending(now);
+  // Connections accepted earlier first (in accept order), then the new ones: the order in
+  // which messages end is accept order whenever they are complete when read.
   std::vector<TcpMessage> done;
   std::size_t keep = 0;
   for (std::size_t i = 0; i < conns_.size(); ++i) {
@@ -97,10 +111,7 @@ std::vector<TcpMessage> TcpServer::poll(Clock::time_point now) {
       ended = true;
     }
     if (ended) {
-      m.bytes = std::move(c.bytes);
-      m.peer = c.peer;
-      m.peer_seq = c.peer_seq;
-      done.push_back(std::move(m));
+      done.push_back(finish(c, std::move(m)));
       conns_[i].reset();  // closes the fd (and leaves the epoll set)
     } else {
       if (keep != i) conns_[keep] = std::move(conns_[i]);
@@ -108,10 +119,7 @@ std::vector<TcpMessage> TcpServer::poll(Clock::time_point now) {
     }
   }
   conns_.resize(keep);
-  // Connections may have waited in the backlog while we were full.
-  if (!done.empty() && conns_.size() + done.size() >= options_.max_connections) {
-    accept_pending(now);
-  }
+  accept_pending(now, &done);
   return done;
 }
 

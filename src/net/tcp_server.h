@@ -57,7 +57,10 @@ class TcpServer {
     Clock::time_point deadline;
     std::string bytes;
   };
-  void accept_pending(Clock::time_point now);
+  // Accept what is pending (up to max_connections open); a connection already read to its end
+  // goes straight into `done`, the others are kept and watched.
+  void accept_pending(Clock::time_point now, std::vector<TcpMessage>* done);
+  TcpMessage finish(Conn& c, TcpMessage m);  // the ended connection's message
   // Read what is there; true when the connection has ended (message or error filled in).
   bool read_some(Conn& c, TcpMessage* out);
 

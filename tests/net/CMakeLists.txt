@@ -5,5 +5,5 @@ garcia_add_test(net_codec_tests
   LIBS garcia_net)
 garcia_add_test(net_endpoint_tests
   SOURCES endpoint_test.cc endpoint_lockstep_test.cc endpoint_retry_test.cc fault_test.cc
-          endpoint_oversize_test.cc
+          endpoint_oversize_test.cc tcp_server_test.cc
   LIBS garcia_net)

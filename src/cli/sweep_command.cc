@@ -8,6 +8,7 @@
 // `--backend slurm` hands the same episodes to a Slurm job array instead (sweep_slurm.cc).
 #include <unistd.h>
 
+#include <algorithm>
 #include <climits>
 #include <cstdio>
 #include <filesystem>
@@ -21,6 +22,7 @@
 #include "cli/sweep_slurm.h"
 #include "core/log.h"
 #include "episode/catalog.h"
+#include "episode/fd_budget.h"
 #include "episode/progress_line.h"
 #include "episode/sweep_runner.h"
 #include "episode/sweep_spec.h"
@@ -58,6 +60,13 @@ void sweep(const SweepArgs& a) {
     slurm_sweep(spec, episodes, a.slurm, self_exe(), a.wall_limit_s, a.quiet);
     return;
   }
+  // Each episode is its own process and raises its own limit; the children inherit ours, so a
+  // team this machine cannot hold is refused here, before any episode starts.
+  int most = 0;
+  for (const episode::SweepEpisode& e : episodes) {
+    most = std::max(most, static_cast<int>(e.scenario.robots.size()));
+  }
+  episode::ensure_fd_limit(most);
   std::filesystem::create_directories(spec.out);
 
   episode::SweepRunOptions ro;

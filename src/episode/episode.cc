@@ -11,6 +11,7 @@
 #include "episode/catalog.h"
 #include "episode/episode_collect.h"
 #include "episode/episode_rig.h"
+#include "episode/fd_budget.h"
 #include "episode/mission_driver.h"
 #include "episode/network_check.h"
 #include "episode/planner_choice.h"
@@ -30,6 +31,8 @@ EpisodeRun run_episode(const Scenario& scenario, const EpisodeOptions& options) 
   check_against(scenario, catalog);
   check_network(scenario);
   check_mission_support(scenario);
+  // Every robot holds its sockets for the run: raise RLIMIT_NOFILE first, or say what fits.
+  ensure_fd_limit(static_cast<int>(scenario.robots.size()));
   // The planner "auto" stands for is the one that runs and that result.json records.
   Scenario s = scenario;
   s.planner = choose_planner(s.planner, *arena_occupancy(s.arena, models));

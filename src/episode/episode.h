@@ -57,8 +57,9 @@ struct EpisodeRun {
 // names of options.allocators, and check_network: throws std::invalid_argument naming the field
 // or option, e.g. for an external host with the lockstep clock or a broadcast address that misses
 // a robot). The scenario's network block says who hosts (network.host) and who may command the
-// robots. Writes <outputs.dir>/messages.jsonl while it runs when outputs.messages. Throws
-// std::runtime_error when sockets cannot be bound (e.g. the ports are taken).
+// robots. Writes <outputs.dir>/messages.jsonl while it runs when outputs.messages. Raises the
+// process's open-file limit when the team needs it (fd_budget.h). Throws std::runtime_error when
+// that limit cannot hold the team or sockets cannot be bound (e.g. the ports are taken).
 EpisodeRun run_episode(const Scenario& scenario, const EpisodeOptions& options = {});
 
 // Writes result.json and, as the scenario's outputs ask, trajectories.csv and paths.png into

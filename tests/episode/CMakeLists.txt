@@ -7,6 +7,7 @@ garcia_add_test(episode_tests
           sweep_aggregate_test.cc
           arena_occupancy_test.cc assignment_cost_test.cc planner_choice_test.cc
           mission_json_test.cc mission_tracker_test.cc mission_result_test.cc
+          fd_budget_test.cc
   LIBS garcia_episode
   TIMEOUT 600)
 # Missions with real physics and sockets (ports 22400-22549).

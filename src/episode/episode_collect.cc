@@ -129,7 +129,8 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
   std::vector<std::vector<TargetChoice>> views;
   int idle = 0;     // robots idle again after their last decision (motion ended)
   int decided = 0;  // robots whose last round derived an assignment and did not fail
-  double first_begin = -1, last_decided = -1, decide_wall = 0;
+  double first_begin = -1, last_decided = -1;
+  double first_begin_wall = -1, last_decided_wall = -1;  // steady clock, for decision.wall_time_s
   int iterations = 0;
   for (int i = 0; i < n; ++i) {
     const agents::AgentResult ar = rig.agents[static_cast<std::size_t>(i)]->result();
@@ -183,7 +184,10 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
         res.scenario.robots[static_cast<std::size_t>(i)].cell = ro.start;
       }
       last_decided = std::max(last_decided, d.decided_s);
-      decide_wall = std::max(decide_wall, d.decide_wall_ms / 1000.0);
+      if (d.begin_wall_s >= 0 && (first_begin_wall < 0 || d.begin_wall_s < first_begin_wall)) {
+        first_begin_wall = d.begin_wall_s;
+      }
+      last_decided_wall = std::max(last_decided_wall, d.decided_wall_s);
       iterations = std::max(iterations, d.iterations);
       ro.decision_outcome = d.outcome;
       ro.decision_detail = d.detail;
@@ -204,7 +208,10 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
   if (rig.host) res.decision.host_resends = rig.host->snapshot().resends();
   res.decision.sim_time_s =
       first_begin >= 0 && last_decided >= first_begin ? last_decided - first_begin : 0;
-  res.decision.wall_time_s = decide_wall;
+  // From the first robot's BEGIN to the last robot's decision, on the wall clock.
+  res.decision.wall_time_s = first_begin_wall >= 0 && last_decided_wall >= first_begin_wall
+                                 ? last_decided_wall - first_begin_wall
+                                 : 0;
   res.cost = assignment_cost(res.scenario, grid, res.assignment, rig.occupancy.get());
 
   const net::TapCounters tc = rig.tap->counters();

@@ -111,13 +111,22 @@ bool LockstepGate::quiescent_locked() const {
 bool LockstepGate::await_quiescence() {
   if (options_.mode == ClockMode::kRealtime) return true;
   std::unique_lock<std::mutex> lock(mutex_);
-  bool ok = cv_.wait_for(lock, options_.watchdog, [&] { return shutdown_ || quiescent_locked(); });
-  if (ok) return true;
+  // The watchdog is for a tick that is stuck (a lost datagram, a participant that hangs), not
+  // one that is slow: while messages are still being handled or participants still park, the
+  // count moves, and the World keeps waiting. Only a whole period without a change fires it.
+  for (;;) {
+    const std::int64_t in_flight = in_flight_;
+    const int busy = busy_;
+    if (cv_.wait_for(lock, options_.watchdog, [&] { return shutdown_ || quiescent_locked(); })) {
+      return true;
+    }
+    if (in_flight_ == in_flight && busy_ == busy) break;  // nothing moved for a whole period
+  }
   std::ostringstream who;
   for (const auto& p : participants_) {
     if (p.active && !p.parked) who << " '" << p.name << "'";
   }
-  GARCIA_LOG(kWarn, "clock") << "lockstep watchdog: no quiescence after "
+  GARCIA_LOG(kWarn, "clock") << "lockstep watchdog: no progress towards quiescence for "
                              << options_.watchdog.count() << " ms (in flight " << in_flight_
                              << ", busy:" << (who.str().empty() ? " none" : who.str())
                              << "); forcing the tick and forgetting in-flight messages";

@@ -71,6 +71,27 @@ TEST(LockstepGate, WatchdogForcesTickAndCounts) {
   EXPECT_EQ(gate.stats().watchdog_fires, 1u);
 }
 
+// A slow tick is not a stuck one: messages handled one by one, each within the watchdog period
+// but all together over several periods, must not fire it.
+TEST(LockstepGate, WatchdogWaitsWhileTheTickStillMakesProgress) {
+  LockstepGate gate({ClockMode::kLockstep, 1.0, 100ms});
+  auto a = gate.join("a");
+  gate.message_sent(6);
+  gate.park(a);
+  std::thread handler([&] {
+    for (int i = 0; i < 6; ++i) {
+      std::this_thread::sleep_for(50ms);  // 300 ms in all, three watchdog periods
+      gate.message_handled();
+    }
+  });
+  EXPECT_TRUE(gate.await_quiescence());
+  handler.join();
+  EXPECT_EQ(gate.stats().watchdog_fires, 0u);
+  gate.message_sent(1);  // and one that never comes still fires it
+  EXPECT_FALSE(gate.await_quiescence());
+  EXPECT_EQ(gate.stats().watchdog_fires, 1u);
+}
+
 TEST(LockstepGate, LeftParticipantIsNotWaitedFor) {
   LockstepGate gate({ClockMode::kLockstep, 1.0, 5000ms});
   auto a = gate.join("a");

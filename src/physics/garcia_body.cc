@@ -148,6 +148,16 @@ bool GarciaBody::place(const Pose2& pose) {
   return true;
 }
 
+void GarciaBody::set_wheels_blocked(bool blocked) {
+  std::lock_guard<std::mutex> lock(mu_);
+  blocked_ = blocked;
+}
+
+bool GarciaBody::wheels_blocked() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return blocked_;
+}
+
 std::string GarciaBody::name() const {
   return ids_.name;
 }
@@ -209,6 +219,13 @@ void GarciaBody::pre_step(mjData* d, SimNanos now, double dt) {
       cmd_ = {0, 0};
     }
   }
+  if (blocked_ != brake_on_) {  // a jam begins (held where the wheels are) or ends
+    brake_on_ = blocked_;
+    for (int s = 0; s < 2; ++s) {
+      hold_[s] = d->qpos[ids_.wheel_qpos[s]];
+      if (!brake_on_ && ids_.actuator[s] >= 0) d->qfrc_applied[ids_.wheel_dof[s]] = 0;
+    }
+  }
   if (!running_ && !queue_.empty() && cmd_[0] == 0 && cmd_[1] == 0) {
     Behavior b = queue_.front();
     queue_.pop_front();
@@ -235,14 +252,21 @@ void GarciaBody::pre_step(mjData* d, SimNanos now, double dt) {
   const double r = cfg_.wheel_diameter / 2;
   for (int s = 0; s < 2; ++s) {
     target_[s] = cmd_[s] / r;
-    if (ids_.actuator[s] >= 0) d->ctrl[ids_.actuator[s]] = target_[s];
+    // A jammed wheel's actuator gets no speed target (its torque would go into the jam).
+    if (ids_.actuator[s] >= 0) d->ctrl[ids_.actuator[s]] = brake_on_ ? 0.0 : target_[s];
   }
 }
 
 void GarciaBody::apply_motors(mjData* d) const {
   for (int s = 0; s < 2; ++s) {
-    if (ids_.actuator[s] >= 0) continue;  // MuJoCo's actuator runs the servo
     const int dof = ids_.wheel_dof[s];
+    if (brake_on_) {  // the jam holds the wheel, whichever way the motor is driven
+      d->qfrc_applied[dof] = wheel_brake_torque(d->qM[m_->dof_Madr[dof]], m_->opt.timestep,
+                                                d->qpos[ids_.wheel_qpos[s]], d->qvel[dof], hold_[s],
+                                                cfg_.brake_torque, cfg_.brake_return_s);
+      continue;
+    }
+    if (ids_.actuator[s] >= 0) continue;  // MuJoCo's actuator runs the servo
     d->qfrc_applied[dof] =
         wheel_motor_torque(ids_.motor[s], target_[s], d->qpos[ids_.wheel_qpos[s]], d->qvel[dof]);
   }

@@ -11,7 +11,10 @@
 // a ranger status when a reading is non-zero and below that ranger's threshold (front rangers
 // while driving forward, rear while backward, side ones while moving at all). On any failure
 // the wheels brake (stop_decel) and the rest of the queue ends WONTEXECUTE. A new move/pivot
-// starts only once the wheels are commanded to rest.
+// starts only once the wheels are commanded to rest. The world (an episode's stall event) may
+// block the wheels: a jam holds both hinges (physics/wheel_motor.h, wheel_brake_torque), the
+// body really does not move, and its behaviours end as they would on the hardware: a move or
+// pivot that falls behind its profile ends STALL.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -45,6 +48,8 @@ struct BodyConfig {
   double done_tolerance = 0.0001;  // m per wheel to call a move/pivot done (~1 encoder tick)
   double settle_timeout = 1.0;     // s after the profile before giving up settling
   double stall_error = 0.03;       // m lag behind the profile that means STALL
+  double brake_torque = 2.0;       // N m a blocked wheel's jam holds (estimate; motor: 0.35)
+  double brake_return_s = 0.02;    // s over which a jam pulls a wheel back to its held angle
   double edge_drop = 0.03;         // m: no surface this far below an edge sensor = no floor
   IrModel ir;                      // range-finder semantics and noise
   double ranger_ray = 0.5;         // m cast length for rangers (>= ir.max_range)
@@ -72,6 +77,12 @@ class GarciaBody final : public RobotHardware {
   void reset_odometry(const Pose2& pose) override;
   bool place(const Pose2& pose) override;
   std::string name() const override;
+
+  // --- the world's side (any thread): not part of what an agent sees ---
+  // Block (true) or free both wheels, from the next control tick: a jam holds them at the
+  // angles they have then (a stall event). The body reports what follows, as the Garcia does.
+  void set_wheels_blocked(bool blocked);
+  bool wheels_blocked() const;  // as last set
 
   // --- World thread only ---
   void pre_step(mjData* d, SimNanos now, double dt);  // apply the inbox, run the controller
@@ -131,6 +142,10 @@ class GarciaBody final : public RobotHardware {
   std::array<double, 2> cmd_{};     // last commanded wheel speed, m/s
   std::array<double, 2> target_{};  // servo target per wheel, rad/s (cmd_ / wheel radius)
   std::array<double, 2> travel_{};  // wheel travel at the last post_step
+  bool blocked_ = false;            // set_wheels_blocked: asked for
+  // World thread only (pre_step writes, apply_motors reads): the jam in force.
+  bool brake_on_ = false;         // the wheels are held
+  std::array<double, 2> hold_{};  // hinge angles they are held at, rad
 };
 
 }  // namespace garcia

@@ -43,4 +43,16 @@ inline double wheel_motor_torque(const WheelMotorParams& p, double ctrl, double 
   return p.gear * force;
 }
 
+// A blocked wheel (a jam: the scenario's stall event, docs/missions.md): the joint torque that
+// holds the hinge at angle `hold` (rad) against whatever drives it. It stops the wheel within
+// one physics step of `timestep` s (a damper of `inertia` / timestep, `inertia` being the
+// wheel dof's diagonal of the mass matrix, kg m^2: stable under explicit Euler) and pulls the
+// angle back to `hold` over `return_s` s, clamped to +-max_torque (N m). The motor's own torque
+// goes into the jam, so the wheel turns only if the ground drags it harder than max_torque.
+inline double wheel_brake_torque(double inertia, double timestep, double qpos, double qvel,
+                                 double hold, double max_torque, double return_s) {
+  const double torque = -(inertia / timestep) * (qvel + (qpos - hold) / return_s);
+  return mju_clip(torque, -max_torque, max_torque);
+}
+
 }  // namespace garcia

@@ -313,5 +313,82 @@ TEST_F(GarciaHardwareTest, PlaceMovesTheBodyAndResetsOdometry) {
   EXPECT_NEAR(w->body(0).odometry().x, 1.25, 1e-3);
 }
 
+// Blocked wheels (an episode's stall event): the jam holds the body, the body's own stall
+// detection ends the move STALL, and once the wheels are free a move runs normally.
+void expect_block_holds(World& w) {
+  GarciaBody& b = w.body(0);
+  w.run_for(0.3);  // settle on the floor
+  b.set_wheels_blocked(true);
+  EXPECT_TRUE(b.wheels_blocked());
+  const Pose2 p0 = w.true_pose(0);
+  b.queue_move(1.0);
+  b.queue_move(0.5);
+  run_until_idle(w, 0, 10);
+  w.run_for(1.0);  // still blocked: nothing creeps
+  const Pose2 p1 = w.true_pose(0);
+  const double moved = std::hypot(p1.x - p0.x, p1.y - p0.y);
+  std::printf("blocked move 1.0: moved %.5f m, heading change %.4f deg\n", moved,
+              testing::deg(angle_diff(p1.yaw, p0.yaw)));
+  EXPECT_LT(moved, 0.01);
+  auto res = b.take_results();
+  ASSERT_EQ(res.size(), 2u);
+  EXPECT_EQ(res[0].status, BehaviorStatus::kStall);
+  EXPECT_EQ(res[1].status, BehaviorStatus::kWontExecute);
+  // A stall is reported within the time the profile needs to lead by stall_error (~0.35 s).
+  EXPECT_LT(to_seconds(res[0].ended - res[0].started), 0.6);
+  b.queue_pivot(std::numbers::pi / 2);
+  run_until_idle(w, 0, 10);
+  res = b.take_results();
+  ASSERT_EQ(res.size(), 1u);
+  EXPECT_EQ(res[0].status, BehaviorStatus::kStall);
+  EXPECT_LT(std::abs(testing::deg(angle_diff(w.true_pose(0).yaw, p0.yaw))), 1.0);
+
+  b.set_wheels_blocked(false);
+  const Pose2 p2 = w.true_pose(0);
+  b.queue_move(1.0);
+  run_until_idle(w, 0);
+  res = b.take_results();
+  ASSERT_EQ(res.size(), 1u);
+  EXPECT_EQ(res[0].status, BehaviorStatus::kNormal);
+  const Pose2 p3 = w.true_pose(0);
+  EXPECT_NEAR(std::hypot(p3.x - p2.x, p3.y - p2.y), 1.0, 0.01);
+}
+
+TEST_F(GarciaHardwareTest, BlockedWheelsStallAMoveAndHoldTheBodyUntilFreed) {
+  auto w = make_world("thesis-10x8", {at(0, -1.5, kYawNorth)});
+  expect_block_holds(*w);
+}
+
+TEST_F(GarciaHardwareTest, BlockedWheelsHoldWithMujocoActuatorsToo) {
+  SceneSpec spec;
+  spec.arena = "thesis-10x8";
+  spec.models_dir = GARCIA_MODELS_DIR;
+  spec.robots = {at(0, -1.5, kYawNorth)};
+  spec.wheels = WheelDrive::kMujocoActuators;
+  World w(build_scene(spec));
+  expect_block_holds(w);
+}
+
+// Blocked while driving at cruise speed: the jam stops the wheels at once, the body skids to a
+// stop within a few centimetres and the move ends STALL.
+TEST_F(GarciaHardwareTest, WheelsBlockedMidMoveStopTheBody) {
+  auto w = make_world("thesis-10x8", {at(0, -1.5, kYawNorth)});
+  GarciaBody& b = w->body(0);
+  w->run_for(0.3);
+  b.queue_move(2.0);
+  w->run_for(2.0);  // at cruise speed (0.2 m/s) by now
+  const Pose2 p0 = w->true_pose(0);
+  b.set_wheels_blocked(true);
+  run_until_idle(*w, 0, 10);
+  w->run_for(1.0);
+  const Pose2 p1 = w->true_pose(0);
+  const double slid = std::hypot(p1.x - p0.x, p1.y - p0.y);
+  std::printf("blocked at 0.2 m/s: slid %.4f m\n", slid);
+  EXPECT_LT(slid, 0.05);
+  auto res = b.take_results();
+  ASSERT_EQ(res.size(), 1u);
+  EXPECT_EQ(res[0].status, BehaviorStatus::kStall);
+}
+
 }  // namespace
 }  // namespace garcia

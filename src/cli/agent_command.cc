@@ -263,7 +263,8 @@ CLI::App* add_agent_command(CLI::App& app) {
   cmd->add_option("--param", o->params, "allocator parameter key=value (repeat)");
   cmd->add_option("--plugin", o->plugins, "allocator plugin shared library to load (repeat)");
   cmd->add_option("--planner", o->planner,
-                  "planner: thesis-grid, direct, astar or prioritized (`arena list planners`), or "
+                  "planner: thesis-grid, direct, astar, prioritized or thesis-grid-no-final-pivot "
+                  "(thesis-grid without its pivots to North; `arena list planners`), or "
                   "auto: astar on an arena whose "
                   "occupancy map blocks a cell, else thesis-grid")
       ->capture_default_str();

@@ -47,7 +47,9 @@ void print_allocators(const std::vector<std::string>& plugins) {
 
 void print_planners() {
   std::printf("planners:\n");
-  for (const auto& p : agents::planner_names()) std::printf("  %s\n", p.c_str());
+  for (const auto& p : agents::planner_list()) {
+    std::printf("  %-26s %s\n", p.name.c_str(), p.description.c_str());
+  }
 }
 
 }  // namespace

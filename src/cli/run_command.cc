@@ -111,7 +111,8 @@ CLI::App* add_run_command(CLI::App& app) {
                   "of the run uses it, under its own name unless --allocator names it")
       ->check(CLI::ExistingFile);
   cmd->add_option("--planner", a->overrides.planner,
-                  "Planner: thesis-grid, direct, astar or prioritized (`arena list planners`), or "
+                  "Planner: thesis-grid, direct, astar, prioritized or thesis-grid-no-final-pivot "
+                  "(thesis-grid without its pivots to North; `arena list planners`), or "
                   "auto: astar on an arena whose "
                   "occupancy map blocks a cell, else thesis-grid; default: the scenario's, auto");
   cmd->add_option("--costs", a->overrides.costs,

@@ -5,7 +5,7 @@ garcia_add_test(agents_planner_tests
           planners/astar_planner_test.cc planners/prioritized_planner_test.cc
           planners/grid_search_test.cc planners/space_time_test.cc
           planners/reservation_table_test.cc planners/space_time_search_test.cc
-          planners/parking_test.cc
+          planners/parking_test.cc planners/planner_test.cc
   LIBS garcia_agents)
 garcia_add_test(agents_core_tests
   SOURCES agent_core_test.cc map_drawing_test.cc host_core_test.cc

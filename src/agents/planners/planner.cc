@@ -19,12 +19,27 @@ std::string cell_text(const net::Cell& c) {
 }
 }  // namespace
 
+std::vector<PlannerInfo> planner_list() {
+  return {
+      {kThesisGridName,
+       "Appendix C's grid moves; faces North before and pivots back to North after (thesis)"},
+      {"direct", "turn toward the target from the robot's facing and drive straight"},
+      {"astar", "shortest route on the occupancy map from the robot's real heading; reacts"},
+      {"prioritized", "astar routes coordinated in time across the team (from LOC facings)"},
+      {kThesisGridNoPivotName,
+       "thesis-grid without the North convention: from the robot's facing, no final pivot"},
+  };
+}
+
 std::vector<std::string> planner_names() {
-  return {"thesis-grid", "direct", "astar", "prioritized"};
+  std::vector<std::string> out;
+  for (const PlannerInfo& p : planner_list()) out.push_back(p.name);
+  return out;
 }
 
 std::unique_ptr<Planner> make_planner(std::string_view name) {
-  if (name == "thesis-grid") return std::make_unique<ThesisGridPlanner>();
+  if (name == kThesisGridName) return std::make_unique<ThesisGridPlanner>();
+  if (name == kThesisGridNoPivotName) return std::make_unique<ThesisGridPlanner>(false);
   if (name == "direct") return std::make_unique<DirectPlanner>();
   if (name == "astar") return std::make_unique<AStarPlanner>();
   if (name == "prioritized") return std::make_unique<PrioritizedPlanner>();

@@ -90,7 +90,13 @@ class Planner {
   virtual bool uses_map() const { return false; }
 };
 
-std::vector<std::string> planner_names();  // the built-ins, in registration order
+// A built-in planner: its registry name and a one-line description (`arena list planners`).
+struct PlannerInfo {
+  std::string name;         // what a scenario's "planner" names
+  std::string description;  // what it does, one line
+};
+std::vector<PlannerInfo> planner_list();   // the built-ins, in registration order
+std::vector<std::string> planner_names();  // their names, in the same order
 // The built-in planner of that name; throws std::invalid_argument naming the choices.
 std::unique_ptr<Planner> make_planner(std::string_view name);
 

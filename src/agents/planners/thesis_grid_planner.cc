@@ -91,18 +91,27 @@ Plan ThesisGridPlanner::plan(const PlanRequest& r) const {
   validate_request(r);
   Plan out;
   Builder b(r, &out);
-  // Our addition: face North first when the host said otherwise (the listing assumes North).
+  // Our addition: face North first when the host said otherwise (the listing assumes North);
+  // without the final pivot, start from that facing instead.
   if (r.facing != net::Dir::kUnknown && r.facing != net::Dir::kN) {
     double yaw_from_north = wrap_angle(dir_to_yaw(r.facing) - std::numbers::pi / 2);
     int k = static_cast<int>(std::lround(yaw_from_north / kEighth));
     b.set_heading(k);
-    b.face(0);
-    b.reset_turned();
+    if (final_pivot_) {
+      b.face(0);
+      b.reset_turned();
+    }
   }
   const net::Cell& t = r.target;
   const int drow = t.row - r.start.row;
   const int dcol = t.col - r.start.col;
-  if (drow != 0 && dcol != 0) {
+  if (drow != 0 && dcol != 0 && !final_pivot_) {
+    // From the robot's facing straight onto the diagonal: SW +3, SE -3, NW +1, NE -1.
+    b.face(drow > 0 ? (dcol < 0 ? 3 : -3) : (dcol < 0 ? 1 : -1));
+    const int sr = drow > 0 ? 1 : -1;
+    const int sc = dcol > 0 ? 1 : -1;
+    while (b.row() != t.row && b.col() != t.col) b.diagonal_step(sr, sc);
+  } else if (drow != 0 && dcol != 0) {
     // Diagonal part. South: the listing turns around (pi) and then +-45; North: +-45 at once.
     if (drow > 0) {
       b.pivot(4);
@@ -115,7 +124,7 @@ Plan ThesisGridPlanner::plan(const PlanRequest& r) const {
     while (b.row() != t.row && b.col() != t.col) b.diagonal_step(sr, sc);
   }
   straight_leg(b, t);
-  b.back_to_north();
+  if (final_pivot_) b.back_to_north();
   out.end_yaw = wrap_angle(std::numbers::pi / 2 + b.heading() * kEighth);
   return out;
 }

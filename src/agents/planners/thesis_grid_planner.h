@@ -9,16 +9,29 @@
 //  - it pivots -90, moves 0 m and pivots back when already on the target: ours does nothing;
 //  - it ignores the facing the host gave: if that is known and not North, ours first pivots to
 //    North (the shortest way), so that the listing's assumption holds.
+// "thesis-grid-no-final-pivot" is the same path without the thesis's North convention: it
+// starts from the robot's facing (no pivot to North first), turns straight onto each leg's
+// heading, and ends facing its last leg's heading (no pivot back to North).
 #pragma once
 
 #include "agents/planners/planner.h"
 
 namespace garcia::agents {
 
+inline constexpr const char* kThesisGridName = "thesis-grid";                        // thesis's
+inline constexpr const char* kThesisGridNoPivotName = "thesis-grid-no-final-pivot";  // option
+
 class ThesisGridPlanner : public Planner {
  public:
-  std::string name() const override { return "thesis-grid"; }  // registry name
-  Plan plan(const PlanRequest& request) const override;        // see the file comment
+  // final_pivot: the thesis's behaviour (face North before and after); false: the variant.
+  explicit ThesisGridPlanner(bool final_pivot = true) : final_pivot_(final_pivot) {}
+  std::string name() const override {  // registry name
+    return final_pivot_ ? kThesisGridName : kThesisGridNoPivotName;
+  }
+  Plan plan(const PlanRequest& request) const override;  // see the file comment
+
+ private:
+  bool final_pivot_;  // face North before the path and pivot back to North after it
 };
 
 }  // namespace garcia::agents

@@ -176,8 +176,10 @@ TEST(PlannerRegistry, NamesAndUnknown) {
   EXPECT_EQ(make_planner("thesis-grid")->name(), "thesis-grid");
   EXPECT_EQ(make_planner("direct")->name(), "direct");
   EXPECT_THROW(make_planner("a-star"), std::invalid_argument);
+  EXPECT_EQ(make_planner("thesis-grid-no-final-pivot")->name(), "thesis-grid-no-final-pivot");
   EXPECT_EQ(planner_names(),
-            (std::vector<std::string>{"thesis-grid", "direct", "astar", "prioritized"}));
+            (std::vector<std::string>{"thesis-grid", "direct", "astar", "prioritized",
+                                      "thesis-grid-no-final-pivot"}));
   for (const auto& name : planner_names()) EXPECT_EQ(make_planner(name)->name(), name);
 }
 

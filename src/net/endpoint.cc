@@ -209,7 +209,7 @@ void Endpoint::handle_bytes(std::string_view bytes, std::size_t size, bool trunc
   a.in.sequence = seq;
   a.in.bytes = size;
   a.type = std::move(r.type);
-  FaultDecision d = faults_.decide(sender, address_, t, seq);
+  FaultDecision d = faults_.decide(sender, address_, t, seq, now);
   if (d.drop) {
     ++stats_.dropped;
     tap(Verdict::kDropped, t, a.in.message.sender, config_.address, size, a.type, {}, now);

@@ -35,13 +35,23 @@ bool rule_active(const FaultRule& r) {
 }
 
 // Distinct streams per purpose, so a drop draw and a delay draw are independent.
-enum Purpose : std::uint64_t { kDrop = 1, kDelay = 2, kDuplicate = 3 };
+enum Purpose : std::uint64_t { kDrop = 1, kDelay = 2, kDuplicate = 3, kBurst = 4 };
 
 }  // namespace
 
 FaultInjector::FaultInjector(FaultConfig config) : config_(std::move(config)) {
   check_rule(config_.all, "all");
   active_ = rule_active(config_.all);
+  for (std::size_t i = 0; i < config_.bursts.size(); ++i) {
+    const LossBurst& b = config_.bursts[i];
+    const std::string where = "bursts[" + std::to_string(i) + "]";
+    check_probability(b.p, where + ".p");
+    if (b.from < 0 || b.until < b.from) {
+      throw std::invalid_argument("fault injection: " + where +
+                                  " must start at or after 0 and end at or after its start");
+    }
+    active_ = active_ || (b.p > 0 && b.until > b.from);
+  }
   for (std::size_t i = 0; i < config_.links.size(); ++i) {
     const LinkFault& l = config_.links[i];
     std::string where = "links[" + std::to_string(i) + "]";
@@ -70,7 +80,7 @@ const FaultRule& FaultInjector::rule_for(std::uint32_t from, std::uint32_t to) c
 }
 
 FaultDecision FaultInjector::decide(std::uint32_t from, std::uint32_t to, Transport t,
-                                    std::uint64_t seq) const {
+                                    std::uint64_t seq, SimNanos at) const {
   FaultDecision d;
   if (!active_) return d;
   const FaultRule& r = rule_for(from, to);
@@ -80,6 +90,14 @@ FaultDecision FaultInjector::decide(std::uint32_t from, std::uint32_t to, Transp
   if (drop > 0 && draw(kDrop) < drop) {
     d.drop = true;
     return d;
+  }
+  for (std::size_t i = 0; i < config_.bursts.size(); ++i) {
+    const LossBurst& b = config_.bursts[i];
+    if (at < b.from || at >= b.until || !(b.p > 0)) continue;
+    if (hash_draw({config_.seed, kBurst, i, from, to, tr, seq}) < b.p) {
+      d.drop = true;
+      return d;
+    }
   }
   double delay = r.delay_s;
   if (r.delay_jitter_s > 0) delay += r.delay_jitter_s * draw(kDelay);

@@ -1,7 +1,8 @@
 // Seeded fault injection, applied by the receiving endpoint to each arriving message. Every
-// decision is a pure function of (seed, sender, receiver, transport, per-link sequence), so
-// it does not depend on thread timing: the k-th datagram from S as received at R always gets
-// the same fate. Rules can differ per direction (link from -> to).
+// decision is a pure function of (seed, sender, receiver, transport, per-link sequence, and,
+// for loss bursts, the simulated time it arrives), so it does not depend on thread timing: the
+// k-th datagram from S as received at R always gets the same fate. Rules can differ per
+// direction (link from -> to); loss bursts are windows of simulated time the run supplies.
 #pragma once
 
 #include <cstdint>
@@ -28,10 +29,20 @@ struct LinkFault {
   FaultRule rule;          // applies to messages from -> to
 };
 
+// A loss burst: every UDP datagram and TCP message arriving in [from, until) (simulated time at
+// the receiver) is also lost with probability p, drawn apart from the link rule's own drop (and
+// from every other burst's), so the loss is on top of the rule's: 1 - (1 - rule) (1 - p).
+struct LossBurst {
+  SimNanos from = 0;   // start, simulated ns
+  SimNanos until = 0;  // end (exclusive), simulated ns, >= from
+  double p = 0;        // drop probability, [0, 1]
+};
+
 struct FaultConfig {
-  std::uint64_t seed = 1;        // the run's fault seed
-  FaultRule all;                 // default for every link
-  std::vector<LinkFault> links;  // per-direction overrides; the last match wins
+  std::uint64_t seed = 1;         // the run's fault seed
+  FaultRule all;                  // default for every link
+  std::vector<LinkFault> links;   // per-direction overrides; the last match wins
+  std::vector<LossBurst> bursts;  // extra loss in windows of time, every link
 };
 
 struct FaultDecision {
@@ -46,8 +57,10 @@ class FaultInjector {
   // Throws std::invalid_argument naming the bad field.
   explicit FaultInjector(FaultConfig config);
   bool active() const { return active_; }  // any rule can change anything
-  // The fate of message number `seq` (0-based, per sender, receiver and transport).
-  FaultDecision decide(std::uint32_t from, std::uint32_t to, Transport t, std::uint64_t seq) const;
+  // The fate of message number `seq` (0-based, per sender, receiver and transport), arriving
+  // at simulated time `at`.
+  FaultDecision decide(std::uint32_t from, std::uint32_t to, Transport t, std::uint64_t seq,
+                       SimNanos at) const;
   const FaultConfig& config() const { return config_; }  // as given
 
  private:

@@ -21,8 +21,8 @@ TEST(FaultInjector, DecisionsArePureFunctionsOfTheirInputs) {
   FaultInjector f(c), g(c);
   int drops = 0;
   for (std::uint64_t k = 0; k < 20000; ++k) {
-    FaultDecision a = f.decide(1, 2, Transport::kUdp, k);
-    FaultDecision b = g.decide(1, 2, Transport::kUdp, k);
+    FaultDecision a = f.decide(1, 2, Transport::kUdp, k, 0);
+    FaultDecision b = g.decide(1, 2, Transport::kUdp, k, 0);
     ASSERT_EQ(a.drop, b.drop);
     ASSERT_EQ(a.delay, b.delay);
     drops += a.drop;
@@ -33,8 +33,60 @@ TEST(FaultInjector, DecisionsArePureFunctionsOfTheirInputs) {
   }
   EXPECT_NEAR(drops / 20000.0, 0.3, 0.02);
   for (std::uint64_t k = 0; k < 1000; ++k) {
-    EXPECT_FALSE(f.decide(1, 2, Transport::kTcp, k).drop) << "tcp_drop is 0";
+    EXPECT_FALSE(f.decide(1, 2, Transport::kTcp, k, 0).drop) << "tcp_drop is 0";
   }
+}
+
+// A loss burst drops only in its window, at its rate, on top of the link rule, and the same
+// seed gives the same drops.
+TEST(FaultInjector, LossBurstDropsOnlyInItsWindowOnTopOfTheRule) {
+  FaultConfig c;
+  c.seed = 7;
+  c.all.udp_drop = 0.2;
+  c.bursts.push_back({from_seconds(10), from_seconds(15), 0.5});
+  FaultInjector f(c), g(c);
+  EXPECT_TRUE(f.active());
+  FaultConfig rule_only = c;
+  rule_only.bursts.clear();
+  FaultInjector base(rule_only);
+  int before = 0, inside = 0, after = 0, extra = 0;
+  const int n = 20000;
+  for (std::uint64_t k = 0; k < n; ++k) {
+    const bool b = f.decide(1, 2, Transport::kUdp, k, from_seconds(9.999)).drop;
+    const bool in = f.decide(1, 2, Transport::kUdp, k, from_seconds(10)).drop;
+    const bool a = f.decide(1, 2, Transport::kUdp, k, from_seconds(15)).drop;
+    ASSERT_EQ(in, g.decide(1, 2, Transport::kUdp, k, from_seconds(10)).drop);
+    // Outside the window the rule alone decides; inside, every rule drop stays a drop.
+    ASSERT_EQ(b, base.decide(1, 2, Transport::kUdp, k, from_seconds(9.999)).drop);
+    ASSERT_EQ(a, base.decide(1, 2, Transport::kUdp, k, from_seconds(15)).drop);
+    if (b) ASSERT_TRUE(in);
+    before += b;
+    inside += in;
+    after += a;
+    extra += in && !b;
+  }
+  EXPECT_NEAR(before / double(n), 0.2, 0.02);
+  EXPECT_NEAR(after / double(n), 0.2, 0.02);
+  EXPECT_NEAR(inside / double(n), 1 - 0.8 * 0.5, 0.02);  // 1 - (1 - 0.2)(1 - 0.5)
+  EXPECT_NEAR(extra / double(n), 0.8 * 0.5, 0.02);
+  // TCP messages too, with no rule at all.
+  FaultConfig tcp;
+  tcp.bursts.push_back({0, from_seconds(1), 0.5});
+  FaultInjector t(tcp);
+  int tcp_drops = 0;
+  for (std::uint64_t k = 0; k < n; ++k) {
+    tcp_drops += t.decide(3, 4, Transport::kTcp, k, from_seconds(0.5)).drop;
+    ASSERT_FALSE(t.decide(3, 4, Transport::kTcp, k, from_seconds(1)).drop);
+  }
+  EXPECT_NEAR(tcp_drops / double(n), 0.5, 0.02);
+  FaultConfig bad;
+  bad.bursts.push_back({0, from_seconds(1), 1.5});
+  EXPECT_THROW(FaultInjector{bad}, std::invalid_argument);
+  bad.bursts = {{from_seconds(2), from_seconds(1), 0.5}};
+  EXPECT_THROW(FaultInjector{bad}, std::invalid_argument);
+  FaultConfig empty_window;
+  empty_window.bursts.push_back({from_seconds(1), from_seconds(1), 0.5});
+  EXPECT_FALSE(FaultInjector(empty_window).active());
 }
 
 TEST(FaultInjector, PerDirectionRulesAndValidation) {
@@ -43,8 +95,8 @@ TEST(FaultInjector, PerDirectionRulesAndValidation) {
   FaultInjector f(c);
   EXPECT_TRUE(f.active());
   for (std::uint64_t k = 0; k < 100; ++k) {
-    EXPECT_TRUE(f.decide(0x0a000001, 0x0a000002, Transport::kTcp, k).drop);
-    EXPECT_FALSE(f.decide(0x0a000002, 0x0a000001, Transport::kTcp, k).drop);
+    EXPECT_TRUE(f.decide(0x0a000001, 0x0a000002, Transport::kTcp, k, 0).drop);
+    EXPECT_FALSE(f.decide(0x0a000002, 0x0a000001, Transport::kTcp, k, 0).drop);
   }
   FaultConfig bad;
   bad.all.tcp_drop = -0.1;

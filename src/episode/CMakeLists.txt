@@ -7,6 +7,7 @@ add_library(garcia_episode
   episode.cc
   episode_collect.cc
   episode_rig.cc
+  event_effects.cc
   json_fields.cc
   mission_driver.cc
   mission_json.cc

@@ -7,6 +7,7 @@
 #include "agents/agent_rng.h"
 #include "core/rng.h"
 #include "episode/arena_occupancy.h"
+#include "episode/event_effects.h"
 #include "episode/mission_json.h"
 #include "episode/scenario_json.h"
 #include "episode/scene_spec.h"
@@ -19,7 +20,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr std::uint64_t kFaultTag = 0x6661756c74ULL;  // "fault"
-constexpr double kLossResendForS = 10.0;  // sim s the host repeats its setup when loss > 0
 
 net::Dir facing_of(const std::string& f) {
   const auto d = net::parse_dir(f);
@@ -78,6 +78,7 @@ Rig::Rig(const Scenario& s, const EpisodeOptions& options, const std::string& mo
   faults.seed = hash_tuple({s.seed, kFaultTag});
   faults.all.udp_drop = s.network.loss;
   faults.all.tcp_drop = s.network.loss;
+  faults.bursts = loss_bursts(s);  // the scenario's loss events, on top of network.loss
   auto endpoint = [&](const std::string& address) {
     net::EndpointConfig e;
     e.address = address;
@@ -131,7 +132,8 @@ Rig::Rig(const Scenario& s, const EpisodeOptions& options, const std::string& mo
   script.targets = is_mission(s) ? mission->initial_targets() : s.targets;
   // Under loss the host repeats its setup and BEGIN for a while (the robots ignore copies), so
   // a lost MAP, LOC, TAR or BEGIN is made good; a lossless run sends each once, as the thesis.
-  if (s.network.loss > 0) script.resend_for_s = kLossResendForS;
+  // A loss burst during the setup stretches that (event_effects.h).
+  script.resend_for_s = setup_resend_for_s(s);
 }
 
 Rig::~Rig() {
@@ -150,6 +152,7 @@ RigRun run_rig(Rig& rig, const Scenario& s, const EpisodeOptions& options) {
   for (auto& a : rig.agents) a->start();
   const Replan replan = s.mission.replan;
   MissionDriver& mission = *rig.mission;
+  const StallWindows stalls(s);  // the scenario's stall events: jammed wheels
   if (rig.host) {
     rig.host->with_core([&](agents::HostCore& h, SimNanos now) {
       if (replan == Replan::kOnIdle)
@@ -194,6 +197,11 @@ RigRun run_rig(Rig& rig, const Scenario& s, const EpisodeOptions& options) {
     for (const EventSpec& e : mission.on_tick(w.clock().now_s(), ticks, phases)) {
       // Every agent is parked here (lockstep): the switch takes effect at the next tick.
       rig.agents[static_cast<std::size_t>(e.robot)]->set_powered(e.kind == EventKind::kRecover);
+    }
+    // Stalls: the wheels jam from the first tick at or after at_s to the first at or after
+    // at_s + for_s (the body then reports its behaviours' STALL itself).
+    for (int i = 0; i < n && !stalls.empty(); ++i) {
+      world.body(i).set_wheels_blocked(stalls.blocked(i, w.clock().now()));
     }
     if (external) {
       done = quit == n;

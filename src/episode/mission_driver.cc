@@ -20,15 +20,6 @@ void check_mission_support(const Scenario& s) {
     throw std::invalid_argument(std::string("scenario: mission.replan: '") + to_string(r) +
                                 "' is not run by this build yet; use none or on-idle");
   }
-  for (std::size_t i = 0; i < s.events.size(); ++i) {
-    const EventKind k = s.events[i].kind;
-    if (k == EventKind::kStall || k == EventKind::kLoss) {
-      throw std::invalid_argument("scenario: " + index_path("events", i) + ".kind: '" +
-                                  to_string(k) +
-                                  "' events are not run by this build yet (fail, recover and "
-                                  "cancel are)");
-    }
-  }
 }
 
 MissionDriver::MissionDriver(const Scenario& s, const GridSpec& grid)

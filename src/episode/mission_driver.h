@@ -15,7 +15,7 @@
 namespace garcia::episode {
 
 // Throws std::invalid_argument naming the field when the scenario asks for a part of missions
-// this build does not run (a replan policy or an event kind).
+// this build does not run (a replan policy).
 void check_mission_support(const Scenario& s);
 
 class MissionDriver {

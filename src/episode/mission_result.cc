@@ -83,6 +83,11 @@ MissionOut mission_out(const MissionInputs& in) {
       if (j < 0 || d.decided_s < 0) continue;
       if (d.leg > 0 && d.drive_start_s < 0) continue;  // a route's later task, never driven
       r.tasks.push_back(j);
+      for (const BehaviorResult& b : d.behaviours) {
+        if (b.started >= 0 && b.status != BehaviorStatus::kNormal) {
+          r.stops.push_back({j, to_string(b.status), to_seconds(b.ended)});
+        }
+      }
       MissionTargetOut& t = out.targets[static_cast<std::size_t>(j)];
       if (!t.first_assigned_s || d.decided_s < *t.first_assigned_s)
         t.first_assigned_s = d.decided_s;

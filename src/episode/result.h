@@ -114,14 +114,22 @@ struct MissionTargetOut {
   std::optional<int> served_by;            // robot index that served it
 };
 
+// A behaviour of a mission's drive that ran and ended other than NORMAL (a STALL, a ranger...).
+struct MissionStopOut {
+  int task = -1;       // the scenario target the drive was for
+  std::string status;  // "STALL", "FRONT_LEFT", ...
+  double ended_s = 0;  // sim time it ended
+};
+
 // A mission's per-robot record.
 struct MissionRobotOut {
-  int index = 0;                   // robot index
-  std::vector<int> tasks;          // target indices it was sent to, in order (one per decision)
-  double distance_m = 0;           // ground-truth path length
-  double wasted_m = 0;             // of it, driven toward targets it did not serve on that drive
-  double idle_s = 0;               // time neither driving toward a target nor failed
-  std::optional<double> failed_s;  // sim time it failed (null: never)
+  int index = 0;                      // robot index
+  std::vector<int> tasks;             // target indices it was sent to, in order (one per decision)
+  double distance_m = 0;              // ground-truth path length
+  double wasted_m = 0;                // of it, driven toward targets it did not serve on that drive
+  double idle_s = 0;                  // time neither driving toward a target nor failed
+  std::optional<double> failed_s;     // sim time it failed (null: never)
+  std::vector<MissionStopOut> stops;  // every drive's stopped behaviours, in order
 };
 
 // The mission section: one round for a one-shot run.

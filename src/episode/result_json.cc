@@ -80,12 +80,13 @@ json mission_json(const MissionOut& m) {
   }
   json robots = json::array();
   for (const MissionRobotOut& r : m.robots) {
-    robots.push_back({{"index", r.index},
-                      {"tasks", r.tasks},
-                      {"distance_m", r.distance_m},
-                      {"wasted_m", r.wasted_m},
-                      {"idle_s", r.idle_s},
-                      {"failed_s", opt(r.failed_s)}});
+    json ro{{"index", r.index},       {"tasks", r.tasks},   {"distance_m", r.distance_m},
+            {"wasted_m", r.wasted_m}, {"idle_s", r.idle_s}, {"failed_s", opt(r.failed_s)}};
+    // Only when a behaviour stopped, so results without one keep their fields.
+    for (const MissionStopOut& st : r.stops) {
+      ro["stops"].push_back({{"task", st.task}, {"status", st.status}, {"ended_s", st.ended_s}});
+    }
+    robots.push_back(std::move(ro));
   }
   json out{{"targets", targets},
            {"robots", robots},

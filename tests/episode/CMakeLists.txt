@@ -7,11 +7,12 @@ garcia_add_test(episode_tests
           sweep_aggregate_test.cc
           arena_occupancy_test.cc assignment_cost_test.cc planner_choice_test.cc
           mission_json_test.cc mission_tracker_test.cc mission_result_test.cc
+          event_effects_test.cc
   LIBS garcia_episode
   TIMEOUT 600)
-# Missions with real physics and sockets (ports 22400-22549).
+# Missions with real physics and sockets (ports 22400-22549; events: 27100-27149).
 garcia_add_test(mission_tests
-  SOURCES mission_driver_test.cc mission_routes_test.cc
+  SOURCES mission_driver_test.cc mission_routes_test.cc mission_events_test.cc
   LIBS garcia_episode
   TIMEOUT 900)
 # The sweep tests exec the arena binary; the plugin tests load the example and a bad plugin.

@@ -161,7 +161,7 @@ TEST_F(MissionEpisodeTest, AFailedRobotsTargetIsServedByAnother) {
   EXPECT_EQ(testing::schema_errors("result.schema.json", tmp.file("result.json")), "");
 }
 
-TEST(MissionSupport, PoliciesAndEventsNotRunYetAreRefusedNamingTheField) {
+TEST(MissionSupport, PoliciesNotRunYetAreRefusedNamingTheField) {
   Scenario s =
       load_scenario_file((testing::source_dir() / "scenarios/mission-12-tasks.json").string());
   s.mission.replan = Replan::kAutonomous;
@@ -170,18 +170,6 @@ TEST(MissionSupport, PoliciesAndEventsNotRunYetAreRefusedNamingTheField) {
     FAIL() << "autonomous ran";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("mission.replan"), std::string::npos) << e.what();
-  }
-  s.mission.replan = Replan::kOnIdle;
-  EventSpec stall;
-  stall.kind = EventKind::kStall;
-  stall.robot = 0;
-  stall.for_s = 2;
-  s.events.push_back(stall);
-  try {
-    run_episode(s);
-    FAIL() << "a stall event ran";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("events[0].kind"), std::string::npos) << e.what();
   }
 }
 

@@ -25,6 +25,35 @@ void drive(std::vector<TrajectorySample>* out, int robot, double t0, double t1, 
   for (double t = t0; t <= t1 + 1e-9; t += 0.5) out->push_back({t, robot, x0 + (t - t0), 0, 0});
 }
 
+// Every drive's behaviours that ran and ended other than NORMAL, with the drive's target; a
+// behaviour that never ran (WONTEXECUTE after the stop) and NORMAL ones are left out.
+TEST(MissionResult, StopsListEveryDrivesStoppedBehaviours) {
+  Scenario s = default_scenario();
+  s.robots.resize(1);
+  s.targets = {{1, 2}, {3, 7}};
+  MissionInputs in;
+  in.scenario = &s;
+  in.agents.resize(1);
+  agents::DecisionRecord first = decision(0.5, {{1, 2}, {3, 7}}, 1, 1.0, 6.5);
+  first.behaviours = {
+      {1, BehaviorKind::kPivot, 0.7, BehaviorStatus::kNormal, from_seconds(1), from_seconds(2)},
+      {2, BehaviorKind::kMove, 2.0, BehaviorStatus::kStall, from_seconds(2), from_seconds(6.3)},
+      {3, BehaviorKind::kPivot, -0.7, BehaviorStatus::kWontExecute, -1, from_seconds(6.3)}};
+  agents::DecisionRecord second = decision(10, {{3, 7}}, 0, 11, 20);
+  second.behaviours = {
+      {4, BehaviorKind::kMove, 2.0, BehaviorStatus::kNormal, from_seconds(11), from_seconds(20)}};
+  in.agents[0].decisions = {first, second};
+  in.targets.resize(2);
+  in.end_s = 30;
+  const MissionOut m = mission_out(in);
+  ASSERT_EQ(m.robots.size(), 1u);
+  EXPECT_EQ(m.robots[0].tasks, (std::vector<int>{1, 1}));
+  ASSERT_EQ(m.robots[0].stops.size(), 1u);
+  EXPECT_EQ(m.robots[0].stops[0].task, 1);
+  EXPECT_EQ(m.robots[0].stops[0].status, "STALL");
+  EXPECT_DOUBLE_EQ(m.robots[0].stops[0].ended_s, 6.3);
+}
+
 TEST(MissionResult, TimesTasksWasteAndTotals) {
   Scenario s = default_scenario();
   s.robots.resize(2);

@@ -8,6 +8,7 @@ add_library(garcia_episode
   episode_collect.cc
   episode_rig.cc
   fd_budget.cc
+  event_effects.cc
   json_fields.cc
   mission_driver.cc
   mission_json.cc

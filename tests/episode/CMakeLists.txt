@@ -8,11 +8,14 @@ garcia_add_test(episode_tests
           arena_occupancy_test.cc assignment_cost_test.cc planner_choice_test.cc
           mission_json_test.cc mission_tracker_test.cc mission_result_test.cc
           mission_driver_unit_test.cc mission_marks_test.cc fd_budget_test.cc
+          event_effects_test.cc
   LIBS garcia_episode
   TIMEOUT 600)
-# Missions with real physics and sockets (ports 22400-22549, 27400-27499).
+# Missions with real physics and sockets (ports 22400-22549, 27100-27149 events, 27400-27499
+# on-change).
 garcia_add_test(mission_tests
   SOURCES mission_driver_test.cc mission_routes_test.cc mission_on_change_test.cc
+          mission_events_test.cc
   LIBS garcia_episode
   TIMEOUT 900)
 # The sweep tests exec the arena binary; the plugin tests load the example and a bad plugin.

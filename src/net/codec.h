@@ -7,6 +7,7 @@
 //   BEACON|ip\0   BEACON|ip|LOC|row|col|dir\0     (the only messages sent with a trailing NUL)
 //   Q|ip|WHERE  Q|ip|WHAT  Q|ip|LOC|row|col|dir  Q|ip|PREF|n|v0|k0|...|v(n-1)|k(n-1)
 //   extensions: Q|ip|XPREF|iter|n|v0|k0|...      Q|ip|BID|round|target|amount
+//               Q|ip|DONE|row|col                 Q|ip|IDLE|rounds     (autonomous missions)
 // PREF/XPREF values: as `stringstream << float` writes them (6 significant digits, %g style),
 // or the shortest exact round-trip form. BID amounts: shortest round-trip double, always.
 #pragma once

@@ -152,6 +152,12 @@ std::string format_message(const Message& m, const FormatOptions& options) {
             put_int(out, v);
           }
           put_entries(out, b.entries, options.float_format);
+        } else if constexpr (std::is_same_v<T, QueryDone>) {
+          out += "|DONE";
+          put_cell(out, b.cell);
+        } else if constexpr (std::is_same_v<T, QueryIdle>) {
+          out += "|IDLE|";
+          put_int(out, b.rounds);
         }
       },
       m.body);

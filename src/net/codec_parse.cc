@@ -296,7 +296,7 @@ class Parser {
     std::string_view q = f_[2];
     Body& body = out_->message.body;
     if (q == "WHERE" || q == "WHAT" || q == "LOC" || q == "PREF" || q == "XPREF" || q == "BID" ||
-        q == "PREFC" || q == "XPREFC") {
+        q == "PREFC" || q == "XPREFC" || q == "DONE" || q == "IDLE") {
       out_->type = "Q." + std::string(q);  // for counters, even when rejected
     }
     if (q == "WHERE") {
@@ -335,6 +335,14 @@ class Parser {
           !real(5, "bid amount", &m.amount)) {
         return false;
       }
+      body = m;
+    } else if (q == "DONE") {
+      QueryDone m;
+      if (!count(5, "DONE") || !cell(3, &m.cell)) return false;
+      body = m;
+    } else if (q == "IDLE") {
+      QueryIdle m;
+      if (!count(4, "IDLE") || !integer(3, "rounds", 0, 1'000'000'000, &m.rounds)) return false;
       body = m;
     } else {
       out_->type = "Q.?";

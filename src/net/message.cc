@@ -23,6 +23,8 @@ const char* type_name(const Body& body) {
         if constexpr (std::is_same_v<T, QueryBid>) return "BID";
         if constexpr (std::is_same_v<T, ControlTarPart>) return "TARC";
         if constexpr (std::is_same_v<T, QueryPrefPart>) return b.iteration < 0 ? "PREFC" : "XPREFC";
+        if constexpr (std::is_same_v<T, QueryDone>) return "DONE";
+        if constexpr (std::is_same_v<T, QueryIdle>) return "IDLE";
       },
       body);
 }
@@ -48,6 +50,8 @@ const char* qualified_type_name(const Body& body) {
         if constexpr (std::is_same_v<T, QueryPrefPart>) {
           return b.iteration < 0 ? "Q.PREFC" : "Q.XPREFC";
         }
+        if constexpr (std::is_same_v<T, QueryDone>) return "Q.DONE";
+        if constexpr (std::is_same_v<T, QueryIdle>) return "Q.IDLE";
       },
       body);
 }

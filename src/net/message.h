@@ -95,6 +95,18 @@ struct QueryBid {
   double amount = 0;  // bid (price increment included)
   bool operator==(const QueryBid&) const = default;
 };
+// Q|ip|DONE|r|c: the sender has served the target on cell (r, c) (held it for its service time);
+// robots of an autonomous mission drop that cell from their open targets (docs/missions.md).
+struct QueryDone {
+  Cell cell = kUnsetLocation;  // the served target's cell
+  bool operator==(const QueryDone&) const = default;
+};
+// Q|ip|IDLE|k: the sender is idle after its k-th decision round and ready for the next one;
+// repeated with each beacon while idle (an autonomous mission's team starts rounds on these).
+struct QueryIdle {
+  int rounds = 0;  // k: decision rounds the sender has begun so far
+  bool operator==(const QueryIdle&) const = default;
+};
 
 // --- chunked extension (net/chunking.h): a TAR, PREF or XPREF too long for 512 bytes travels
 // as numbered parts; a receiver reassembles them (any order, repeats dropped). ---
@@ -121,9 +133,10 @@ struct QueryPrefPart {
   bool operator==(const QueryPrefPart&) const = default;
 };
 
-using Body = std::variant<ControlMap, ControlLoc, ControlTar, ControlBegin, ControlStop,
-                          ControlQuit, Beacon, QueryWhere, QueryWhat, QueryLoc, QueryPref,
-                          QueryIterPref, QueryBid, ControlTarPart, QueryPrefPart>;
+using Body =
+    std::variant<ControlMap, ControlLoc, ControlTar, ControlBegin, ControlStop, ControlQuit, Beacon,
+                 QueryWhere, QueryWhat, QueryLoc, QueryPref, QueryIterPref, QueryBid,
+                 ControlTarPart, QueryPrefPart, QueryDone, QueryIdle>;
 
 struct Message {
   std::string sender;  // field 1: dotted IPv4 of the sender

@@ -165,6 +165,10 @@ TEST(CodecRoundTrip, EveryMessageType) {
       msg(kHost, ControlTarPart{0xdeadbeef, 1, 3, 7, 2, {{5, 6}, {0, 0}}}),
       msg(kRobot, QueryPrefPart{0x0000002a, -1, 0, 2, 3, {{0.5f, "t2", 2}, {1.25f, "t0", 0}}}),
       msg(kRobot, QueryPrefPart{0xffffffff, 9, 1, 2, 2, {{0.75f, "t1", 1}}}),
+      msg(kRobot, QueryDone{{3, 7}}),
+      msg(kRobot, QueryDone{{0, 99}}),
+      msg(kRobot, QueryIdle{0}),
+      msg(kRobot, QueryIdle{1'000'000'000}),
   };
   for (Dir d : {Dir::kN, Dir::kNE, Dir::kE, Dir::kSE, Dir::kS, Dir::kSW, Dir::kW, Dir::kNW}) {
     all.push_back(msg(kRobot, QueryLoc{{1, 1}, d}));
@@ -207,6 +211,12 @@ TEST(CodecExtensions, WireFormats) {
             "Q|192.168.3.17|XPREF|2|2|0.5|t0|0.25|t1");
   EXPECT_EQ(format_message(msg(kRobot, QueryBid{5, 3, 1.5})), "Q|192.168.3.17|BID|5|3|1.5");
   EXPECT_EQ(format_message(msg(kRobot, QueryBid{0, -1, 0})), "Q|192.168.3.17|BID|0|-1|0");
+  EXPECT_EQ(format_message(msg(kRobot, QueryDone{{3, 7}})), "Q|192.168.3.17|DONE|3|7");
+  EXPECT_EQ(format_message(msg(kRobot, QueryIdle{4})), "Q|192.168.3.17|IDLE|4");
+  EXPECT_STREQ(qualified_type_name(QueryDone{}), "Q.DONE");
+  EXPECT_STREQ(qualified_type_name(QueryIdle{}), "Q.IDLE");
+  EXPECT_STREQ(type_name(QueryIdle{}), "IDLE");
+  EXPECT_FALSE(is_control(QueryDone{}));
 }
 
 TEST(CodecExtensions, PartWireFormats) {
@@ -249,6 +259,9 @@ TEST(CodecParse, ContextLimitsCellsAndTargets) {
   EXPECT_FALSE(parse_message("Q|1.2.3.4|PREF|1|0.5|t3", ctx).ok());
   EXPECT_FALSE(parse_message("Q|1.2.3.4|BID|0|3|1", ctx).ok());
   EXPECT_TRUE(parse_message("Q|1.2.3.4|BID|0|-1|1", ctx).ok());
+  EXPECT_TRUE(parse_message("Q|1.2.3.4|DONE|4|7", ctx).ok());  // DONE's cell is in the map
+  EXPECT_FALSE(parse_message("Q|1.2.3.4|DONE|5|7", ctx).ok());
+  EXPECT_FALSE(parse_message("Q|1.2.3.4|DONE|4|8", ctx).ok());
   // MAP itself is not limited by the known map: it replaces it.
   EXPECT_TRUE(parse_message("CONTROL|1.2.3.4|MAP|100|100", ctx).ok());
 }
@@ -369,6 +382,19 @@ std::vector<Bad> malformed_table() {
       {"Q|" + ip + "|XPREFC|0000002a|0|0|2|3", "XPREFC needs"},
       {"Q|" + ip + "|BID|0|1|nan", "finite"},
       {"Q|" + ip + "|BID|0|1", "fields"},
+      // autonomous missions: DONE carries one cell, IDLE one round count
+      {"Q|" + ip + "|DONE|1", "DONE needs 5 fields"},
+      {"Q|" + ip + "|DONE|1|2|3", "DONE needs 5 fields"},
+      {"Q|" + ip + "|DONE", "DONE needs 5 fields"},
+      {"Q|" + ip + "|DONE|-1|2", "row"},
+      {"Q|" + ip + "|DONE|1|100", "col"},
+      {"Q|" + ip + "|DONE|1|x", "integer"},
+      {"Q|" + ip + "|IDLE", "IDLE needs 4 fields"},
+      {"Q|" + ip + "|IDLE|1|2", "IDLE needs 4 fields"},
+      {"Q|" + ip + "|IDLE|-1", "rounds"},
+      {"Q|" + ip + "|IDLE|1000000001", "rounds"},
+      {"Q|" + ip + "|IDLE|two", "integer"},
+      {"Q|" + ip + "|IDLE|", "integer"},
       {"Q|" + ip + "|WHERE|now", "fields"},
       {"Q|" + ip, "query"},
       {"Q|" + ip + "|LOC|1|2|3|4", "fields"},

@@ -1,6 +1,7 @@
 # garcia_agents: the robots' minds (RobotAgent = the thesis AppServer), the host
 # (HostController = AppController) and the motion planners. Allocators live in allocators/.
 add_library(garcia_agents
+  agent_autonomous.cc
   agent_core.cc
   agent_distributed.cc
   agent_motion.cc

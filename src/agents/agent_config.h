@@ -72,6 +72,10 @@ struct AgentConfig {
   // one-target allocators give a route of one task) and the robot drives it task by task.
   bool routes = false;
   std::vector<TaskService> task_service;  // hold times of the tasks (none listed: 0 s)
+  // An autonomous mission (docs/missions.md): after its first round the robot tells the others
+  // which targets it served (Q DONE) and that it is idle (Q IDLE), and the team starts the next
+  // round itself, without BEGIN, once every robot that is not silent has said IDLE.
+  bool autonomous = false;
 };
 
 // A message the agent wants sent: broadcast by UDP, or by TCP to one robot (`to`).

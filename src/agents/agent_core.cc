@@ -128,6 +128,7 @@ void AgentCore::beacon(SimNanos now) {
   if (loc_) b.loc = *loc_;
   send_udp(b);
   ++result_.beacons_sent;
+  if (config_.autonomous) autonomous_beacon();
   next_beacon_ =
       now + from_seconds(beacon_rng_.uniform(config_.beacon_min_s, config_.beacon_max_s));
 }
@@ -214,11 +215,13 @@ void AgentCore::begin_round(SimNanos now, bool pulled_in) {
   round_->rec.distributed = distributed_;
   round_->rec.begin_s = to_seconds(now);
   round_->rec.pulled_in = pulled_in;
+  round_->rec.trigger = pulled_in ? "pulled-in" : "begin";
   round_->wall_begin = std::chrono::steady_clock::now();
   round_->phase_started = now;
   last_round_.reset();
   last_begin_ = now;
   phase_ = AgentPhase::kWaitSetup;
+  if (config_.autonomous) autonomous_round_began();
 }
 
 void AgentCore::handle_robot(const net::Message& m, SimNanos now) {
@@ -229,6 +232,7 @@ void AgentCore::handle_robot(const net::Message& m, SimNanos now) {
                              std::holds_alternative<net::QueryPref>(m.body) ||
                              std::holds_alternative<net::QueryIterPref>(m.body) ||
                              std::holds_alternative<net::QueryBid>(m.body);
+  if (config_.autonomous && autonomous_message(m, now)) return;  // DONE, IDLE; pulls it in
   if (round_traffic && phase_ == AgentPhase::kIdle && decisions_ == 0) {
     GARCIA_LOG(kInfo, "agent") << config_.address << ": " << net::type_name(m.body) << " from "
                                << m.sender << " before any BEGIN: joining the round";
@@ -326,6 +330,7 @@ void AgentCore::on_failure(const std::string& what, SimNanos now) noexcept {
 void AgentCore::on_tick(SimNanos now) {
   if (finished() || !powered_) return;
   if (now >= next_beacon_) beacon(now);
+  if (config_.autonomous) autonomous_tick(now);
   advance(now);
 }
 
@@ -336,6 +341,7 @@ void AgentCore::power_off(SimNanos now) {
   outbox_.clear();  // what it had not sent yet never leaves
   pending_loc_.reset();
   powered_ = false;
+  if (config_.autonomous) autonomous_power(false, now);
   GARCIA_LOG(kInfo, "agent") << config_.address << ": powered off at " << to_seconds(now) << " s";
 }
 
@@ -352,6 +358,7 @@ void AgentCore::power_on(SimNanos now) {
     result_.final_cell = loc_->cell;
     result_.final_dir = loc_->dir;
   }
+  if (config_.autonomous) autonomous_power(true, now);
   beacon(now);  // the others learn it is back (and where) from this
   GARCIA_LOG(kInfo, "agent") << config_.address << ": powered on at " << to_seconds(now) << " s";
 }
@@ -364,6 +371,7 @@ void AgentCore::end_round(const std::string& outcome, const std::string& detail,
                              << outcome << (detail.empty() ? "" : ": ") << detail << " at "
                              << to_seconds(now) << " s";
   result_.decisions.push_back(round_->rec);
+  if (config_.autonomous) autonomous_round_ended(now);
   // ResetAllRobotsPrefs(.., true): the next decision starts from fresh preferences.
   for (auto& [addr, peer] : peers_) {
     peer.pref.reset();

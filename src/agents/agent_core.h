@@ -144,6 +144,17 @@ class AgentCore final : public Participant {
   void end_round(const std::string& outcome, const std::string& detail, SimNanos now);
   void stop(SimNanos now);
 
+  // Autonomous missions (agent_autonomous.cc): DONE and IDLE, and rounds the team starts itself.
+  void autonomous_tick(SimNanos now);  // after a round: hold, DONE, IDLE; next round
+  bool autonomous_message(const net::Message& m, SimNanos now);  // DONE/IDLE (true: handled)
+  void autonomous_round_began();                                 // every peer must say IDLE again
+  void autonomous_round_ended(SimNanos now);     // hold an arrived task, then DONE and IDLE
+  void autonomous_power(bool on, SimNanos now);  // off: nothing pending; on: IDLE at once
+  void autonomous_beacon();                      // IDLE again with each beacon while idle
+  bool team_idle(SimNanos now) const;            // every peer not silent has said IDLE
+  void announce_done(net::Cell cell);            // DONE to every known robot; drop the cell
+  double service_of(net::Cell cell) const;       // the task's service_s (0: none listed)
+
   AgentConfig config_;
   const alloc::AllocatorRegistry& registry_;
   RobotHardware& body_;
@@ -180,6 +191,14 @@ class AgentCore final : public Participant {
   int decisions_ = 0;                  // BEGINs acted on
   bool powered_ = true;                // false: switched off by a fail event
   AgentResult result_;
+
+  struct Autonomy {                      // autonomous missions: between two rounds
+    bool pending = false;                // a round ended; DONE / IDLE not sent yet
+    SimNanos ready_at = 0;               // send them then (after holding an arrived task)
+    std::optional<net::Cell> done_cell;  // the task to announce as served first
+    SimNanos idle_sent = -1;             // when IDLE went out after the last round (-1: not yet)
+    bool since_power_on = false;         // powered on and no round since: any round pulls it in
+  } auto_;
 };
 
 }  // namespace garcia::agents

@@ -22,7 +22,15 @@ struct AgentCore::Peer {
   std::optional<net::ControlLoc> loc;                // from BEACON|..|LOC or Q|..|LOC
   std::optional<std::vector<net::PrefEntry>> pref;   // last PREF, as parsed off the wire
   std::map<int, std::vector<double>> round_vectors;  // distributed: round -> its vector
+  bool idle = false;     // autonomous: said IDLE since our last round began, no round traffic since
+  int idle_rounds = -1;  // autonomous: the round count of its last IDLE (older ones are dropped)
+  SimNanos last_common = -1;  // autonomous: its last message sent to every robot (beacon, IDLE,
+                              // DONE): every robot has heard it then, so they agree on silence
 };
+
+// Margin added to a task's service time before the robot drives on (or, autonomous, says DONE):
+// the mission's ground truth must see it still on the cell when the service time is up.
+inline constexpr double kServeMarginS = 0.1;
 
 // One behaviour still to run in step-by-step motion (map-aware planners, agent_motion.cc).
 struct QueuedStep {

@@ -42,6 +42,9 @@ struct DecisionRecord {
   bool converged = true;                   // false: stopped at an iteration limit
   double begin_s = -1;                     // BEGIN acted on
   bool pulled_in = false;                  // BEGIN was lost: a peer's WHAT/PREF started it
+  // What started the round: "begin" (the host's BEGIN), "pulled-in" (a peer's round traffic),
+  // "autonomous" (every robot of the team said IDLE; autonomous missions).
+  std::string trigger = "begin";
   int where_repeats = 0;                   // WHERE queries sent after the first (loss)
   int what_repeats = 0;                    // WHAT queries sent after the first (loss)
   double prefs_sent_s = -1;                // own PREF computed and sent

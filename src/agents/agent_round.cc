@@ -44,7 +44,12 @@ net::Body round_trip(const std::string& self, const net::Body& body,
 }  // namespace
 
 bool AgentCore::silent(const Peer& peer, SimNanos now) const {
-  return config_.drop_silent_s > 0 && now >= peer.last_heard + from_seconds(config_.drop_silent_s);
+  // Autonomous: counted from what every robot heard (an answer goes to one robot only), so the
+  // whole team finds a robot silent in the same tick and begins its round without it together.
+  const SimNanos heard = !config_.autonomous     ? peer.last_heard
+                         : peer.last_common >= 0 ? peer.last_common
+                                                 : peer.first_heard;
+  return config_.drop_silent_s > 0 && now >= heard + from_seconds(config_.drop_silent_s);
 }
 
 bool AgentCore::setup_ready() const {

@@ -10,14 +10,6 @@
 
 namespace garcia::agents {
 
-namespace {
-
-// Margin added to a task's service time before the robot drives on: the mission's ground
-// truth must see it still on the cell when the service time is up.
-constexpr double kServeMarginS = 0.1;
-
-}  // namespace
-
 alloc::CostMatrix AgentCore::task_costs() const {
   const Round& r = *round_;
   const int m = static_cast<int>(r.targets.size());
@@ -129,6 +121,7 @@ bool AgentCore::next_leg(SimNanos now) {
 void AgentCore::serve_on(SimNanos now) {
   Round& r = *round_;
   if (now < r.serve_until) return;
+  if (config_.autonomous) announce_done(r.targets.at(static_cast<std::size_t>(r.target)));
   if (!loc_) {  // odometry left the map at the last task: nowhere to plan from
     end_round("failed", "location unknown after a task of the route", now);
     return;

@@ -183,12 +183,25 @@ void HostCore::feed_round(SimNanos now) {
                             << " targets at " << to_seconds(now) << " s";
 }
 
+void HostCore::feed_tar(SimNanos now) {
+  if (!tar_feed_) return;
+  const std::optional<std::vector<net::Cell>> targets = tar_feed_(now);
+  if (!targets || targets->empty()) return;  // a TAR names at least one target
+  for (const auto& t : *targets) check_cell(t, "target");
+  targets_ = *targets;
+  for (const auto& r : script_.robots) send_tcp(r.address, net::ControlTar{targets_});
+  ++tar_updates_;
+  GARCIA_LOG(kInfo, "host") << "TAR of " << targets_.size() << " targets at " << to_seconds(now)
+                            << " s (no BEGIN: the robots start rounds themselves)";
+}
+
 void HostCore::on_tick(SimNanos now) {
   switch (phase_) {
     case ScriptPhase::kNone:
       return;
     case ScriptPhase::kDone:
       feed_round(now);
+      feed_tar(now);
       return;
     case ScriptPhase::kWaitRobots: {
       std::vector<std::string> missing = missing_robots();
@@ -225,6 +238,7 @@ void HostCore::on_tick(SimNanos now) {
       if (now >= phase_started_ + from_seconds(script_.resend_for_s)) {
         phase_ = ScriptPhase::kDone;
         feed_round(now);
+        feed_tar(now);
         return;
       }
       if (now < next_resend_) return;

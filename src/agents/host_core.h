@@ -84,6 +84,9 @@ class HostCore final : public Participant {
   void send_tcp_all(const net::Body& body);                 // 'a': CONTROL by TCP to each robot
   void run_script(HostScript script, SimNanos now);         // start a script (validated)
   void set_round_feed(RoundFeed feed) { feed_ = std::move(feed); }  // rounds after the script
+  // Autonomous missions: asked on every tick once the script is done; the targets it gives go
+  // out as TAR to each scripted robot by TCP, with no BEGIN (the robots start rounds themselves).
+  void set_tar_feed(RoundFeed feed) { tar_feed_ = std::move(feed); }
 
   const std::string& address() const { return address_; }              // own IPv4
   const std::vector<TrackedRobot>& robots() const { return robots_; }  // in discovery order
@@ -94,6 +97,7 @@ class HostCore final : public Participant {
   std::vector<std::string> missing_robots() const;  // scripted robots never heard
   int resends() const { return resends_; }          // setup + BEGIN repeats sent by the script
   int feed_rounds() const { return feed_rounds_; }  // rounds the feed started (TAR + BEGIN)
+  int tar_updates() const { return tar_updates_; }  // TARs the TAR feed sent (no BEGIN)
 
  private:
   TrackedRobot* find(const std::string& address);
@@ -112,6 +116,9 @@ class HostCore final : public Participant {
   int feed_rounds_ = 0;           // rounds it started
   SimNanos begin_at_ = -1;        // a fed round's BEGIN is due then (-1: none due)
   void feed_round(SimNanos now);  // ask the feed; announce a round if it gives one
+  RoundFeed tar_feed_;            // autonomous missions: TAR updates (empty: none)
+  int tar_updates_ = 0;           // TARs it sent
+  void feed_tar(SimNanos now);    // ask the TAR feed; send a TAR if it gives targets
   void send_setup_and_begin();    // one round of the script's messages, UDP and TCP
 };
 

@@ -8,7 +8,7 @@ garcia_add_test(agents_planner_tests
           planners/parking_test.cc
   LIBS garcia_agents)
 garcia_add_test(agents_core_tests
-  SOURCES agent_core_test.cc map_drawing_test.cc host_core_test.cc
+  SOURCES agent_core_test.cc agent_autonomous_test.cc map_drawing_test.cc host_core_test.cc
           pref_costs_test.cc
   LIBS garcia_agents)
 # Teams whose TAR / PREF / XPREF travel in parts (10 x 45 up to 200 x 200), without sockets.

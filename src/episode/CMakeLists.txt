@@ -8,6 +8,7 @@ add_library(garcia_episode
   episode_collect.cc
   episode_rig.cc
   json_fields.cc
+  mission_autonomous.cc
   mission_driver.cc
   mission_json.cc
   mission_optimum.cc

@@ -111,6 +111,7 @@ Rig::Rig(const Scenario& s, const EpisodeOptions& options, const std::string& mo
     }
     // Rounds of a mission may repeat a TAR (nothing was served): every BEGIN decides again.
     if (replans) ac.repeat_begin_window_s = 0;
+    ac.autonomous = s.mission.replan == Replan::kAutonomous;  // DONE / IDLE, rounds without BEGIN
     // A mission that replans: routes (several tasks per robot), each task held for its service.
     ac.routes = replans;
     for (std::size_t j = 0; replans && j < s.targets.size(); ++j) {
@@ -154,6 +155,8 @@ RigRun run_rig(Rig& rig, const Scenario& s, const EpisodeOptions& options) {
     rig.host->with_core([&](agents::HostCore& h, SimNanos now) {
       if (replan == Replan::kOnIdle)
         h.set_round_feed([&mission](SimNanos) { return mission.take_round(); });
+      if (replan == Replan::kAutonomous)
+        h.set_tar_feed([&mission](SimNanos) { return mission.take_tar(); });
       h.run_script(rig.script, now);
     });
   }

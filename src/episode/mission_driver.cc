@@ -16,9 +16,9 @@ constexpr double kRoundSlackS = 5.0;
 
 void check_mission_support(const Scenario& s) {
   const Replan r = s.mission.replan;
-  if (r == Replan::kAutonomous || r == Replan::kOnChange) {
+  if (r == Replan::kOnChange) {
     throw std::invalid_argument(std::string("scenario: mission.replan: '") + to_string(r) +
-                                "' is not run by this build yet; use none or on-idle");
+                                "' is not run by this build yet; use none, on-idle or autonomous");
   }
   for (std::size_t i = 0; i < s.events.size(); ++i) {
     const EventKind k = s.events[i].kind;
@@ -51,6 +51,7 @@ std::vector<EventSpec> MissionDriver::on_tick(double now_s, const std::vector<Ro
                                               const std::vector<agents::AgentPhase>& phases) {
   std::lock_guard<std::mutex> lock(mutex_);
   std::vector<EventSpec> robot_events;
+  bool recovered = false;
   while (next_event_ < scenario_.events.size() && scenario_.events[next_event_].at_s <= now_s) {
     const EventSpec& e = scenario_.events[next_event_++];
     const std::size_t r = static_cast<std::size_t>(e.robot);
@@ -64,10 +65,12 @@ std::vector<EventSpec> MissionDriver::on_tick(double now_s, const std::vector<Ro
       failed_total_[r] += now_s - *failed_since_[r];
       failed_since_[r].reset();
       decisions_at_round_[r] = -1;  // back and idle: it does not hold the next round
+      recovered = true;
       robot_events.push_back(e);
     }
   }
   tracker_.update(now_s, robots);
+  if (scenario_.mission.replan == Replan::kAutonomous) autonomous_tick(now_s, recovered);
   if (scenario_.mission.replan != Replan::kOnIdle || due_) return robot_events;
   const std::vector<int> open = tracker_.open_targets(now_s);
   if (open.empty() || tracker_.service_pending()) return robot_events;

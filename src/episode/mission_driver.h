@@ -30,6 +30,9 @@ class MissionDriver {
                                  const std::vector<agents::AgentPhase>& phases);
   // Host thread: the cells of the round due (taken once), else nullopt.
   std::optional<std::vector<Cell>> take_round();
+  // Host thread, replan autonomous: the open targets to send as TAR (no BEGIN) since a target
+  // appeared or was cancelled or a robot recovered (taken once), else nullopt.
+  std::optional<std::vector<Cell>> take_tar();
   bool finished() const;                      // every target served or cancelled
   bool service_pending() const;               // a robot is holding a target for its service_s
   MissionTracker tracker() const;             // a copy of the tracker's state
@@ -48,6 +51,12 @@ class MissionDriver {
   std::vector<std::optional<double>> failed_since_;  // robot i failed then (null: working)
   std::vector<std::optional<double>> first_failed_;  // robot i's first failure
   std::vector<double> failed_total_;                 // robot i's finished failed spans
+
+  // autonomous (mission_autonomous.cc): a TAR for the host when the known targets change
+  void autonomous_tick(double now_s, bool recovered);
+  std::optional<std::vector<Cell>> tar_due_;  // a TAR for the host to send
+  int tar_appeared_ = -1;                     // targets appeared when the last TAR was due
+  int tar_cancelled_ = 0;                     // targets cancelled then
 };
 
 }  // namespace garcia::episode

@@ -78,6 +78,7 @@ json to_json(const agents::DecisionRecord& d) {
   j["converged"] = d.converged;
   j["begin_s"] = d.begin_s;
   j["pulled_in"] = d.pulled_in;
+  j["trigger"] = d.trigger;
   j["where_repeats"] = d.where_repeats;
   j["what_repeats"] = d.what_repeats;
   j["prefs_sent_s"] = d.prefs_sent_s;

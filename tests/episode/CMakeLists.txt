@@ -1,5 +1,5 @@
 # Episode layer tests. Network tests use ports 22000-22199, 22310-22359 (loss, plugins),
-# 22400-22549 (missions) and 24200-24299 (shipped scenarios) on loopback, distinct per TEST case.
+# 22400-22549 and 27000-27099 (missions) and 24200-24299 (shipped scenarios) on loopback, distinct per TEST case.
 garcia_add_test(episode_tests
   SOURCES scenario_json_test.cc overrides_test.cc records_json_test.cc episode_test.cc
           paths_image_test.cc sweep_test.cc shipped_scenarios_test.cc loss_recovery_test.cc
@@ -14,6 +14,11 @@ garcia_add_test(mission_tests
   SOURCES mission_driver_test.cc mission_routes_test.cc
   LIBS garcia_episode
   TIMEOUT 900)
+# Autonomous missions: the team starts its rounds itself (ports 27000-27099).
+garcia_add_test(mission_autonomous_tests
+  SOURCES mission_autonomous_test.cc
+  LIBS garcia_episode
+  TIMEOUT 600)
 # The sweep tests exec the arena binary; the plugin tests load the example and a bad plugin.
 add_dependencies(episode_tests arena garcia_example_allocator garcia_test_bad_out_of_range_plugin
                  garcia_example_round_allocator garcia_test_round_crash_plugin)

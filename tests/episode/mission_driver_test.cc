@@ -164,10 +164,10 @@ TEST_F(MissionEpisodeTest, AFailedRobotsTargetIsServedByAnother) {
 TEST(MissionSupport, PoliciesAndEventsNotRunYetAreRefusedNamingTheField) {
   Scenario s =
       load_scenario_file((testing::source_dir() / "scenarios/mission-12-tasks.json").string());
-  s.mission.replan = Replan::kAutonomous;
+  s.mission.replan = Replan::kOnChange;
   try {
     run_episode(s);
-    FAIL() << "autonomous ran";
+    FAIL() << "on-change ran";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("mission.replan"), std::string::npos) << e.what();
   }

@@ -93,14 +93,13 @@ bool AgentCore::autonomous_message(const net::Message& m, SimNanos now) {
     }
     return true;
   }
-  const bool round_traffic = std::holds_alternative<net::QueryWhat>(m.body) ||
-                             std::holds_alternative<net::QueryPref>(m.body) ||
-                             std::holds_alternative<net::QueryIterPref>(m.body) ||
-                             std::holds_alternative<net::QueryBid>(m.body);
-  if (!round_traffic) return false;
-  // A peer that had said IDLE since our last round began and now runs a round has begun the
-  // next one: an idle robot that missed an IDLE (or was just powered on) is pulled in. A late
-  // query of the round we ran together comes before that peer's IDLE and pulls in nobody.
+  // WHAT and WHERE come only from a robot collecting a round (PREF, XPREF and BID also answer
+  // late queries of a round already run, so they tell nothing). One from a peer that had said
+  // IDLE since our last round began means that peer has begun the next round: an idle robot
+  // that missed an IDLE (or was just powered on) is pulled in, and the peer is no longer idle.
+  const bool asks = std::holds_alternative<net::QueryWhat>(m.body) ||
+                    std::holds_alternative<net::QueryWhere>(m.body);
+  if (!asks) return false;
   const bool began_again = peer.idle || auto_.since_power_on;
   peer.idle = false;
   if (phase_ == AgentPhase::kIdle && !round_ && decisions_ > 0 && !auto_.pending && began_again &&

@@ -262,7 +262,7 @@ TEST(AgentAutonomous, ASilentRobotIsLeftOutAndItsTargetIsRedone) {
   EXPECT_EQ(t.cores[2]->result().decisions.size(), 1u);
 }
 
-// A robot that lost a peer's IDLE stays idle while the others begin; their PREF (after the IDLE
+// A robot that lost a peer's IDLE stays idle while the others begin; their WHAT (after the IDLE
 // it did get from them) pulls it in, and the team still agrees.
 TEST(AgentAutonomous, ARobotThatLostAnIdleIsPulledInByItsPeersRound) {
   Team t;
@@ -330,6 +330,36 @@ TEST(AgentAutonomous, OnlyRoundTrafficAfterAPeersIdlePullsAnIdleRobotIn) {
   ASSERT_EQ(c.result().decisions.size(), 2u);
   EXPECT_EQ(c.result().decisions[1].trigger, "pulled-in");
   EXPECT_EQ(c.result().decisions[1].targets, (std::vector<net::Cell>{{4, 4}}));
+}
+
+// A PREF may be a late answer to a WHAT of the round just run: after the peer's IDLE it neither
+// pulls the robot in nor makes the peer busy again; the team (the peer idle) begins on its own.
+TEST(AgentAutonomous, APrefAfterAPeersIdleIsNoSignThatItBeganAgain) {
+  Team t;
+  AgentConfig cfg = autonomous_config();
+  cfg.expected_robots = 1;
+  AgentCore& c = t.add(cfg);
+  const std::string peer = addr(1);
+  auto from_peer = [&](net::Body body) {
+    t.inbox[addr(0)].push_back({net::Message{peer, std::move(body)}, net::Transport::kTcp});
+  };
+  from_peer(net::Beacon{net::ControlLoc{{0, 7}, net::Dir::kN}});
+  t.run(6);
+  t.setup_and_begin({{9, 0}}, {{0, 0}});
+  t.run(30, [&] { return t.settled(1); });
+  ASSERT_TRUE(t.settled(1));
+  t.run(1);
+  from_peer(net::Beacon{net::ControlLoc{{0, 7}, net::Dir::kN}});
+  from_peer(net::QueryIdle{1});
+  from_peer(net::QueryPref{{{3.0f, "t0", 0}}});
+  t.tick();
+  EXPECT_EQ(c.phase(), AgentPhase::kIdle) << "nothing open yet";
+  t.control(addr(0), net::ControlTar{{{4, 4}}});
+  t.tick();
+  EXPECT_NE(c.phase(), AgentPhase::kIdle) << "the peer is still idle: the team begins";
+  t.run(30, [&] { return t.settled(2); });
+  ASSERT_EQ(c.result().decisions.size(), 2u);
+  EXPECT_EQ(c.result().decisions[1].trigger, "autonomous");
 }
 
 // DONE drops the cell from the open targets, IDLE of an older round than one already heard is

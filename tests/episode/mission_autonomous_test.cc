@@ -134,6 +134,9 @@ TEST_F(MissionAutonomousTest, TwelveTasksServeEveryTargetOnceWithEachAllocator) 
     // Targets appear until 120 s: the team ran rounds of its own after the first.
     EXPECT_GE(r.mission.rounds, 3);
     EXPECT_GE(*r.mission.makespan_s, 120.0);
+    // Under on-idle these runs end at 128 to 135 s; a round the team did not begin together
+    // waits out a 30 s timeout (silence or answer) and ends far later.
+    EXPECT_LE(*r.mission.makespan_s, 140.0);
     write_episode_outputs(run);
     EXPECT_EQ(testing::schema_errors("result.schema.json", tmp.file("result.json")), "");
   }

@@ -38,7 +38,7 @@ std::uint64_t sent(const EpisodeResult& r, const std::string& type) {
 // one or a counted re-assignment; the robots announced at most one service per target (one DONE
 // to each of the other robots; the last target's DONE, 0.1 s after its service, may come after
 // the run has ended). One BEGIN (the setup's): every later round was the team's own.
-void expect_served_once_without_begin(const EpisodeResult& r, int robots_announcing) {
+void expect_served_once_without_begin(const EpisodeResult& r, int peers) {
   ASSERT_EQ(r.outcome, Outcome::kCompleted) << r.reason;
   const MissionOut& m = r.mission;
   ASSERT_EQ(m.targets.size(), r.scenario.targets.size());
@@ -55,7 +55,7 @@ void expect_served_once_without_begin(const EpisodeResult& r, int robots_announc
     reassigned += t.reassigned;
   }
   EXPECT_EQ(tasks, static_cast<int>(m.targets.size()) + reassigned);
-  const std::size_t per_target = static_cast<std::size_t>(robots_announcing);
+  const std::size_t per_target = static_cast<std::size_t>(peers);  // each DONE goes to each peer
   EXPECT_LE(sent(r, "Q.DONE"), m.targets.size() * per_target);
   EXPECT_GE(sent(r, "Q.DONE"), (m.targets.size() - 1) * per_target);
   EXPECT_GT(sent(r, "Q.IDLE"), 0u);
@@ -149,7 +149,6 @@ TEST_F(MissionAutonomousTest, AFailedRobotsTargetIsServedByAnother) {
   const Scenario s = autonomous("robot-failure.json", 27020, tmp.str());
   const EpisodeRun run = run_episode(s);
   const EpisodeResult& r = run.result;
-  // Only the two working robots announce services.
   expect_served_once_without_begin(r, 2);
   const MissionRobotOut& failed = r.mission.robots[1];
   EXPECT_EQ(failed.failed_s, std::optional<double>(6.0));
@@ -166,10 +165,43 @@ TEST_F(MissionAutonomousTest, AFailedRobotsTargetIsServedByAnother) {
   EXPECT_EQ(testing::schema_errors("result.schema.json", tmp.file("result.json")), "");
 }
 
-// Same scenario and seed, same result (wall-clock fields aside).
+// Robot 1 fails at 6 s and comes back at 12 s: the host sends the open targets again (it missed
+// its peers' DONE while off), it says IDLE and the team takes it into its next rounds, where it
+// serves a target; a target appearing at 30 s is served too.
+Scenario fail_and_recover(int udp, const std::string& dir) {
+  Scenario s = autonomous("robot-failure.json", udp, dir);
+  EventSpec recover;
+  recover.at_s = 12;
+  recover.kind = EventKind::kRecover;
+  recover.robot = 1;
+  s.events.push_back(recover);
+  s.targets.push_back(Cell{0, 7});
+  TargetTiming later;
+  later.appear_s = 30;
+  s.timing.resize(s.targets.size());
+  s.timing.back() = later;
+  return s;
+}
+
+TEST_F(MissionAutonomousTest, ARecoveredRobotJoinsTheTeamAgain) {
+  TempDir tmp("mission-auto-recover");
+  const Scenario s = fail_and_recover(27024, tmp.str());
+  const EpisodeRun run = run_episode(s);
+  const EpisodeResult& r = run.result;
+  expect_served_once_without_begin(r, 2);
+  bool served_after_recovery = false;
+  for (const MissionTargetOut& t : r.mission.targets) {
+    served_after_recovery = served_after_recovery || (t.served_by == 1 && *t.served_s > 12.0);
+  }
+  EXPECT_TRUE(served_after_recovery);
+  EXPECT_GE(sent(r, "CONTROL.TAR"), 3u * 3u) << "setup, recovery and appearance: TAR to each";
+}
+
+// Same scenario and seed, same result (wall-clock fields aside): a mission with a failure, a
+// recovery, a target appearing later and three rounds the team began itself.
 TEST_F(MissionAutonomousTest, RunIsBitIdenticalOnRepeat) {
   TempDir a("mission-auto-repeat-a"), b("mission-auto-repeat-b");
-  Scenario s = autonomous("mission-12-tasks.json", 27030, a.str());
+  Scenario s = fail_and_recover(27030, a.str());
   const EpisodeRun first = run_episode(s);
   ASSERT_EQ(first.result.outcome, Outcome::kCompleted) << first.result.reason;
   s.outputs.dir = b.str();

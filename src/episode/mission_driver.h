@@ -1,7 +1,8 @@
 // A mission's run-time side in an episode (docs/missions.md): the tracker of served targets, the
-// cancel events, and, under replan on-idle, the built-in host's next round. The World's tick
-// callback (every agent parked in lockstep) feeds it; the host thread asks it for a round on
-// its next tick (HostCore::set_round_feed), so what the host sends depends only on the ticks.
+// cancel events, and the built-in host's next round (replan on-idle) or TAR update (autonomous).
+// The World's tick callback (every agent parked in lockstep) feeds it; the host thread asks it
+// for a round or a TAR on its next tick (HostCore::set_round_feed, set_tar_feed), so what the
+// host sends depends only on the ticks.
 #pragma once
 
 #include <mutex>

@@ -118,9 +118,10 @@ CLI::App* add_run_command(CLI::App& app) {
   cmd->add_option("--replan", a->overrides.replan,
                   "Mission replan policy (mission.replan, docs/missions.md): none (one decision, "
                   "the thesis), on-idle (the host sends the open targets and BEGIN again when the "
-                  "team is idle), on-change (as on-idle, and a new or cancelled target or a failed "
-                  "or recovered robot makes the host STOP the team and decide again); default: "
-                  "the scenario's, none")
+                  "team is idle), autonomous (after the first round the robots start every round "
+                  "themselves; the host only sends TAR when targets appear), on-change (as "
+                  "on-idle, and a new or cancelled target or a failed or recovered robot makes "
+                  "the host STOP the team and decide again); default: the scenario's, none")
       ->check(CLI::IsMember({"none", "on-idle", "autonomous", "on-change"}));
   cmd->add_option("--costs", a->overrides.costs,
                   "What robots rank targets by (allocator.costs): euclidean, the straight-line "

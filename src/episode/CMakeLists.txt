@@ -10,6 +10,7 @@ add_library(garcia_episode
   fd_budget.cc
   event_effects.cc
   json_fields.cc
+  mission_autonomous.cc
   mission_driver.cc
   mission_json.cc
   mission_marks.cc

@@ -30,7 +30,6 @@ EpisodeRun run_episode(const Scenario& scenario, const EpisodeOptions& options) 
   for (const InProcessAllocator& a : options.allocators) catalog.allocators.push_back(a.name);
   check_against(scenario, catalog);
   check_network(scenario);
-  check_mission_support(scenario);
   // Every robot holds its sockets for the run: raise RLIMIT_NOFILE first, or say what fits.
   ensure_fd_limit(static_cast<int>(scenario.robots.size()));
   // The planner "auto" stands for is the one that runs and that result.json records.

@@ -22,14 +22,6 @@ constexpr double kIdleBackoffMaxS = 32.0;
 
 }  // namespace
 
-void check_mission_support(const Scenario& s) {
-  const Replan r = s.mission.replan;
-  if (r == Replan::kAutonomous) {
-    throw std::invalid_argument(std::string("scenario: mission.replan: '") + to_string(r) +
-                                "' is not run by this build yet; use none, on-idle or on-change");
-  }
-}
-
 MissionDriver::MissionDriver(const Scenario& s, const GridSpec& grid)
     : scenario_(s),
       tracker_(s, grid),
@@ -50,6 +42,7 @@ std::vector<EventSpec> MissionDriver::on_tick(double now_s, const std::vector<Ro
                                               const std::vector<agents::AgentPhase>& phases) {
   std::lock_guard<std::mutex> lock(mutex_);
   std::vector<EventSpec> robot_events;
+  bool recovered = false;
   while (next_event_ < scenario_.events.size() && scenario_.events[next_event_].at_s <= now_s) {
     const EventSpec& e = scenario_.events[next_event_++];
     const std::size_t r = static_cast<std::size_t>(e.robot);
@@ -66,6 +59,7 @@ std::vector<EventSpec> MissionDriver::on_tick(double now_s, const std::vector<Ro
       failed_since_[r].reset();
       decisions_at_round_[r] = -1;  // back and idle: it does not hold the next round
       change_pending_ = true;
+      recovered = true;
       robot_events.push_back(e);
     }
   }
@@ -76,6 +70,7 @@ std::vector<EventSpec> MissionDriver::on_tick(double now_s, const std::vector<Ro
   last_tick_s_ = now_s;
   tracker_.update(now_s, robots);
   const Replan replan = scenario_.mission.replan;
+  if (replan == Replan::kAutonomous) autonomous_tick(now_s, recovered);
   if (replan == Replan::kOnChange) interrupt_if_changed(phases);
   if ((replan != Replan::kOnIdle && replan != Replan::kOnChange) || due_ || stop_due_) {
     return robot_events;

@@ -1,8 +1,9 @@
 // A mission's run-time side in an episode (docs/missions.md): the tracker of served targets, the
-// cancel events, and, under replan on-idle and on-change, the built-in host's next round (and,
-// under on-change, the STOP that interrupts the team when the mission changes). The World's tick
-// callback (every agent parked in lockstep) feeds it; the host thread asks it for a round on
-// its next tick (HostCore::set_round_feed), so what the host sends depends only on the ticks.
+// cancel events, and the built-in host's next round (replan on-idle and on-change), the STOP
+// that interrupts the team when the mission changes (on-change) or the TAR update
+// (autonomous). The World's tick callback (every agent parked in lockstep) feeds it; the host
+// thread asks it for a round, a STOP or a TAR on its next tick (HostCore::set_round_feed,
+// set_stop_feed, set_tar_feed), so what the host sends depends only on the ticks.
 #pragma once
 
 #include <mutex>
@@ -14,10 +15,6 @@
 #include "episode/scenario.h"
 
 namespace garcia::episode {
-
-// Throws std::invalid_argument naming the field when the scenario asks for a part of missions
-// this build does not run (a replan policy).
-void check_mission_support(const Scenario& s);
 
 class MissionDriver {
  public:
@@ -34,6 +31,9 @@ class MissionDriver {
   // Host thread, on-change: true once when the team is to be interrupted (STOP to every robot).
   bool take_stop();
   int interruptions() const;  // STOPs that flushed at least one robot mid-motion
+  // Host thread, replan autonomous: the open targets to send as TAR (no BEGIN) since a target
+  // appeared or was cancelled or a robot recovered (taken once), else nullopt.
+  std::optional<std::vector<Cell>> take_tar();
   bool finished() const;                      // every target served or cancelled
   bool service_pending() const;               // a robot is holding a target for its service_s
   MissionTracker tracker() const;             // a copy of the tracker's state
@@ -66,6 +66,12 @@ class MissionDriver {
   std::vector<std::optional<double>> failed_since_;  // robot i failed then (null: working)
   std::vector<std::optional<double>> first_failed_;  // robot i's first failure
   std::vector<double> failed_total_;                 // robot i's finished failed spans
+
+  // autonomous (mission_autonomous.cc): a TAR for the host when the known targets change
+  void autonomous_tick(double now_s, bool recovered);
+  std::optional<std::vector<Cell>> tar_due_;  // a TAR for the host to send
+  int tar_appeared_ = -1;                     // targets appeared when the last TAR was due
+  int tar_cancelled_ = 0;                     // targets cancelled then
 };
 
 }  // namespace garcia::episode

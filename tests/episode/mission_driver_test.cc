@@ -132,17 +132,5 @@ TEST_F(MissionEpisodeTest, AFailedRobotsTargetIsServedByAnother) {
   EXPECT_EQ(testing::schema_errors("result.schema.json", tmp.file("result.json")), "");
 }
 
-TEST(MissionSupport, PoliciesNotRunYetAreRefusedNamingTheField) {
-  Scenario s =
-      load_scenario_file((testing::source_dir() / "scenarios/mission-12-tasks.json").string());
-  s.mission.replan = Replan::kAutonomous;
-  try {
-    run_episode(s);
-    FAIL() << "autonomous ran";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("mission.replan"), std::string::npos) << e.what();
-  }
-}
-
 }  // namespace
 }  // namespace garcia::episode

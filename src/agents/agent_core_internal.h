@@ -21,6 +21,10 @@ struct AgentCore::Peer {
   int order = 0;                                     // 0 for the first robot learnt, 1, ...
   std::optional<net::ControlLoc> loc;                // from BEACON|..|LOC or Q|..|LOC
   std::map<int, std::vector<double>> round_vectors;  // distributed: round -> its vector
+  bool idle = false;     // autonomous: said IDLE since our last round began, no round traffic since
+  int idle_rounds = -1;  // autonomous: the round count of its last IDLE (older ones are dropped)
+  SimNanos last_common = -1;  // autonomous: its last message sent to every robot (beacon, IDLE,
+                              // DONE): every robot has heard it then, so they agree on silence
   // The last PREF, as parsed off the wire; set and cleared only through set_pref().
   const std::optional<std::vector<net::PrefEntry>>& pref() const { return pref_; }
   void set_pref(std::optional<std::vector<net::PrefEntry>> p) {
@@ -35,10 +39,6 @@ struct AgentCore::Peer {
 
  private:
   std::optional<std::vector<net::PrefEntry>> pref_;
-  bool idle = false;     // autonomous: said IDLE since our last round began, no round traffic since
-  int idle_rounds = -1;  // autonomous: the round count of its last IDLE (older ones are dropped)
-  SimNanos last_common = -1;  // autonomous: its last message sent to every robot (beacon, IDLE,
-                              // DONE): every robot has heard it then, so they agree on silence
 };
 
 // Margin added to a task's service time before the robot drives on (or, autonomous, says DONE):

@@ -13,6 +13,7 @@
 #include "episode/mission_json.h"
 #include "episode/result_json.h"
 #include "episode/scenario_json.h"
+#include "mission_checks.h"
 #include "test_support.h"
 
 namespace garcia::episode {
@@ -118,17 +119,12 @@ TEST(MissionAutonomousDriver, TarIsDueWhenTheKnownTargetsChangeOrARobotRecovers)
 // The 12-task mission under autonomous with one-target, distributed and route allocators.
 TEST_F(MissionAutonomousTest, TwelveTasksServeEveryTargetOnceWithEachAllocator) {
   int port = 27000;
-  for (const std::string allocator :
-       {"hungarian", "column-decided-corrected", "auction", "ssi-auction", "greedy-online"}) {
+  for (const std::string& allocator : testing::kMissionAllocators) {
     SCOPED_TRACE(allocator);
     TempDir tmp("mission-auto-" + allocator);
-    Scenario s = autonomous("mission-12-tasks.json", port, tmp.str());
+    const EpisodeRun run =
+        run_episode(testing::twelve_tasks(Replan::kAutonomous, allocator, port, tmp.str()));
     port += 2;
-    s.allocator.name = allocator;
-    // Routes cross robots parked on served tasks: a map-aware planner goes around them
-    // (docs/missions.md, "Routes").
-    if (allocator == "ssi-auction" || allocator == "greedy-online") s.planner = "astar";
-    const EpisodeRun run = run_episode(s);
     const EpisodeResult& r = run.result;
     expect_served_once_without_begin(r, 2);
     // Targets appear until 120 s: the team ran rounds of its own after the first.

@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <string>
+#include <vector>
 
 #include "episode/episode.h"
+#include "test_support.h"
 
 namespace garcia::episode::testing {
 
@@ -37,6 +40,22 @@ inline void expect_all_served_once(const EpisodeResult& r) {
   ASSERT_TRUE(m.messages_per_served.has_value());
   EXPECT_DOUBLE_EQ(*m.messages_per_served,
                    static_cast<double>(r.messages.total) / static_cast<double>(m.targets.size()));
+}
+
+// The allocators every replan policy is tested with on the 12-task mission.
+inline const std::vector<std::string> kMissionAllocators = {
+    "hungarian", "column-decided-corrected", "auction", "ssi-auction", "greedy-online"};
+
+// scenarios/mission-12-tasks.json under `replan` with `allocator` on ports udp, udp + 1. Route
+// allocators drive with astar: their later legs cross robots parked on served tasks, which a
+// map-aware planner goes around (docs/missions.md, "Routes").
+inline Scenario twelve_tasks(Replan replan, const std::string& allocator, int udp,
+                             const std::string& dir) {
+  Scenario s = shipped_scenario("mission-12-tasks.json", udp, dir);
+  s.mission.replan = replan;
+  s.allocator.name = allocator;
+  if (allocator == "ssi-auction" || allocator == "greedy-online") s.planner = "astar";
+  return s;
 }
 
 }  // namespace garcia::episode::testing

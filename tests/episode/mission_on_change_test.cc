@@ -39,16 +39,12 @@ int aborted(const EpisodeResult& r, std::size_t i) {
 // appear at 20, 45, 70, 95 and 120 s, while robots drive).
 TEST_F(OnChangeTest, TwelveTasksServeEveryTargetOnceWithEachAllocator) {
   int port = 27400;
-  for (const std::string allocator :
-       {"hungarian", "column-decided-corrected", "auction", "ssi-auction", "greedy-online"}) {
+  for (const std::string& allocator : testing::kMissionAllocators) {
     SCOPED_TRACE(allocator);
     TempDir tmp("on-change-12-" + allocator);
-    Scenario s = on_change("mission-12-tasks.json", port, tmp.str());
+    const EpisodeRun run =
+        run_episode(testing::twelve_tasks(Replan::kOnChange, allocator, port, tmp.str()));
     port += 2;
-    s.allocator.name = allocator;
-    // Routes put robots on served tasks that later legs cross: map-aware motion goes around.
-    if (allocator == "ssi-auction" || allocator == "greedy-online") s.planner = "astar";
-    const EpisodeRun run = run_episode(s);
     const EpisodeResult& r = run.result;
     ASSERT_EQ(r.outcome, Outcome::kCompleted) << r.reason;
     testing::expect_all_served_once(r);

@@ -215,7 +215,10 @@ TEST(SlurmScript, AnEpisodeOverItsWallLimitIsKilledAndSaysSo) {
   const std::string dir = tmp.file("sw");
   json spec = small_spec(dir, 24536, {"hungarian"});
   spec["seeds"] = {1};
-  SlurmSweep s = recorded_sweep(spec, dir, 0.3, {{0}});  // no episode ends in 0.3 s
+  // Paced at real time, the default episode (19.5 s simulated) cannot end within the 0.3 s
+  // limit however fast the machine: a lockstep episode can (0.5 s here, idle).
+  spec["base"]["clock"] = {{"mode", "realtime"}, {"rtf", 1.0}};
+  SlurmSweep s = recorded_sweep(spec, dir, 0.3, {{0}});
   ASSERT_EQ(run_task(dir, 0), 0);
   const auto st = read_episode_status(tmp.file("sw/" + s.episodes[0].id));
   ASSERT_TRUE(st.has_value());

@@ -25,9 +25,7 @@ class MissionAutonomousTest : public testing::NoMujocoWarnings {};
 
 // A shipped scenario with replan autonomous.
 Scenario autonomous(const std::string& name, int udp, const std::string& dir) {
-  Scenario s = testing::shipped_scenario(name, udp, dir);
-  s.mission.replan = Replan::kAutonomous;
-  return s;
+  return testing::shipped_with(Replan::kAutonomous, name, udp, dir);
 }
 
 std::uint64_t sent(const EpisodeResult& r, const std::string& type) {
@@ -197,13 +195,9 @@ TEST_F(MissionAutonomousTest, ARecoveredRobotJoinsTheTeamAgain) {
 // recovery, a target appearing later and three rounds the team began itself.
 TEST_F(MissionAutonomousTest, RunIsBitIdenticalOnRepeat) {
   TempDir a("mission-auto-repeat-a"), b("mission-auto-repeat-b");
-  Scenario s = fail_and_recover(27030, a.str());
-  const EpisodeRun first = run_episode(s);
-  ASSERT_EQ(first.result.outcome, Outcome::kCompleted) << first.result.reason;
-  s.outputs.dir = b.str();
-  const EpisodeRun second = run_episode(s);
-  EXPECT_EQ(without_run_dependent(to_json(first.result)),
-            without_run_dependent(to_json(second.result)));
+  const EpisodeRun first =
+      testing::expect_same_on_repeat(fail_and_recover(27030, a.str()), b.str());
+  EXPECT_EQ(first.result.outcome, Outcome::kCompleted) << first.result.reason;
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "episode/episode.h"
+#include "episode/result_json.h"
 #include "test_support.h"
 
 namespace garcia::episode::testing {
@@ -42,6 +43,25 @@ inline void expect_all_served_once(const EpisodeResult& r) {
                    static_cast<double>(r.messages.total) / static_cast<double>(m.targets.size()));
 }
 
+// A shipped scenario (shipped_scenario) run under `replan`.
+inline Scenario shipped_with(Replan replan, const std::string& name, int udp,
+                             const std::string& dir) {
+  Scenario s = shipped_scenario(name, udp, dir);
+  s.mission.replan = replan;
+  return s;
+}
+
+// Runs `s` twice, the second time into `other_dir`, expects the same result.json (wall fields
+// aside) and returns the first run.
+inline EpisodeRun expect_same_on_repeat(Scenario s, const std::string& other_dir) {
+  EpisodeRun first = run_episode(s);
+  s.outputs.dir = other_dir;
+  const EpisodeRun second = run_episode(s);
+  EXPECT_EQ(without_run_dependent(to_json(first.result)),
+            without_run_dependent(to_json(second.result)));
+  return first;
+}
+
 // The allocators every replan policy is tested with on the 12-task mission.
 inline const std::vector<std::string> kMissionAllocators = {
     "hungarian", "column-decided-corrected", "auction", "ssi-auction", "greedy-online"};
@@ -51,8 +71,7 @@ inline const std::vector<std::string> kMissionAllocators = {
 // map-aware planner goes around (docs/missions.md, "Routes").
 inline Scenario twelve_tasks(Replan replan, const std::string& allocator, int udp,
                              const std::string& dir) {
-  Scenario s = shipped_scenario("mission-12-tasks.json", udp, dir);
-  s.mission.replan = replan;
+  Scenario s = shipped_with(replan, "mission-12-tasks.json", udp, dir);
   s.allocator.name = allocator;
   if (allocator == "ssi-auction" || allocator == "greedy-online") s.planner = "astar";
   return s;

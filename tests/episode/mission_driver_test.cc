@@ -72,12 +72,7 @@ TEST_F(MissionEpisodeTest, TwelveTasksOnIdleServeEveryTargetOnceWithEachAllocato
 
 TEST_F(MissionEpisodeTest, MissionRunIsBitIdenticalOnRepeat) {
   TempDir a("mission-repeat-a"), b("mission-repeat-b");
-  Scenario s = shipped("mission-12-tasks.json", 22430, a.str());
-  const EpisodeRun first = run_episode(s);
-  s.outputs.dir = b.str();
-  const EpisodeRun second = run_episode(s);
-  EXPECT_EQ(without_run_dependent(to_json(first.result)),
-            without_run_dependent(to_json(second.result)));
+  testing::expect_same_on_repeat(shipped("mission-12-tasks.json", 22430, a.str()), b.str());
 }
 
 TEST_F(MissionEpisodeTest, CancelledTargetIsNotServedAndTheMissionCompletes) {

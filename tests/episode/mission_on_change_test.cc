@@ -21,9 +21,7 @@ using testing::TempDir;
 class OnChangeTest : public testing::NoMujocoWarnings {};
 
 Scenario on_change(const std::string& name, int udp, const std::string& dir) {
-  Scenario s = testing::shipped_scenario(name, udp, dir);
-  s.mission.replan = Replan::kOnChange;
-  return s;
+  return testing::shipped_with(Replan::kOnChange, name, udp, dir);
 }
 
 // Behaviours of robot i that a flush cut short while they ran: the Garcia's ABORT status.
@@ -81,8 +79,8 @@ TEST_F(OnChangeTest, AnAppearingTargetFlushesTheQueueAndTurnsARobotTowardIt) {
   // Robot 0's move toward (0, 0) ended ABORT just after the target appeared at 4 s.
   EXPECT_EQ(aborted(r, 0), 1);
   const auto& b0 = r.robots[0].behaviours;
-  const auto abort = std::find_if(b0.begin(), b0.end(),
-                                  [](const BehaviourOut& x) { return x.status == "ABORT"; });
+  const auto abort =
+      std::find_if(b0.begin(), b0.end(), [](const BehaviourOut& x) { return x.status == "ABORT"; });
   ASSERT_NE(abort, b0.end());
   EXPECT_GE(abort->ended_s, 4.0);
   EXPECT_LT(abort->ended_s, 5.0);
@@ -117,12 +115,7 @@ TEST_F(OnChangeTest, AFailedRobotsTargetIsServedByAnother) {
 
 TEST_F(OnChangeTest, RunIsBitIdenticalOnRepeat) {
   TempDir a("on-change-repeat-a"), b("on-change-repeat-b");
-  Scenario s = on_change("mission-12-tasks.json", 27440, a.str());
-  const EpisodeRun first = run_episode(s);
-  s.outputs.dir = b.str();
-  const EpisodeRun second = run_episode(s);
-  EXPECT_EQ(without_run_dependent(to_json(first.result)),
-            without_run_dependent(to_json(second.result)));
+  testing::expect_same_on_repeat(on_change("mission-12-tasks.json", 27440, a.str()), b.str());
 }
 
 }  // namespace

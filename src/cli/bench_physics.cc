@@ -23,7 +23,17 @@ void run_bench(BenchCliOptions o) {
   o.bench.rays = o.rays == "mujoco" ? RayMode::kMujoco : RayMode::kGrid;
   o.bench.wheels =
       o.wheels == "actuators" ? WheelDrive::kMujocoActuators : WheelDrive::kAppliedTorque;
+  if (o.bench.threads < 1 || o.bench.threads > 64)
+    throw CommandError(2, "--threads must be 1 to 64");
+  if (o.bench.tile_spare < 1 || o.bench.tile_spare > 1000) {
+    throw CommandError(2, "--tile-spare must be 1 to 1000");
+  }
   const PhysicsBenchResult r = run_physics_bench(o.bench);
+  std::printf(
+      "tiles=%d layout=\"%s\" threads=%d slots=%d ghost_slots=%d "
+      "most_ghosts=%d handovers=%llu regrown=%d\n",
+      r.tiles.tiles, r.layout.c_str(), o.bench.threads, r.tiles.slots, r.tiles.ghost_slots,
+      r.tiles.most_ghosts, static_cast<unsigned long long>(r.tiles.handovers), r.tiles.regrown);
   std::printf(
       "robots=%d arena=%s rays=%s ranger_every=%d extra_contacts=%d sim_s=%.2f wall_s=%.3f "
       "cpu_s=%.3f "
@@ -66,6 +76,19 @@ CLI::App* add_bench_physics_command(CLI::App& bench) {
                   "IR ranger refresh period, control ticks")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--tiles", opts->bench.tiles,
+                  "1 (one MuJoCo model), auto (about 80 robots a tile above 80 robots) or "
+                  "COLSxROWS: the arena cut into tiles, each its own model, robots handed over "
+                  "at the borders and shown to neighbours within 1 m as ghosts")
+      ->capture_default_str();
+  cmd->add_option("--threads", opts->bench.threads,
+                  "threads stepping the tiles at once (this thread included); results do not "
+                  "depend on it")
+      ->capture_default_str();
+  cmd->add_option("--tile-spare", opts->bench.tile_spare,
+                  "parked robot slots a tile keeps for robots driving in (a tile that runs out "
+                  "is recompiled larger; a parked slot costs about what a robot does)")
+      ->capture_default_str();
   cmd->callback([opts] { run_bench(*opts); });
   return cmd;
 }

@@ -20,6 +20,9 @@ add_library(garcia_physics
   ray_caster.cc
   generated_arena.cc
   scene_builder.cc
+  step_pool.cc
+  tile_layout.cc
+  tile_set.cc
   world.cc
 )
 target_include_directories(garcia_physics PUBLIC ${CMAKE_SOURCE_DIR}/src)

@@ -19,6 +19,70 @@ ContactMonitor::ContactMonitor(const mjModel* m, const std::vector<RobotIds>& ro
   }
 }
 
+ContactMonitor::ContactMonitor(std::vector<std::string> names, double gap_s, double fall_drop)
+    : m_(nullptr),
+      gap_(from_seconds(gap_s)),
+      fall_drop_(fall_drop),
+      fallen_(names.size(), false),
+      start_z_known_(names.size(), false) {
+  for (std::string& n : names) {
+    RobotIds r;
+    r.name = std::move(n);
+    robots_.push_back(std::move(r));
+  }
+  start_z_.assign(robots_.size(), 0.0);
+}
+
+void ContactMonitor::record(const mjModel* m, int a, int b, int gb, SimNanos now) {
+  const int key = b >= 0 ? b : -1 - gb;
+  auto [it, fresh] = last_seen_.emplace(std::make_pair(a, key), now);
+  if (fresh || now - it->second > gap_) {
+    CollisionEvent e;
+    e.time = now;
+    e.robot = a;
+    e.other_robot = b;
+    e.robot_name = robots_[static_cast<size_t>(a)].name;
+    if (b >= 0) {
+      e.other = robots_[static_cast<size_t>(b)].name;
+    } else {
+      const char* n = mj_id2name(m, mjOBJ_GEOM, gb);
+      e.other = n != nullptr ? n : "geom " + std::to_string(gb);
+    }
+    collisions_.push_back(std::move(e));
+  }
+  it->second = now;
+}
+
+void ContactMonitor::scan_tile(const mjModel* m, const mjData* d, SimNanos now,
+                               const std::vector<int>& geom_robot, const std::vector<char>& owned) {
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& con = d->contact[c];
+    int a = geom_robot[con.geom1], b = geom_robot[con.geom2];
+    int ga = con.geom1, gb = con.geom2;
+    if (a < 0 && b < 0) continue;
+    if (a < 0 || (b >= 0 && b < a)) {
+      std::swap(a, b);
+      std::swap(ga, gb);
+    }
+    if (a == b) continue;
+    if (!owned[static_cast<size_t>(a)] && (b < 0 || !owned[static_cast<size_t>(b)])) continue;
+    if (b < 0 && (m->geom_conaffinity[gb] & 2) != 0) continue;  // the ground
+    record(m, a, b, gb, now);
+  }
+}
+
+void ContactMonitor::observe_height(int robot, double z, SimNanos now) {
+  const auto i = static_cast<size_t>(robot);
+  if (!start_z_known_[i]) {
+    start_z_known_[i] = true;
+    start_z_[i] = z;
+  }
+  if (!fallen_[i] && z < start_z_[i] - fall_drop_) {
+    fallen_[i] = true;
+    falls_.push_back(FallEvent{now, robot, robots_[i].name});
+  }
+}
+
 void ContactMonitor::scan(const mjData* d, SimNanos now) {
   if (start_z_.empty()) {
     for (const RobotIds& r : robots_) start_z_.push_back(d->xpos[3 * r.body + 2]);
@@ -34,23 +98,7 @@ void ContactMonitor::scan(const mjData* d, SimNanos now) {
     }
     if (a == b) continue;
     if (b < 0 && (m_->geom_conaffinity[gb] & 2) != 0) continue;  // the ground
-    const int key = b >= 0 ? b : -1 - gb;
-    auto [it, fresh] = last_seen_.emplace(std::make_pair(a, key), now);
-    if (fresh || now - it->second > gap_) {
-      CollisionEvent e;
-      e.time = now;
-      e.robot = a;
-      e.other_robot = b;
-      e.robot_name = robots_[static_cast<size_t>(a)].name;
-      if (b >= 0) {
-        e.other = robots_[static_cast<size_t>(b)].name;
-      } else {
-        const char* n = mj_id2name(m_, mjOBJ_GEOM, gb);
-        e.other = n != nullptr ? n : "geom " + std::to_string(gb);
-      }
-      collisions_.push_back(std::move(e));
-    }
-    it->second = now;
+    record(m_, a, b, gb, now);
   }
   for (size_t i = 0; i < robots_.size(); ++i) {
     if (fallen_[i]) continue;

@@ -32,11 +32,23 @@ GarciaBody::GarciaBody(const mjModel* m, const RobotIds& ids, int index, const B
     : m_(m),
       ids_(ids),
       index_(index),
+      slot_(index),
+      name_(ids.name),
       cfg_(config),
       rng_(std::move(rng)),
       metres_per_tick_(std::numbers::pi * config.wheel_diameter / config.ticks_per_rev),
       speed_(std::min(config.default_speed, config.max_speed)),
       odom_(ids.start) {}
+
+void GarciaBody::rebind(const mjModel* m, const RobotIds& ids, int slot) {
+  std::lock_guard<std::mutex> lock(mu_);
+  const Pose2 start = ids_.start;
+  m_ = m;
+  ids_ = ids;
+  ids_.name = name_;
+  ids_.start = start;
+  slot_ = slot;
+}
 
 std::uint64_t GarciaBody::enqueue(BehaviorKind kind, double param, double l, double r) {
   std::lock_guard<std::mutex> lock(mu_);
@@ -164,7 +176,7 @@ bool GarciaBody::wheels_blocked() const {
 }
 
 std::string GarciaBody::name() const {
-  return ids_.name;
+  return name_;
 }
 
 double GarciaBody::wheel_travel(const mjData* d, int side) const {
@@ -293,14 +305,14 @@ void GarciaBody::post_step(const mjData* d, RayCaster& rays, bool rangers_due, S
     const int site = ids_.edge_site[s];
     const mjtNum* R = d->site_xmat + 9 * site;
     const mjtNum dir[3] = {R[0], R[3], R[6]};
-    edges_[s] = rays.cast(d, d->site_xpos + 3 * site, dir, cfg_.edge_drop, index_) < 0;
+    edges_[s] = rays.cast(d, d->site_xpos + 3 * site, dir, cfg_.edge_drop, slot_) < 0;
   }
   if (rangers_due) {
     for (int k = 0; k < kNumRangers; ++k) {
       const int site = ids_.ranger_site[k];
       const mjtNum* R = d->site_xmat + 9 * site;
       const mjtNum dir[3] = {R[0], R[3], R[6]};
-      const double dist = rays.cast(d, d->site_xpos + 3 * site, dir, cfg_.ranger_ray, index_);
+      const double dist = rays.cast(d, d->site_xpos + 3 * site, dir, cfg_.ranger_ray, slot_);
       rangers_[k] = cfg_.ir.reading(dist, rng_);
     }
   }

@@ -23,6 +23,7 @@
 #include <deque>
 #include <mutex>
 #include <optional>
+#include <string>
 #include <variant>
 
 #include "core/rng.h"
@@ -94,6 +95,10 @@ class GarciaBody final : public RobotHardware {
   void post_step(const mjData* d, RayCaster& rays, bool rangers_due, SimNanos now);
   const RobotIds& ids() const { return ids_; }  // model ids of this robot
   int index() const { return index_; }          // place in the scene
+  // A tiled world hands the robot to another tile's model: its ids there (the name and start
+  // are kept) and its place in that tile's robot list (what its own rays ignore).
+  void rebind(const mjModel* m, const RobotIds& ids, int slot);
+  int slot() const { return slot_; }  // place in its model's robot list (= index untiled)
 
  private:
   struct Behavior {                           // a queued or running behaviour
@@ -118,6 +123,8 @@ class GarciaBody final : public RobotHardware {
   const mjModel* m_;        // the model (not owned)
   RobotIds ids_;            // its ids
   int index_;               // its index
+  int slot_;                // its place in the model's robot list (rays ignore its geoms)
+  const std::string name_;  // its name (any thread; ids_ changes when a tile hands it over)
   BodyConfig cfg_;          // parameters
   Rng rng_;                 // ranger noise
   double metres_per_tick_;  // pi * D / ticks_per_rev

@@ -41,8 +41,11 @@ PhysicsBenchResult run_physics_bench(const PhysicsBenchOptions& o) {
   cfg.ray_mode = o.rays;
   cfg.ranger_every = o.ranger_every;
   cfg.trajectory_period = 0;
+  cfg.tiles.layout = o.tiles;
+  cfg.tiles.threads = o.threads;
+  cfg.tiles.spare = o.tile_spare;
   const auto t0 = std::chrono::steady_clock::now();
-  World world(build_scene(spec), cfg);
+  World world(spec, cfg);
   PhysicsBenchResult r;
   r.build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::vector<SquarePatrol> patrols(static_cast<size_t>(o.robots));
@@ -60,6 +63,25 @@ PhysicsBenchResult run_physics_bench(const PhysicsBenchOptions& o) {
   r.rtf = r.sim_s / r.wall_s;
   r.rtf_cpu = r.sim_s / r.cpu_s;
   r.peak_rss_mb = peak_rss_mb();
+  if (const TileSet* t = world.tiles()) {
+    r.tiles = t->stats();
+    r.layout = t->layout().describe();
+    r.nv = r.tiles.nv;
+    r.ngeom = world.model()->ngeom;
+    r.nconmax = r.tiles.nconmax;
+    r.njmax = r.tiles.njmax;
+    r.nu = world.model()->nu;
+    r.maxuse_con = r.tiles.maxuse_con;
+    r.maxuse_efc = r.tiles.maxuse_efc;
+    r.data_mb = r.tiles.data_mb;
+    r.ray_casts = st.ray_casts;
+    r.ray_geom_tests = st.ray_geom_tests;
+    r.collisions = world.collisions().size();
+    r.mujoco_warnings = st.mujoco_warnings;
+    return r;
+  }
+  r.layout = TileLayout(world.grid(), 1, 1).describe();
+  r.tiles.slots = o.robots;
   r.nv = world.model()->nv;
   r.ngeom = world.model()->ngeom;
   r.nconmax = world.model()->nconmax;

@@ -8,6 +8,7 @@
 
 #include "physics/ray_caster.h"
 #include "physics/scene_builder.h"
+#include "physics/tile_set.h"
 
 namespace garcia {
 
@@ -20,6 +21,9 @@ struct PhysicsBenchOptions {
   WheelDrive wheels = WheelDrive::kAppliedTorque;             // wheel motors
   int extra_contacts = SceneSpec{}.extra_contacts_per_robot;  // constraint budget per robot
   std::string models_dir;                                     // empty = default_models_dir()
+  std::string tiles = "1";                                    // "1", "auto" or "COLSxROWS"
+  int threads = 1;                                            // threads stepping the tiles
+  int tile_spare = TileConfig{}.spare;                        // parked slots a tile keeps
 };
 
 struct PhysicsBenchResult {
@@ -40,6 +44,8 @@ struct PhysicsBenchResult {
   std::uint64_t ray_geom_tests = 0;  // narrow-phase ray tests
   std::size_t collisions = 0;        // collision episodes recorded
   int mujoco_warnings = 0;           // should be 0
+  TileStats tiles;                   // tiles, slots, ghosts, handovers (1 tile: sizes only)
+  std::string layout;                // the tiles, described ("1 x 1 tiles of ...")
 };
 
 PhysicsBenchResult run_physics_bench(const PhysicsBenchOptions& o);  // builds, runs, measures

@@ -7,6 +7,9 @@
 namespace garcia {
 namespace {
 
+// Metres beyond the grid's margin past which a moving geom is not binned.
+constexpr double kParkedOff = 4.0;
+
 bool ray_visible(const mjModel* m, int g) {
   return m->geom_group[g] == 0 || m->geom_group[g] == 1;
 }
@@ -44,7 +47,8 @@ RayCaster::RayCaster(const mjModel* m, mjData* d, const std::vector<RobotIds>& r
   std::vector<int> statics;
   for (int g = 0; g < m->ngeom; ++g) {
     if (!ray_visible(m, g)) continue;
-    const bool is_static = m->body_weldid[m->geom_bodyid[g]] == 0;
+    const int body = m->geom_bodyid[g];  // mocap bodies (tile ghosts) move though welded
+    const bool is_static = m->body_weldid[body] == 0 && m->body_mocapid[body] < 0;
     if (m->geom_type[g] == mjGEOM_PLANE || m->geom_rbound[g] <= 0) {
       always_.push_back(g);
     } else if (!is_static) {
@@ -89,9 +93,15 @@ int RayCaster::clamp_y(double y) const {
 void RayCaster::update(const mjData* d) {
   if (mode_ != RayMode::kGrid) return;
   for (auto& c : dynamic_) c.clear();
+  const double x1 = x0_ + nx_ * cell_ + kParkedOff, y1 = y0_ + ny_ * cell_ + kParkedOff;
   for (int g : moving_) {
     const double* p = d->geom_xpos + 3 * g;
     const double r = m_->geom_rbound[g];
+    // Far off the arena (a tile's parked slots): no ray from a robot on it can reach.
+    if (p[0] + r < x0_ - kParkedOff || p[0] - r > x1 || p[1] + r < y0_ - kParkedOff ||
+        p[1] - r > y1) {
+      continue;
+    }
     for (int iy = clamp_y(p[1] - r); iy <= clamp_y(p[1] + r); ++iy) {
       for (int ix = clamp_x(p[0] - r); ix <= clamp_x(p[0] + r); ++ix) {
         dynamic_[cell_index(ix, iy)].push_back(g);

@@ -344,7 +344,7 @@ std::string compose_scene_xml(const SceneSpec& spec, GridSpec* grid_out) {
   // Its collision broad phase also takes about one int per body pair from the stack (nbody^2
   // / 2 ints, found at 1,000 robots: "Stack overflow" while compiling), so allow nbody^2 / 2
   // numbers for that (3 bodies per robot, a reserve for the arena's).
-  const long long nbody = 3LL * n + 64;
+  const long long nbody = 3LL * n + std::max(0, spec.ghosts) + 64;
   size->SetAttribute("nstack",
                      static_cast<std::int64_t>(100000 + 200LL * njmax + nbody * nbody / 2));
 
@@ -388,6 +388,56 @@ std::string compose_scene_xml(const SceneSpec& spec, GridSpec* grid_out) {
         s->InsertEndChild(copy);
       }
     }
+  }
+
+  // Ghosts: a mocap body per ghost with the template's chassis and ray-visible geoms (child
+  // bodies flattened into it by their offsets), no joints, sites or ground-touching geoms
+  // (contype 2: the wheels and the caster), parked high above the arena's north-west corner.
+  if (spec.ghosts < 0) throw std::invalid_argument("ghost count must be >= 0");
+  for (int j = 0; j < spec.ghosts; ++j) {
+    XMLElement* g = arena.NewElement("body");
+    g->SetAttribute("name", ("g" + std::to_string(j)).c_str());
+    g->SetAttribute("mocap", "true");
+    if (const char* cc = tbody->Attribute("childclass")) g->SetAttribute("childclass", cc);
+    g->SetAttribute("pos", (fmt(grid.origin_x - 10.0 - j) + " " + fmt(grid.origin_y + 10.0) + " " +
+                            fmt(grid.surface_z + 5.0))
+                               .c_str());
+    auto keep = [&](const XMLElement* geom, const double off[3]) {
+      const char* cls = geom->Attribute("class");
+      if (cls != nullptr && std::strcmp(cls, "garcia_wheel") == 0) return;
+      if (const char* ct = geom->Attribute("contype"); ct != nullptr && std::strcmp(ct, "2") == 0) {
+        return;
+      }
+      XMLElement* copy = geom->DeepClone(&arena)->ToElement();
+      double pos[3] = {0, 0, 0};
+      if (const char* gp = geom->Attribute("pos")) {
+        std::istringstream in(gp);
+        in >> pos[0] >> pos[1] >> pos[2];
+      }
+      copy->SetAttribute(
+          "pos",
+          (fmt(pos[0] + off[0]) + " " + fmt(pos[1] + off[1]) + " " + fmt(pos[2] + off[2])).c_str());
+      copy->DeleteAttribute("name");
+      g->InsertEndChild(copy);
+    };
+    const double none[3] = {0, 0, 0};
+    for (const XMLElement* c = tbody->FirstChildElement("geom"); c != nullptr;
+         c = c->NextSiblingElement("geom")) {
+      keep(c, none);
+    }
+    for (const XMLElement* b = tbody->FirstChildElement("body"); b != nullptr;
+         b = b->NextSiblingElement("body")) {
+      double off[3] = {0, 0, 0};
+      if (const char* bp = b->Attribute("pos")) {
+        std::istringstream in(bp);
+        in >> off[0] >> off[1] >> off[2];
+      }
+      for (const XMLElement* c = b->FirstChildElement("geom"); c != nullptr;
+           c = c->NextSiblingElement("geom")) {
+        keep(c, off);
+      }
+    }
+    wb->InsertEndChild(g);
   }
 
   tinyxml2::XMLPrinter printer;
@@ -469,7 +519,20 @@ Scene build_scene(const SceneSpec& spec) {
     r.start = *p.pose;
     scene.robots.push_back(r);
   }
+  for (int j = 0; j < spec.ghosts; ++j) {
+    GhostIds gh;
+    gh.body = id(mjOBJ_BODY, "g" + std::to_string(j));
+    gh.mocap = m->body_mocapid[gh.body];
+    gh.geom_begin = m->body_geomadr[gh.body];
+    gh.geom_end = gh.geom_begin + m->body_geomnum[gh.body];
+    scene.ghosts.push_back(gh);
+  }
   return scene;
+}
+
+std::vector<RobotPlacement> resolve_placements(const SceneSpec& spec) {
+  const std::string models_dir = spec.models_dir.empty() ? default_models_dir() : spec.models_dir;
+  return check_placements(spec, arena_grid(spec.arena, models_dir), spec.arena);
 }
 
 }  // namespace garcia

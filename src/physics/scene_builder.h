@@ -40,6 +40,7 @@ struct SceneSpec {
   int extra_contacts_per_robot = 1;    // average contacts per robot beyond its 3 ground ones
                                        // (walls, other robots): sizes nconmax and njmax
   WheelDrive wheels = WheelDrive::kAppliedTorque;  // wheel motors (same dynamics either way)
+  int ghosts = 0;  // mocap stand-ins for robots of a neighbouring tile (physics/tile_set.h)
 };
 
 // Ids of one robot's parts in the compiled model.
@@ -59,11 +60,20 @@ struct RobotIds {
   Pose2 start;                        // placement pose
 };
 
+// Ids of one ghost: a mocap body with a Garcia's chassis and ray-visible geoms and no dofs,
+// posed each step where a robot of another tile is (physics/tile_set.h).
+struct GhostIds {
+  int body = -1;                     // the mocap body
+  int mocap = -1;                    // its index in mjData::mocap_pos / mocap_quat
+  int geom_begin = 0, geom_end = 0;  // its geoms are [geom_begin, geom_end)
+};
+
 // A compiled scene.
 struct Scene {
   MjModelPtr model;              // the compiled model
   GridSpec grid;                 // the arena's grid
   std::vector<RobotIds> robots;  // per robot, in placement order
+  std::vector<GhostIds> ghosts;  // SceneSpec::ghosts of them, named g0, g1, ...
   std::string arena_name;        // arena file stem, e.g. "thesis-10x8"
   std::string xml;               // the composed MJCF (for debugging and tests)
 };
@@ -78,6 +88,9 @@ GridSpec arena_grid(const std::string& arena,
                     const std::string& models_dir);  // same, for a name, path or generated name
 std::string arena_stem(const std::string& arena,
                        const std::string& models_dir);  // file stem, or the generated name
+// The placements with default names and poses filled in, checked against the arena's grid as
+// build_scene checks them (throws on the first problem), without compiling anything.
+std::vector<RobotPlacement> resolve_placements(const SceneSpec& spec);
 std::string compose_scene_xml(const SceneSpec& spec, GridSpec* grid_out);  // MJCF text
 Scene build_scene(const SceneSpec& spec);                                  // compose and compile
 

@@ -26,6 +26,8 @@
 #include "physics/grid.h"
 #include "physics/ray_caster.h"
 #include "physics/scene_builder.h"
+#include "physics/step_pool.h"
+#include "physics/tile_set.h"
 
 namespace garcia {
 
@@ -38,6 +40,7 @@ struct WorldConfig {
   double trajectory_period = 0.1;     // s between trajectory samples; 0 = none
   double collision_gap = 0.1;         // s apart that separates two collision episodes
   double fall_drop = 0.05;            // m below the start height that counts as a fall
+  TileConfig tiles;                   // one model (default), or the arena cut into tiles
 };
 
 // One trajectory sample of one robot.
@@ -63,17 +66,24 @@ class World {
   // Takes the compiled scene. `gate` (not owned, may be null) couples the World to agent
   // threads; without one the World runs free.
   World(Scene scene, WorldConfig config = {}, LockstepGate* gate = nullptr);
+  // Composes the scene itself: one model when config.tiles.layout is "1" (or "auto" picks one
+  // tile), the same as World(build_scene(spec), ...); otherwise one model per tile
+  // (physics/tile_set.h), which is how a scene too large for one mjData runs.
+  World(const SceneSpec& spec, WorldConfig config, LockstepGate* gate = nullptr);
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
 
-  const mjModel* model() const { return scene_.model.get(); }  // the compiled model
-  const mjData* data() const { return data_.get(); }           // current state (World thread)
-  const GridSpec& grid() const { return scene_.grid; }         // the arena's grid
-  const Scene& scene() const { return scene_; }                // ids, arena name, MJCF
-  const WorldConfig& config() const { return config_; }        // as constructed
-  const SimClock& clock() const { return clock_; }             // sim time, any thread
-  SimNanos tick_period() const { return tick_; }               // control tick, ns
+  // The compiled model and its state (World thread); tiled: tile 0's.
+  const mjModel* model() const { return tiles_ ? tiles_->model(0) : scene_.model.get(); }
+  const mjData* data() const { return tiles_ ? tiles_->data(0) : data_.get(); }
+  const TileSet* tiles() const { return tiles_.get(); }  // null with one model
+  const GridSpec& grid() const { return scene_.grid; }   // the arena's grid
+  // Ids, arena name, MJCF; tiled: the grid, arena name and robots' names and starts only.
+  const Scene& scene() const { return scene_; }
+  const WorldConfig& config() const { return config_; }  // as constructed
+  const SimClock& clock() const { return clock_; }       // sim time, any thread
+  SimNanos tick_period() const { return tick_; }         // control tick, ns
 
   int num_robots() const { return static_cast<int>(bodies_.size()); }      // N
   GarciaBody& body(int i) { return *bodies_.at(static_cast<size_t>(i)); }  // robot i
@@ -89,8 +99,8 @@ class World {
   Pose2 true_pose(int i) const;  // ground truth, body origin (axle midpoint)
   double true_z(int i) const;    // ground-truth height of the body origin
   double path_length(int i) const { return path_.at(static_cast<size_t>(i)); }  // metres
-  const std::vector<CollisionEvent>& collisions() const { return contacts_.collisions(); }
-  const std::vector<FallEvent>& falls() const { return contacts_.falls(); }        // robots fallen
+  const std::vector<CollisionEvent>& collisions() const { return contacts_->collisions(); }
+  const std::vector<FallEvent>& falls() const { return contacts_->falls(); }       // robots fallen
   const std::vector<TrajectorySample>& trajectory() const { return trajectory_; }  // samples
   WorldStats stats() const;                                                        // counters
 
@@ -99,6 +109,9 @@ class World {
   void set_tick_callback(std::function<void(const World&)> cb) { on_tick_ = std::move(cb); }
 
  private:
+  void init();               // bodies, first readings, first sample (both constructors)
+  void tick_tiled();         // steps 2-5 of tick() over the tiles
+  void regroup();            // groups_ from the tiles' owners
   void sample_trajectory();  // append one sample per robot
 
   Scene scene_;                                      // model + grid + ids
@@ -109,8 +122,11 @@ class World {
   SimNanos tick_ = 0;                                // control period, ns
   int substeps_ = 1;                                 // physics steps per tick
   std::vector<std::unique_ptr<GarciaBody>> bodies_;  // one per robot
-  RayCaster rays_;                                   // rangers' and edge detectors' rays
-  ContactMonitor contacts_;                          // collisions and falls
+  std::unique_ptr<TileSet> tiles_;                   // tiled: the tiles (else null)
+  std::unique_ptr<StepPool> pool_;                   // tiled: threads stepping them
+  std::vector<std::vector<int>> groups_;             // tiled: robots per owning tile
+  std::unique_ptr<RayCaster> rays_;                  // one model: rangers' and edges' rays
+  std::unique_ptr<ContactMonitor> contacts_;         // collisions and falls
   std::vector<double> path_;                         // per robot path length
   std::vector<Pose2> last_pose_;                     // per robot pose at the previous tick
   std::vector<TrajectorySample> trajectory_;         // samples so far

@@ -85,23 +85,36 @@ void bench(const BenchArgs& a) {
     const ProcessPeaks peaks = sampler.stop();
     if (a.write_outputs) episode::write_episode_outputs(run);
     const episode::EpisodeResult& r = run.result;
+    // A run cut off before every robot decided has no decision time to report.
+    const bool decided = r.decided && r.decision.wall_time_s > 0;
+    char decision[96];
+    if (decided) {
+      std::snprintf(decision, sizeof decision, "decision %.3f s wall (%.3f s sim)",
+                    r.decision.wall_time_s, r.decision.sim_time_s);
+    } else {
+      std::snprintf(decision, sizeof decision, "no decision (not every robot decided)");
+    }
     std::printf(
-        "  run %d: %s; decision %.3f s wall (%.3f s sim); episode %.3f s wall for %.2f s sim = "
+        "  run %d: %s; %s; episode %.3f s wall for %.2f s sim = "
         "%.2fx real time; %llu messages (%s); peak %d threads, %d open fds, %.0f MB resident; "
         "%llu watchdog fires\n",
-        i + 1, episode::to_string(r.outcome), r.decision.wall_time_s, r.decision.sim_time_s,
-        r.wall_time_s, r.sim_time_s, r.rtf, static_cast<unsigned long long>(r.messages.total),
+        i + 1, episode::to_string(r.outcome), decision, r.wall_time_s, r.sim_time_s, r.rtf, static_cast<unsigned long long>(r.messages.total),
         by_type(r).c_str(), peaks.threads - 1, peaks.fds, peaks.rss_mb,
         static_cast<unsigned long long>(r.watchdog_fires));
     std::fflush(stdout);
     walls.push_back(r.wall_time_s);
     rtfs.push_back(r.rtf);
-    decisions.push_back(r.decision.wall_time_s);
+    if (decided) decisions.push_back(r.decision.wall_time_s);
+  }
+  char decision[64] = "no decision";
+  if (!decisions.empty()) {
+    std::snprintf(decision, sizeof decision, "decision %.3f s wall (%zu of %d runs decided)",
+                  median(decisions), decisions.size(), a.repeat);
   }
   std::printf(
-      "median: decision %.3f s wall, episode %.3f s wall, %.2fx real time (min %.2fx, "
+      "median: %s, episode %.3f s wall, %.2fx real time (min %.2fx, "
       "max %.2fx)\n",
-      median(decisions), median(walls), median(rtfs), *std::min_element(rtfs.begin(), rtfs.end()),
+      decision, median(walls), median(rtfs), *std::min_element(rtfs.begin(), rtfs.end()),
       *std::max_element(rtfs.begin(), rtfs.end()));
 }
 
@@ -125,6 +138,9 @@ CLI::App* add_bench_episode_command(CLI::App& bench_parent) {
   cmd->add_option("--arena", a->overrides.arena, "Arena (`arena list arenas`, or open-RxC)");
   cmd->add_option("--allocator", a->overrides.allocator, "Allocator (`arena list allocators`)");
   cmd->add_option("--planner", a->overrides.planner, "Planner, or auto");
+  cmd->add_option("--tiles", a->overrides.tiles, "Physics tiles: 1, auto or COLSxROWS");
+  cmd->add_option("--physics-threads", a->overrides.physics_threads, "Threads stepping the tiles")
+      ->check(CLI::Range(1, 64));
   cmd->add_option("--seed", a->overrides.seed, "Seed; default: the scenario's")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--time-limit", a->overrides.time_limit, "Simulated seconds per run");

@@ -123,6 +123,13 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
   res.wall_time_s = wall_s;
   res.rtf = wall_s > 0 ? res.sim_time_s / wall_s : 0;
   res.watchdog_fires = rig.gate.stats().watchdog_fires;
+  if (const TileSet* tiles = world.tiles()) {
+    const TileStats ts = tiles->stats();
+    res.physics.tiles = ts.tiles;
+    res.physics.layout = tiles->layout().describe();
+    res.physics.handovers = ts.handovers;
+    res.physics.regrown = ts.regrown;
+  }
 
   const bool mission = is_mission(s);
   // A mission that replans keeps the scenario's targets as the ground truth, whoever hosts:

@@ -60,7 +60,9 @@ Rig::Rig(const Scenario& s, const EpisodeOptions& options, const std::string& mo
   WorldConfig wc;
   wc.seed = s.seed;
   wc.trajectory_period = s.outputs.sample_period_s;
-  world = std::make_unique<World>(build_scene(scene_spec_of(s, models_dir)), wc, &gate);
+  wc.tiles.layout = s.physics.tiles;
+  wc.tiles.threads = s.physics.threads;
+  world = std::make_unique<World>(scene_spec_of(s, models_dir), wc, &gate);
   const GridSpec grid = world->grid();
   occupancy = arena_occupancy(s.arena, models_dir);
   mission = std::make_unique<MissionDriver>(s, grid);

@@ -90,6 +90,8 @@ Scenario apply_overrides(Scenario s, const ScenarioOverrides& o, const Catalog& 
     }
     s.mission.replan = *r;
   }
+  if (o.tiles) s.physics.tiles = *o.tiles;
+  if (o.physics_threads) s.physics.threads = *o.physics_threads;
   if (o.arena) s.arena = *o.arena;
   if (o.seed) s.seed = *o.seed;
   if (o.out) s.outputs.dir = *o.out;

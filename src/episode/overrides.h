@@ -23,6 +23,8 @@ struct ScenarioOverrides {
   std::optional<std::string> arena;             // --arena: a name from `arena list arenas`
   std::optional<std::string> planner;           // --planner (a name, or auto)
   std::optional<std::string> replan;            // --replan: mission.replan (a policy name)
+  std::optional<std::string> tiles;             // --tiles: physics.tiles
+  std::optional<int> physics_threads;           // --physics-threads: physics.threads
   std::optional<std::string> costs;             // --costs: allocator.costs
   std::optional<std::uint64_t> seed;            // --seed
   std::optional<int> robots;                    // --robots: this many at random free cells

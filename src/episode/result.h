@@ -159,6 +159,14 @@ struct MissionOut {
   std::optional<MissionOptimumOut> optimum;   // small static missions only (else not written)
 };
 
+// How the physics stepped a tiled run (physics/tile_set.h); tiles = 1: one model.
+struct PhysicsOut {
+  int tiles = 1;                // tiles the arena was cut into
+  std::string layout;           // e.g. "2 x 2 tiles of 4 x 4 m" (tiled only)
+  std::uint64_t handovers = 0;  // robots handed from tile to tile
+  int regrown = 0;              // tiles recompiled larger for robots driving in
+};
+
 struct EpisodeResult {
   Scenario scenario;                   // as run (after command-line overrides)
   Outcome outcome = Outcome::kFailed;  // how it ended
@@ -181,6 +189,7 @@ struct EpisodeResult {
   double rtf = 0;                              // sim_time_s / wall_time_s
   std::uint64_t watchdog_fires = 0;            // lockstep ticks forced by the gate watchdog
   MissionOut mission;                          // tasks over time (docs/missions.md)
+  PhysicsOut physics;                          // tiles (written to result.json when tiled)
 };
 
 }  // namespace garcia::episode

@@ -143,7 +143,7 @@ json to_json(const EpisodeResult& r) {
   for (const CollisionOut& c : r.collisions) collisions.push_back(to_json(c));
   json falls = json::array();
   for (const FallOut& f : r.falls) falls.push_back(to_json(f));
-  return json{
+  json out{
       {"format", "garcia-arena result 1"},
       {"scenario", to_json(r.scenario)},
       {"outcome", to_string(r.outcome)},
@@ -182,6 +182,13 @@ json to_json(const EpisodeResult& r) {
       {"watchdog_fires", r.watchdog_fires},
       {"mission", mission_json(r.mission)},
   };
+  if (r.physics.tiles > 1) {  // a one-model run's result reads as it always did
+    out["physics"] = {{"tiles", r.physics.tiles},
+                      {"layout", r.physics.layout},
+                      {"handovers", r.physics.handovers},
+                      {"regrown", r.physics.regrown}};
+  }
+  return out;
 }
 
 void write_result_json(const EpisodeResult& r, const std::string& dir) {

@@ -36,6 +36,13 @@ struct ClockSpec {
   double rtf = 1.0;                       // realtime: simulated seconds per wall second (>0)
 };
 
+// How the World steps the scene (physics/tile_set.h): one MuJoCo model, or the arena cut into
+// tiles stepped on a few threads, for teams too large for one model.
+struct PhysicsSpec {
+  std::string tiles = "1";  // "1" (one model), "auto" or "COLSxROWS"
+  int threads = 1;          // threads stepping the tiles (results do not depend on it)
+};
+
 enum class HostKind { kBuiltIn, kExternal };  // who sends MAP/LOC/TAR/BEGIN
 
 // Network of the episode. Robot i has address robot_base + i; every endpoint binds its own
@@ -111,6 +118,7 @@ struct Scenario {
                                           // (episode/planner_choice.h: by the occupancy map)
   std::uint64_t seed = 1;                 // every random draw of the run derives from it
   ClockSpec clock;                        // lockstep or realtime
+  PhysicsSpec physics;                    // one model or tiles
   NetworkSpec network;                    // ports, addresses, loss
   double time_limit_s = 300;              // simulated seconds before the episode is cut off
   double reach_radius_m = 0.10;           // a robot reached its target when its ground-truth

@@ -19,6 +19,7 @@
 #include "net/address.h"
 #include "net/address_range.h"
 #include "physics/generated_arena.h"
+#include "physics/tile_layout.h"
 
 namespace garcia::episode {
 
@@ -155,6 +156,12 @@ void check_scenario(const Scenario& s) {
     bad("allocator.costs", "'" + s.allocator.costs + "' is not a cost; use euclidean or path");
   }
   if (s.planner.empty()) bad("planner", "must not be empty");
+  if (!TileLayout::valid_text(s.physics.tiles)) {
+    bad("physics.tiles", "'" + s.physics.tiles + "' is not 1, auto or COLSxROWS (e.g. 4x4)");
+  }
+  if (s.physics.threads < 1 || s.physics.threads > 64) {
+    bad("physics.threads", "must be 1 to 64, got " + std::to_string(s.physics.threads));
+  }
   if (!std::isfinite(s.clock.rtf) || s.clock.rtf <= 0 || s.clock.rtf > 10000) {
     bad("clock.rtf",
         "must be a real-time factor in (0, 10000], got " + std::to_string(s.clock.rtf));
@@ -249,6 +256,12 @@ Scenario parse_scenario(const json& j) {
     }
     c.get("rtf", &s.clock.rtf);
     c.reject_unknown();
+  }
+  if (r.has("physics")) {
+    ObjectReader p = r.object("physics");
+    p.get("tiles", &s.physics.tiles);
+    p.get("threads", &s.physics.threads);
+    p.reject_unknown();
   }
   if (r.has("network")) {
     ObjectReader n = r.object("network");
@@ -406,6 +419,10 @@ json to_json(const Scenario& s) {
         {"image_height", s.outputs.image_height},
         {"sample_period_s", s.outputs.sample_period_s}}},
   };
+  // Only a tiled run says how it stepped (a one-model run's scenario reads as it always did).
+  if (s.physics.tiles != PhysicsSpec{}.tiles || s.physics.threads != PhysicsSpec{}.threads) {
+    out["physics"] = {{"tiles", s.physics.tiles}, {"threads", s.physics.threads}};
+  }
   mission_to_json(s, &out);
   return out;
 }

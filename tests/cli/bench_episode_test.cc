@@ -46,6 +46,22 @@ TEST(BenchEpisode, PrintsDecisionEpisodeMessagesThreadsFdsAndMemory) {
   EXPECT_NE(out.find("median: decision"), std::string::npos) << out;
 }
 
+TEST(BenchEpisode, ARunCutOffBeforeTheDecisionSaysSoInsteadOfATimeOfZero) {
+  TempDir tmp("cli-bench-episode-cut");
+  std::string out;
+  const int rc = testing::run_command("cd '" + tmp.str() + "' && '" + arena() +
+                                          "' --log-level error bench episode --robots 4 "
+                                          "--repeat 1 --time-limit 0.02 --udp-port 27316 "
+                                          "--tcp-port 27317",
+                                      &out);
+  ASSERT_EQ(rc, 0) << out;
+  EXPECT_NE(out.find("run 1: time_limit; no decision (not every robot decided); episode"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find("median: no decision, episode"), std::string::npos) << out;
+  EXPECT_EQ(out.find("decision 0.000"), std::string::npos) << out;
+}
+
 TEST(RunFdLimit, AHardLimitTooLowForTheTeamExitsOneNamingWhatFits) {
   TempDir tmp("cli-fd-refuse");
   std::string out;

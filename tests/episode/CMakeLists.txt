@@ -1,5 +1,6 @@
 # Episode layer tests. Network tests use ports 22000-22199, 22310-22359 (loss, plugins),
-# 22400-22549, 27000-27149 and 27400-27499 (missions) and 24200-24299 (shipped scenarios) on loopback, distinct per TEST case.
+# 22400-22549, 27000-27149 and 27400-27499 (missions), 24200-24299 (shipped scenarios) and
+# 27500-27509 (tiled physics) on loopback, distinct per TEST case.
 garcia_add_test(episode_tests
   SOURCES scenario_json_test.cc overrides_test.cc records_json_test.cc episode_test.cc
           paths_image_test.cc sweep_test.cc shipped_scenarios_test.cc loss_recovery_test.cc
@@ -8,7 +9,7 @@ garcia_add_test(episode_tests
           arena_occupancy_test.cc assignment_cost_test.cc planner_choice_test.cc
           mission_json_test.cc mission_tracker_test.cc mission_result_test.cc
           mission_driver_unit_test.cc mission_marks_test.cc fd_budget_test.cc
-          event_effects_test.cc
+          event_effects_test.cc episode_tiles_test.cc
   LIBS garcia_episode
   TIMEOUT 600)
 # Missions with real physics and sockets (ports 22400-22549, 27100-27149 events, 27400-27499

@@ -72,9 +72,11 @@ def test_load_scenario_gives_the_full_form_and_check_scenario_keeps_it():
     s = ga.load_scenario(scenario_path("thesis-figure-24.json"))
     schema = json.load(open(os.path.join(os.environ["GARCIA_SOURCE_DIR"], "schemas",
                                          "scenario.schema.json")))
-    # every field written out, but the mission block and events: written only when a scenario
-    # sets them (a one-shot scenario keeps its form)
-    assert set(s) == set(schema["properties"]) - {"mission", "events"}
+    # every field written out, but the mission block, events and physics tiles: written only
+    # when a scenario sets them (a one-shot, one-model scenario keeps its form)
+    assert set(s) == set(schema["properties"]) - {"mission", "events", "physics"}
+    tiled = dict(s, physics={"tiles": "2x2", "threads": 2})
+    assert ga.check_scenario(tiled)["physics"] == {"tiles": "2x2", "threads": 2}
     m = ga.load_scenario(scenario_path("mission-12-tasks.json"))
     assert m["mission"]["replan"] == "on-idle" and "appear_s" in m["targets"][-1]
     assert ga.check_scenario(m) == m

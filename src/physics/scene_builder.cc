@@ -225,7 +225,9 @@ std::string data_limit_note(const SceneSpec& spec) {
          std::to_string(static_cast<long long>(bytes(static_cast<double>(spec.robots.size())) /
                                                (1024 * 1024))) +
          " MB here) in one buffer of less than 2048 MB: about " + std::to_string(fit) +
-         " robots fit in one scene with " + std::to_string(extra) + " extra contact(s) per robot";
+         " robots fit in one scene with " + std::to_string(extra) +
+         " extra contact(s) per robot; a larger team runs with the arena cut into tiles, each "
+         "its own model (--tiles auto, scenario physics.tiles)";
 }
 
 }  // namespace

@@ -26,12 +26,14 @@ MjDataPtr make_data(const mjModel* m) {
   MjDataPtr d(mj_makeData(m));
   if (!d) {
     char buf[512];
-    std::snprintf(buf, sizeof buf,
-                  "MuJoCo could not allocate the simulation data: nv=%d dofs and a budget of "
-                  "njmax=%d constraint rows need about %.0f MB of dense arrays (njmax x nv, "
-                  "njmax x njmax, stack) and MuJoCo 2.2.2 allocates at most 2048 MB in one "
-                  "mjData; use fewer robots in one scene",
-                  m->nv, m->njmax, dense_mb);
+    std::snprintf(
+        buf, sizeof buf,
+        "MuJoCo could not allocate the simulation data: nv=%d dofs and a budget of "
+        "njmax=%d constraint rows need about %.0f MB of dense arrays (njmax x nv, "
+        "njmax x njmax, stack) and MuJoCo 2.2.2 allocates at most 2048 MB in one "
+        "mjData; use fewer robots in one scene, or cut the arena into tiles (--tiles auto, "
+        "scenario physics.tiles), each its own model",
+        m->nv, m->njmax, dense_mb);
     throw std::runtime_error(buf);
   }
   return d;

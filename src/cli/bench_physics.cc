@@ -77,7 +77,8 @@ CLI::App* add_bench_physics_command(CLI::App& bench) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd->add_option("--tiles", opts->bench.tiles,
-                  "1 (one MuJoCo model), auto (about 80 robots a tile above 80 robots) or "
+                  "1 (one MuJoCo model), auto (one model up to 200 robots, above that tiles of "
+                  "about 80 robots) or "
                   "COLSxROWS: the arena cut into tiles, each its own model, robots handed over "
                   "at the borders and shown to neighbours within 1 m as ghosts")
       ->capture_default_str();

@@ -123,11 +123,12 @@ CLI::App* add_run_command(CLI::App& app) {
                   "on-idle, and a new or cancelled target or a failed or recovered robot makes "
                   "the host STOP the team and decide again); default: the scenario's, none")
       ->check(CLI::IsMember({"none", "on-idle", "autonomous", "on-change"}));
-  cmd->add_option("--tiles", a->overrides.tiles,
-                  "How the physics steps (physics.tiles): 1, one MuJoCo model; auto, tiles of "
-                  "about 80 robots when the team is larger; or COLSxROWS. Tiles are separate "
-                  "models that hand robots over at their borders (docs/architecture.md, "
-                  "\"Tiles\"); default: the scenario's, 1");
+  cmd->add_option(
+      "--tiles", a->overrides.tiles,
+      "How the physics steps (physics.tiles): 1, one MuJoCo model; auto, tiles of "
+      "about 80 robots when the team is larger than 200; or COLSxROWS. Tiles are separate "
+      "models that hand robots over at their borders (docs/architecture.md, "
+      "\"Tiles\"); default: the scenario's, 1");
   cmd->add_option("--physics-threads", a->overrides.physics_threads,
                   "Threads stepping the tiles (physics.threads; results do not depend on it); "
                   "default: the scenario's, 1")

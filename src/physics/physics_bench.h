@@ -21,7 +21,7 @@ struct PhysicsBenchOptions {
   WheelDrive wheels = WheelDrive::kAppliedTorque;             // wheel motors
   int extra_contacts = SceneSpec{}.extra_contacts_per_robot;  // constraint budget per robot
   std::string models_dir;                                     // empty = default_models_dir()
-  std::string tiles = "1";                                    // "1", "auto" or "COLSxROWS"
+  std::string tiles = "auto";                                 // "1", "auto" or "COLSxROWS"
   int threads = 1;                                            // threads stepping the tiles
   int tile_spare = TileConfig{}.spare;                        // parked slots a tile keeps
 };

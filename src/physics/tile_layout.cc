@@ -24,8 +24,9 @@ TileLayout::TileLayout(const GridSpec& grid, int nx, int ny) : grid_(grid), nx_(
   h_ = grid.height() / ny;
 }
 
-TileLayout TileLayout::automatic(const GridSpec& grid, int n, int per_tile, double min_side) {
-  if (n <= per_tile || per_tile < 1) return TileLayout(grid, 1, 1);
+TileLayout TileLayout::automatic(const GridSpec& grid, int n, int per_tile, double min_side,
+                                 int one_model) {
+  if (n <= std::max(per_tile, one_model) || per_tile < 1) return TileLayout(grid, 1, 1);
   const double want = std::ceil(static_cast<double>(n) / per_tile);
   const double side = std::max(min_side, std::sqrt(grid.width() * grid.height() / want));
   const int nx = std::clamp(static_cast<int>(std::round(grid.width() / side)), 1, kMaxSide);

@@ -19,10 +19,11 @@ class TileLayout {
  public:
   // nx x ny tiles over `grid` (each >= 1; throws std::invalid_argument naming the limits).
   TileLayout(const GridSpec& grid, int nx, int ny);
-  // The lattice for n robots with about `per_tile` robots a tile, tiles as square as the map
-  // allows and none narrower than `min_side` metres; 1 x 1 when n <= per_tile.
-  static TileLayout automatic(const GridSpec& grid, int n, int per_tile = 80,
-                              double min_side = 3.0);
+  // One tile for up to `one_model` robots (one mjData of 200 Garcias is about 150 MB); above,
+  // the lattice with about `per_tile` robots a tile, tiles as square as the map allows and
+  // none narrower than `min_side` metres.
+  static TileLayout automatic(const GridSpec& grid, int n, int per_tile = 80, double min_side = 3.0,
+                              int one_model = 200);
   // "RxC" (e.g. "4x4", x = columns first) or "auto"; throws std::invalid_argument on bad text.
   static TileLayout parse(const std::string& text, const GridSpec& grid, int n);
   static bool valid_text(const std::string& text);  // would parse() take it (for any map)?

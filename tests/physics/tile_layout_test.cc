@@ -52,6 +52,8 @@ TEST(TileLayout, ParsesColumnsByRowsOneAndAuto) {
   EXPECT_EQ(TileLayout::parse("4x2", g, 10).ny(), 2);
   EXPECT_EQ(TileLayout::parse("1", g, 1000).count(), 1);
   EXPECT_EQ(TileLayout::parse("auto", g, 50).count(), 1) << "a small team stays in one model";
+  EXPECT_EQ(TileLayout::parse("auto", g, 200).count(), 1) << "200 robots fit one model";
+  EXPECT_GT(TileLayout::parse("auto", g, 201).count(), 1);
   const TileLayout a = TileLayout::parse("auto", g, 1000);
   EXPECT_GE(a.count(), 1000 / 80);
   EXPECT_EQ(a.nx(), a.ny()) << "a square map gets square tiles";

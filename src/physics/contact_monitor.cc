@@ -55,17 +55,27 @@ void ContactMonitor::record(const mjModel* m, int a, int b, int gb, SimNanos now
 
 void ContactMonitor::scan_tile(const mjModel* m, const mjData* d, SimNanos now,
                                const std::vector<int>& geom_robot, const std::vector<char>& owned) {
+  scan_contacts(m, d, now, geom_robot, &owned);
+}
+
+void ContactMonitor::scan_contacts(const mjModel* m, const mjData* d, SimNanos now,
+                                   const std::vector<int>& geom_robot,
+                                   const std::vector<char>* owned) {
   for (int c = 0; c < d->ncon; ++c) {
     const mjContact& con = d->contact[c];
     int a = geom_robot[con.geom1], b = geom_robot[con.geom2];
-    int ga = con.geom1, gb = con.geom2;
+    int gb = con.geom2;
     if (a < 0 && b < 0) continue;
     if (a < 0 || (b >= 0 && b < a)) {
       std::swap(a, b);
-      std::swap(ga, gb);
+      gb = con.geom1;
     }
     if (a == b) continue;
-    if (!owned[static_cast<size_t>(a)] && (b < 0 || !owned[static_cast<size_t>(b)])) continue;
+    // A tile reports a contact one of whose robots it owns (a ghost's is its owner's to see).
+    if (owned != nullptr && !(*owned)[static_cast<size_t>(a)] &&
+        (b < 0 || !(*owned)[static_cast<size_t>(b)])) {
+      continue;
+    }
     if (b < 0 && (m->geom_conaffinity[gb] & 2) != 0) continue;  // the ground
     record(m, a, b, gb, now);
   }
@@ -87,19 +97,7 @@ void ContactMonitor::scan(const mjData* d, SimNanos now) {
   if (start_z_.empty()) {
     for (const RobotIds& r : robots_) start_z_.push_back(d->xpos[3 * r.body + 2]);
   }
-  for (int c = 0; c < d->ncon; ++c) {
-    const mjContact& con = d->contact[c];
-    int a = geom_robot_[con.geom1], b = geom_robot_[con.geom2];
-    int ga = con.geom1, gb = con.geom2;
-    if (a < 0 && b < 0) continue;
-    if (a < 0 || (b >= 0 && b < a)) {
-      std::swap(a, b);
-      std::swap(ga, gb);
-    }
-    if (a == b) continue;
-    if (b < 0 && (m_->geom_conaffinity[gb] & 2) != 0) continue;  // the ground
-    record(m_, a, b, gb, now);
-  }
+  scan_contacts(m_, d, now, geom_robot_, nullptr);
   for (size_t i = 0; i < robots_.size(); ++i) {
     if (fallen_[i]) continue;
     if (d->xpos[3 * robots_[i].body + 2] < start_z_[i] - fall_drop_) {

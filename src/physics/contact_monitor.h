@@ -50,6 +50,10 @@ class ContactMonitor {
   bool fallen(int robot) const { return fallen_[static_cast<size_t>(robot)]; }   // has it fallen
 
  private:
+  // The contacts of d (geoms mapped to robots by geom_robot), those with a robot in `owned`
+  // only when it is given.
+  void scan_contacts(const mjModel* m, const mjData* d, SimNanos now,
+                     const std::vector<int>& geom_robot, const std::vector<char>* owned);
   // Records a contact of robot a with robot b (b >= 0) or static geom gb of model m.
   void record(const mjModel* m, int a, int b, int gb, SimNanos now);
 

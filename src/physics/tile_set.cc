@@ -34,6 +34,22 @@ void set_quat_yaw(mjtNum* q, double yaw) {
   q[3] = std::sin(yaw / 2);
 }
 
+// A robot's whole state from slot `from` of one tile's data to slot `to` of another's (or of
+// the same tile recompiled): positions, velocities, the solver's warm start, wheel torques.
+void copy_robot_state(const mjData* a, const RobotIds& from, mjData* b, const RobotIds& to) {
+  for (int i = 0; i < 7; ++i) b->qpos[to.qpos_adr + i] = a->qpos[from.qpos_adr + i];
+  for (int i = 0; i < 6; ++i) {
+    b->qvel[to.dof_adr + i] = a->qvel[from.dof_adr + i];
+    b->qacc_warmstart[to.dof_adr + i] = a->qacc_warmstart[from.dof_adr + i];
+  }
+  for (int w = 0; w < 2; ++w) {
+    b->qpos[to.wheel_qpos[w]] = a->qpos[from.wheel_qpos[w]];
+    b->qvel[to.wheel_dof[w]] = a->qvel[from.wheel_dof[w]];
+    b->qacc_warmstart[to.wheel_dof[w]] = a->qacc_warmstart[from.wheel_dof[w]];
+    b->qfrc_applied[to.wheel_dof[w]] = a->qfrc_applied[from.wheel_dof[w]];
+  }
+}
+
 }  // namespace
 
 TileSet::TileSet(const SceneSpec& spec, const TileLayout& layout, const TileConfig& config,
@@ -151,19 +167,7 @@ void TileSet::grow(int t, int slots, int ghosts) {
   for (size_t s = 0; s < old->slot_robot.size(); ++s) {
     const int r = old->slot_robot[s];
     if (r < 0) continue;
-    const RobotIds& from = old->scene.robots[s];
-    const RobotIds& to = tile.scene.robots[s];
-    for (int i = 0; i < 7; ++i) b->qpos[to.qpos_adr + i] = a->qpos[from.qpos_adr + i];
-    for (int i = 0; i < 6; ++i) {
-      b->qvel[to.dof_adr + i] = a->qvel[from.dof_adr + i];
-      b->qacc_warmstart[to.dof_adr + i] = a->qacc_warmstart[from.dof_adr + i];
-    }
-    for (int w = 0; w < 2; ++w) {
-      b->qpos[to.wheel_qpos[w]] = a->qpos[from.wheel_qpos[w]];
-      b->qvel[to.wheel_dof[w]] = a->qvel[from.wheel_dof[w]];
-      b->qacc_warmstart[to.wheel_dof[w]] = a->qacc_warmstart[from.wheel_dof[w]];
-      b->qfrc_applied[to.wheel_dof[w]] = a->qfrc_applied[from.wheel_dof[w]];
-    }
+    copy_robot_state(a, old->scene.robots[s], b, tile.scene.robots[s]);
     assign_slot(t, static_cast<int>(s), r);
     regrow_.push_back(r);
   }
@@ -320,19 +324,7 @@ std::vector<int> TileSet::rebalance() {
       const int s = take_slot(to);
       Tile& dst = *tiles_[static_cast<size_t>(to)];
       const RobotIds& did = dst.scene.robots[static_cast<size_t>(s)];
-      mjData* a = src.data.get();
-      mjData* b = dst.data.get();
-      for (int i = 0; i < 7; ++i) b->qpos[did.qpos_adr + i] = a->qpos[sid.qpos_adr + i];
-      for (int i = 0; i < 6; ++i) {
-        b->qvel[did.dof_adr + i] = a->qvel[sid.dof_adr + i];
-        b->qacc_warmstart[did.dof_adr + i] = a->qacc_warmstart[sid.dof_adr + i];
-      }
-      for (int w = 0; w < 2; ++w) {
-        b->qpos[did.wheel_qpos[w]] = a->qpos[sid.wheel_qpos[w]];
-        b->qvel[did.wheel_dof[w]] = a->qvel[sid.wheel_dof[w]];
-        b->qacc_warmstart[did.wheel_dof[w]] = a->qacc_warmstart[sid.wheel_dof[w]];
-        b->qfrc_applied[did.wheel_dof[w]] = a->qfrc_applied[sid.wheel_dof[w]];
-      }
+      copy_robot_state(src.data.get(), sid, dst.data.get(), did);
       free_slot(from, slot(r));
       if (dst.robot_ghost[static_cast<size_t>(r)] >= 0) {
         free_ghost(to, dst.robot_ghost[static_cast<size_t>(r)]);

@@ -156,8 +156,8 @@ void check_scenario(const Scenario& s) {
     bad("allocator.costs", "'" + s.allocator.costs + "' is not a cost; use euclidean or path");
   }
   if (s.planner.empty()) bad("planner", "must not be empty");
-  if (!TileLayout::valid_text(s.physics.tiles)) {
-    bad("physics.tiles", "'" + s.physics.tiles + "' is not 1, auto or COLSxROWS (e.g. 4x4)");
+  if (const std::string e = TileLayout::text_error(s.physics.tiles); !e.empty()) {
+    bad("physics.tiles", e);
   }
   if (s.physics.threads < 1 || s.physics.threads > 64) {
     bad("physics.threads", "must be 1 to 64, got " + std::to_string(s.physics.threads));

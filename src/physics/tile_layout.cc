@@ -47,12 +47,12 @@ TileLayout TileLayout::parse(const std::string& text, const GridSpec& grid, int 
   return TileLayout(grid, nx, ny);
 }
 
-bool TileLayout::valid_text(const std::string& text) {
+std::string TileLayout::text_error(const std::string& text) {
   try {
     parse(text, GridSpec{}, 1);
-    return true;
-  } catch (const std::invalid_argument&) {
-    return false;
+    return "";
+  } catch (const std::invalid_argument& e) {
+    return e.what();
   }
 }
 

@@ -26,7 +26,8 @@ class TileLayout {
                               int one_model = 200);
   // "RxC" (e.g. "4x4", x = columns first) or "auto"; throws std::invalid_argument on bad text.
   static TileLayout parse(const std::string& text, const GridSpec& grid, int n);
-  static bool valid_text(const std::string& text);  // would parse() take it (for any map)?
+  // What parse() says of `text` (for any map), or "" if it takes it.
+  static std::string text_error(const std::string& text);
 
   int nx() const { return nx_; }                     // tiles West to East
   int ny() const { return ny_; }                     // tiles South to North

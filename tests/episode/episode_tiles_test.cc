@@ -3,6 +3,9 @@
 // driving to targets across tile borders reach them. Ports 27500-27509.
 #include <gtest/gtest.h>
 
+#include <string>
+#include <utility>
+
 #include "episode/catalog.h"
 #include "episode/default_scenario.h"
 #include "episode/episode.h"
@@ -76,14 +79,19 @@ TEST_F(EpisodeTilesTest, TheSameTiledScenarioGivesTheSameResultWhateverTheThread
   EXPECT_DOUBLE_EQ(r1.sim_time_s, r2.sim_time_s);
 }
 
-TEST_F(EpisodeTilesTest, ABadTileSettingIsRefusedNamingTheField) {
-  Scenario s = default_scenario();
-  s.physics.tiles = "2by2";
-  try {
-    run_episode(s);
-    FAIL() << "no exception";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("physics.tiles"), std::string::npos) << e.what();
+TEST_F(EpisodeTilesTest, ABadTileSettingIsRefusedNamingTheFieldAndWhatIsWrong) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"2by2", "physics.tiles: tiles '2by2' is not COLSxROWS (e.g. 4x4), 1 (one model) or auto"},
+      {"100x100", "physics.tiles: tiles must be 1 to 64 per side (got 100 x 100)"}};
+  for (const auto& [tiles, message] : cases) {
+    Scenario s = default_scenario();
+    s.physics.tiles = tiles;
+    try {
+      run_episode(s);
+      ADD_FAILURE() << tiles << ": no exception";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
   }
 }
 

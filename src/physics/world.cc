@@ -42,12 +42,17 @@ MjDataPtr make_data(const mjModel* m) {
 }  // namespace
 
 World::World(Scene scene, WorldConfig config, LockstepGate* gate)
-    : scene_(std::move(scene)), config_(config), gate_(gate), data_(make_data(scene_.model.get())) {
-  rays_ =
-      std::make_unique<RayCaster>(scene_.model.get(), data_.get(), scene_.robots, config.ray_mode);
-  contacts_ = std::make_unique<ContactMonitor>(scene_.model.get(), scene_.robots,
-                                               config.collision_gap, config.fall_drop);
+    : scene_(std::move(scene)), config_(config), gate_(gate) {
+  init_one_model();
   init();
+}
+
+void World::init_one_model() {
+  data_ = make_data(scene_.model.get());
+  rays_ =
+      std::make_unique<RayCaster>(scene_.model.get(), data_.get(), scene_.robots, config_.ray_mode);
+  contacts_ = std::make_unique<ContactMonitor>(scene_.model.get(), scene_.robots,
+                                               config_.collision_gap, config_.fall_drop);
 }
 
 World::World(const SceneSpec& spec, WorldConfig config, LockstepGate* gate)
@@ -58,11 +63,7 @@ World::World(const SceneSpec& spec, WorldConfig config, LockstepGate* gate)
                         static_cast<int>(spec.robots.size()));
   if (layout.count() == 1) {
     scene_ = build_scene(spec);
-    data_ = make_data(scene_.model.get());
-    rays_ = std::make_unique<RayCaster>(scene_.model.get(), data_.get(), scene_.robots,
-                                        config.ray_mode);
-    contacts_ = std::make_unique<ContactMonitor>(scene_.model.get(), scene_.robots,
-                                                 config.collision_gap, config.fall_drop);
+    init_one_model();
   } else {
     tiles_ = std::make_unique<TileSet>(spec, layout, config.tiles, config.ray_mode);
     pool_ = std::make_unique<StepPool>(config.tiles.threads);
@@ -96,11 +97,11 @@ void World::init() {
   Rng root(config_.seed);
   for (size_t i = 0; i < scene_.robots.size(); ++i) {
     const int r = static_cast<int>(i);
-    bodies_.push_back(std::make_unique<GarciaBody>(tiles_ ? tiles_->model(tiles_->owner(r)) : m,
-                                                   scene_.robots[i], r, config_.body,
-                                                   root.fork(i + 1)));
-    if (tiles_)
-      bodies_.back()->rebind(tiles_->model(tiles_->owner(r)), tiles_->ids(r), tiles_->slot(r));
+    const mjModel* bm = tiles_ ? tiles_->model(tiles_->owner(r)) : m;
+    bodies_.push_back(
+        std::make_unique<GarciaBody>(bm, scene_.robots[i], r, config_.body, root.fork(i + 1)));
+    // Tiled: its rays ignore its own slot of the tile's robots, not its index in the team.
+    if (tiles_) bodies_.back()->rebind(bm, scene_.robots[i], tiles_->slot(r));
   }
   if (tiles_) {
     for (auto& b : bodies_) {

@@ -109,6 +109,7 @@ class World {
   void set_tick_callback(std::function<void(const World&)> cb) { on_tick_ = std::move(cb); }
 
  private:
+  void init_one_model();     // data, rays and contact monitor of scene_'s one model
   void init();               // bodies, first readings, first sample (both constructors)
   void tick_tiled();         // steps 2-5 of tick() over the tiles
   void regroup();            // groups_ from the tiles' owners

@@ -13,6 +13,7 @@
 #include "agents/agent_core.h"
 #include "core/rng.h"
 #include "ideal_body.h"
+#include "in_memory_team.h"
 #include "net/codec.h"
 
 namespace garcia::agents {
@@ -47,7 +48,7 @@ struct Team {
   std::vector<std::unique_ptr<IdealBody>> bodies;
   std::vector<std::unique_ptr<AgentCore>> cores;
   SimNanos now = 0;
-  std::map<std::string, std::vector<std::pair<net::Message, net::Transport>>> inbox;
+  testing::Inbox inbox;
   std::vector<std::pair<std::string, net::Message>> sent;  // (to, message) of every TCP message
   // Drops a TCP message (to, message) when it returns true.
   std::function<bool(const std::string&, const net::Message&)> drop;
@@ -84,14 +85,7 @@ struct Team {
   }
   void tick() {
     now += kTick;
-    for (std::size_t i = 0; i < cores.size(); ++i) {
-      AgentCore& c = *cores[i];
-      auto msgs = std::move(inbox[c.config().address]);
-      inbox[c.config().address].clear();
-      for (auto& [m, via] : msgs) c.on_message(m, via, now);
-      bodies[i]->step(now);
-      c.on_tick(now);
-    }
+    testing::deliver_tick(cores, bodies, inbox, now);
     for (auto& c : cores) {
       for (auto& o : c->take_outbox()) route(c->config().address, o);
     }
@@ -295,22 +289,34 @@ TEST(AgentAutonomous, ARobotThatLostAnIdleIsPulledInByItsPeersRound) {
   }
 }
 
+// One robot and a peer played by the test (from_peer feeds it the peer's messages): the peer
+// beacons, falls silent, and the robot's first round runs without it, up to its end.
+struct RobotAndSilentPeer {
+  Team t;
+  AgentCore* c = nullptr;
+  const std::string peer = addr(1);
+  void from_peer(net::Body body) {
+    t.inbox[addr(0)].push_back({net::Message{peer, std::move(body)}, net::Transport::kTcp});
+  }
+  RobotAndSilentPeer() {
+    AgentConfig cfg = autonomous_config();
+    cfg.expected_robots = 1;
+    c = &t.add(cfg);
+    from_peer(net::Beacon{net::ControlLoc{{0, 7}, net::Dir::kN}});
+    t.run(6);  // the peer falls silent: the first round runs without it
+    t.setup_and_begin({{9, 0}}, {{0, 0}});
+    t.run(30, [&] { return t.settled(1); });
+  }
+};
+
 // After a round, a late WHAT of that round (its sender has not said IDLE since) is answered
 // and starts nothing; the same query after the sender's IDLE means it has begun again. One
 // robot and a peer played by the test (its beacon, IDLE and WHAT are fed directly).
 TEST(AgentAutonomous, OnlyRoundTrafficAfterAPeersIdlePullsAnIdleRobotIn) {
-  Team t;
-  AgentConfig cfg = autonomous_config();
-  cfg.expected_robots = 1;
-  AgentCore& c = t.add(cfg);
-  const std::string peer = addr(1);
-  auto from_peer = [&](net::Body body) {
-    t.inbox[addr(0)].push_back({net::Message{peer, std::move(body)}, net::Transport::kTcp});
-  };
-  from_peer(net::Beacon{net::ControlLoc{{0, 7}, net::Dir::kN}});
-  t.run(6);  // the peer falls silent: the first round runs without it
-  t.setup_and_begin({{9, 0}}, {{0, 0}});
-  t.run(30, [&] { return t.settled(1); });
+  RobotAndSilentPeer r;
+  Team& t = r.t;
+  AgentCore& c = *r.c;
+  auto from_peer = [&](net::Body body) { r.from_peer(std::move(body)); };
   ASSERT_TRUE(t.settled(1));
   t.run(1);  // its IDLE is out; nothing is open
   from_peer(net::Beacon{net::ControlLoc{{0, 7}, net::Dir::kN}});  // heard again
@@ -335,18 +341,10 @@ TEST(AgentAutonomous, OnlyRoundTrafficAfterAPeersIdlePullsAnIdleRobotIn) {
 // A PREF may be a late answer to a WHAT of the round just run: after the peer's IDLE it neither
 // pulls the robot in nor makes the peer busy again; the team (the peer idle) begins on its own.
 TEST(AgentAutonomous, APrefAfterAPeersIdleIsNoSignThatItBeganAgain) {
-  Team t;
-  AgentConfig cfg = autonomous_config();
-  cfg.expected_robots = 1;
-  AgentCore& c = t.add(cfg);
-  const std::string peer = addr(1);
-  auto from_peer = [&](net::Body body) {
-    t.inbox[addr(0)].push_back({net::Message{peer, std::move(body)}, net::Transport::kTcp});
-  };
-  from_peer(net::Beacon{net::ControlLoc{{0, 7}, net::Dir::kN}});
-  t.run(6);
-  t.setup_and_begin({{9, 0}}, {{0, 0}});
-  t.run(30, [&] { return t.settled(1); });
+  RobotAndSilentPeer r;
+  Team& t = r.t;
+  AgentCore& c = *r.c;
+  auto from_peer = [&](net::Body body) { r.from_peer(std::move(body)); };
   ASSERT_TRUE(t.settled(1));
   t.run(1);
   from_peer(net::Beacon{net::ControlLoc{{0, 7}, net::Dir::kN}});

@@ -14,6 +14,7 @@
 #include "agents/pref_costs.h"
 #include "core/rng.h"
 #include "ideal_body.h"
+#include "in_memory_team.h"
 #include "net/codec.h"
 
 namespace garcia::agents {
@@ -33,7 +34,7 @@ struct Team {
   std::uint64_t seed = 1000;
   std::uint64_t seq = 0;
   SimNanos now = 0;
-  std::map<std::string, std::vector<std::pair<net::Message, net::Transport>>> inbox;
+  testing::Inbox inbox;
   std::vector<net::Message> host_seen;  // what reached the host (beacons)
 
   AgentCore& add(const std::string& address, AgentConfig cfg = {}) {
@@ -97,14 +98,7 @@ struct Team {
   void tick() {
     now += kTick;
     silent_beacons();
-    for (size_t i = 0; i < cores.size(); ++i) {
-      AgentCore& c = *cores[i];
-      auto msgs = std::move(inbox[c.config().address]);
-      inbox[c.config().address].clear();
-      for (auto& [m, via] : msgs) c.on_message(m, via, now);
-      bodies[i]->step(now);
-      c.on_tick(now);
-    }
+    testing::deliver_tick(cores, bodies, inbox, now);
     for (auto& c : cores) {
       for (auto& o : c->take_outbox()) route(c->config().address, o);
     }

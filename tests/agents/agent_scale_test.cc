@@ -17,6 +17,7 @@
 #include "agents/allocators/cost_matrix.h"
 #include "core/rng.h"
 #include "ideal_body.h"
+#include "in_memory_team.h"
 #include "net/chunking.h"
 
 namespace garcia::agents {
@@ -37,7 +38,7 @@ struct Bus {
   std::vector<std::unique_ptr<IdealBody>> bodies;
   std::vector<std::unique_ptr<AgentCore>> cores;
   std::map<std::string, net::Reassembler> reassembly;  // one per receiver, as in its endpoint
-  std::map<std::string, std::vector<std::pair<net::Message, net::Transport>>> inbox;
+  testing::Inbox inbox;
   // Whether to lose one part (or whole message) from -> to; null: nothing is lost.
   std::function<bool(const std::string& from, const std::string& to, const net::Message&)> lose;
   std::uint64_t parts_sent = 0, lost = 0, lost_parts = 0, lost_tar_parts = 0, reassembled = 0;
@@ -111,14 +112,7 @@ struct Bus {
   }
   void tick() {
     now += kTick;
-    for (std::size_t i = 0; i < cores.size(); ++i) {
-      AgentCore& c = *cores[i];
-      auto msgs = std::move(inbox[c.config().address]);
-      inbox[c.config().address].clear();
-      for (auto& [m, via] : msgs) c.on_message(m, via, now);
-      bodies[i]->step(now);
-      c.on_tick(now);
-    }
+    testing::deliver_tick(cores, bodies, inbox, now);
     for (auto& c : cores) {
       for (auto& o : c->take_outbox()) route(o);
     }

@@ -34,18 +34,9 @@ CellPixels cell_pixels(const ViewLayout& L, const GridSpec& g, int row, int col)
           static_cast<int>(nw.u + px) - in, static_cast<int>(nw.v + px) - in};
 }
 
-class HatchingTest : public ::testing::Test {
+class HatchingTest : public testing::TestModelTest {
  protected:
-  void SetUp() override {
-    model_ = testing::load_test_model();
-    ASSERT_NE(model_, nullptr);
-    data_ = mj_makeData(model_);
-    mj_forward(model_, data_);
-  }
-  void TearDown() override {
-    if (data_) mj_deleteData(data_);
-    if (model_) mj_deleteModel(model_);
-  }
+  HatchingTest() : TestModelTest(false) {}
   // The test scene without paths (only the grid, targets and legend), and blocked cells.
   RenderedFrame render(const std::vector<BlockedCell>& blocked) {
     RenderOptions o;
@@ -59,9 +50,6 @@ class HatchingTest : public ::testing::Test {
     return r.render(s, data_);
   }
 
-  testing::WarningTrap trap_;
-  mjModel* model_ = nullptr;
-  mjData* data_ = nullptr;
   RenderOptions options_;
 };
 

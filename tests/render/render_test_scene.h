@@ -3,6 +3,7 @@
 // on it whose L-shaped paths do not cross.
 #pragma once
 
+#include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
 #include <string>
@@ -21,6 +22,32 @@ class WarningTrap {
   WarningTrap();
   ~WarningTrap();
   static std::vector<std::string>& warnings();  // messages recorded so far
+};
+
+// A test with the test arena's model and data (forwarded once); with `fail_on_warnings`, a
+// MuJoCo warning raised during the test fails it.
+class TestModelTest : public ::testing::Test {
+ protected:
+  explicit TestModelTest(bool fail_on_warnings = true) : fail_on_warnings_(fail_on_warnings) {}
+  void SetUp() override {
+    model_ = load_test_model();
+    ASSERT_NE(model_, nullptr);
+    data_ = mj_makeData(model_);
+    mj_forward(model_, data_);
+  }
+  void TearDown() override {
+    if (data_) mj_deleteData(data_);
+    if (model_) mj_deleteModel(model_);
+    if (fail_on_warnings_) {
+      EXPECT_TRUE(WarningTrap::warnings().empty())
+          << "MuJoCo warning: " << WarningTrap::warnings().front();
+    }
+  }
+
+  WarningTrap trap_;             // records warnings from the test's start
+  mjModel* model_ = nullptr;     // the test arena
+  mjData* data_ = nullptr;       // its state
+  const bool fail_on_warnings_;  // TearDown checks the trap
 };
 
 inline constexpr double kMarkerX = 1.85;    // centre of the blue tile, metres

@@ -75,29 +75,13 @@ PathScene mission_scene(bool fail, double* fail_at = nullptr) {
   return s;
 }
 
-class TargetMarksTest : public ::testing::Test {
+class TargetMarksTest : public testing::TestModelTest {
  protected:
-  void SetUp() override {
-    model_ = testing::load_test_model();
-    ASSERT_NE(model_, nullptr);
-    data_ = mj_makeData(model_);
-    mj_forward(model_, data_);
-  }
-  void TearDown() override {
-    if (data_) mj_deleteData(data_);
-    if (model_) mj_deleteModel(model_);
-    EXPECT_TRUE(WarningTrap::warnings().empty())
-        << "MuJoCo warning: " << WarningTrap::warnings().front();
-  }
   RenderOptions opts() const {
     RenderOptions o;
     o.size = {800, 600};
     return o;
   }
-
-  WarningTrap trap_;
-  mjModel* model_ = nullptr;
-  mjData* data_ = nullptr;
 };
 
 TEST_F(TargetMarksTest, AServedTargetsLabelCarriesTheServersColourAndTheTime) {

@@ -49,29 +49,13 @@ double distance_to_track(const RobotTrack& r, const ViewMapping& v, PixelPoint p
   return best;
 }
 
-class TopDownRendererTest : public ::testing::Test {
+class TopDownRendererTest : public testing::TestModelTest {
  protected:
-  void SetUp() override {
-    model_ = testing::load_test_model();
-    ASSERT_NE(model_, nullptr);
-    data_ = mj_makeData(model_);
-    mj_forward(model_, data_);
-  }
-  void TearDown() override {
-    if (data_) mj_deleteData(data_);
-    if (model_) mj_deleteModel(model_);
-    EXPECT_TRUE(WarningTrap::warnings().empty())
-        << "MuJoCo warning: " << WarningTrap::warnings().front();
-  }
   RenderOptions opts(int w, int h) const {
     RenderOptions o;
     o.size = {w, h};
     return o;
   }
-
-  WarningTrap trap_;
-  mjModel* model_ = nullptr;
-  mjData* data_ = nullptr;
 };
 
 TEST_F(TopDownRendererTest, WritesAValidPngOfTheRequestedSize) {

@@ -39,10 +39,14 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 # Where the models live, compiled into the binaries as the default search path.
 set(GARCIA_MODELS_DIR "${CMAKE_SOURCE_DIR}/models")
 
-# Libraries, one per layer; dependencies point down (cli -> episode -> agents -> net/physics -> core).
+# Libraries, one per layer; dependencies point down (cli -> episode -> agents -> alloc/plan/net/physics
+# -> maps -> core).
 add_subdirectory(src/core)
+add_subdirectory(src/maps)
 add_subdirectory(src/physics)
 add_subdirectory(src/net)
+add_subdirectory(src/alloc)
+add_subdirectory(src/plan)
 add_subdirectory(src/agents)
 add_subdirectory(src/render)
 add_subdirectory(src/episode)

@@ -9,7 +9,7 @@
 #include <memory>
 #include <string>
 
-#include "agents/allocators/registry.h"
+#include "alloc/registry.h"
 #include "core/rng.h"
 
 namespace {

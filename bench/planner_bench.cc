@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "agents/planners/astar_planner.h"
-#include "agents/planners/prioritized_planner.h"
+#include "plan/astar_planner.h"
+#include "plan/prioritized_planner.h"
 #include "core/rng.h"
 #include "net/address.h"
 
@@ -17,19 +17,19 @@ namespace {
 using namespace garcia;
 using namespace garcia::agents;
 
-OccupancyMap open_map(int rows, int cols) {
-  OccupancyMap m;
+maps::OccupancyMap open_map(int rows, int cols) {
+  maps::OccupancyMap m;
   m.rows = rows;
   m.cols = cols;
   m.cells.assign(static_cast<size_t>(rows * cols), 0);
   m.why.assign(static_cast<size_t>(rows * cols), "");
-  m.moves.assign(static_cast<size_t>(rows * cols * kCompassMoves), 0);
+  m.moves.assign(static_cast<size_t>(rows * cols * maps::kCompassMoves), 0);
   for (int r = 0; r < rows; ++r) {
     for (int c = 0; c < cols; ++c) {
-      for (int k = 0; k < kCompassMoves; ++k) {
-        const net::Cell to{r + kMoveDRow[static_cast<size_t>(k)],
-                           c + kMoveDCol[static_cast<size_t>(k)]};
-        if (!m.inside(to)) m.moves[static_cast<size_t>((r * cols + c) * kCompassMoves + k)] = 1;
+      for (int k = 0; k < maps::kCompassMoves; ++k) {
+        const net::Cell to{r + maps::kMoveDRow[static_cast<size_t>(k)],
+                           c + maps::kMoveDCol[static_cast<size_t>(k)]};
+        if (!m.inside(to)) m.moves[static_cast<size_t>((r * cols + c) * maps::kCompassMoves + k)] = 1;
       }
     }
   }
@@ -37,20 +37,20 @@ OccupancyMap open_map(int rows, int cols) {
 }
 
 void AStar100x100(benchmark::State& state) {
-  OccupancyMap m = open_map(100, 100);
+  maps::OccupancyMap m = open_map(100, 100);
   for (int r = 0; r < 99; ++r) m.cells[static_cast<size_t>(r * 100 + 50)] = 1;  // wall, gap at 99
-  PlanRequest req;
-  req.grid = GridSpec{100, 100, 0.5};
+  plan::PlanRequest req;
+  req.grid = maps::GridSpec{100, 100, 0.5};
   req.start = {0, 0};
   req.target = {0, 99};
   req.occupancy = &m;
-  const AStarPlanner planner;
+  const plan::AStarPlanner planner;
   for (auto _ : state) benchmark::DoNotOptimize(planner.plan(req));
 }
 BENCHMARK(AStar100x100)->Unit(benchmark::kMillisecond);
 
 // n robots, distinct random starts and distinct random targets, robot i -> target i.
-TeamPlanRequest team(int rows, int cols, int n, std::uint64_t seed, const OccupancyMap* m) {
+plan::TeamPlanRequest team(int rows, int cols, int n, std::uint64_t seed, const maps::OccupancyMap* m) {
   Rng rng(seed);
   std::vector<net::Cell> a, b;
   for (int r = 0; r < rows; ++r) {
@@ -64,12 +64,12 @@ TeamPlanRequest team(int rows, int cols, int n, std::uint64_t seed, const Occupa
     pool.erase(pool.begin() + static_cast<std::ptrdiff_t>(k));
     return c;
   };
-  TeamPlanRequest t;
-  t.grid = GridSpec{rows, cols, 0.5};
+  plan::TeamPlanRequest t;
+  t.grid = maps::GridSpec{rows, cols, 0.5};
   t.occupancy = m;
   for (int i = 0; i < n; ++i) t.targets.push_back(draw(b));
   for (int i = 0; i < n; ++i) {
-    TeamMember mem;
+    plan::TeamMember mem;
     mem.address = net::loopback_robot_address(i);
     mem.start = draw(a);
     mem.target = i;
@@ -79,9 +79,9 @@ TeamPlanRequest team(int rows, int cols, int n, std::uint64_t seed, const Occupa
 }
 
 void Prioritized(benchmark::State& state, int rows, int cols, int n) {
-  const OccupancyMap m = open_map(rows, cols);
-  const TeamPlanRequest t = team(rows, cols, n, 7, &m);
-  const PrioritizedPlanner planner;
+  const maps::OccupancyMap m = open_map(rows, cols);
+  const plan::TeamPlanRequest t = team(rows, cols, n, 7, &m);
+  const plan::PrioritizedPlanner planner;
   int fallbacks = 0;
   for (auto _ : state) {
     const auto plans = planner.plan_team(t);

@@ -18,11 +18,11 @@ using garcia::Cell;
 using garcia::render::PoseSample;
 
 // North to the target's row, then East/West to its column; 0.1 s samples at 0.2 m/s.
-std::vector<PoseSample> grid_path(const garcia::GridSpec& g, Cell from, Cell to) {
+std::vector<PoseSample> grid_path(const garcia::maps::GridSpec& g, Cell from, Cell to) {
   std::vector<PoseSample> out;
   double t = 0, x = g.cell_center_x(from.col), y = g.cell_center_y(from.row);
-  out.push_back({t, x, y, garcia::kYawNorth});
-  for (const garcia::Point2 p : {g.cell_center(to.row, from.col), g.cell_center(to.row, to.col)}) {
+  out.push_back({t, x, y, garcia::maps::kYawNorth});
+  for (const garcia::maps::Point2 p : {g.cell_center(to.row, from.col), g.cell_center(to.row, to.col)}) {
     const double len = std::hypot(p.x - x, p.y - y), yaw = std::atan2(p.y - y, p.x - x);
     const double x0 = x, y0 = y;
     for (int i = 1, n = static_cast<int>(std::ceil(len / 0.02)); i <= n; ++i) {

@@ -14,7 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "agents/allocators/round_plugin_api.h"
+#include "alloc/round_plugin_api.h"
 
 typedef struct instance {
   int robots, self, targets;

@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <cstring>
 
-#include "agents/allocators/plugin_api.h"
+#include "alloc/plugin_api.h"
 
 namespace {
 

@@ -1,5 +1,5 @@
 <!-- Walls and boxes for range-finder tests: 8 x 8 cells of 0.5 m (4 m x 4 m) with surrounding walls, an inner wall, two boxes, two pillars and a ball. Cells (row, col) a robot cannot stand on (its occupancy map, 0.03 m margin): box_a (2,2); box_b (4,5)-(5,6); inner_wall (0,4)-(2,4); pillar_a (6,1); pillar_b (6,5) and (7,5); ball (4,3).
-     Conventions (see models/garcia.xml and src/physics/grid.h): world x East, y North, z up.
+     Conventions (see models/garcia.xml and src/maps/grid.h): world x East, y North, z up.
      Ground geoms (floors, table tops) have conaffinity 3 so the robots' wheels touch them;
      walls and obstacles have contype/conaffinity 1; grid lines are group-2 decoration.
      garcia_grid = rows cols square_m x0 y0 z0, (x0, y0) the north-west corner of cell (0, 0),

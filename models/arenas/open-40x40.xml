@@ -1,5 +1,5 @@
 <!-- An open field for scale: 40 x 40 cells of 0.5 m (20 m x 20 m) with surrounding walls; no grid line geoms (they would only cost memory).
-     Conventions (see models/garcia.xml and src/physics/grid.h): world x East, y North, z up.
+     Conventions (see models/garcia.xml and src/maps/grid.h): world x East, y North, z up.
      Ground geoms (floors, table tops) have conaffinity 3 so the robots' wheels touch them;
      walls and obstacles have contype/conaffinity 1; grid lines are group-2 decoration.
      garcia_grid = rows cols square_m x0 y0 z0, (x0, y0) the north-west corner of cell (0, 0),

@@ -1,5 +1,5 @@
 <!-- A raised table: a box 2 m x 2 m (4 x 4 cells of 0.5 m) whose top is 0.75 m above the floor, with open edges a robot can drive off. The table is a box, not a plane, because plane collision is infinite.
-     Conventions (see models/garcia.xml and src/physics/grid.h): world x East, y North, z up.
+     Conventions (see models/garcia.xml and src/maps/grid.h): world x East, y North, z up.
      Ground geoms (floors, table tops) have conaffinity 3 so the robots' wheels touch them;
      walls and obstacles have contype/conaffinity 1; grid lines are group-2 decoration.
      garcia_grid = rows cols square_m x0 y0 z0, (x0, y0) the north-west corner of cell (0, 0),

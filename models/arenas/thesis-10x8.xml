@@ -1,5 +1,5 @@
 <!-- The thesis's map (Figures 15 and 16): 10 rows x 8 columns of 0.5 m squares, grid lines on the floor, walls around it. Centred on the origin.
-     Conventions (see models/garcia.xml and src/physics/grid.h): world x East, y North, z up.
+     Conventions (see models/garcia.xml and src/maps/grid.h): world x East, y North, z up.
      Ground geoms (floors, table tops) have conaffinity 3 so the robots' wheels touch them;
      walls and obstacles have contype/conaffinity 1; grid lines are group-2 decoration.
      garcia_grid = rows cols square_m x0 y0 z0, (x0, y0) the north-west corner of cell (0, 0),

@@ -1,5 +1,6 @@
 # garcia_agents: the robots' minds (RobotAgent = the thesis AppServer), the host
-# (HostController = AppController) and the motion planners. Allocators live in allocators/.
+# (HostController = AppController) and the participant runtime. Allocators live in src/alloc,
+# motion planners in src/plan.
 add_library(garcia_agents
   agent_autonomous.cc
   agent_core.cc
@@ -9,7 +10,6 @@ add_library(garcia_agents
   agent_round.cc
   agent_routes.cc
   agent_thesis_rounds.cc
-  compass.cc
   host_console.cc
   host_controller.cc
   host_core.cc
@@ -18,20 +18,9 @@ add_library(garcia_agents
   participant_loop.cc
   pref_costs.cc
   tick_batch.cc
-  planners/planner.cc
-  planners/thesis_grid_planner.cc
-  planners/direct_planner.cc
-  planners/grid_search.cc
-  planners/astar_planner.cc
-  planners/space_time.cc
-  planners/reservation_table.cc
-  planners/space_time_search.cc
-  planners/prioritized_planner.cc
-  planners/parking.cc
 )
 target_include_directories(garcia_agents PUBLIC ${CMAKE_SOURCE_DIR}/src)
 # garcia_hardware, not garcia_physics: agents reach their body only through RobotHardware and
 # must link without MuJoCo (agents_core_tests links nothing else, so a MuJoCo call here fails).
-target_link_libraries(garcia_agents PUBLIC garcia_alloc garcia_net garcia_hardware garcia_core
+target_link_libraries(garcia_agents PUBLIC garcia_alloc garcia_plan garcia_net garcia_hardware garcia_core
                       PRIVATE garcia_warnings)
-add_subdirectory(allocators)

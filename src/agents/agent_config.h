@@ -6,12 +6,12 @@
 #include <memory>
 #include <string>
 
-#include "agents/allocators/allocator.h"
-#include "agents/planners/occupancy.h"
+#include "alloc/allocator.h"
+#include "maps/occupancy.h"
 #include "net/codec.h"
 #include "net/message.h"
 #include "net/transport.h"
-#include "physics/grid.h"
+#include "maps/grid.h"
 
 namespace garcia::agents {
 
@@ -47,11 +47,11 @@ struct TaskService {
 struct AgentConfig {
   std::string address;  // own IPv4 (field 1 of every message it sends), required
   std::string name;     // body name for logs and the result, e.g. "r0"
-  GridSpec grid;        // arena geometry (square, origin); MAP replaces rows/cols
-  std::string allocator = "column-decided";       // registry name (agents/allocators/registry.h)
+  maps::GridSpec grid;        // arena geometry (square, origin); MAP replaces rows/cols
+  std::string allocator = "column-decided";       // registry name (alloc/registry.h)
   alloc::Params allocator_params;                 // --param key=value pairs for it
-  std::string planner = "thesis-grid";            // registry name (agents/planners/planner.h)
-  std::shared_ptr<const OccupancyMap> occupancy;  // the onboard map (null: every cell free)
+  std::string planner = "thesis-grid";            // registry name (plan/planner.h)
+  std::shared_ptr<const maps::OccupancyMap> occupancy;  // the onboard map (null: every cell free)
   std::string costs = "euclidean";  // PREF values: "euclidean" (thesis) or "path" (planner)
   MotionReaction reaction;          // sensor reactions of map-aware planners
   double beacon_min_s = 5.0;        // shortest sim time between beacons (listing: 5 s)

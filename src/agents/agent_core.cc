@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "agents/agent_core_internal.h"
-#include "agents/compass.h"
+#include "maps/compass.h"
 #include "core/log.h"
 #include "net/address.h"
 
@@ -40,7 +40,7 @@ AgentCore::AgentCore(AgentConfig config, const alloc::AllocatorRegistry& registr
     : AgentCore(std::move(config), registry, body, rng, nullptr) {}
 
 AgentCore::AgentCore(AgentConfig config, const alloc::AllocatorRegistry& registry,
-                     RobotHardware& body, Rng rng, std::unique_ptr<Planner> planner)
+                     RobotHardware& body, Rng rng, std::unique_ptr<plan::Planner> planner)
     : config_(std::move(config)),
       registry_(registry),
       body_(body),
@@ -85,7 +85,7 @@ AgentCore::AgentCore(AgentConfig config, const alloc::AllocatorRegistry& registr
         "agent: reaction needs front_threshold_m >= 0, 0 <= backoff_min_s <= backoff_max_s, "
         "blocked_for_s >= 0 and max_replans >= 0");
   }
-  planner_ = planner ? std::move(planner) : make_planner(config_.planner);
+  planner_ = planner ? std::move(planner) : plan::make_planner(config_.planner);
   result_.address = config_.address;
   result_.name = config_.name;
 }
@@ -294,8 +294,8 @@ void AgentCore::apply_host_location(const net::ControlLoc& loc) {
   loc_ = loc;
   result_.final_cell = loc.cell;
   result_.final_dir = loc.dir;
-  Point2 c = config_.grid.cell_center(loc.cell.row, loc.cell.col);
-  Pose2 pose{c.x, c.y, dir_to_yaw(loc.dir)};
+  maps::Point2 c = config_.grid.cell_center(loc.cell.row, loc.cell.col);
+  Pose2 pose{c.x, c.y, maps::dir_to_yaw(loc.dir)};
   if (!body_.place(pose)) body_.reset_odometry(pose);  // a real body: the host is its GPS
 }
 
@@ -369,11 +369,11 @@ void AgentCore::power_on(SimNanos now) {
   powered_ = true;
   const Pose2 odo = body_.odometry();
   const Cell c = config_.grid.cell_of(odo.x, odo.y);
-  GridSpec map = config_.grid;
+  maps::GridSpec map = config_.grid;
   if (map_rows_ > 0) map.rows = map_rows_;
   if (map_cols_ > 0) map.cols = map_cols_;
   if (map.contains(c)) {
-    loc_ = net::ControlLoc{net::Cell{c.row, c.col}, yaw_to_dir(odo.yaw)};
+    loc_ = net::ControlLoc{net::Cell{c.row, c.col}, maps::yaw_to_dir(odo.yaw)};
     result_.final_cell = loc_->cell;
     result_.final_dir = loc_->dir;
   }

@@ -27,9 +27,9 @@
 
 #include "agents/agent_config.h"
 #include "agents/agent_result.h"
-#include "agents/allocators/registry.h"
+#include "alloc/registry.h"
 #include "agents/participant.h"
-#include "agents/planners/planner.h"
+#include "plan/planner.h"
 #include "core/rng.h"
 #include "core/sim_time.h"
 #include "physics/robot_hardware.h"
@@ -58,7 +58,7 @@ class AgentCore final : public Participant {
             Rng rng);
   // Same, with `planner` instead of the built-in named by config.planner (tests, plugins).
   AgentCore(AgentConfig config, const alloc::AllocatorRegistry& registry, RobotHardware& body,
-            Rng rng, std::unique_ptr<Planner> planner);
+            Rng rng, std::unique_ptr<plan::Planner> planner);
   ~AgentCore() override;
 
   void start(SimNanos now) override;  // first beacon, timers from `now`
@@ -133,10 +133,10 @@ class AgentCore final : public Participant {
   void finish_distributed(const alloc::Step& step, SimNanos now);  // record, move or end
   // Motion (agent_motion.cc): plan, queue, react to what the sensors report, conclude.
   void start_motion(int target, SimNanos now);
-  Plan plan_own(int target);         // this robot's plan from the round's start
+  plan::Plan plan_own(int target);         // this robot's plan from the round's start
   // Before the first plan: steps onto the centre of its cell (and, for a plan that assumes
   // the LOC's compass facing, onto that facing) when odometry puts it off (a STOP, a push).
-  std::vector<MotionStep> onto_own_cell();
+  std::vector<plan::MotionStep> onto_own_cell();
   void finish_motion(SimNanos now);  // collect results; step on; conclude when idle
   bool step_on(SimNanos now);        // stepwise: next step / reaction; true = motion over
   void run_step(SimNanos now);       // queue the next step of the motion queue
@@ -144,7 +144,7 @@ class AgentCore final : public Participant {
   void react(const BehaviorResult& b, SimNanos now);
   // The front ranger that ended a move (`status`) sees a cell the map already blocks, or off it.
   bool saw_known_obstacle(BehaviorStatus status, const Pose2& o,
-                          const GridSpec& grid) const;  // a plan step ended other than NORMAL
+                          const maps::GridSpec& grid) const;  // a plan step ended other than NORMAL
   void replan(SimNanos now);  // plan again from odometry around avoided cells
   // Parking off a passage (agent_parking.cc): sets the waiting cell before the first plan.
   void choose_parking(int target, SimNanos now);
@@ -168,7 +168,7 @@ class AgentCore final : public Participant {
   AgentConfig config_;
   const alloc::AllocatorRegistry& registry_;
   RobotHardware& body_;
-  std::unique_ptr<Planner> planner_;
+  std::unique_ptr<plan::Planner> planner_;
   bool distributed_ = false;                            // the allocator runs synchronous rounds
   alloc::WireFormat wire_ = alloc::WireFormat::kXPref;  // how its vectors travel
   AgentPhase phase_ = AgentPhase::kIdle;

@@ -47,7 +47,7 @@ inline constexpr double kServeMarginS = 0.1;
 
 // One behaviour still to run in step-by-step motion (map-aware planners, agent_motion.cc).
 struct QueuedStep {
-  MotionStep step;           // what to queue on the body
+  plan::MotionStep step;           // what to queue on the body
   bool plan = false;         // part of the plan to the target (false: a reaction, e.g. a backoff)
   bool rangers_off = false;  // a move resumed past a known obstacle: front rangers stay off
 };
@@ -75,7 +75,7 @@ struct MotionState {
   std::string outcome, detail;             // set when a reaction ends the attempt
   int centrings = 0;                       // drives back onto the target's centre (see
                                            // kRecentreM in agent_motion.cc)
-  // Parking (planners/parking.h): the target is another robot's only way through, so the robot
+  // Parking (plan/parking.h): the target is another robot's only way through, so the robot
   // first drives to `waypoint` and waits there until those robots have reported where they
   // ended (their LOC differs from `hold_for`'s start cell) or until `hold_until`.
   std::optional<net::Cell> waypoint;                        // the waiting cell, while held

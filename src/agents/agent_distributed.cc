@@ -1,6 +1,6 @@
 // AgentCore: synchronous rounds of a distributed allocator over the wire. Round k's vector of
 // every robot travels as Q|ip|XPREF|k|m|... (one value per target) or Q|ip|BID|k|target|amount
-// (agents/allocators/allocator.h). Lost vectors are recovered without new message types: a
+// (alloc/allocator.h). Lost vectors are recovered without new message types: a
 // robot missing peer P's round-k vector re-sends its own round-k vector to P every
 // query_interval_s; a robot that receives a round-k vector for a round it has already passed
 // (or after it is done) answers with its own round-k vector (its final vector for later rounds).

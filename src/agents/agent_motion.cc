@@ -11,7 +11,7 @@
 #include <numbers>
 
 #include "agents/agent_core_internal.h"
-#include "agents/compass.h"
+#include "maps/compass.h"
 #include "core/log.h"
 
 namespace garcia::agents {
@@ -34,10 +34,10 @@ bool fall_stop(BehaviorStatus s) {
 }
 // Compass move index (0 = N ... 7 = NW, net::Dir order) nearest to a yaw.
 int compass_of(double yaw) {
-  return static_cast<int>(yaw_to_dir(yaw));
+  return static_cast<int>(maps::yaw_to_dir(yaw));
 }
 net::Cell step_cell(net::Cell c, int k) {
-  return {c.row + kMoveDRow[static_cast<size_t>(k)], c.col + kMoveDCol[static_cast<size_t>(k)]};
+  return {c.row + maps::kMoveDRow[static_cast<size_t>(k)], c.col + maps::kMoveDCol[static_cast<size_t>(k)]};
 }
 std::string cell_text(net::Cell c) {
   return "(" + std::to_string(c.row) + ", " + std::to_string(c.col) + ")";
@@ -50,12 +50,12 @@ double along(const Pose2& start, const Pose2& now) {
   return (now.x - start.x) * std::cos(start.yaw) + (now.y - start.y) * std::sin(start.yaw);
 }
 // The arena's grid with the rows and columns of the round's MAP.
-GridSpec map_grid(GridSpec g, int rows, int cols) {
+maps::GridSpec map_grid(maps::GridSpec g, int rows, int cols) {
   g.rows = rows;
   g.cols = cols;
   return g;
 }
-std::uint64_t queue_step(RobotHardware& body, const MotionStep& s) {
+std::uint64_t queue_step(RobotHardware& body, const plan::MotionStep& s) {
   switch (s.kind) {
     case BehaviorKind::kPivot:
       return body.queue_pivot(s.value);
@@ -80,40 +80,40 @@ constexpr double kRealignRad = 5.0 * std::numbers::pi / 180.0;
 // The steps that take a robot at odometry pose `o` to the centre `c` (a pivot toward it, or away
 // from it for a reverse when it lies behind, and the drive); `yaw` becomes the heading after.
 // None when the robot is within kRecentreM.
-std::vector<MotionStep> centre_steps(const Pose2& o, Point2 c, double* yaw) {
+std::vector<plan::MotionStep> centre_steps(const Pose2& o, maps::Point2 c, double* yaw) {
   *yaw = o.yaw;
   const double dx = c.x - o.x, dy = c.y - o.y;
   const double d = std::hypot(dx, dy);
   if (d <= kRecentreM) return {};
   const double bearing = std::atan2(dy, dx);
-  double turn = wrap_angle(bearing - o.yaw);
+  double turn = maps::wrap_angle(bearing - o.yaw);
   double dist = d;
   if (std::abs(turn) > std::numbers::pi / 2) {  // behind: face away and back up
-    turn = wrap_angle(turn + std::numbers::pi);
+    turn = maps::wrap_angle(turn + std::numbers::pi);
     dist = -d;
   }
-  std::vector<MotionStep> out;
+  std::vector<plan::MotionStep> out;
   if (std::abs(turn) > 1e-3) out.push_back({BehaviorKind::kPivot, turn});
   out.push_back({BehaviorKind::kMove, dist});
-  *yaw = wrap_angle(o.yaw + turn);
+  *yaw = maps::wrap_angle(o.yaw + turn);
   return out;
 }
 
 }  // namespace
 
-std::vector<MotionStep> AgentCore::onto_own_cell() {
+std::vector<plan::MotionStep> AgentCore::onto_own_cell() {
   Round& r = *round_;
   if (planner_->plans_team()) return {};  // team plans are timed from the cells as they are
-  const GridSpec grid = map_grid(config_.grid, r.map_rows, r.map_cols);
+  const maps::GridSpec grid = map_grid(config_.grid, r.map_rows, r.map_cols);
   if (!grid.contains(r.own.cell)) return {};
   const Pose2 o = body_.odometry();
   double yaw = o.yaw;
-  std::vector<MotionStep> out =
+  std::vector<plan::MotionStep> out =
       centre_steps(o, grid.cell_center(r.own.cell.row, r.own.cell.col), &yaw);
   if (planner_->uses_map()) {
     r.motion.start_yaw = yaw;  // map-aware plans start from the real heading, after the drive
   } else {
-    const double turn = wrap_angle(dir_to_yaw(r.own.dir) - yaw);
+    const double turn = maps::wrap_angle(maps::dir_to_yaw(r.own.dir) - yaw);
     if (std::abs(turn) > kRealignRad || (!out.empty() && std::abs(turn) > 1e-3)) {
       out.push_back({BehaviorKind::kPivot, turn});
     }
@@ -125,14 +125,14 @@ std::vector<MotionStep> AgentCore::onto_own_cell() {
   return out;
 }
 
-Plan AgentCore::plan_own(int target) {
+plan::Plan AgentCore::plan_own(int target) {
   Round& r = *round_;
-  const GridSpec grid = map_grid(config_.grid, r.map_rows, r.map_cols);
+  const maps::GridSpec grid = map_grid(config_.grid, r.map_rows, r.map_cols);
   if (planner_->plans_team()) {
     // Every robot of the decision, from where the round found it, to the target the decision
     // gave it (-1: none known, it stays put). No real headings: the others do not know ours,
     // and every robot must compute the same plans from the same decision.
-    TeamPlanRequest t;
+    plan::TeamPlanRequest t;
     t.grid = grid;
     t.occupancy = config_.occupancy.get();
     t.targets = r.targets;
@@ -140,7 +140,7 @@ Plan AgentCore::plan_own(int target) {
     size_t self = 0;
     for (size_t i = 0; i < r.rec.robots.size(); ++i) {
       const std::string& a = r.rec.robots[i];
-      TeamMember m;
+      plan::TeamMember m;
       m.address = a;
       m.target = i < r.rec.assignment.size() ? r.rec.assignment[i] : -1;
       if (a == config_.address) {
@@ -156,10 +156,10 @@ Plan AgentCore::plan_own(int target) {
       }
       t.members.push_back(m);
     }
-    std::vector<Plan> plans = planner_->plan_team(t);
+    std::vector<plan::Plan> plans = planner_->plan_team(t);
     return plans.at(self);
   }
-  PlanRequest req;
+  plan::PlanRequest req;
   req.grid = grid;
   req.start = r.own.cell;
   req.facing = r.own.dir;
@@ -178,8 +178,8 @@ void AgentCore::start_motion(int target, SimNanos now) {
   MotionState& m = r.motion;
   m.stepwise = planner_->uses_map() || planner_->plans_team();
   if (m.stepwise && !planner_->plans_team()) choose_parking(target, now);
-  const std::vector<MotionStep> back = onto_own_cell();
-  Plan plan = plan_own(target);
+  const std::vector<plan::MotionStep> back = onto_own_cell();
+  plan::Plan plan = plan_own(target);
   m.start_yaw.reset();
   plan.steps.insert(plan.steps.begin(), back.begin(), back.end());
   phase_ = AgentPhase::kMoving;
@@ -187,7 +187,7 @@ void AgentCore::start_motion(int target, SimNanos now) {
                              << plan.steps.size() << " behaviours"
                              << (m.stepwise ? ", step by step" : "") << ")";
   if (!m.stepwise) {  // open loop: the whole plan at once, rangers as they are (off)
-    for (const MotionStep& s : plan.steps) r.behaviour_ids.push_back(queue_step(body_, s));
+    for (const plan::MotionStep& s : plan.steps) r.behaviour_ids.push_back(queue_step(body_, s));
     return;
   }
   if (!plan.reachable) {
@@ -195,7 +195,7 @@ void AgentCore::start_motion(int target, SimNanos now) {
     m.detail = plan.why;
     return;  // idle: finish_motion concludes at the next tick
   }
-  for (const MotionStep& s : plan.steps) m.queue.push_back({s, true});
+  for (const plan::MotionStep& s : plan.steps) m.queue.push_back({s, true});
   if (!m.queue.empty()) run_step(now);
 }
 
@@ -242,11 +242,11 @@ bool AgentCore::step_on(SimNanos now) {
   if (m.outcome.empty() && m.queue.empty() && !m.replan_after && m.centrings < kMaxCentrings) {
     // The plan is done. In the target cell but off its centre (drift, a back-up): drive onto it.
     const Pose2 o = body_.odometry();
-    const GridSpec grid = map_grid(config_.grid, r.map_rows, r.map_cols);
+    const maps::GridSpec grid = map_grid(config_.grid, r.map_rows, r.map_cols);
     const net::Cell goal = r.targets.at(static_cast<size_t>(r.target));
     double yaw = 0;
     if (grid.cell_of(o.x, o.y) == goal) {
-      for (const MotionStep& s : centre_steps(o, grid.cell_center(goal.row, goal.col), &yaw)) {
+      for (const plan::MotionStep& s : centre_steps(o, grid.cell_center(goal.row, goal.col), &yaw)) {
         m.queue.push_back({s, true});
       }
       if (!m.queue.empty()) ++m.centrings;
@@ -308,8 +308,8 @@ bool AgentCore::count_replan(SimNanos now) {
 }
 
 bool AgentCore::saw_known_obstacle(BehaviorStatus status, const Pose2& o,
-                                   const GridSpec& grid) const {
-  const OccupancyMap* occ = config_.occupancy.get();
+                                   const maps::GridSpec& grid) const {
+  const maps::OccupancyMap* occ = config_.occupancy.get();
   if (occ == nullptr || occ->empty()) return false;
   const bool left = status == BehaviorStatus::kFrontLeft;
   const double reading =
@@ -335,7 +335,7 @@ void AgentCore::react(const BehaviorResult& b, SimNanos now) {
   Round& r = *round_;
   MotionState& m = r.motion;
   const MotionReaction& cfg = config_.reaction;
-  const GridSpec grid = map_grid(config_.grid, r.map_rows, r.map_cols);
+  const maps::GridSpec grid = map_grid(config_.grid, r.map_rows, r.map_cols);
   const Pose2 o = body_.odometry();
   const int k = compass_of(o.yaw);
   // Back to the last cell centre the move passed (plans run between centres, so a replan
@@ -370,7 +370,7 @@ void AgentCore::react(const BehaviorResult& b, SimNanos now) {
   // A front ranger that saw a known obstacle (its ray meets a wall or a box of the map at a
   // shallow angle, e.g. on a diagonal beside a wall) found nothing new: the plan already keeps
   // the chassis clear of it by the map's margin, so the move goes on, its rangers off.
-  const OccupancyMap* occ = config_.occupancy.get();
+  const maps::OccupancyMap* occ = config_.occupancy.get();
   if (forward && front_stop(b.status) && saw_known_obstacle(b.status, o, grid)) {
     const double left = b.param - std::max(0.0, along(m.step_start, o));
     GARCIA_LOG(kDebug, "agent") << config_.address << ": " << to_string(b.status)
@@ -412,14 +412,14 @@ void AgentCore::react(const BehaviorResult& b, SimNanos now) {
     // and goes on without marking the cell. Opposite headings always split this way.
     if (k >= 0 && k <= 3) {
       for (int turn : {2, -2, 3, -3, 4}) {
-        const int s = (k + turn + kCompassMoves) % kCompassMoves;
+        const int s = (k + turn + maps::kCompassMoves) % maps::kCompassMoves;
         const net::Cell c = step_cell(here, s);
         const bool avoided = std::any_of(m.avoided.begin(), m.avoided.end(),
                                          [&](const AvoidedCell& a) { return a.cell == c; });
         if (!grid.contains(c) || avoided ||
             (occ && (occ->blocked(c) || occ->move_blocked(here, s))))
           continue;
-        push(BehaviorKind::kPivot, wrap_angle(dir_to_yaw(static_cast<net::Dir>(s)) - o.yaw));
+        push(BehaviorKind::kPivot, maps::wrap_angle(maps::dir_to_yaw(static_cast<net::Dir>(s)) - o.yaw));
         push(BehaviorKind::kMove, grid.square * (s % 2 != 0 ? std::numbers::sqrt2 : 1.0));
         break;
       }
@@ -428,7 +428,7 @@ void AgentCore::react(const BehaviorResult& b, SimNanos now) {
     } else {
       // Long enough for the yielder to back up, turn a quarter and drive one cell.
       const double yield_s =
-          (2 * grid.square + kPivotMetresPerRadian * kPi) / std::max(body_.speed(), 0.05);
+          (2 * grid.square + plan::kPivotMetresPerRadian * kPi) / std::max(body_.speed(), 0.05);
       m.passed_once = ahead;
       push(BehaviorKind::kWheels, backoff + yield_s);
     }
@@ -442,7 +442,7 @@ void AgentCore::replan(SimNanos now) {
   Round& r = *round_;
   MotionState& m = r.motion;
   std::erase_if(m.avoided, [&](const AvoidedCell& a) { return !a.ledge && a.until <= now; });
-  const GridSpec grid = map_grid(config_.grid, r.map_rows, r.map_cols);
+  const maps::GridSpec grid = map_grid(config_.grid, r.map_rows, r.map_cols);
   const net::Cell goal = m.waypoint ? *m.waypoint : r.targets.at(static_cast<size_t>(r.target));
   const Pose2 o = body_.odometry();
   const net::Cell here = grid.cell_of(o.x, o.y);
@@ -461,22 +461,22 @@ void AgentCore::replan(SimNanos now) {
   }
   // From the centre of the cell it is in: drive there first if a stop left it off the centre.
   double yaw = o.yaw;
-  const std::vector<MotionStep> centring =
+  const std::vector<plan::MotionStep> centring =
       centre_steps(o, grid.cell_center(here.row, here.col), &yaw);
-  PlanRequest req;
+  plan::PlanRequest req;
   req.grid = grid;
   req.start = here;
-  req.facing = yaw_to_dir(yaw);
+  req.facing = maps::yaw_to_dir(yaw);
   req.target = goal;
   req.start_yaw = yaw;
   req.occupancy = config_.occupancy.get();
   for (const AvoidedCell& a : m.avoided) {
     if (!(a.cell == here)) req.avoid.push_back(a.cell);
   }
-  const Plan p = planner_->plan(req);
+  const plan::Plan p = planner_->plan(req);
   if (p.reachable) {
-    for (const MotionStep& s : centring) m.queue.push_back({s, true});
-    for (const MotionStep& s : p.steps) m.queue.push_back({s, true});
+    for (const plan::MotionStep& s : centring) m.queue.push_back({s, true});
+    for (const plan::MotionStep& s : p.steps) m.queue.push_back({s, true});
     GARCIA_LOG(kInfo, "agent") << config_.address << ": replan " << m.replans << " from "
                                << cell_text(here) << ": " << p.steps.size() << " behaviours";
     return;
@@ -508,13 +508,13 @@ void AgentCore::conclude(SimNanos now) {
   }
   Pose2 odo = body_.odometry();
   Cell c = config_.grid.cell_of(odo.x, odo.y);
-  const GridSpec map = map_grid(config_.grid, r.map_rows, r.map_cols);
+  const maps::GridSpec map = map_grid(config_.grid, r.map_rows, r.map_cols);
   phase_ = AgentPhase::kIdle;  // so that a pending host LOC is applied, not deferred again
   if (pending_loc_) {
     apply_host_location(*pending_loc_);
     pending_loc_.reset();
   } else if (map.contains(c)) {
-    loc_ = net::ControlLoc{net::Cell{c.row, c.col}, yaw_to_dir(odo.yaw)};
+    loc_ = net::ControlLoc{net::Cell{c.row, c.col}, maps::yaw_to_dir(odo.yaw)};
   } else {
     GARCIA_LOG(kWarn, "agent") << config_.address << ": odometry puts the robot off the map ("
                                << odo.x << ", " << odo.y << "); location now unknown";

@@ -1,4 +1,4 @@
-// Parking off a passage (planners/parking.h): before its first plan, a robot whose target is
+// Parking off a passage (plan/parking.h): before its first plan, a robot whose target is
 // the only way through for another robot of the decision picks a waiting cell nearby, drives
 // there, and waits until those robots have reported the end of their motion (a beacon LOC
 // other than the cell they started from) or until MotionReaction::hold_max_s has passed.
@@ -6,8 +6,8 @@
 
 #include "agents/agent_core.h"
 #include "agents/agent_core_internal.h"
-#include "agents/planners/grid_search.h"
-#include "agents/planners/parking.h"
+#include "plan/grid_search.h"
+#include "plan/parking.h"
 #include "core/log.h"
 
 namespace garcia::agents {
@@ -16,7 +16,7 @@ namespace {
 
 constexpr double kHoldPollS = 1.0;  // a wait in place between two looks at the others' LOCs
 
-GridSpec map_grid(GridSpec g, int rows, int cols) {
+maps::GridSpec map_grid(maps::GridSpec g, int rows, int cols) {
   g.rows = rows;
   g.cols = cols;
   return g;
@@ -27,12 +27,12 @@ GridSpec map_grid(GridSpec g, int rows, int cols) {
 void AgentCore::choose_parking(int target, SimNanos now) {
   Round& r = *round_;
   MotionState& m = r.motion;
-  const OccupancyMap* occ = config_.occupancy.get();
+  const maps::OccupancyMap* occ = config_.occupancy.get();
   if (occ == nullptr || occ->empty() || target < 0) return;
-  const GridSpec grid = map_grid(config_.grid, r.map_rows, r.map_cols);
+  const maps::GridSpec grid = map_grid(config_.grid, r.map_rows, r.map_cols);
   const net::Cell goal = r.targets.at(static_cast<size_t>(target));
   // The others of this decision that have a target, from where the round found them.
-  std::vector<ParkingPeer> peers;
+  std::vector<plan::ParkingPeer> peers;
   std::vector<std::string> addresses;
   std::vector<net::Dir> facings;
   for (size_t i = 0; i < r.rec.robots.size() && i < r.rec.assignment.size(); ++i) {
@@ -45,27 +45,27 @@ void AgentCore::choose_parking(int target, SimNanos now) {
     addresses.push_back(a);
     facings.push_back(it->second.loc->dir);
   }
-  const MoveRules rules(grid, occ, {});
-  const std::vector<int> needing = peers_needing(rules, peers, goal);
+  const plan::MoveRules rules(grid, occ, {});
+  const std::vector<int> needing = plan::peers_needing(rules, peers, goal);
   if (needing.empty()) return;
   // Where they will drive, as this robot's own planner would take them (no replans foreseen).
   std::vector<net::Cell> their_paths;
   for (int j : needing) {
-    PlanRequest req;
+    plan::PlanRequest req;
     req.grid = grid;
     req.start = peers[static_cast<size_t>(j)].start;
     req.facing = facings[static_cast<size_t>(j)];
     req.target = peers[static_cast<size_t>(j)].target;
     req.occupancy = occ;
-    const Plan p = planner_->plan(req);
+    const plan::Plan p = planner_->plan(req);
     if (p.reachable) their_paths.insert(their_paths.end(), p.cells.begin(), p.cells.end());
   }
   const std::optional<net::Cell> wait =
-      waiting_cell(rules, r.own.cell, goal, peers, needing, their_paths);
+      plan::waiting_cell(rules, r.own.cell, goal, peers, needing, their_paths);
   std::string who;
   for (int j : needing) who += (who.empty() ? "" : ", ") + addresses[static_cast<size_t>(j)];
   if (!wait) {
-    GARCIA_LOG(kInfo, "agent") << config_.address << ": target " << cell_label(goal)
+    GARCIA_LOG(kInfo, "agent") << config_.address << ": target " << plan::cell_label(goal)
                                << " is the only way through for " << who
                                << ", but no cell to wait on: going straight there";
     return;
@@ -75,9 +75,9 @@ void AgentCore::choose_parking(int target, SimNanos now) {
     m.hold_for.emplace_back(addresses[static_cast<size_t>(j)], peers[static_cast<size_t>(j)].start);
   }
   m.hold_until = now + from_seconds(config_.reaction.hold_max_s);
-  GARCIA_LOG(kInfo, "agent") << config_.address << ": target " << cell_label(goal)
+  GARCIA_LOG(kInfo, "agent") << config_.address << ": target " << plan::cell_label(goal)
                              << " is the only way through for " << who << ": waits on "
-                             << cell_label(*wait) << " until they have passed";
+                             << plan::cell_label(*wait) << " until they have passed";
 }
 
 bool AgentCore::hold_step(SimNanos now) {
@@ -91,7 +91,7 @@ bool AgentCore::hold_step(SimNanos now) {
     return true;
   }
   GARCIA_LOG(kInfo, "agent") << config_.address << ": leaves the waiting cell "
-                             << cell_label(*m.waypoint)
+                             << plan::cell_label(*m.waypoint)
                              << (passed ? " (the others have passed)" : " (waited long enough)");
   m.waypoint.reset();
   m.hold_for.clear();

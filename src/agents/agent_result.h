@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "agents/allocators/cost_matrix.h"
+#include "alloc/cost_matrix.h"
 #include "net/message.h"
 #include "physics/robot_hardware.h"
 

@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "agents/agent_core_internal.h"
-#include "agents/allocators/costs.h"
+#include "alloc/costs.h"
 #include "agents/pref_costs.h"
 #include "core/log.h"
 #include "net/address.h"
@@ -150,7 +150,7 @@ void AgentCore::enter_locations(SimNanos now) {
   r.targets = targets_;
   r.own = *loc_;
   r.rec.targets = targets_;
-  GridSpec map = config_.grid;
+  maps::GridSpec map = config_.grid;
   map.rows = r.map_rows;
   map.cols = r.map_cols;
   bool inside = map.contains(r.own.cell.row, r.own.cell.col);
@@ -171,12 +171,12 @@ void AgentCore::enter_locations(SimNanos now) {
 
 std::vector<double> AgentCore::own_target_costs() const {
   const Round& r = *round_;
-  PlanRequest from;
-  from.grid = GridSpec{r.map_rows, r.map_cols, config_.grid.square};
+  plan::PlanRequest from;
+  from.grid = maps::GridSpec{r.map_rows, r.map_cols, config_.grid.square};
   from.start = r.own.cell;
   from.facing = r.own.dir;
   // The onboard map, when it is of the map the host announced (an external host may differ).
-  const OccupancyMap* map = config_.occupancy.get();
+  const maps::OccupancyMap* map = config_.occupancy.get();
   if (map != nullptr && map->rows == r.map_rows && map->cols == r.map_cols) from.occupancy = map;
   return own_costs(config_.costs, *planner_, from, r.targets);
 }

@@ -14,12 +14,12 @@ alloc::CostMatrix AgentCore::task_costs() const {
   const Round& r = *round_;
   const int m = static_cast<int>(r.targets.size());
   alloc::CostMatrix out(m, m);
-  PlanRequest from;
-  from.grid = GridSpec{r.map_rows, r.map_cols, config_.grid.square};
+  plan::PlanRequest from;
+  from.grid = maps::GridSpec{r.map_rows, r.map_cols, config_.grid.square};
   // Facing North at every task: the others cannot know how a robot will face there, and
   // every robot must compute the same matrix.
   from.facing = net::Dir::kN;
-  const OccupancyMap* map = config_.occupancy.get();
+  const maps::OccupancyMap* map = config_.occupancy.get();
   if (map != nullptr && map->rows == r.map_rows && map->cols == r.map_cols) from.occupancy = map;
   for (int a = 0; a < m; ++a) {
     from.start = r.targets[static_cast<std::size_t>(a)];

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "agents/allocators/costs.h"
+#include "alloc/costs.h"
 
 namespace garcia::agents {
 
@@ -14,8 +14,8 @@ bool is_cost_name(std::string_view name) {
   return name == kEuclideanCosts || name == kPathCosts;
 }
 
-std::vector<double> own_costs(std::string_view costs, const Planner& planner,
-                              const PlanRequest& from, const std::vector<net::Cell>& targets) {
+std::vector<double> own_costs(std::string_view costs, const plan::Planner& planner,
+                              const plan::PlanRequest& from, const std::vector<net::Cell>& targets) {
   std::vector<double> out;
   out.reserve(targets.size());
   if (costs == kEuclideanCosts) {
@@ -27,10 +27,10 @@ std::vector<double> own_costs(std::string_view costs, const Planner& planner,
                                 "'; choose euclidean or path");
   }
   for (const net::Cell& t : targets) {
-    PlanRequest r = from;
+    plan::PlanRequest r = from;
     r.target = t;
-    const Plan plan = planner.plan(r);
-    out.push_back(plan.reachable ? path_cost_m(plan) : kUnreachableCostM);
+    const plan::Plan plan = planner.plan(r);
+    out.push_back(plan.reachable ? plan::path_cost_m(plan) : kUnreachableCostM);
   }
   return out;
 }

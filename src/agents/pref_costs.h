@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "agents/planners/planner.h"
+#include "plan/planner.h"
 
 namespace garcia::agents {
 
@@ -24,7 +24,7 @@ bool is_cost_name(std::string_view name);
 // The costs from `from` (its grid, start, facing, occupancy, avoid; its target is ignored) to
 // each target: "euclidean" in cells, "path" in metres (kUnreachableCostM where the plan is
 // unreachable). Throws std::invalid_argument for another `costs`, or when the planner throws.
-std::vector<double> own_costs(std::string_view costs, const Planner& planner,
-                              const PlanRequest& from, const std::vector<net::Cell>& targets);
+std::vector<double> own_costs(std::string_view costs, const plan::Planner& planner,
+                              const plan::PlanRequest& from, const std::vector<net::Cell>& targets);
 
 }  // namespace garcia::agents

@@ -15,7 +15,7 @@
 
 #include "agents/agent_config.h"
 #include "agents/agent_rng.h"
-#include "agents/allocators/registry.h"
+#include "alloc/registry.h"
 #include "agents/robot_agent.h"
 #include "cli/agent_report.h"
 #include "cli/commands.h"
@@ -172,7 +172,7 @@ void run(const AgentOptions& o) {
     SceneSpec spec;
     spec.arena = o.arena;
     spec.models_dir = models;
-    spec.robots.push_back(RobotPlacement{o.name, Cell{o.start[0], o.start[1]}, kYawNorth, {}});
+    spec.robots.push_back(RobotPlacement{o.name, Cell{o.start[0], o.start[1]}, maps::kYawNorth, {}});
     WorldConfig wc;
     wc.seed = o.seed;
     wc.trajectory_period = 0;
@@ -191,8 +191,8 @@ void run(const AgentOptions& o) {
     }
     bare_clock = std::make_unique<SimClock>();
     instant = std::make_unique<InstantBody>(o.name, *bare_clock);
-    const Point2 c = cfg.grid.cell_center(o.start[0], o.start[1]);
-    instant->place(Pose2{c.x, c.y, kYawNorth});
+    const maps::Point2 c = cfg.grid.cell_center(o.start[0], o.start[1]);
+    instant->place(Pose2{c.x, c.y, maps::kYawNorth});
     body = instant.get();
     clock = bare_clock.get();
   }

@@ -10,12 +10,12 @@
 #include <string>
 #include <vector>
 
-#include "agents/allocators/allocate_once.h"
-#include "agents/allocators/cost_csv.h"
-#include "agents/allocators/costs.h"
-#include "agents/allocators/params.h"
-#include "agents/allocators/registry.h"
-#include "agents/allocators/route_optimum.h"
+#include "alloc/allocate_once.h"
+#include "alloc/cost_csv.h"
+#include "alloc/costs.h"
+#include "alloc/params.h"
+#include "alloc/registry.h"
+#include "alloc/route_optimum.h"
 #include "cli/commands.h"
 #include "core/rng.h"
 

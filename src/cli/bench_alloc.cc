@@ -19,9 +19,9 @@
 #include <utility>
 #include <vector>
 
-#include "agents/allocators/hungarian.h"
-#include "agents/allocators/hungarian_scan.h"
-#include "agents/allocators/registry.h"
+#include "alloc/hungarian.h"
+#include "alloc/hungarian_scan.h"
+#include "alloc/registry.h"
 #include "cli/commands.h"
 #include "core/rng.h"
 

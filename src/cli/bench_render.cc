@@ -38,11 +38,11 @@ double cpu_ms() {
 
 // A grid path: North (row decreasing) to the target's row, then East or West to its column,
 // at 0.2 m/s with 0.1 s samples; pivots in place at 1 rad/s.
-std::vector<render::PoseSample> grid_path(const GridSpec& g, Cell from, Cell to) {
+std::vector<render::PoseSample> grid_path(const maps::GridSpec& g, Cell from, Cell to) {
   std::vector<render::PoseSample> out;
-  double t = 0, x = g.cell_center_x(from.col), y = g.cell_center_y(from.row), yaw = kYawNorth;
+  double t = 0, x = g.cell_center_x(from.col), y = g.cell_center_y(from.row), yaw = maps::kYawNorth;
   out.push_back({t, x, y, yaw});
-  for (const Point2 p : {g.cell_center(to.row, from.col), g.cell_center(to.row, to.col)}) {
+  for (const maps::Point2 p : {g.cell_center(to.row, from.col), g.cell_center(to.row, to.col)}) {
     const double len = std::hypot(p.x - x, p.y - y);
     if (len < 1e-9) continue;
     const double heading = std::atan2(p.y - y, p.x - x);

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "agents/allocators/registry.h"
-#include "agents/planners/planner.h"
+#include "alloc/registry.h"
+#include "plan/planner.h"
 #include "cli/commands.h"
 #include "episode/catalog.h"
 #include "physics/generated_arena.h"
@@ -47,7 +47,7 @@ void print_allocators(const std::vector<std::string>& plugins) {
 
 void print_planners() {
   std::printf("planners:\n");
-  for (const auto& p : agents::planner_list()) {
+  for (const auto& p : plan::planner_list()) {
     std::printf("  %-26s %s\n", p.name.c_str(), p.description.c_str());
   }
 }

@@ -1,5 +1,6 @@
-# garcia_core: time, the lockstep gate, logging, seeded randomness. No third-party dependencies.
+# garcia_core: time, the lockstep gate, logging, seeded randomness, IPv4 text. No third-party dependencies.
 add_library(garcia_core
+  ipv4.cc
   lockstep_gate.cc
   log.cc
   process_stats.cc

@@ -11,10 +11,10 @@
 
 namespace garcia::episode {
 
-std::shared_ptr<const agents::OccupancyMap> arena_occupancy(const std::string& arena,
+std::shared_ptr<const maps::OccupancyMap> arena_occupancy(const std::string& arena,
                                                             const std::string& models_dir) {
   static std::mutex mutex;
-  static std::map<std::pair<std::string, std::string>, std::shared_ptr<const agents::OccupancyMap>>
+  static std::map<std::pair<std::string, std::string>, std::shared_ptr<const maps::OccupancyMap>>
       cache;
   std::lock_guard<std::mutex> lock(mutex);
   // "" is the default directory: one entry for it, however the caller names it.
@@ -28,7 +28,7 @@ std::shared_ptr<const agents::OccupancyMap> arena_occupancy(const std::string& a
   probe.name = "probe";
   probe.cell = {0, 0};
   spec.robots.push_back(probe);
-  auto map = std::make_shared<const agents::OccupancyMap>(build_occupancy(build_scene(spec)));
+  auto map = std::make_shared<const maps::OccupancyMap>(build_occupancy(build_scene(spec)));
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   GARCIA_LOG(kDebug, "episode") << "occupancy map of arena " << arena << ": "

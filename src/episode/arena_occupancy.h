@@ -5,13 +5,13 @@
 #include <memory>
 #include <string>
 
-#include "agents/planners/occupancy.h"
+#include "maps/occupancy.h"
 
 namespace garcia::episode {
 
 // The map of `arena` (a name, a file or open-RxC) under `models_dir`; thread-safe. Throws what
 // build_scene throws for an unknown or broken arena.
-std::shared_ptr<const agents::OccupancyMap> arena_occupancy(const std::string& arena,
+std::shared_ptr<const maps::OccupancyMap> arena_occupancy(const std::string& arena,
                                                             const std::string& models_dir);
 
 }  // namespace garcia::episode

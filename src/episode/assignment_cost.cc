@@ -3,16 +3,16 @@
 #include <cmath>
 #include <set>
 
-#include "agents/allocators/cost_matrix.h"
-#include "agents/allocators/hungarian.h"
-#include "agents/planners/planner.h"
+#include "alloc/cost_matrix.h"
+#include "alloc/hungarian.h"
+#include "plan/planner.h"
 #include "agents/pref_costs.h"
 #include "episode/planner_choice.h"
 #include "net/message.h"
 
 namespace garcia::episode {
 
-std::vector<std::vector<double>> distance_matrix_m(const Scenario& s, const GridSpec& grid) {
+std::vector<std::vector<double>> distance_matrix_m(const Scenario& s, const maps::GridSpec& grid) {
   std::vector<std::vector<double>> m;
   for (const RobotSpec& r : s.robots) {
     std::vector<double> row;
@@ -24,17 +24,17 @@ std::vector<std::vector<double>> distance_matrix_m(const Scenario& s, const Grid
   return m;
 }
 
-std::vector<std::vector<double>> path_matrix_m(const Scenario& s, const GridSpec& grid,
-                                               const agents::OccupancyMap* occupancy) {
-  const agents::OccupancyMap none;
+std::vector<std::vector<double>> path_matrix_m(const Scenario& s, const maps::GridSpec& grid,
+                                               const maps::OccupancyMap* occupancy) {
+  const maps::OccupancyMap none;
   const auto planner =
-      agents::make_planner(choose_planner(s.planner, occupancy != nullptr ? *occupancy : none));
+      plan::make_planner(choose_planner(s.planner, occupancy != nullptr ? *occupancy : none));
   // As each robot computes its own PREF (agents/pref_costs.h): the map grid, its cell and facing.
-  const GridSpec map{grid.rows, grid.cols, grid.square};
+  const maps::GridSpec map{grid.rows, grid.cols, grid.square};
   std::vector<std::vector<double>> m;
   for (const RobotSpec& r : s.robots) {
     const auto facing = net::parse_dir(r.facing);
-    agents::PlanRequest from;
+    plan::PlanRequest from;
     from.grid = map;
     from.start = r.cell;
     from.facing = facing ? *facing : net::Dir::kN;
@@ -44,15 +44,15 @@ std::vector<std::vector<double>> path_matrix_m(const Scenario& s, const GridSpec
   return m;
 }
 
-std::vector<std::vector<double>> cost_matrix_m(const Scenario& s, const GridSpec& grid,
-                                               const agents::OccupancyMap* occupancy) {
+std::vector<std::vector<double>> cost_matrix_m(const Scenario& s, const maps::GridSpec& grid,
+                                               const maps::OccupancyMap* occupancy) {
   return s.allocator.costs == agents::kPathCosts ? path_matrix_m(s, grid, occupancy)
                                                  : distance_matrix_m(s, grid);
 }
 
-CostOut assignment_cost(const Scenario& s, const GridSpec& grid,
+CostOut assignment_cost(const Scenario& s, const maps::GridSpec& grid,
                         const std::vector<TargetChoice>& assignment,
-                        const agents::OccupancyMap* occupancy) {
+                        const maps::OccupancyMap* occupancy) {
   const auto rows = cost_matrix_m(s, grid, occupancy);
   CostOut c;
   for (std::size_t i = 0; i < assignment.size() && i < rows.size(); ++i) {

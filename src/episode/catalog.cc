@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "agents/allocators/registry.h"
-#include "agents/planners/planner.h"
+#include "alloc/registry.h"
+#include "plan/planner.h"
 #include "physics/generated_arena.h"
 #include "physics/scene_builder.h"
 
@@ -14,7 +14,7 @@ Catalog builtin_catalog(const std::string& models_dir) {
   Catalog c;
   for (const alloc::AllocatorInfo& a : alloc::registered_allocators())
     c.allocators.push_back(a.name);
-  c.planners = agents::planner_names();
+  c.planners = plan::planner_names();
   c.models_dir = models_dir;
   const std::filesystem::path dir = std::filesystem::path(models_dir) / "arenas";
   std::vector<std::filesystem::path> files;

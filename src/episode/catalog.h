@@ -6,13 +6,13 @@
 #include <string>
 #include <vector>
 
-#include "physics/grid.h"
+#include "maps/grid.h"
 
 namespace garcia::episode {
 
 struct ArenaInfo {
   std::string name;  // file stem (<models>/arenas/<name>.xml) or generated name (open-RxC)
-  GridSpec grid;     // the grid the arena declares
+  maps::GridSpec grid;     // the grid the arena declares
 };
 
 struct Catalog {

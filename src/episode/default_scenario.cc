@@ -20,7 +20,7 @@ Scenario default_scenario() {
 namespace {
 
 // Distinct random cells of the map not in `taken`, drawn from `rng`.
-std::vector<Cell> random_free_cells(const GridSpec& a, const std::vector<Cell>& taken, int count,
+std::vector<Cell> random_free_cells(const maps::GridSpec& a, const std::vector<Cell>& taken, int count,
                                     const CellFilter& usable, Rng* rng, const char* field) {
   std::vector<Cell> free;
   for (int r = 0; r < a.rows; ++r) {
@@ -51,14 +51,14 @@ constexpr std::uint64_t kTargetPlacementTag = 0x746172676574ULL;  // "target"
 
 }  // namespace
 
-void place_random_robots(Scenario* s, const GridSpec& grid, int count, const CellFilter& usable) {
+void place_random_robots(Scenario* s, const maps::GridSpec& grid, int count, const CellFilter& usable) {
   Rng rng = Rng(s->seed).fork(kRobotPlacementTag);
   const auto cells = random_free_cells(grid, s->targets, count, usable, &rng, "--robots");
   s->robots.clear();
   for (const Cell& c : cells) s->robots.push_back({c, "N"});
 }
 
-void place_random_targets(Scenario* s, const GridSpec& grid, int count, const CellFilter& usable) {
+void place_random_targets(Scenario* s, const maps::GridSpec& grid, int count, const CellFilter& usable) {
   Rng rng = Rng(s->seed).fork(kTargetPlacementTag);
   std::vector<Cell> taken;
   for (const auto& r : s->robots) taken.push_back(r.cell);

@@ -21,11 +21,11 @@ using CellFilter = std::function<bool(Cell)>;
 // Replace the robots with `count` robots at distinct random cells of `grid` that `usable`
 // accepts, facing North, avoiding target cells; draws come from the scenario seed. Throws if
 // the map has too few such cells.
-void place_random_robots(Scenario* s, const GridSpec& grid, int count,
+void place_random_robots(Scenario* s, const maps::GridSpec& grid, int count,
                          const CellFilter& usable = {});
 // Replace the targets with `count` targets at distinct random cells that `usable` accepts and no
 // robot occupies (their timing is dropped: each is known at the start).
-void place_random_targets(Scenario* s, const GridSpec& grid, int count,
+void place_random_targets(Scenario* s, const maps::GridSpec& grid, int count,
                           const CellFilter& usable = {});
 
 }  // namespace garcia::episode

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "agents/planners/planner.h"
+#include "plan/planner.h"
 #include "episode/arena_occupancy.h"
 #include "episode/catalog.h"
 #include "episode/episode_collect.h"
@@ -35,7 +35,7 @@ EpisodeRun run_episode(const Scenario& scenario, const EpisodeOptions& options) 
   // The planner "auto" stands for is the one that runs and that result.json records.
   Scenario s = scenario;
   s.planner = choose_planner(s.planner, *arena_occupancy(s.arena, models));
-  const std::vector<std::string> built_in = agents::planner_names();
+  const std::vector<std::string> built_in = plan::planner_names();
   if (std::find(built_in.begin(), built_in.end(), s.planner) == built_in.end()) {
     throw std::invalid_argument("scenario: planner: " + scenario.planner + " chose '" + s.planner +
                                 "' for arena " + s.arena +

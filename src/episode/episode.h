@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "agents/allocators/registry.h"
+#include "alloc/registry.h"
 #include "episode/paths_image.h"
 #include "episode/result.h"
 #include "episode/scenario.h"

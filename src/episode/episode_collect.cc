@@ -71,7 +71,7 @@ int count_stops(const agents::AgentResult& ar) {
 
 // The cell robot `robot` stood in at sim time `at_s` (the first sample from then on), or
 // `fallback` when nothing was sampled.
-Cell cell_at(const std::vector<garcia::TrajectorySample>& samples, const GridSpec& grid, int robot,
+Cell cell_at(const std::vector<garcia::TrajectorySample>& samples, const maps::GridSpec& grid, int robot,
              double at_s, Cell fallback) {
   for (const garcia::TrajectorySample& t : samples) {
     if (t.robot == robot && to_seconds(t.time) >= at_s) return grid.cell_of(t.truth.x, t.truth.y);
@@ -109,7 +109,7 @@ std::string describe_sharing(const std::vector<TargetChoice>& a) {
 
 EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
   World& world = *rig.world;
-  const GridSpec grid = world.grid();
+  const maps::GridSpec grid = world.grid();
   const int n = static_cast<int>(rig.agents.size());
   const bool external = rig.host_options.external;
   const std::vector<std::string>& addresses = rig.addresses;
@@ -167,7 +167,7 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
         if (j >= 0) {
           ro.target = j;
           ro.target_cell = s.targets[static_cast<std::size_t>(j)];
-          const Point2 c = grid.cell_center(ro.target_cell->row, ro.target_cell->col);
+          const maps::Point2 c = grid.cell_center(ro.target_cell->row, ro.target_cell->col);
           ro.distance_to_target_m = std::hypot(p.x - c.x, p.y - c.y);
         }
       } else if (d.own_target >= 0) {
@@ -175,7 +175,7 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
         const std::vector<Cell> targets = external ? d.targets : s.targets;
         if (static_cast<std::size_t>(d.own_target) < targets.size()) {
           ro.target_cell = targets[static_cast<std::size_t>(d.own_target)];
-          const Point2 c = grid.cell_center(ro.target_cell->row, ro.target_cell->col);
+          const maps::Point2 c = grid.cell_center(ro.target_cell->row, ro.target_cell->col);
           ro.distance_to_target_m = std::hypot(p.x - c.x, p.y - c.y);
         }
       }

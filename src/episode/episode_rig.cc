@@ -63,7 +63,7 @@ Rig::Rig(const Scenario& s, const EpisodeOptions& options, const std::string& mo
   wc.tiles.layout = s.physics.tiles;
   wc.tiles.threads = s.physics.threads;
   world = std::make_unique<World>(scene_spec_of(s, models_dir), wc, &gate);
-  const GridSpec grid = world->grid();
+  const maps::GridSpec grid = world->grid();
   occupancy = arena_occupancy(s.arena, models_dir);
   mission = std::make_unique<MissionDriver>(s, grid);
   const bool replans = s.mission.replan != Replan::kNone;

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "agents/allocators/registry.h"
+#include "alloc/registry.h"
 #include "agents/host_controller.h"
 #include "agents/robot_agent.h"
 #include "core/lockstep_gate.h"
@@ -34,7 +34,7 @@ struct Rig {
   HostOptions host_options;                                 // from the scenario's network
   std::vector<std::string> addresses;                       // robot i's address
   agents::HostScript script;                                // MAP/LOC/TAR the host announces
-  std::shared_ptr<const agents::OccupancyMap> occupancy;    // the arena's map, every robot's
+  std::shared_ptr<const maps::OccupancyMap> occupancy;    // the arena's map, every robot's
   std::unique_ptr<MissionDriver> mission;                   // served targets, on-idle rounds
 
   // Builds the scene and every endpoint of `s` (models from `models_dir`); starts nothing.

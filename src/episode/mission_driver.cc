@@ -22,7 +22,7 @@ constexpr double kIdleBackoffMaxS = 32.0;
 
 }  // namespace
 
-MissionDriver::MissionDriver(const Scenario& s, const GridSpec& grid)
+MissionDriver::MissionDriver(const Scenario& s, const maps::GridSpec& grid)
     : scenario_(s),
       tracker_(s, grid),
       decisions_at_round_(s.robots.size(), 0),
@@ -111,7 +111,7 @@ bool MissionDriver::round_changed_something(double now_s, const std::vector<Robo
   if (truth_at_round_.empty()) return true;  // the script's first round: nothing to compare
   bool moved = served_count() > served_at_round_ || change_pending_;
   for (std::size_t i = 0; i < robots.size() && i < truth_at_round_.size() && !moved; ++i) {
-    const Point2 a = robots[i].truth, b = truth_at_round_[i];
+    const maps::Point2 a = robots[i].truth, b = truth_at_round_[i];
     moved = std::hypot(a.x - b.x, a.y - b.y) > kStillM;
   }
   if (moved) {

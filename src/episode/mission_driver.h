@@ -18,7 +18,7 @@ namespace garcia::episode {
 
 class MissionDriver {
  public:
-  MissionDriver(const Scenario& s, const GridSpec& grid);
+  MissionDriver(const Scenario& s, const maps::GridSpec& grid);
 
   // World thread, tick callback: the events due (cancels applied here; the fail and recover
   // events returned, for the caller to power the robots off and on), the tracker, and whether
@@ -54,7 +54,7 @@ class MissionDriver {
   bool stop_due_ = false;                 // on-change: a STOP for the host to send
   int interruptions_ = 0;                 // STOPs that flushed robots mid-motion
   int served_at_round_ = 0;               // targets served when the last round was handed
-  std::vector<Point2> truth_at_round_;    // robots' ground truth then (empty: no round yet)
+  std::vector<maps::Point2> truth_at_round_;    // robots' ground truth then (empty: no round yet)
   int still_rounds_ = 0;                  // rounds in a row that changed nothing
   double still_since_s_ = -1;             // when the latest such round was seen to be still
   int served_count() const;               // targets served so far

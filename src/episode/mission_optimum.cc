@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "agents/allocators/route_optimum.h"
+#include "alloc/route_optimum.h"
 #include "episode/mission_json.h"
 
 namespace garcia::episode {

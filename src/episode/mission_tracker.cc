@@ -5,7 +5,7 @@
 
 namespace garcia::episode {
 
-MissionTracker::MissionTracker(const Scenario& s, const GridSpec& grid)
+MissionTracker::MissionTracker(const Scenario& s, const maps::GridSpec& grid)
     : cells_(s.targets), radius_m_(serve_radius(s)), grid_(grid), targets_(s.targets.size()) {
   for (std::size_t j = 0; j < s.targets.size(); ++j) timing_.push_back(timing_of(s, j));
   watch_.resize(s.robots.size());
@@ -42,7 +42,7 @@ void MissionTracker::update(double now_s, const std::vector<RobotTick>& robots) 
       continue;
     }
     const Cell c = cells_[static_cast<std::size_t>(w.target)];
-    const Point2 centre = grid_.cell_center(c.row, c.col);
+    const maps::Point2 centre = grid_.cell_center(c.row, c.col);
     const bool inside = std::hypot(r.truth.x - centre.x, r.truth.y - centre.y) <= radius_m_;
     if (r.moving || !inside) {  // left (or never reached) the cell before its service was done
       w.target = -1;

@@ -10,13 +10,13 @@
 #include <vector>
 
 #include "episode/scenario.h"
-#include "physics/grid.h"
+#include "maps/grid.h"
 
 namespace garcia::episode {
 
 // What the tracker reads of one robot at a tick.
 struct RobotTick {
-  Point2 truth;                     // ground-truth centre (metres)
+  maps::Point2 truth;                     // ground-truth centre (metres)
   bool moving = false;              // driving (behaviours queued or being flushed)
   int decisions = 0;                // decisions it has ended so far
   std::optional<Cell> last_target;  // the cell its last ended decision sent it to
@@ -32,7 +32,7 @@ struct TargetState {
 
 class MissionTracker {
  public:
-  MissionTracker(const Scenario& s, const GridSpec& grid);  // every target open or not yet known
+  MissionTracker(const Scenario& s, const maps::GridSpec& grid);  // every target open or not yet known
 
   void update(double now_s, const std::vector<RobotTick>& robots);  // one tick, robots by index
   void cancel(int target, double at_s);                             // a cancel event
@@ -55,7 +55,7 @@ class MissionTracker {
   std::vector<Cell> cells_;
   std::vector<TargetTiming> timing_;
   double radius_m_;
-  GridSpec grid_;
+  maps::GridSpec grid_;
   std::vector<TargetState> targets_;
   std::vector<Watch> watch_;  // per robot
 };

@@ -45,7 +45,7 @@ ArenaProbe& arena_probe(const std::string& arena, const std::string& models_dir)
 }
 
 std::vector<std::string> covered_by(ArenaProbe& a, Cell cell, double yaw) {
-  const Point2 c = a.scene.grid.cell_center(cell.row, cell.col);
+  const maps::Point2 c = a.scene.grid.cell_center(cell.row, cell.col);
   std::vector<std::string> out;
   for (const int g : a.probe->overlapping({c.x, c.y, yaw})) out.push_back(a.probe->label(g));
   return out;
@@ -67,8 +67,8 @@ std::string names(const std::vector<std::string>& v) {
 
 std::vector<std::string> start_covered_by(const std::string& arena, const std::string& models_dir,
                                           Cell cell, const std::string& facing) {
-  double yaw = kYawNorth;
-  if (!yaw_of_direction(facing, &yaw)) return {};  // check_scenario reports a bad heading
+  double yaw = maps::kYawNorth;
+  if (!maps::yaw_of_direction(facing, &yaw)) return {};  // check_scenario reports a bad heading
   std::lock_guard<std::mutex> lock(cache_mutex());
   return covered_by(arena_probe(arena, models_dir), cell, yaw);
 }
@@ -78,7 +78,7 @@ std::vector<std::string> target_covered_by(const std::string& arena, const std::
   std::lock_guard<std::mutex> lock(cache_mutex());
   ArenaProbe& a = arena_probe(arena, models_dir);
   std::vector<std::string> first;
-  for (const double yaw : {kYawNorth, kYawEast, kYawSouth, kYawWest}) {
+  for (const double yaw : {maps::kYawNorth, maps::kYawEast, maps::kYawSouth, maps::kYawWest}) {
     std::vector<std::string> here = covered_by(a, cell, yaw);
     if (here.empty()) return {};  // a robot fits facing this way
     if (first.empty()) first = std::move(here);

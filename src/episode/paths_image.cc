@@ -14,9 +14,9 @@
 
 namespace garcia::episode {
 
-render::PathScene make_path_scene(const Scenario& s, const GridSpec& grid,
+render::PathScene make_path_scene(const Scenario& s, const maps::GridSpec& grid,
                                   const std::vector<TrajectorySample>& samples,
-                                  const agents::OccupancyMap* occupancy,
+                                  const maps::OccupancyMap* occupancy,
                                   const MissionOut* mission) {
   render::PathScene scene;
   scene.grid = grid;

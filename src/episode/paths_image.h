@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "agents/planners/occupancy.h"
+#include "maps/occupancy.h"
 #include "episode/result.h"
 #include "episode/scenario.h"
 #include "episode/trajectory_csv.h"
-#include "physics/grid.h"
+#include "maps/grid.h"
 #include "render/frame_sequence.h"
 #include "render/path_scene.h"
 #include "render/top_down_renderer.h"
@@ -23,9 +23,9 @@ namespace garcia::episode {
 // title naming what ran (planner "auto" as chosen on `occupancy`), and the verdicts of
 // `mission` (served times, cancels, failures: mission_marks.h; null: plain targets).
 // write_paths_png() also lets each track move its body, and hatches the arena's blocked cells.
-render::PathScene make_path_scene(const Scenario& s, const GridSpec& grid,
+render::PathScene make_path_scene(const Scenario& s, const maps::GridSpec& grid,
                                   const std::vector<TrajectorySample>& samples,
-                                  const agents::OccupancyMap* occupancy = nullptr,
+                                  const maps::OccupancyMap* occupancy = nullptr,
                                   const MissionOut* mission = nullptr);
 
 struct PathsImageOptions {

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "agents/planners/occupancy.h"
+#include "maps/occupancy.h"
 
 namespace garcia::episode {
 
@@ -15,6 +15,6 @@ inline constexpr const char* kOpenPlanner = "thesis-grid";  // auto, on a map wi
 
 // `requested` unless it is "auto" (or empty); then kMapPlanner if `map` blocks a cell, else
 // kOpenPlanner.
-std::string choose_planner(const std::string& requested, const agents::OccupancyMap& map);
+std::string choose_planner(const std::string& requested, const maps::OccupancyMap& map);
 
 }  // namespace garcia::episode

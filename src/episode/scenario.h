@@ -10,11 +10,11 @@
 #include <vector>
 
 #include "core/clock_mode.h"
-#include "physics/grid.h"
+#include "maps/grid.h"
 
 namespace garcia::episode {
 
-using garcia::Cell;  // a map cell: row grows South, col grows East (physics/grid.h)
+using garcia::Cell;  // a map cell: row grows South, col grows East (maps/grid.h)
 
 // One robot: where it starts and which way it faces (N, NE, E, SE, S, SW, W, NW).
 struct RobotSpec {

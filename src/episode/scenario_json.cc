@@ -9,7 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "agents/allocators/registry.h"
+#include "alloc/registry.h"
 #include "agents/pref_costs.h"
 #include "episode/json_fields.h"
 #include "episode/mission_json.h"
@@ -82,7 +82,7 @@ void check_cell_range(const Cell& c, const std::string& path) {
   }
 }
 
-void check_cell_in(const Cell& c, const GridSpec& g, const std::string& arena,
+void check_cell_in(const Cell& c, const maps::GridSpec& g, const std::string& arena,
                    const std::string& path) {
   if (c.row >= g.rows) {
     bad(join_path(path, "row"), std::to_string(c.row) + " is outside the map (rows 0.." +
@@ -367,7 +367,7 @@ void check_against(const Scenario& s, const Catalog& catalog) {
   std::vector<std::string> planners = catalog.planners;
   planners.push_back(kAutoPlanner);
   check(s.planner, planners, "planner", "planner");
-  const GridSpec& g = arena->grid;
+  const maps::GridSpec& g = arena->grid;
   for (std::size_t i = 0; i < s.robots.size(); ++i) {
     check_cell_in(s.robots[i].cell, g, s.arena, index_path("robots", i));
   }

@@ -10,7 +10,7 @@ SceneSpec scene_spec_of(const Scenario& s, const std::string& models_dir) {
     RobotPlacement p;
     p.name = "r" + std::to_string(i);
     p.cell = s.robots[i].cell;
-    yaw_of_direction(s.robots[i].facing, &p.yaw);
+    maps::yaw_of_direction(s.robots[i].facing, &p.yaw);
     spec.robots.push_back(p);
   }
   return spec;

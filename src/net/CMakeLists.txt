@@ -15,7 +15,7 @@ add_library(garcia_net
   udp_socket.cc
 )
 target_include_directories(garcia_net PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(garcia_net PUBLIC garcia_core nlohmann_json::nlohmann_json
+target_link_libraries(garcia_net PUBLIC garcia_maps garcia_core nlohmann_json::nlohmann_json
                       PRIVATE garcia_warnings)
 # Real endpoints: CONTROL-sender allow-list (--allow-hosts) and --bind/--broadcast address checks.
 target_sources(garcia_net PRIVATE allow_list.cc address_range.cc)

@@ -11,17 +11,19 @@
 #include <vector>
 
 #include "core/cell.h"
+#include "maps/compass.h"
+#include "maps/grid.h"
 
 namespace garcia::net {
 
-// Facing as the host types it, upper-cased (docs/protocol.md); kUnknown is "u".
-enum class Dir { kN, kNE, kE, kSE, kS, kSW, kW, kNW, kUnknown };
+// Facing as the host types it, upper-cased (docs/protocol.md); kUnknown is "u" (maps/compass.h).
+using maps::Dir;
 
 // A grid cell (core/cell.h); kUnsetCell (9999) in both fields = unknown, as in the listings.
 using garcia::Cell;
 using garcia::kUnsetCell;
 using garcia::kUnsetLocation;
-inline constexpr int kMaxRowsCols = 100;              // MAX_ROWS_COLS
+inline constexpr int kMaxRowsCols = maps::kMaxRowsCols;  // MAX_ROWS_COLS (100)
 inline constexpr std::size_t kMaxMessageBytes = 512;  // BUFFER_SIZE
 
 // One preference entry of PREF: (value, target key "t<j>"), kept as on the wire.

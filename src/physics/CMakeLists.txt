@@ -3,7 +3,7 @@
 # Agents link this and nothing else of physics, so agent code that calls MuJoCo fails to link.
 add_library(garcia_hardware robot_hardware.cc)
 target_include_directories(garcia_hardware PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(garcia_hardware PUBLIC garcia_core PRIVATE garcia_warnings)
+target_link_libraries(garcia_hardware PUBLIC garcia_maps garcia_core PRIVATE garcia_warnings)
 
 # garcia_physics: scene composition (arena + N Garcias), the World (MuJoCo model/data, clock,
 # lockstep gate, step order), the Garcia hardware (behaviours, encoders, odometry, IR, edges),

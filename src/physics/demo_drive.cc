@@ -9,7 +9,7 @@
 
 namespace garcia {
 
-std::vector<RobotPlacement> spread_placements(const GridSpec& grid, int n) {
+std::vector<RobotPlacement> spread_placements(const maps::GridSpec& grid, int n) {
   if (n < 0) throw std::invalid_argument("robot count must be >= 0");
   if (n > grid.rows * grid.cols) {
     throw std::invalid_argument("cannot place " + std::to_string(n) + " robots on a " +
@@ -36,7 +36,7 @@ std::vector<RobotPlacement> spread_placements(const GridSpec& grid, int n) {
     // Bias toward the south-west of each block so the square (North, then East) has room.
     p.cell.row = std::clamp(static_cast<int>(std::floor((a + 1) * sr)) - 1, 0, grid.rows - 1);
     p.cell.col = std::clamp(static_cast<int>(std::floor(b * sc)), 0, grid.cols - 1);
-    p.yaw = kYawNorth;
+    p.yaw = maps::kYawNorth;
     out.push_back(p);
   }
   return out;

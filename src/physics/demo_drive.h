@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "physics/grid.h"
+#include "maps/grid.h"
 #include "physics/robot_hardware.h"
 #include "physics/scene_builder.h"
 
@@ -15,7 +15,7 @@ namespace garcia {
 // N placements on distinct cells spread evenly over the grid, facing North, leaving the
 // cell to the North and East of each free where the grid allows (room for a square).
 // Throws std::invalid_argument if the grid has fewer than n cells.
-std::vector<RobotPlacement> spread_placements(const GridSpec& grid, int n);
+std::vector<RobotPlacement> spread_placements(const maps::GridSpec& grid, int n);
 
 // Drives a square of `side` metres (move, pivot -pi/2, four times), again and again.
 class SquarePatrol {

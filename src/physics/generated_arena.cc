@@ -52,8 +52,8 @@ std::optional<GeneratedArenaSize> generated_arena_size(const std::string& name) 
   return GeneratedArenaSize{*rows, *cols};
 }
 
-GridSpec generated_arena_grid(const GeneratedArenaSize& size) {
-  GridSpec g;
+maps::GridSpec generated_arena_grid(const GeneratedArenaSize& size) {
+  maps::GridSpec g;
   g.rows = size.rows;
   g.cols = size.cols;
   g.square = kSquare;
@@ -64,7 +64,7 @@ GridSpec generated_arena_grid(const GeneratedArenaSize& size) {
 }
 
 std::string generated_arena_xml(const GeneratedArenaSize& size) {
-  const GridSpec g = generated_arena_grid(size);
+  const maps::GridSpec g = generated_arena_grid(size);
   const double w = g.width(), h = g.height();
   const double x0 = g.origin_x, y0 = g.origin_y;  // north-west corner of cell (0, 0)
   char head[512];

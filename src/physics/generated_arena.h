@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "physics/grid.h"
+#include "maps/grid.h"
 
 namespace garcia {
 
@@ -25,7 +25,7 @@ inline constexpr const char* kGeneratedArenaPattern = "open-RxC";  // for help a
 std::optional<GeneratedArenaSize> generated_arena_size(const std::string& name);
 
 // The grid of the arena: 0.5 m cells, centred on the world origin, surface at z = 0.
-GridSpec generated_arena_grid(const GeneratedArenaSize& size);
+maps::GridSpec generated_arena_grid(const GeneratedArenaSize& size);
 
 // The MJCF text of the arena (garcia_grid, floor, four walls), as generated_arena_grid() lays it
 // out.

@@ -12,12 +12,12 @@ namespace garcia {
 
 namespace {
 
-using agents::kCompassMoves;
-using agents::kMoveDCol;
-using agents::kMoveDRow;
+using maps::kCompassMoves;
+using maps::kMoveDCol;
+using maps::kMoveDRow;
 
 // The cell's centre and the disc the chassis may reach around it, as a box.
-Box2 reach_box(Point2 p, double r) {
+Box2 reach_box(maps::Point2 p, double r) {
   return {p.x - r, p.y - r, p.x + r, p.y + r};
 }
 
@@ -49,25 +49,25 @@ void check_options(const OccupancyOptions& o) {
 
 }  // namespace
 
-agents::OccupancyMap build_occupancy(const Scene& scene, int robot,
+maps::OccupancyMap build_occupancy(const Scene& scene, int robot,
                                      const OccupancyOptions& options) {
   check_options(options);
   ObstacleProbe probe(scene, robot);
-  const GridSpec& g = scene.grid;
+  const maps::GridSpec& g = scene.grid;
   const double reach = probe.chassis_reach_m() + options.margin_m;
-  agents::OccupancyMap map;
+  maps::OccupancyMap map;
   map.rows = g.rows;
   map.cols = g.cols;
   const auto n = static_cast<std::size_t>(g.rows * g.cols);
   map.cells.assign(n, 0);
-  map.moves.assign(n * kCompassMoves, 0);
+  map.moves.assign(n * maps::kCompassMoves, 0);
   map.why.assign(n, "");
   const int headings = static_cast<int>(std::ceil(360.0 / options.heading_step_deg - 1e-9));
 
   for (int r = 0; r < g.rows; ++r) {
     for (int c = 0; c < g.cols; ++c) {
       const auto i = static_cast<std::size_t>(r * g.cols + c);
-      const Point2 p = g.cell_center(r, c);
+      const maps::Point2 p = g.cell_center(r, c);
       if (!probe.ground_below(p.x, p.y, g.surface_z + options.floor_probe_m,
                               2 * options.floor_probe_m)) {
         map.cells[i] = 1;
@@ -89,17 +89,17 @@ agents::OccupancyMap build_occupancy(const Scene& scene, int robot,
   for (int r = 0; r < g.rows; ++r) {
     for (int c = 0; c < g.cols; ++c) {
       const auto i = static_cast<std::size_t>(r * g.cols + c);
-      const Point2 a = g.cell_center(r, c);
-      for (int k = 0; k < kCompassMoves; ++k) {
-        const int r2 = r + kMoveDRow[static_cast<std::size_t>(k)];
-        const int c2 = c + kMoveDCol[static_cast<std::size_t>(k)];
-        std::uint8_t& blocked = map.moves[i * kCompassMoves + static_cast<std::size_t>(k)];
+      const maps::Point2 a = g.cell_center(r, c);
+      for (int k = 0; k < maps::kCompassMoves; ++k) {
+        const int r2 = r + maps::kMoveDRow[static_cast<std::size_t>(k)];
+        const int c2 = c + maps::kMoveDCol[static_cast<std::size_t>(k)];
+        std::uint8_t& blocked = map.moves[i * maps::kCompassMoves + static_cast<std::size_t>(k)];
         if (!g.contains(r2, c2) || map.cells[i] != 0 ||
             map.cells[static_cast<std::size_t>(r2 * g.cols + c2)] != 0) {
           blocked = 1;
           continue;
         }
-        const Point2 b = g.cell_center(r2, c2);
+        const maps::Point2 b = g.cell_center(r2, c2);
         const Box2 swept{std::min(a.x, b.x) - reach, std::min(a.y, b.y) - reach,
                          std::max(a.x, b.x) + reach, std::max(a.y, b.y) + reach};
         if (!near_obstacle(probe, swept)) continue;

@@ -1,10 +1,10 @@
-// The occupancy map of an arena (agents/planners/occupancy.h) from its compiled MuJoCo model:
+// The occupancy map of an arena (maps/occupancy.h) from its compiled MuJoCo model:
 // which cells a robot may stand and pivot on, and which moves between neighbouring cells it may
 // drive, tested with MuJoCo's collision functions through ObstacleProbe (docs/motion.md,
 // "Occupancy"). Computed once per episode, before anything runs.
 #pragma once
 
-#include "agents/planners/occupancy.h"
+#include "maps/occupancy.h"
 #include "physics/scene_builder.h"
 
 namespace garcia {
@@ -23,7 +23,7 @@ struct OccupancyOptions {
 // the map, either end cell is blocked, or the chassis driven along the segment between the two
 // centres, facing the move's direction, comes within margin_m of an obstacle. Throws
 // std::invalid_argument for a scene without that robot or options out of range.
-agents::OccupancyMap build_occupancy(const Scene& scene, int robot = 0,
+maps::OccupancyMap build_occupancy(const Scene& scene, int robot = 0,
                                      const OccupancyOptions& options = {});
 
 }  // namespace garcia

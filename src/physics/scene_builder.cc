@@ -108,7 +108,7 @@ std::string load_arena(XMLDocument& doc, const std::string& arena, const std::st
   return arena;
 }
 
-GridSpec parse_grid(const XMLDocument& doc, const std::string& path) {
+maps::GridSpec parse_grid(const XMLDocument& doc, const std::string& path) {
   const XMLElement* custom = doc.RootElement()->FirstChildElement("custom");
   const XMLElement* numeric = nullptr;
   for (; custom != nullptr && numeric == nullptr; custom = custom->NextSiblingElement("custom")) {
@@ -132,7 +132,7 @@ GridSpec parse_grid(const XMLDocument& doc, const std::string& path) {
     throw std::invalid_argument("arena '" + path + "': garcia_grid data \"" +
                                 (data != nullptr ? data : "") + "\" must be 5 or 6 numbers" + how);
   }
-  GridSpec g;
+  maps::GridSpec g;
   g.rows = static_cast<int>(v[0]);
   g.cols = static_cast<int>(v[1]);
   g.square = v[2];
@@ -160,7 +160,7 @@ std::string fmt(double x) {
 }
 
 // Checks names, cells and poses; fills in default names. Throws on the first problem.
-std::vector<RobotPlacement> check_placements(const SceneSpec& spec, const GridSpec& grid,
+std::vector<RobotPlacement> check_placements(const SceneSpec& spec, const maps::GridSpec& grid,
                                              const std::string& arena) {
   std::vector<RobotPlacement> out = spec.robots;
   std::map<std::string, size_t> names;
@@ -258,13 +258,13 @@ std::string resolve_arena_path(const std::string& arena, const std::string& mode
                               "); or give a path to an .xml file");
 }
 
-GridSpec read_arena_grid(const std::string& arena_path) {
+maps::GridSpec read_arena_grid(const std::string& arena_path) {
   XMLDocument doc;
   load_xml(doc, arena_path, "arena");
   return parse_grid(doc, arena_path);
 }
 
-GridSpec arena_grid(const std::string& arena, const std::string& models_dir) {
+maps::GridSpec arena_grid(const std::string& arena, const std::string& models_dir) {
   XMLDocument doc;
   const std::string label = load_arena(doc, arena, models_dir);
   return parse_grid(doc, label);
@@ -275,7 +275,7 @@ std::string arena_stem(const std::string& arena, const std::string& models_dir) 
   return path.empty() ? arena : fs::path(path).stem().string();
 }
 
-std::string compose_scene_xml(const SceneSpec& spec, GridSpec* grid_out) {
+std::string compose_scene_xml(const SceneSpec& spec, maps::GridSpec* grid_out) {
   const std::string models_dir = spec.models_dir.empty() ? default_models_dir() : spec.models_dir;
   XMLDocument arena;
   const std::string arena_path = load_arena(arena, spec.arena, models_dir);
@@ -283,7 +283,7 @@ std::string compose_scene_xml(const SceneSpec& spec, GridSpec* grid_out) {
     throw std::invalid_argument("physics timestep must be in (0, 0.02] s (got " +
                                 fmt(spec.timestep) + ")");
   }
-  const GridSpec grid = parse_grid(arena, arena_path);
+  const maps::GridSpec grid = parse_grid(arena, arena_path);
   const std::vector<RobotPlacement> robots = check_placements(spec, grid, spec.arena);
 
   XMLDocument tmpl;

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "physics/grid.h"
+#include "maps/grid.h"
 #include "physics/mujoco_ptr.h"
 #include "physics/robot_hardware.h"
 #include "physics/wheel_motor.h"
@@ -20,7 +20,7 @@ namespace garcia {
 struct RobotPlacement {
   std::string name;           // name prefix without '/', e.g. "r0"; empty = "r<index>"
   Cell cell;                  // start cell; the robot is put at its centre
-  double yaw = kYawNorth;     // start heading, radians (kYawNorth = facing row 0)
+  double yaw = maps::kYawNorth;     // start heading, radians (maps::kYawNorth = facing row 0)
   std::optional<Pose2> pose;  // if set, exact start pose instead of the cell centre (must lie
                               // inside the map; cell is then ignored)
 };
@@ -71,7 +71,7 @@ struct GhostIds {
 // A compiled scene.
 struct Scene {
   MjModelPtr model;              // the compiled model
-  GridSpec grid;                 // the arena's grid
+  maps::GridSpec grid;                 // the arena's grid
   std::vector<RobotIds> robots;  // per robot, in placement order
   std::vector<GhostIds> ghosts;  // SceneSpec::ghosts of them, named g0, g1, ...
   std::string arena_name;        // arena file stem, e.g. "thesis-10x8"
@@ -83,15 +83,15 @@ std::string default_models_dir();  // $GARCIA_MODELS_DIR, else the source tree's
 // name (open-RxC, physics/generated_arena.h) with no file of that name. Throws on an unknown
 // name, listing the known ones.
 std::string resolve_arena_path(const std::string& arena, const std::string& models_dir);
-GridSpec read_arena_grid(const std::string& arena_path);  // the garcia_grid of an arena file
-GridSpec arena_grid(const std::string& arena,
+maps::GridSpec read_arena_grid(const std::string& arena_path);  // the garcia_grid of an arena file
+maps::GridSpec arena_grid(const std::string& arena,
                     const std::string& models_dir);  // same, for a name, path or generated name
 std::string arena_stem(const std::string& arena,
                        const std::string& models_dir);  // file stem, or the generated name
 // The placements with default names and poses filled in, checked against the arena's grid as
 // build_scene checks them (throws on the first problem), without compiling anything.
 std::vector<RobotPlacement> resolve_placements(const SceneSpec& spec);
-std::string compose_scene_xml(const SceneSpec& spec, GridSpec* grid_out);  // MJCF text
+std::string compose_scene_xml(const SceneSpec& spec, maps::GridSpec* grid_out);  // MJCF text
 Scene build_scene(const SceneSpec& spec);                                  // compose and compile
 
 }  // namespace garcia

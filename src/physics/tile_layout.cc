@@ -12,7 +12,7 @@ constexpr int kMaxSide = 64;  // tiles per side at most
 
 }  // namespace
 
-TileLayout::TileLayout(const GridSpec& grid, int nx, int ny) : grid_(grid), nx_(nx), ny_(ny) {
+TileLayout::TileLayout(const maps::GridSpec& grid, int nx, int ny) : grid_(grid), nx_(nx), ny_(ny) {
   if (nx < 1 || ny < 1 || nx > kMaxSide || ny > kMaxSide) {
     throw std::invalid_argument("tiles must be 1 to " + std::to_string(kMaxSide) +
                                 " per side (got " + std::to_string(nx) + " x " +
@@ -24,7 +24,7 @@ TileLayout::TileLayout(const GridSpec& grid, int nx, int ny) : grid_(grid), nx_(
   h_ = grid.height() / ny;
 }
 
-TileLayout TileLayout::automatic(const GridSpec& grid, int n, int per_tile, double min_side,
+TileLayout TileLayout::automatic(const maps::GridSpec& grid, int n, int per_tile, double min_side,
                                  int one_model) {
   if (n <= std::max(per_tile, one_model) || per_tile < 1) return TileLayout(grid, 1, 1);
   const double want = std::ceil(static_cast<double>(n) / per_tile);
@@ -34,7 +34,7 @@ TileLayout TileLayout::automatic(const GridSpec& grid, int n, int per_tile, doub
   return TileLayout(grid, nx, ny);
 }
 
-TileLayout TileLayout::parse(const std::string& text, const GridSpec& grid, int n) {
+TileLayout TileLayout::parse(const std::string& text, const maps::GridSpec& grid, int n) {
   if (text == "auto") return automatic(grid, n);
   int nx = 0, ny = 0;
   char x = 0, tail = 0;
@@ -49,7 +49,7 @@ TileLayout TileLayout::parse(const std::string& text, const GridSpec& grid, int 
 
 std::string TileLayout::text_error(const std::string& text) {
   try {
-    parse(text, GridSpec{}, 1);
+    parse(text, maps::GridSpec{}, 1);
     return "";
   } catch (const std::invalid_argument& e) {
     return e.what();

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "physics/grid.h"
+#include "maps/grid.h"
 
 namespace garcia {
 
@@ -18,14 +18,14 @@ struct TileRect {
 class TileLayout {
  public:
   // nx x ny tiles over `grid` (each >= 1; throws std::invalid_argument naming the limits).
-  TileLayout(const GridSpec& grid, int nx, int ny);
+  TileLayout(const maps::GridSpec& grid, int nx, int ny);
   // One tile for up to `one_model` robots (one mjData of 200 Garcias is about 150 MB); above,
   // the lattice with about `per_tile` robots a tile, tiles as square as the map allows and
   // none narrower than `min_side` metres.
-  static TileLayout automatic(const GridSpec& grid, int n, int per_tile = 80, double min_side = 3.0,
+  static TileLayout automatic(const maps::GridSpec& grid, int n, int per_tile = 80, double min_side = 3.0,
                               int one_model = 200);
   // "RxC" (e.g. "4x4", x = columns first) or "auto"; throws std::invalid_argument on bad text.
-  static TileLayout parse(const std::string& text, const GridSpec& grid, int n);
+  static TileLayout parse(const std::string& text, const maps::GridSpec& grid, int n);
   // What parse() says of `text` (for any map), or "" if it takes it.
   static std::string text_error(const std::string& text);
 
@@ -38,7 +38,7 @@ class TileLayout {
   std::string describe() const;                      // e.g. "4 x 4 tiles of 8 x 8 m"
 
  private:
-  GridSpec grid_;  // the map
+  maps::GridSpec grid_;  // the map
   int nx_ = 1;     // columns of tiles
   int ny_ = 1;     // rows of tiles
   double x0_ = 0;  // map's west edge

@@ -63,7 +63,7 @@ class TileSet {
   int tiles() const { return static_cast<int>(tiles_.size()); }              // tiles in all
   int robots() const { return static_cast<int>(owner_.size()); }             // N
   const TileLayout& layout() const { return layout_; }                       // the cut
-  const GridSpec& grid() const { return grid_; }                             // the arena's grid
+  const maps::GridSpec& grid() const { return grid_; }                             // the arena's grid
   const std::string& arena_name() const { return arena_name_; }              // arena file stem
   const mjModel* model(int t) const;                                         // tile t's model
   mjData* data(int t) const;                                                 // tile t's state
@@ -99,7 +99,7 @@ class TileSet {
 
   TileLayout layout_;                         // the cut
   TileConfig config_;                         // parameters
-  GridSpec grid_;                             // arena grid
+  maps::GridSpec grid_;                             // arena grid
   std::string arena_name_;                    // arena stem
   std::vector<std::string> names_;            // robot names
   std::vector<Pose2> starts_;                 // robot start poses

@@ -23,7 +23,7 @@
 #include "core/sim_clock.h"
 #include "physics/contact_monitor.h"
 #include "physics/garcia_body.h"
-#include "physics/grid.h"
+#include "maps/grid.h"
 #include "physics/ray_caster.h"
 #include "physics/scene_builder.h"
 #include "physics/step_pool.h"
@@ -78,7 +78,7 @@ class World {
   const mjModel* model() const { return tiles_ ? tiles_->model(0) : scene_.model.get(); }
   const mjData* data() const { return tiles_ ? tiles_->data(0) : data_.get(); }
   const TileSet* tiles() const { return tiles_.get(); }  // null with one model
-  const GridSpec& grid() const { return scene_.grid; }   // the arena's grid
+  const maps::GridSpec& grid() const { return scene_.grid; }   // the arena's grid
   // Ids, arena name, MJCF; tiled: the grid, arena name and robots' names and starts only.
   const Scene& scene() const { return scene_; }
   const WorldConfig& config() const { return config_; }  // as constructed

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "agents/allocators/allocate_once.h"
-#include "agents/allocators/registry.h"
+#include "alloc/allocate_once.h"
+#include "alloc/registry.h"
 #include "python/json_bridge.h"
 #include "python/python_registry.h"
 

@@ -12,7 +12,7 @@
 #include <memory>
 #include <string>
 
-#include "agents/allocators/allocator.h"
+#include "alloc/allocator.h"
 
 namespace garcia::python {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "agents/allocators/registry.h"
+#include "alloc/registry.h"
 #include "episode/episode.h"
 
 namespace garcia::python {

@@ -170,7 +170,7 @@ ViewLayout overlay_layout(const PathScene& scene, const MjText& text, const Rend
 OverlayPlaces draw_overlays(const PathScene& scene, double until, const ViewLayout& layout,
                             const RenderOptions& opts, const OverlayPainter& p,
                             const MjText& text) {
-  const GridSpec& g = scene.grid;
+  const maps::GridSpec& g = scene.grid;
   const ViewMapping& v = layout.view;
   const Marks m = marks_for(opts);
   const double ppm = v.pixels_per_metre;

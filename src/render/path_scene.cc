@@ -75,7 +75,7 @@ std::vector<PoseSample> track_until(const RobotTrack& track, double until) {
 }
 
 void validate_scene(const PathScene& s) {
-  const GridSpec& g = s.grid;
+  const maps::GridSpec& g = s.grid;
   if (g.rows <= 0 || g.cols <= 0) {
     throw std::invalid_argument("render: grid.rows and grid.cols must be positive (got " +
                                 std::to_string(g.rows) + "x" + std::to_string(g.cols) + ")");

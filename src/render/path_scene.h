@@ -1,5 +1,5 @@
 // What a top-down path picture shows: the grid, the targets and each robot's trajectory.
-// World frame: x East, y North (metres). The grid is physics/grid.h's GridSpec (a plain
+// World frame: x East, y North (metres). The grid is maps/grid.h's maps::GridSpec (a plain
 // struct): row 0 is the North edge, rows grow South, columns grow East, (origin_x, origin_y)
 // is the North-West corner of cell (0, 0) and surface_z the height the cells lie on.
 #pragma once
@@ -9,12 +9,12 @@
 #include <string>
 #include <vector>
 
-#include "physics/grid.h"
+#include "maps/grid.h"
 #include "render/image.h"
 
 namespace garcia::render {
 
-using ::garcia::GridSpec;  // the arena grid (physics/grid.h, header only)
+using ::garcia::maps::GridSpec;  // the arena grid (maps/grid.h, header only)
 
 struct PoseSample {
   double t = 0.0;    // simulated time, seconds (non-decreasing along a trajectory)
@@ -58,7 +58,7 @@ struct BlockedCell {
 };
 
 struct PathScene {
-  GridSpec grid;                     // the arena grid
+  maps::GridSpec grid;                     // the arena grid
   std::vector<BlockedCell> blocked;  // drawn hatched over the floor, under everything else
   std::vector<TargetMark> targets;   // marked and numbered
   std::vector<RobotTrack> robots;    // one path, colour and legend entry each

@@ -6,7 +6,7 @@
 
 namespace garcia::render {
 
-ViewLayout compute_layout(ImageSize size, const GridSpec& grid, int legend_width_px,
+ViewLayout compute_layout(ImageSize size, const maps::GridSpec& grid, int legend_width_px,
                           int title_height_px, double margin_px) {
   assert(size.width > 0 && size.height > 0 && grid.rows > 0 && grid.cols > 0 && grid.square > 0);
   ViewLayout out;

@@ -47,7 +47,7 @@ struct ViewLayout {
 
 // Fits the grid (plus margin_px on every side) into what the legend and title leave free,
 // centred, at the largest uniform scale. legend_width_px and title_height_px may be 0.
-ViewLayout compute_layout(ImageSize size, const GridSpec& grid, int legend_width_px,
+ViewLayout compute_layout(ImageSize size, const maps::GridSpec& grid, int legend_width_px,
                           int title_height_px, double margin_px);
 
 }  // namespace garcia::render

@@ -1,12 +1,5 @@
-# Tests of src/agents (planners, decision round, agents and host over loopback).
+# Tests of src/agents (decision round, agents and host over loopback).
 # Network tests use ports 21000-21999 and loopback addresses 127.0.<block>.x only.
-garcia_add_test(agents_planner_tests
-  SOURCES planners/thesis_grid_planner_test.cc planners/direct_planner_test.cc compass_test.cc
-          planners/astar_planner_test.cc planners/prioritized_planner_test.cc
-          planners/grid_search_test.cc planners/space_time_test.cc
-          planners/reservation_table_test.cc planners/space_time_search_test.cc
-          planners/parking_test.cc planners/planner_test.cc
-  LIBS garcia_agents)
 garcia_add_test(agents_core_tests
   SOURCES agent_core_test.cc agent_autonomous_test.cc map_drawing_test.cc host_core_test.cc
           pref_costs_test.cc
@@ -16,7 +9,6 @@ garcia_add_test(agents_scale_tests
   SOURCES agent_scale_test.cc
   LIBS garcia_agents
   TIMEOUT 600)
-add_subdirectory(allocators)
 garcia_add_test(agents_loopback_tests
   SOURCES robot_agent_test.cc participant_loop_test.cc agents_loopback_support.cc
   LIBS garcia_agents garcia_physics

@@ -10,7 +10,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "agents/allocators/cost_matrix.h"
+#include "alloc/cost_matrix.h"
 #include "agents/pref_costs.h"
 #include "core/rng.h"
 #include "ideal_body.h"
@@ -589,10 +589,10 @@ TEST(AgentCore, PathCostsArePlannedPrefValues) {
   ASSERT_TRUE(t.all_done());
   expect_agreement(t, 2, 2);
   const DecisionRecord& d = t.cores[0]->result().decisions.at(0);
-  const auto planner = make_planner("thesis-grid");
+  const auto planner = plan::make_planner("thesis-grid");
   for (int i = 0; i < 2; ++i) {
-    PlanRequest from;
-    from.grid = GridSpec{10, 8, 0.5};
+    plan::PlanRequest from;
+    from.grid = maps::GridSpec{10, 8, 0.5};
     from.start = starts[static_cast<size_t>(i)];
     from.facing = net::Dir::kN;
     const std::vector<double> want = own_costs("path", *planner, from, targets);

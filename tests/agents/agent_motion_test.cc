@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "agents/agent_core.h"
-#include "agents/compass.h"
+#include "maps/compass.h"
 #include "physics/scene_builder.h"
 #include "physics/world.h"
 
@@ -27,12 +27,12 @@ constexpr const char* kHost = "127.0.0.2";
 
 // Shortest 4-connected path on the map (cells and moves blocked, cells to avoid), one pivot
 // and one move of a cell per step, starting from the real heading.
-class BfsPlanner : public Planner {
+class BfsPlanner : public plan::Planner {
  public:
   std::string name() const override { return "test-bfs"; }
   bool uses_map() const override { return true; }
-  Plan plan(const PlanRequest& q) const override {
-    validate_request(q);
+  plan::Plan plan(const plan::PlanRequest& q) const override {
+    plan::validate_request(q);
     const int rows = q.grid.rows, cols = q.grid.cols;
     auto id = [&](net::Cell c) { return c.row * cols + c.col; };
     auto free = [&](net::Cell c) {
@@ -50,16 +50,16 @@ class BfsPlanner : public Planner {
     while (!open.empty()) {
       const net::Cell c = open.front();
       open.pop();
-      for (int k = 0; k < kCompassMoves; k += 2) {
-        const net::Cell n{c.row + kMoveDRow[static_cast<size_t>(k)],
-                          c.col + kMoveDCol[static_cast<size_t>(k)]};
+      for (int k = 0; k < maps::kCompassMoves; k += 2) {
+        const net::Cell n{c.row + maps::kMoveDRow[static_cast<size_t>(k)],
+                          c.col + maps::kMoveDCol[static_cast<size_t>(k)]};
         if (!free(n) || from[static_cast<size_t>(id(n))] != -2) continue;
         if (q.occupancy && q.occupancy->move_blocked(c, k)) continue;
         from[static_cast<size_t>(id(n))] = id(c);
         open.push(n);
       }
     }
-    Plan p;
+    plan::Plan p;
     if (from[static_cast<size_t>(id(q.target))] == -2) {
       p.reachable = false;
       p.why = "no path";
@@ -69,11 +69,11 @@ class BfsPlanner : public Planner {
     for (int at = id(q.target); at != -1; at = from[static_cast<size_t>(at)]) {
       cells.push_front({at / cols, at % cols});
     }
-    double yaw = q.start_yaw ? *q.start_yaw : dir_to_yaw(q.facing);
+    double yaw = q.start_yaw ? *q.start_yaw : maps::dir_to_yaw(q.facing);
     for (size_t i = 1; i < cells.size(); ++i) {
       const double want =
           std::atan2(-(cells[i].row - cells[i - 1].row), cells[i].col - cells[i - 1].col);
-      const double turn = wrap_angle(want - yaw);
+      const double turn = maps::wrap_angle(want - yaw);
       if (std::abs(turn) > 1e-3) p.steps.push_back({BehaviorKind::kPivot, turn});
       p.steps.push_back({BehaviorKind::kMove, q.grid.square});
       yaw = want;
@@ -88,15 +88,15 @@ class BfsPlanner : public Planner {
 // place in address order before it starts. Keeps every request it was given.
 class StaggeredTeamPlanner : public BfsPlanner {
  public:
-  explicit StaggeredTeamPlanner(std::shared_ptr<std::vector<TeamPlanRequest>> seen)
+  explicit StaggeredTeamPlanner(std::shared_ptr<std::vector<plan::TeamPlanRequest>> seen)
       : seen_(std::move(seen)) {}
   bool plans_team() const override { return true; }
-  std::vector<Plan> plan_team(const TeamPlanRequest& t) const override {
+  std::vector<plan::Plan> plan_team(const plan::TeamPlanRequest& t) const override {
     seen_->push_back(t);
-    std::vector<Plan> out = Planner::plan_team(t);
+    std::vector<plan::Plan> out = plan::Planner::plan_team(t);
     for (size_t i = 0; i < out.size(); ++i) {
       int place = 0;
-      for (const TeamMember& m : t.members) place += m.address < t.members[i].address ? 1 : 0;
+      for (const plan::TeamMember& m : t.members) place += m.address < t.members[i].address ? 1 : 0;
       if (place > 0)
         out[i].steps.insert(out[i].steps.begin(), {BehaviorKind::kWheels, 2.0 * place});
     }
@@ -104,7 +104,7 @@ class StaggeredTeamPlanner : public BfsPlanner {
   }
 
  private:
-  std::shared_ptr<std::vector<TeamPlanRequest>> seen_;
+  std::shared_ptr<std::vector<plan::TeamPlanRequest>> seen_;
 };
 
 // Row i of the matrix (addresses ascending) takes target i: makes robots cross on purpose.
@@ -125,7 +125,7 @@ struct Start {
 // A World and one AgentCore per robot, run in lockstep by the test thread.
 class MotionRig {
  public:
-  using PlannerFactory = std::function<std::unique_ptr<Planner>()>;
+  using PlannerFactory = std::function<std::unique_ptr<plan::Planner>()>;
   MotionRig(
       const std::string& arena, const std::vector<Start>& starts, AgentConfig base,
       PlannerFactory planner = [] { return std::make_unique<BfsPlanner>(); }) {
@@ -138,7 +138,7 @@ class MotionRig {
       RobotPlacement p;
       p.name = "r" + std::to_string(i);
       p.cell = starts[i].cell;
-      p.yaw = dir_to_yaw(starts[i].dir);
+      p.yaw = maps::dir_to_yaw(starts[i].dir);
       scene.robots.push_back(p);
     }
     world_ = std::make_unique<World>(build_scene(scene));
@@ -161,7 +161,7 @@ class MotionRig {
 
   // The host's setup and BEGIN, as HostCore sends them, to every robot.
   void begin(const std::vector<net::Cell>& targets) {
-    const GridSpec g = world_->grid();
+    const maps::GridSpec g = world_->grid();
     for (size_t i = 0; i < cores_.size(); ++i) {
       auto to = [&](net::Body b) { pending_.push_back({i, {kHost, std::move(b)}}); };
       to(net::ControlMap{g.rows, g.cols});
@@ -200,7 +200,7 @@ class MotionRig {
   // Metres from robot i's true pose to the centre of `c`.
   double distance_to(int i, net::Cell c) {
     const Pose2 p = world_->true_pose(i);
-    const Point2 m = world_->grid().cell_center(c.row, c.col);
+    const maps::Point2 m = world_->grid().cell_center(c.row, c.col);
     return std::hypot(p.x - m.x, p.y - m.y);
   }
 
@@ -236,7 +236,7 @@ TEST(AgentMotionGeometry, FrontRangersAtACellCentreFacingAWallReadAboveTheArming
   scene.models_dir = GARCIA_MODELS_DIR;
   RobotPlacement p;
   p.cell = {0, 0};
-  p.yaw = kYawNorth;
+  p.yaw = maps::kYawNorth;
   scene.robots.push_back(p);
   RobotPlacement side;  // beside the north wall, facing East: the wall runs along its cell
   side.cell = {0, 2};
@@ -287,11 +287,11 @@ TEST(AgentMotion, AnObstacleMissingFromTheMapStopsTheMoveAndTheRobotDrivesAround
 }
 
 TEST(AgentMotion, TheMapSteersThePlanAroundAKnownObstacleWithoutAStop) {
-  auto occ = std::make_shared<OccupancyMap>();
+  auto occ = std::make_shared<maps::OccupancyMap>();
   occ->rows = 8;
   occ->cols = 8;
   occ->cells.assign(64, 0);
-  occ->moves.assign(64 * kCompassMoves, 0);
+  occ->moves.assign(64 * maps::kCompassMoves, 0);
   occ->why.assign(64, "");
   occ->cells[2 * 8 + 2] = 1;
   occ->why[2 * 8 + 2] = "box_a";
@@ -338,17 +338,17 @@ TEST(AgentMotion, TwoRobotsHeadOnOnOneRowBothReachTheOthersCell) {
 }
 
 TEST(AgentMotion, ATeamPlannerGetsEveryRobotOfTheDecisionAndEachFollowsItsOwnPlanWaitsIncluded) {
-  auto seen = std::make_shared<std::vector<TeamPlanRequest>>();
+  auto seen = std::make_shared<std::vector<plan::TeamPlanRequest>>();
   MotionRig rig("open-3x6", {{{0, 0}, net::Dir::kE}, {{2, 0}, net::Dir::kE}}, map_aware("identity"),
                 [seen] { return std::make_unique<StaggeredTeamPlanner>(seen); });
   rig.begin({{0, 3}, {2, 3}});
   ASSERT_TRUE(rig.run(120));
   ASSERT_EQ(seen->size(), 2u);  // one request per robot, the same in both
-  for (const TeamPlanRequest& t : *seen) {
+  for (const plan::TeamPlanRequest& t : *seen) {
     ASSERT_EQ(t.members.size(), 2u);
     EXPECT_EQ(t.targets, (std::vector<net::Cell>{{0, 3}, {2, 3}}));
     for (int i = 0; i < 2; ++i) {
-      const TeamMember& m = t.members[static_cast<size_t>(i)];
+      const plan::TeamMember& m = t.members[static_cast<size_t>(i)];
       EXPECT_EQ(m.address, MotionRig::address(i));
       EXPECT_EQ(m.start, (net::Cell{2 * i, 0}));
       EXPECT_EQ(m.facing, net::Dir::kE);
@@ -371,7 +371,7 @@ TEST(AgentMotion, ATeamPlannerGetsEveryRobotOfTheDecisionAndEachFollowsItsOwnPla
 
 TEST(AgentMotionBuiltIn, AstarDrivesAroundAnObstacleMissingFromTheMap) {
   MotionRig rig("obstacles", {{{2, 0}, net::Dir::kE}}, map_aware(),
-                [] { return make_planner("astar"); });
+                [] { return plan::make_planner("astar"); });
   rig.begin({{2, 3}});
   ASSERT_TRUE(rig.run(120));
   const DecisionRecord& d = rig.decision(0);
@@ -383,7 +383,7 @@ TEST(AgentMotionBuiltIn, AstarDrivesAroundAnObstacleMissingFromTheMap) {
 
 TEST(AgentMotionBuiltIn, AstarHeadOnPairResolves) {
   MotionRig rig("open-3x6", {{{1, 0}, net::Dir::kE}, {{1, 5}, net::Dir::kW}}, map_aware("identity"),
-                [] { return make_planner("astar"); });
+                [] { return plan::make_planner("astar"); });
   rig.begin({{1, 5}, {1, 0}});
   ASSERT_TRUE(rig.run(240));
   for (int i = 0; i < 2; ++i) {
@@ -395,7 +395,7 @@ TEST(AgentMotionBuiltIn, AstarHeadOnPairResolves) {
 
 TEST(AgentMotionBuiltIn, PrioritizedSwapOnOneRowReachesWithoutContact) {
   MotionRig rig("open-3x6", {{{1, 0}, net::Dir::kE}, {{1, 5}, net::Dir::kW}}, map_aware("identity"),
-                [] { return make_planner("prioritized"); });
+                [] { return plan::make_planner("prioritized"); });
   rig.begin({{1, 5}, {1, 0}});
   ASSERT_TRUE(rig.run(240));
   for (int i = 0; i < 2; ++i) {
@@ -440,11 +440,11 @@ TEST(AgentMotion, AnEdgeOnTheWayIsDrivenAroundWhenAnotherWayReachesTheTarget) {
   // The map blocks (2, 3) and knows nothing of the edge, so the first shortest path from (1, 3)
   // to (3, 3) runs through column 4, off the table. The edge detectors stop the robot; it
   // marks (1, 4) and takes the other way, on the table.
-  auto occ = std::make_shared<OccupancyMap>();
+  auto occ = std::make_shared<maps::OccupancyMap>();
   occ->rows = 5;
   occ->cols = 5;
   occ->cells.assign(25, 0);
-  occ->moves.assign(25 * kCompassMoves, 0);
+  occ->moves.assign(25 * maps::kCompassMoves, 0);
   occ->why.assign(25, "");
   occ->cells[2 * 5 + 3] = 1;
   AgentConfig a = map_aware();

@@ -14,7 +14,7 @@
 #include <set>
 
 #include "agents/agent_core.h"
-#include "agents/allocators/cost_matrix.h"
+#include "alloc/cost_matrix.h"
 #include "core/rng.h"
 #include "ideal_body.h"
 #include "in_memory_team.h"

@@ -101,8 +101,8 @@ TEST(HostConsole, ArenaControllerMenuDrivesAgentsToTheirTargets) {
   SceneSpec scene;
   scene.arena = "thesis-10x8";
   scene.models_dir = GARCIA_MODELS_DIR;
-  scene.robots = {RobotPlacement{"r0", Cell{9, 1}, kYawNorth, {}},
-                  RobotPlacement{"r1", Cell{9, 5}, kYawNorth, {}}};
+  scene.robots = {RobotPlacement{"r0", Cell{9, 1}, maps::kYawNorth, {}},
+                  RobotPlacement{"r1", Cell{9, 5}, maps::kYawNorth, {}}};
   World world(build_scene(scene), WorldConfig{}, &gate);
   alloc::AllocatorRegistry registry;
   std::vector<std::unique_ptr<RobotAgent>> agents;

@@ -10,24 +10,24 @@
 #include <stdexcept>
 #include <variant>
 
-#include "agents/allocators/costs.h"
+#include "alloc/costs.h"
 #include "net/codec.h"
 
 namespace garcia::agents {
 namespace {
 
-PlanRequest from(net::Cell start, net::Dir facing = net::Dir::kN) {
-  PlanRequest r;
-  r.grid = GridSpec{10, 8, 0.5};
+plan::PlanRequest from(net::Cell start, net::Dir facing = net::Dir::kN) {
+  plan::PlanRequest r;
+  r.grid = maps::GridSpec{10, 8, 0.5};
   r.start = start;
   r.facing = facing;
   return r;
 }
 
 // Metres moved and radians pivoted by a plan.
-std::pair<double, double> travel(const Plan& p) {
+std::pair<double, double> travel(const plan::Plan& p) {
   double moved = 0, turned = 0;
-  for (const MotionStep& s : p.steps) {
+  for (const plan::MotionStep& s : p.steps) {
     if (s.kind == BehaviorKind::kMove) moved += std::abs(s.value);
     if (s.kind == BehaviorKind::kPivot) turned += std::abs(s.value);
   }
@@ -35,7 +35,7 @@ std::pair<double, double> travel(const Plan& p) {
 }
 
 TEST(PrefCosts, EuclideanIsTheThesisCellDistance) {
-  const auto planner = make_planner("thesis-grid");
+  const auto planner = plan::make_planner("thesis-grid");
   const std::vector<net::Cell> targets = {{0, 0}, {5, 2}, {9, 7}};
   const std::vector<double> c = own_costs("euclidean", *planner, from({9, 7}), targets);
   ASSERT_EQ(c.size(), 3u);
@@ -46,40 +46,40 @@ TEST(PrefCosts, EuclideanIsTheThesisCellDistance) {
 }
 
 TEST(PrefCosts, PathCostsOfAThesisGridPlanIncludeItsPivots) {
-  const auto planner = make_planner("thesis-grid");
+  const auto planner = plan::make_planner("thesis-grid");
   const std::vector<net::Cell> targets = {{0, 7}, {5, 2}};
   const std::vector<double> c = own_costs("path", *planner, from({9, 7}), targets);
   ASSERT_EQ(c.size(), 2u);
   // Straight North, facing North: 9 cells of 0.5 m, no pivot.
   EXPECT_NEAR(c[0], 4.5, 1e-12);
   // Up and to the left: diagonals and pivots; each radian pivoted costs half the track.
-  PlanRequest r = from({9, 7});
+  plan::PlanRequest r = from({9, 7});
   r.target = {5, 2};
-  const Plan plan = planner->plan(r);
+  const plan::Plan plan = planner->plan(r);
   const auto [moved, turned] = travel(plan);
   EXPECT_GT(turned, 0.0);
-  EXPECT_NEAR(c[1], moved + kPivotMetresPerRadian * turned, 1e-12);
-  EXPECT_NEAR(c[1], path_cost_m(plan), 1e-12);
+  EXPECT_NEAR(c[1], moved + plan::kPivotMetresPerRadian * turned, 1e-12);
+  EXPECT_NEAR(c[1], plan::path_cost_m(plan), 1e-12);
   EXPECT_GT(c[1], moved);
 }
 
 TEST(PrefCosts, PathCostsDependOnTheStartFacing) {
   // The direct planner turns toward the target and drives: facing it costs only the metres.
-  const auto planner = make_planner("direct");
+  const auto planner = plan::make_planner("direct");
   const std::vector<net::Cell> east = {{5, 7}};
   const double facing_east = own_costs("path", *planner, from({5, 5}, net::Dir::kE), east)[0];
   const double facing_north = own_costs("path", *planner, from({5, 5}, net::Dir::kN), east)[0];
   EXPECT_NEAR(facing_east, 1.0, 1e-9);
-  EXPECT_NEAR(facing_north - facing_east, kPivotMetresPerRadian * std::numbers::pi / 2, 1e-9);
+  EXPECT_NEAR(facing_north - facing_east, plan::kPivotMetresPerRadian * std::numbers::pi / 2, 1e-9);
 }
 
 // A planner that finds no path anywhere (as a map-aware one would behind a wall).
-class NoPathPlanner : public Planner {
+class NoPathPlanner : public plan::Planner {
  public:
   std::string name() const override { return "no-path"; }
-  Plan plan(const PlanRequest& r) const override {
-    validate_request(r);
-    Plan p;
+  plan::Plan plan(const plan::PlanRequest& r) const override {
+    plan::validate_request(r);
+    plan::Plan p;
     p.reachable = false;
     p.why = "walled in";
     return p;
@@ -109,7 +109,7 @@ TEST(PrefCosts, AnUnreachableTargetCostsALargeFiniteValueThatTravelsInAPref) {
 }
 
 TEST(PrefCosts, RefusesUnknownCostsAndBadRequests) {
-  const auto planner = make_planner("thesis-grid");
+  const auto planner = plan::make_planner("thesis-grid");
   EXPECT_THROW(own_costs("manhattan", *planner, from({0, 0}), {{1, 1}}), std::invalid_argument);
   EXPECT_THROW(own_costs("path", *planner, from({0, 0}), {{10, 1}}), std::invalid_argument);
   EXPECT_TRUE(is_cost_name("euclidean"));

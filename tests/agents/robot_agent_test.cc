@@ -6,7 +6,7 @@
 
 #include <set>
 
-#include "agents/allocators/cost_matrix.h"
+#include "alloc/cost_matrix.h"
 #include "agents_loopback_support.h"
 
 namespace garcia::agents {

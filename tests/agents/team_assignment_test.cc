@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "agents/allocators/registry.h"
+#include "alloc/registry.h"
 #include "agents/robot_agent.h"
 #include "agents_loopback_support.h"
 

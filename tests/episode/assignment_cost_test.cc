@@ -8,13 +8,13 @@
 #include <cmath>
 #include <numbers>
 
-#include "agents/planners/planner.h"
+#include "plan/planner.h"
 #include "agents/pref_costs.h"
 
 namespace garcia::episode {
 namespace {
 
-constexpr double kPivot = agents::kPivotMetresPerRadian;
+constexpr double kPivot = plan::kPivotMetresPerRadian;
 constexpr double kPi = std::numbers::pi;
 
 // Two robots facing away from the targets they are nearest to: r0 at (2, 0) facing South,
@@ -28,7 +28,7 @@ Scenario facing_away(const std::string& costs) {
   return s;
 }
 
-const GridSpec kGrid{10, 8, 0.5, -2.0, 2.5};
+const maps::GridSpec kGrid{10, 8, 0.5, -2.0, 2.5};
 
 TEST(AssignmentCost, EuclideanIsTheCellCentreDistance) {
   const Scenario s = facing_away("euclidean");
@@ -49,10 +49,10 @@ TEST(AssignmentCost, PathCostsAreTheScenarioPlannersWithPivots) {
   // thesis-grid: the same matrix as each robot's own PREF values, pivots included.
   s.planner = "thesis-grid";
   const auto g = cost_matrix_m(s, kGrid, nullptr);
-  const auto planner = agents::make_planner("thesis-grid");
+  const auto planner = plan::make_planner("thesis-grid");
   for (std::size_t i = 0; i < s.robots.size(); ++i) {
-    agents::PlanRequest from;
-    from.grid = GridSpec{10, 8, 0.5};
+    plan::PlanRequest from;
+    from.grid = maps::GridSpec{10, 8, 0.5};
     from.start = s.robots[i].cell;
     from.facing = *net::parse_dir(s.robots[i].facing);
     EXPECT_EQ(g[i], agents::own_costs("path", *planner, from, s.targets)) << i;

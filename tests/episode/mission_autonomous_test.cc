@@ -79,7 +79,7 @@ TEST(MissionAutonomousDriver, TarIsDueWhenTheKnownTargetsChangeOrARobotRecovers)
   recover.at_s = 60;
   recover.kind = EventKind::kRecover;
   s.events = {cancel, fail, recover};
-  MissionDriver d(s, GridSpec{});
+  MissionDriver d(s, maps::GridSpec{});
   const std::vector<RobotTick> robots(3);
   const std::vector<agents::AgentPhase> idle(3, agents::AgentPhase::kIdle);
   auto cells = [&](std::vector<int> idx) {
@@ -109,7 +109,7 @@ TEST(MissionAutonomousDriver, TarIsDueWhenTheKnownTargetsChangeOrARobotRecovers)
   EXPECT_FALSE(d.take_round());
 
   s.mission.replan = Replan::kOnIdle;
-  MissionDriver on_idle(s, GridSpec{});
+  MissionDriver on_idle(s, maps::GridSpec{});
   on_idle.on_tick(20, robots, idle);
   EXPECT_FALSE(on_idle.take_tar());
 }

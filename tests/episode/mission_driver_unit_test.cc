@@ -37,10 +37,10 @@ class Driver {
   }
   MissionDriver& operator*() { return d_; }
   MissionDriver* operator->() { return &d_; }
-  const GridSpec& grid() const { return grid_; }
+  const maps::GridSpec& grid() const { return grid_; }
 
  private:
-  GridSpec grid_;  // the thesis map
+  maps::GridSpec grid_;  // the thesis map
   MissionDriver d_;
 };
 

@@ -53,7 +53,7 @@ MissionOut mission_result(const Scenario& s) {
 
 TEST(MissionMarks, TheVerdictsLandOnTheScene) {
   const Scenario s = mission_scenario();
-  const GridSpec grid = arena_grid(s.arena, default_models_dir());
+  const maps::GridSpec grid = arena_grid(s.arena, default_models_dir());
   const MissionOut m = mission_result(s);
   const render::PathScene scene = make_path_scene(s, grid, {}, nullptr, &m);
   ASSERT_EQ(scene.targets.size(), 4u);
@@ -77,7 +77,7 @@ TEST(MissionMarks, TheVerdictsLandOnTheScene) {
 TEST(MissionMarks, ACancelAfterTheServiceLeavesTheTargetServed) {
   Scenario s = mission_scenario();
   s.events = {{40.0, EventKind::kCancel, -1, 0}};  // t0 was served at 12.5 s
-  const GridSpec grid = arena_grid(s.arena, default_models_dir());
+  const maps::GridSpec grid = arena_grid(s.arena, default_models_dir());
   const MissionOut m = mission_result(s);
   const render::PathScene scene = make_path_scene(s, grid, {}, nullptr, &m);
   EXPECT_FALSE(scene.targets[0].cancelled_s);
@@ -87,7 +87,7 @@ TEST(MissionMarks, ACancelAfterTheServiceLeavesTheTargetServed) {
 TEST(MissionMarks, AOneShotRunUnderAnExternalHostKeepsPlainTargets) {
   Scenario s = default_scenario();
   s.network.host = HostKind::kExternal;  // its TAR replaced the targets the tracker judged
-  const GridSpec grid = arena_grid(s.arena, default_models_dir());
+  const maps::GridSpec grid = arena_grid(s.arena, default_models_dir());
   const MissionOut m = mission_result(s);
   const render::PathScene scene = make_path_scene(s, grid, {}, nullptr, &m);
   for (const render::TargetMark& t : scene.targets) EXPECT_FALSE(t.judged);
@@ -146,7 +146,7 @@ TEST(MissionMarks, PathsPngShowsTheServedLabelInTheServersColour) {
   testing::install_warning_recorder();
   TempDir tmp("mission-marks");
   const Scenario s = mission_scenario();
-  const GridSpec grid = arena_grid(s.arena, default_models_dir());
+  const maps::GridSpec grid = arena_grid(s.arena, default_models_dir());
   // Robot 0 drives from its start to t0's cell, robot 2 to t1's; robot 1 moves a little North
   // and stops (it failed).
   std::vector<TrajectorySample> samples;

@@ -18,13 +18,13 @@ Scenario two_targets() {
   return s;
 }
 
-const GridSpec kGrid{};
+const maps::GridSpec kGrid{};
 
-Point2 centre(Cell c) {
+maps::Point2 centre(Cell c) {
   return kGrid.cell_center(c.row, c.col);
 }
 
-RobotTick at(Point2 p, int decisions, std::optional<Cell> target, double end_s, bool moving) {
+RobotTick at(maps::Point2 p, int decisions, std::optional<Cell> target, double end_s, bool moving) {
   RobotTick t;
   t.truth = p;
   t.decisions = decisions;
@@ -40,7 +40,7 @@ TEST(MissionTracker, ServedWhenTheMotionEndsInsideTheRadius) {
   EXPECT_EQ(m.open_targets(0), (std::vector<int>{0, 1}));
   const RobotTick far = at({0, 0}, 0, std::nullopt, -1, false);
   // Robot 0 drives (moving), then ends 5 cm off the centre of target 0.
-  Point2 p = centre({1, 2});
+  maps::Point2 p = centre({1, 2});
   m.update(5.0, {at({p.x, p.y - 0.3}, 0, std::nullopt, -1, true), far});
   EXPECT_FALSE(m.targets()[0].served_s.has_value());
   m.update(8.0, {at({p.x + 0.05, p.y}, 1, Cell{1, 2}, 7.95, false), far});
@@ -55,7 +55,7 @@ TEST(MissionTracker, ServedWhenTheMotionEndsInsideTheRadius) {
 TEST(MissionTracker, EndingOutsideTheRadiusLeavesItOpen) {
   const Scenario s = two_targets();
   MissionTracker m(s, kGrid);
-  const Point2 p = centre({3, 7});
+  const maps::Point2 p = centre({3, 7});
   const RobotTick far = at({0, 0}, 0, std::nullopt, -1, false);
   m.update(9.0, {far, at({p.x, p.y + 0.12}, 1, Cell{3, 7}, 9.0, false)});  // 12 cm > 10 cm
   EXPECT_FALSE(m.targets()[1].served_s.has_value());
@@ -74,7 +74,7 @@ TEST(MissionTracker, ServiceTimeMustBeHeldOnTheCell) {
   Scenario s = two_targets();
   s.timing[0].service_s = 2.0;
   MissionTracker m(s, kGrid);
-  const Point2 p = centre({1, 2});
+  const maps::Point2 p = centre({1, 2});
   const RobotTick far = at({0, 0}, 0, std::nullopt, -1, false);
   m.update(10.0, {at(p, 1, Cell{1, 2}, 10.0, false), far});
   EXPECT_TRUE(m.service_pending());
@@ -103,7 +103,7 @@ TEST(MissionTracker, AppearingCancelledAndServedOnce) {
   EXPECT_EQ(m.open_targets(40), (std::vector<int>{0}));
   ASSERT_TRUE(m.targets()[1].cancelled_s.has_value());
   // Two robots end on target 0: the first serves it, the second does not serve it again.
-  const Point2 p = centre({1, 2});
+  const maps::Point2 p = centre({1, 2});
   m.update(50,
            {at(p, 1, Cell{1, 2}, 49, false), at({p.x + 0.05, p.y}, 1, Cell{1, 2}, 49.5, false)});
   EXPECT_EQ(m.targets()[0].served_by, 0);

@@ -61,7 +61,7 @@ bool is_robot_name(const std::string& s) {
 
 // Every robot reaches and none touches an obstacle. astar plans one robot at a time; a robot
 // whose target is another's only way through (seed 11: the passage between the inner wall and
-// box_b) waits on a cell off their paths until they have passed (planners/parking.h).
+// box_b) waits on a cell off their paths until they have passed (plan/parking.h).
 // prioritized, which plans the team and delays an arrival until the target can stay occupied,
 // needs no such rule.
 void expect_obstacle_free(const std::vector<SweepRow>& rows, int robots, int min_completed) {

@@ -44,7 +44,7 @@ TEST(PathsImage, EachPathHasItsColourAndTheBackgroundIsElsewhere) {
   const int warnings = testing::g_mujoco_warnings.load();
   TempDir tmp("paths");
   Scenario s = default_scenario();  // robots on row 9 in columns 1, 4, 6
-  const GridSpec grid = arena_grid(s.arena, default_models_dir());
+  const maps::GridSpec grid = arena_grid(s.arena, default_models_dir());
   // Robot i drives North along its column from row 9 to row 3 (5 cm steps, 0.1 s apart).
   std::vector<TrajectorySample> samples;
   for (int i = 0; i < 3; ++i) {
@@ -100,7 +100,7 @@ namespace {
 TEST(PathsImage, TheTitleSaysWhatRan) {
   Scenario s = default_scenario();
   s.seed = 42;
-  const GridSpec grid = arena_grid(s.arena, default_models_dir());
+  const maps::GridSpec grid = arena_grid(s.arena, default_models_dir());
   // The default scenario leaves the planner to the arena: on the thesis map, thesis-grid.
   const auto map = arena_occupancy(s.arena, default_models_dir());
   const render::PathScene scene = make_path_scene(s, grid, {}, map.get());
@@ -114,7 +114,7 @@ TEST(PathsImage, TheTitleSaysWhatRan) {
 TEST(PathsImage, TheObstaclesArenasBlockedCellsAreHatched) {
   Scenario s = default_scenario();
   s.arena = "obstacles";
-  const GridSpec grid = arena_grid(s.arena, default_models_dir());
+  const maps::GridSpec grid = arena_grid(s.arena, default_models_dir());
   const auto map = arena_occupancy(s.arena, default_models_dir());
   const render::PathScene scene = make_path_scene(s, grid, {}, map.get());
   ASSERT_EQ(scene.blocked.size(), 12u);

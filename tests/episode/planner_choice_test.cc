@@ -13,21 +13,21 @@ namespace {
 
 class PlannerChoiceTest : public testing::NoMujocoWarnings {};
 
-agents::OccupancyMap open_map(int rows, int cols) {
-  agents::OccupancyMap m;
+maps::OccupancyMap open_map(int rows, int cols) {
+  maps::OccupancyMap m;
   m.rows = rows;
   m.cols = cols;
   m.cells.assign(static_cast<size_t>(rows * cols), 0);
-  m.moves.assign(static_cast<size_t>(rows * cols * agents::kCompassMoves), 0);
+  m.moves.assign(static_cast<size_t>(rows * cols * maps::kCompassMoves), 0);
   m.why.assign(static_cast<size_t>(rows * cols), "");
   return m;
 }
 
 TEST_F(PlannerChoiceTest, AutoPicksByWhetherTheMapBlocksACell) {
-  agents::OccupancyMap m = open_map(3, 4);
+  maps::OccupancyMap m = open_map(3, 4);
   EXPECT_EQ(choose_planner("auto", m), "thesis-grid");
   EXPECT_EQ(choose_planner("", m), "thesis-grid");
-  EXPECT_EQ(choose_planner("auto", agents::OccupancyMap{}), "thesis-grid");  // no map at all
+  EXPECT_EQ(choose_planner("auto", maps::OccupancyMap{}), "thesis-grid");  // no map at all
   // A blocked move alone (a thin wall) is not a blocked cell: the thesis's paths still fit.
   m.moves[0] = 1;
   EXPECT_EQ(choose_planner("auto", m), "thesis-grid");
@@ -37,7 +37,7 @@ TEST_F(PlannerChoiceTest, AutoPicksByWhetherTheMapBlocksACell) {
 }
 
 TEST_F(PlannerChoiceTest, ANamedPlannerIsKept) {
-  agents::OccupancyMap m = open_map(2, 2);
+  maps::OccupancyMap m = open_map(2, 2);
   m.cells[0] = 1;
   EXPECT_EQ(choose_planner("thesis-grid", m), "thesis-grid");
   EXPECT_EQ(choose_planner("direct", m), "direct");

@@ -233,7 +233,7 @@ TEST(DefaultScenario, RandomPlacementIsSeededAndFree) {
   Scenario a = default_scenario();
   a.seed = 42;
   Scenario b = a;
-  const GridSpec grid;
+  const maps::GridSpec grid;
   place_random_robots(&a, grid, 6);
   place_random_targets(&a, grid, 9);
   place_random_robots(&b, grid, 6);

@@ -35,7 +35,7 @@ inline void install_warning_recorder() {
 // and the given allocator names.
 inline Catalog small_catalog(std::vector<std::string> allocators) {
   Catalog c;
-  c.arenas.push_back({"thesis-10x8", GridSpec{}});
+  c.arenas.push_back({"thesis-10x8", maps::GridSpec{}});
   c.allocators = std::move(allocators);
   c.planners = {"thesis-grid", "direct"};
   return c;

@@ -19,7 +19,7 @@ using testing::run_until_idle;
 class GarciaBodyTest : public testing::PhysicsTest {};
 
 TEST_F(GarciaBodyTest, MoveOneMetreOnTheThesisFloor) {
-  auto w = make_world("thesis-10x8", {at(0, -1.5, kYawNorth)});
+  auto w = make_world("thesis-10x8", {at(0, -1.5, maps::kYawNorth)});
   w->run_for(0.3);  // settle on the floor
   const Pose2 p0 = w->true_pose(0);
   const auto id = w->body(0).queue_move(1.0);
@@ -39,7 +39,7 @@ TEST_F(GarciaBodyTest, MoveOneMetreOnTheThesisFloor) {
 
 TEST_F(GarciaBodyTest, PivotQuarterTurnsBothWays) {
   for (double angle : {std::numbers::pi / 2, -std::numbers::pi / 2}) {
-    auto w = make_world("thesis-10x8", {at(0, 0, kYawNorth)});
+    auto w = make_world("thesis-10x8", {at(0, 0, maps::kYawNorth)});
     w->run_for(0.3);
     const Pose2 p0 = w->true_pose(0);
     w->body(0).queue_pivot(angle);
@@ -75,7 +75,7 @@ class GarciaHardwareTest : public testing::PhysicsTest {};
 // (the move ends within done_tolerance, ~1.2 ticks, of its goal, plus one tick of quantization
 // and the stop).
 TEST_F(GarciaHardwareTest, EncoderTicksFollowTheTrueWheelAngle) {
-  auto w = make_world("thesis-10x8", {at(0, -1.5, kYawNorth)});
+  auto w = make_world("thesis-10x8", {at(0, -1.5, maps::kYawNorth)});
   w->run_for(0.2);
   const RobotIds& ids = w->scene().robots[0];
   const mjData* d = w->data();
@@ -119,7 +119,7 @@ TEST_F(GarciaHardwareTest, EncoderTicksFollowTheTrueWheelAngle) {
 }
 
 TEST_F(GarciaHardwareTest, OdometryAfterTwoMetreSquareIsWithinFiveCentimetres) {
-  auto w = make_world("thesis-10x8", {at(-1.0, -1.75, kYawNorth)});
+  auto w = make_world("thesis-10x8", {at(-1.0, -1.75, maps::kYawNorth)});
   w->run_for(0.2);
   GarciaBody& b = w->body(0);
   b.reset_odometry(w->true_pose(0));
@@ -142,7 +142,7 @@ TEST_F(GarciaHardwareTest, OdometryAfterTwoMetreSquareIsWithinFiveCentimetres) {
 // Puts the robot so that its front-left ranger (yaw +30 deg) faces North, its face `gap`
 // metres south of the thesis arena's north wall (inner face at y = 2.5).
 Pose2 facing_north_wall(double gap) {
-  const double yaw = kYawNorth - std::numbers::pi / 6;
+  const double yaw = maps::kYawNorth - std::numbers::pi / 6;
   const double sx = 0.105, sy = 0.045;  // front-left site in the axle frame
   const double y = 2.5 - gap - (std::sin(yaw) * sx + std::cos(yaw) * sy);
   const double x = 0.3 - (std::cos(yaw) * sx - std::sin(yaw) * sy);
@@ -184,7 +184,7 @@ TEST_F(GarciaHardwareTest, MoveTowardTableEdgeEndsWithFallAndRobotStaysOnTable) 
   auto w = make_world("tabletop", {[] {
                         RobotPlacement r;
                         r.cell = {1, 3};
-                        r.yaw = kYawEast;
+                        r.yaw = maps::kYawEast;
                         return r;
                       }()});
   w->run_for(0.2);
@@ -212,7 +212,7 @@ TEST_F(GarciaHardwareTest, AfterAFallStopABackwardMoveBacksOffTheEdge) {
   auto w = make_world("tabletop", {[] {
                         RobotPlacement r;
                         r.cell = {1, 3};
-                        r.yaw = kYawEast;
+                        r.yaw = maps::kYawEast;
                         return r;
                       }()});
   w->run_for(0.2);
@@ -233,7 +233,7 @@ TEST_F(GarciaHardwareTest, AfterAFallStopABackwardMoveBacksOffTheEdge) {
 }
 
 TEST_F(GarciaHardwareTest, FlushAbortsTheRunningMoveAndDropsTheQueue) {
-  auto w = make_world("thesis-10x8", {at(0, -1.5, kYawNorth)});
+  auto w = make_world("thesis-10x8", {at(0, -1.5, maps::kYawNorth)});
   GarciaBody& b = w->body(0);
   const auto first = b.queue_move(1.0);
   const auto second = b.queue_move(1.0);
@@ -266,7 +266,7 @@ TEST_F(GarciaHardwareTest, FlushAbortsTheRunningMoveAndDropsTheQueue) {
 }
 
 TEST_F(GarciaHardwareTest, PushingAWallStalls) {
-  auto w = make_world("thesis-10x8", {at(0, 2.2, kYawNorth)});
+  auto w = make_world("thesis-10x8", {at(0, 2.2, maps::kYawNorth)});
   w->body(0).queue_move(1.0);
   w->body(0).queue_move(1.0);
   run_until_idle(*w, 0, 20);
@@ -279,7 +279,7 @@ TEST_F(GarciaHardwareTest, PushingAWallStalls) {
 }
 
 TEST_F(GarciaHardwareTest, WheelsRunsForItsDuration) {
-  auto w = make_world("thesis-10x8", {at(0, -1.5, kYawNorth)});
+  auto w = make_world("thesis-10x8", {at(0, -1.5, maps::kYawNorth)});
   w->body(0).queue_wheels(0.1, 0.1, 2.0);
   run_until_idle(*w, 0);
   auto res = w->body(0).take_results();
@@ -292,7 +292,7 @@ TEST_F(GarciaHardwareTest, WheelsRunsForItsDuration) {
 }
 
 TEST_F(GarciaHardwareTest, BadCommandsThrow) {
-  auto w = make_world("thesis-10x8", {at(0, 0, kYawNorth)});
+  auto w = make_world("thesis-10x8", {at(0, 0, maps::kYawNorth)});
   GarciaBody& b = w->body(0);
   EXPECT_THROW(b.queue_move(std::nan("")), std::invalid_argument);
   EXPECT_THROW(b.queue_wheels(0.1, 0.1, 0), std::invalid_argument);
@@ -303,13 +303,13 @@ TEST_F(GarciaHardwareTest, BadCommandsThrow) {
 }
 
 TEST_F(GarciaHardwareTest, PlaceMovesTheBodyAndResetsOdometry) {
-  auto w = make_world("thesis-10x8", {at(0, 0, kYawNorth)});
-  EXPECT_TRUE(w->body(0).place(Pose2{1.25, -0.75, kYawEast}));
+  auto w = make_world("thesis-10x8", {at(0, 0, maps::kYawNorth)});
+  EXPECT_TRUE(w->body(0).place(Pose2{1.25, -0.75, maps::kYawEast}));
   w->run_for(0.2);
   const Pose2 p = w->true_pose(0);
   EXPECT_NEAR(p.x, 1.25, 1e-3);
   EXPECT_NEAR(p.y, -0.75, 1e-3);
-  EXPECT_NEAR(angle_diff(p.yaw, kYawEast), 0, 1e-3);
+  EXPECT_NEAR(angle_diff(p.yaw, maps::kYawEast), 0, 1e-3);
   EXPECT_NEAR(w->body(0).odometry().x, 1.25, 1e-3);
 }
 
@@ -355,7 +355,7 @@ void expect_block_holds(World& w) {
 }
 
 TEST_F(GarciaHardwareTest, BlockedWheelsStallAMoveAndHoldTheBodyUntilFreed) {
-  auto w = make_world("thesis-10x8", {at(0, -1.5, kYawNorth)});
+  auto w = make_world("thesis-10x8", {at(0, -1.5, maps::kYawNorth)});
   expect_block_holds(*w);
 }
 
@@ -363,7 +363,7 @@ TEST_F(GarciaHardwareTest, BlockedWheelsHoldWithMujocoActuatorsToo) {
   SceneSpec spec;
   spec.arena = "thesis-10x8";
   spec.models_dir = GARCIA_MODELS_DIR;
-  spec.robots = {at(0, -1.5, kYawNorth)};
+  spec.robots = {at(0, -1.5, maps::kYawNorth)};
   spec.wheels = WheelDrive::kMujocoActuators;
   World w(build_scene(spec));
   expect_block_holds(w);
@@ -372,7 +372,7 @@ TEST_F(GarciaHardwareTest, BlockedWheelsHoldWithMujocoActuatorsToo) {
 // Blocked while driving at cruise speed: the jam stops the wheels at once, the body skids to a
 // stop within a few centimetres and the move ends STALL.
 TEST_F(GarciaHardwareTest, WheelsBlockedMidMoveStopTheBody) {
-  auto w = make_world("thesis-10x8", {at(0, -1.5, kYawNorth)});
+  auto w = make_world("thesis-10x8", {at(0, -1.5, maps::kYawNorth)});
   GarciaBody& b = w->body(0);
   w->run_for(0.3);
   b.queue_move(2.0);

@@ -44,8 +44,8 @@ TEST_F(GeneratedArenaTest, SizesOutsideTheMapLimitAreRefusedWithTheLimit) {
 }
 
 TEST_F(GeneratedArenaTest, GridMatchesTheShippedOpenFortyByForty) {
-  const GridSpec file = read_arena_grid(std::string(GARCIA_MODELS_DIR) + "/arenas/open-40x40.xml");
-  const GridSpec gen = generated_arena_grid({40, 40});
+  const maps::GridSpec file = read_arena_grid(std::string(GARCIA_MODELS_DIR) + "/arenas/open-40x40.xml");
+  const maps::GridSpec gen = generated_arena_grid({40, 40});
   EXPECT_EQ(gen.rows, file.rows);
   EXPECT_EQ(gen.cols, file.cols);
   EXPECT_DOUBLE_EQ(gen.square, file.square);

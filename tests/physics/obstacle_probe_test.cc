@@ -25,9 +25,9 @@ Scene obstacles_scene() {
   return build_scene(spec);
 }
 
-std::vector<std::string> labels_at(ObstacleProbe& probe, const GridSpec& g, Cell c, double yaw) {
+std::vector<std::string> labels_at(ObstacleProbe& probe, const maps::GridSpec& g, Cell c, double yaw) {
   std::vector<std::string> out;
-  const Point2 p = g.cell_center(c.row, c.col);
+  const maps::Point2 p = g.cell_center(c.row, c.col);
   for (const int geom : probe.overlapping({p.x, p.y, yaw})) out.push_back(probe.label(geom));
   return out;
 }
@@ -35,17 +35,17 @@ std::vector<std::string> labels_at(ObstacleProbe& probe, const GridSpec& g, Cell
 TEST_F(ObstacleProbeTest, NamesTheObstacleUnderACell) {
   const Scene scene = obstacles_scene();
   ObstacleProbe probe(scene, 0);
-  const GridSpec& g = scene.grid;
+  const maps::GridSpec& g = scene.grid;
   // The inner wall runs North-South through the centres of (0, 4) .. (2, 4).
-  EXPECT_EQ(labels_at(probe, g, {1, 4}, kYawNorth), std::vector<std::string>{"inner_wall"});
-  EXPECT_EQ(labels_at(probe, g, {1, 4}, kYawEast), std::vector<std::string>{"inner_wall"});
+  EXPECT_EQ(labels_at(probe, g, {1, 4}, maps::kYawNorth), std::vector<std::string>{"inner_wall"});
+  EXPECT_EQ(labels_at(probe, g, {1, 4}, maps::kYawEast), std::vector<std::string>{"inner_wall"});
   // box_a covers (2, 2) whole.
-  EXPECT_EQ(labels_at(probe, g, {2, 2}, kYawWest), std::vector<std::string>{"box_a"});
+  EXPECT_EQ(labels_at(probe, g, {2, 2}, maps::kYawWest), std::vector<std::string>{"box_a"});
   // Free cells, and the floor is not an obstacle.
-  EXPECT_TRUE(labels_at(probe, g, {7, 0}, kYawNorth).empty());
-  EXPECT_TRUE(labels_at(probe, g, {3, 7}, kYawSouth).empty());
+  EXPECT_TRUE(labels_at(probe, g, {7, 0}, maps::kYawNorth).empty());
+  EXPECT_TRUE(labels_at(probe, g, {3, 7}, maps::kYawSouth).empty());
   // Next to the arena wall: (0, 0) facing North keeps its nose clear of wall_north.
-  EXPECT_TRUE(labels_at(probe, g, {0, 0}, kYawNorth).empty());
+  EXPECT_TRUE(labels_at(probe, g, {0, 0}, maps::kYawNorth).empty());
 }
 
 TEST_F(ObstacleProbeTest, DependsOnTheHeadingWhereAnObstacleCoversPartOfACell) {
@@ -53,8 +53,8 @@ TEST_F(ObstacleProbeTest, DependsOnTheHeadingWhereAnObstacleCoversPartOfACell) {
   ObstacleProbe probe(scene, 0);
   // box_b (y -0.6 .. -0.4) reaches 0.15 m into cell (4, 5) (centre y -0.25): facing North the
   // chassis's tail (0.165 m behind the axle) overlaps it; facing East its half width does not.
-  EXPECT_EQ(labels_at(probe, scene.grid, {4, 5}, kYawNorth), std::vector<std::string>{"box_b"});
-  EXPECT_TRUE(labels_at(probe, scene.grid, {4, 5}, kYawEast).empty());
+  EXPECT_EQ(labels_at(probe, scene.grid, {4, 5}, maps::kYawNorth), std::vector<std::string>{"box_b"});
+  EXPECT_TRUE(labels_at(probe, scene.grid, {4, 5}, maps::kYawEast).empty());
 }
 
 TEST_F(ObstacleProbeTest, LabelsAnUnnamedGeomByItsNumberAndBody) {
@@ -77,11 +77,11 @@ TEST_F(ObstacleProbeTest, LabelsAnUnnamedGeomByItsNumberAndBody) {
   spec.robots.push_back(p);
   const Scene scene = build_scene(spec);
   ObstacleProbe probe(scene, 0);
-  const std::vector<std::string> at_crate = labels_at(probe, scene.grid, {0, 1}, kYawNorth);
+  const std::vector<std::string> at_crate = labels_at(probe, scene.grid, {0, 1}, maps::kYawNorth);
   ASSERT_EQ(at_crate.size(), 1u);
   EXPECT_EQ(at_crate[0].rfind("geom #", 0), 0u) << at_crate[0];
   EXPECT_NE(at_crate[0].find(" of body crate"), std::string::npos) << at_crate[0];
-  EXPECT_TRUE(labels_at(probe, scene.grid, {1, 0}, kYawNorth).empty());
+  EXPECT_TRUE(labels_at(probe, scene.grid, {1, 0}, maps::kYawNorth).empty());
   std::filesystem::remove_all(dir);
 }
 

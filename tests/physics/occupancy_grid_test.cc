@@ -17,7 +17,7 @@ namespace {
 
 class OccupancyGridTest : public testing::PhysicsTest {};
 
-using agents::OccupancyMap;
+using maps::OccupancyMap;
 constexpr int kN = 0, kNE = 1, kE = 2, kSE = 3, kS = 4, kSW = 5, kW = 6, kNW = 7;
 
 // A scene of the arena written from `worldbody` on a rows x cols grid of 0.5 m cells whose
@@ -45,7 +45,7 @@ Scene inline_scene(const std::string& worldbody, int rows, int cols, Cell robot 
 const char* kFloor =
     R"(<geom name="floor" type="plane" size="5 5 0.1" contype="1" conaffinity="3"/>)";
 
-std::set<std::pair<int, int>> blocked_cells(const OccupancyMap& m) {
+std::set<std::pair<int, int>> blocked_cells(const maps::OccupancyMap& m) {
   std::set<std::pair<int, int>> out;
   for (int r = 0; r < m.rows; ++r) {
     for (int c = 0; c < m.cols; ++c) {
@@ -61,7 +61,7 @@ TEST_F(OccupancyGridTest, ABoxInOneCellBlocksItAndNotItsNeighbours) {
                                        R"(<geom name="crate" type="box" pos="1.25 -1.25 0.1"
                                           size="0.1 0.1 0.1"/>)",
                                    5, 5);
-  const OccupancyMap m = build_occupancy(scene);
+  const maps::OccupancyMap m = build_occupancy(scene);
   ASSERT_EQ(m.rows, 5);
   ASSERT_EQ(m.cols, 5);
   EXPECT_EQ(blocked_cells(m), (std::set<std::pair<int, int>>{{2, 2}}));
@@ -69,7 +69,7 @@ TEST_F(OccupancyGridTest, ABoxInOneCellBlocksItAndNotItsNeighbours) {
   EXPECT_EQ(m.reason({2, 1}), "");
   EXPECT_EQ(m.blocked_count(), 1);
   // Into and out of the box's cell: blocked, from every side.
-  for (int k = 0; k < agents::kCompassMoves; ++k) EXPECT_TRUE(m.move_blocked({2, 2}, k)) << k;
+  for (int k = 0; k < maps::kCompassMoves; ++k) EXPECT_TRUE(m.move_blocked({2, 2}, k)) << k;
   EXPECT_TRUE(m.move_blocked({1, 2}, kS));
   EXPECT_TRUE(m.move_blocked({3, 3}, kNW));
   // Past it, a cell away from its edges: free (0.4 m between the box and the row-1 centre line;
@@ -87,7 +87,7 @@ TEST_F(OccupancyGridTest, AThinWallOnACellEdgeBlocksTheMoveAcrossItNotTheCells) 
                                        R"(<geom name="fence" type="box" pos="0.5 -0.25 0.1"
                                           size="0.005 0.25 0.1"/>)",
                                    3, 3);
-  const OccupancyMap m = build_occupancy(scene);
+  const maps::OccupancyMap m = build_occupancy(scene);
   EXPECT_TRUE(blocked_cells(m).empty());
   EXPECT_TRUE(m.move_blocked({0, 0}, kE));
   EXPECT_TRUE(m.move_blocked({0, 1}, kW));
@@ -101,7 +101,7 @@ TEST_F(OccupancyGridTest, AThinWallOnACellEdgeBlocksTheMoveAcrossItNotTheCells) 
   // A wider margin than the gap (0.245 - 0.191 = 0.054 m) blocks both cells, naming the wall.
   OccupancyOptions wide;
   wide.margin_m = 0.08;
-  const OccupancyMap w = build_occupancy(scene, 0, wide);
+  const maps::OccupancyMap w = build_occupancy(scene, 0, wide);
   EXPECT_TRUE(w.blocked({0, 0}));
   EXPECT_TRUE(w.blocked({0, 1}));
   EXPECT_EQ(w.reason({0, 1}), "fence");
@@ -115,7 +115,7 @@ TEST_F(OccupancyGridTest, ADiagonalMayNotCutAPillarsCorner) {
                                        R"(<geom name="pillar" type="box" pos="0.75 -0.25 0.1"
                                           size="0.25 0.25 0.1"/>)",
                                    2, 2, {1, 0});
-  const OccupancyMap m = build_occupancy(scene);
+  const maps::OccupancyMap m = build_occupancy(scene);
   EXPECT_EQ(blocked_cells(m), (std::set<std::pair<int, int>>{{0, 1}}));
   EXPECT_TRUE(m.move_blocked({0, 0}, kSE));
   EXPECT_TRUE(m.move_blocked({1, 1}, kNW));
@@ -129,7 +129,7 @@ TEST_F(OccupancyGridTest, ADiagonalMayNotCutAPillarsCorner) {
                                        R"(<geom name="post" type="cylinder" pos="0.5 -0.5 0.1"
                                           size="0.1 0.1"/>)",
                                    2, 2, {1, 0});
-  const OccupancyMap r = build_occupancy(round);
+  const maps::OccupancyMap r = build_occupancy(round);
   EXPECT_TRUE(blocked_cells(r).empty());
   EXPECT_TRUE(r.move_blocked({0, 0}, kSE));
   EXPECT_TRUE(r.move_blocked({0, 1}, kSW));
@@ -139,7 +139,7 @@ TEST_F(OccupancyGridTest, ADiagonalMayNotCutAPillarsCorner) {
 
 TEST_F(OccupancyGridTest, MovesOffTheMapAreBlocked) {
   const Scene scene = inline_scene(kFloor, 2, 3);
-  const OccupancyMap m = build_occupancy(scene);
+  const maps::OccupancyMap m = build_occupancy(scene);
   EXPECT_EQ(m.blocked_count(), 0);
   EXPECT_TRUE(m.move_blocked({0, 0}, kN));
   EXPECT_TRUE(m.move_blocked({0, 0}, kW));
@@ -156,7 +156,7 @@ TEST_F(OccupancyGridTest, ACellWithNoGroundUnderItIsBlocked) {
                                        R"(<geom name="table" type="box" pos="0.5 -0.5 0.375"
                                           size="0.5 0.5 0.375" contype="1" conaffinity="3"/>)",
                                    2, 3, {0, 0}, 0.75);
-  const OccupancyMap m = build_occupancy(scene);
+  const maps::OccupancyMap m = build_occupancy(scene);
   EXPECT_EQ(blocked_cells(m), (std::set<std::pair<int, int>>{{0, 2}, {1, 2}}));
   EXPECT_EQ(m.reason({1, 2}), "no floor");
   EXPECT_TRUE(m.move_blocked({0, 1}, kE));
@@ -173,8 +173,8 @@ TEST_F(OccupancyGridTest, ShippedArenas) {
   SceneSpec spec;
   spec.arena = "obstacles";
   spec.models_dir = GARCIA_MODELS_DIR;
-  spec.robots.push_back(RobotPlacement{"r0", {7, 0}, kYawNorth, {}});
-  const OccupancyMap m = build_occupancy(build_scene(spec));
+  spec.robots.push_back(RobotPlacement{"r0", {7, 0}, maps::kYawNorth, {}});
+  const maps::OccupancyMap m = build_occupancy(build_scene(spec));
   EXPECT_EQ(blocked_cells(m), (std::set<std::pair<int, int>>{{0, 4},
                                                              {1, 4},
                                                              {2, 4},
@@ -201,14 +201,14 @@ TEST_F(OccupancyGridTest, ShippedArenas) {
   for (const std::string arena : {"thesis-10x8", "tabletop", "open-12x9"}) {
     spec.arena = arena;
     spec.robots[0].cell = {0, 0};
-    const OccupancyMap open = build_occupancy(build_scene(spec));
+    const maps::OccupancyMap open = build_occupancy(build_scene(spec));
     EXPECT_EQ(open.blocked_count(), 0) << arena;
     int free_moves = 0;
     for (int r = 0; r < open.rows; ++r) {
       for (int c = 0; c < open.cols; ++c) {
-        for (int k = 0; k < agents::kCompassMoves; ++k) {
-          const bool on_map = open.inside({r + agents::kMoveDRow[static_cast<size_t>(k)],
-                                           c + agents::kMoveDCol[static_cast<size_t>(k)]});
+        for (int k = 0; k < maps::kCompassMoves; ++k) {
+          const bool on_map = open.inside({r + maps::kMoveDRow[static_cast<size_t>(k)],
+                                           c + maps::kMoveDCol[static_cast<size_t>(k)]});
           EXPECT_EQ(open.move_blocked({r, c}, k), !on_map) << arena << " " << r << "," << c;
           free_moves += on_map;
         }

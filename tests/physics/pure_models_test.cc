@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "physics/grid.h"
+#include "maps/grid.h"
 #include "physics/ir_model.h"
 #include "physics/motion_profile.h"
 #include "physics/odometry.h"
@@ -12,8 +12,8 @@
 namespace garcia {
 namespace {
 
-TEST(GridSpec, CellCentresAndLookupFollowTheMapConvention) {
-  GridSpec g;  // 10 x 8 of 0.5 m
+TEST(maps::GridSpec, CellCentresAndLookupFollowTheMapConvention) {
+  maps::GridSpec g;  // 10 x 8 of 0.5 m
   g.origin_x = -2.0;
   g.origin_y = 2.5;
   EXPECT_DOUBLE_EQ(g.cell_center(0, 0).x, -1.75);  // row 0 is the North edge
@@ -25,15 +25,15 @@ TEST(GridSpec, CellCentresAndLookupFollowTheMapConvention) {
   EXPECT_FALSE(g.contains(g.cell_of(2.01, 0)));
   EXPECT_FALSE(g.contains(-1, 0));
   // North means row decreasing.
-  const Point2 c = g.cell_center(5, 3);
-  const Cell north = g.cell_of(c.x + 0.5 * std::cos(kYawNorth), c.y + 0.5 * std::sin(kYawNorth));
+  const maps::Point2 c = g.cell_center(5, 3);
+  const Cell north = g.cell_of(c.x + 0.5 * std::cos(maps::kYawNorth), c.y + 0.5 * std::sin(maps::kYawNorth));
   EXPECT_EQ(north, (Cell{4, 3}));
   double yaw = 0;
-  ASSERT_TRUE(yaw_of_direction("W", &yaw));
-  EXPECT_NEAR(yaw, kYawWest, 1e-12);
-  ASSERT_TRUE(yaw_of_direction("SE", &yaw));
+  ASSERT_TRUE(maps::yaw_of_direction("W", &yaw));
+  EXPECT_NEAR(yaw, maps::kYawWest, 1e-12);
+  ASSERT_TRUE(maps::yaw_of_direction("SE", &yaw));
   EXPECT_NEAR(yaw, -std::numbers::pi / 4, 1e-12);
-  EXPECT_FALSE(yaw_of_direction("X", &yaw));
+  EXPECT_FALSE(maps::yaw_of_direction("X", &yaw));
 }
 
 TEST(MotionProfile, TrapezoidAndTriangle) {

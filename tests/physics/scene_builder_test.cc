@@ -63,12 +63,12 @@ TEST_F(SceneBuilderTest, EveryArenaCompilesWithRobotsAndDeclaresItsGrid) {
 
 TEST_F(SceneBuilderTest, RobotStartsAtCellCentreWithHeading) {
   RobotPlacement p = cell(9, 0);
-  p.yaw = kYawEast;
+  p.yaw = maps::kYawEast;
   World w(build_scene(spec("thesis-10x8", {p})));
-  const Point2 c = w.grid().cell_center(9, 0);
+  const maps::Point2 c = w.grid().cell_center(9, 0);
   EXPECT_NEAR(w.true_pose(0).x, c.x, 1e-9);
   EXPECT_NEAR(w.true_pose(0).y, c.y, 1e-9);
-  EXPECT_NEAR(w.true_pose(0).yaw, kYawEast, 1e-9);
+  EXPECT_NEAR(w.true_pose(0).yaw, maps::kYawEast, 1e-9);
   EXPECT_NEAR(c.x, -1.75, 1e-12);  // west column
   EXPECT_NEAR(c.y, -2.25, 1e-12);  // south row
 }

@@ -7,8 +7,8 @@
 namespace garcia {
 namespace {
 
-GridSpec open_grid(int rows, int cols) {  // 0.5 m cells centred on the origin
-  GridSpec g;
+maps::GridSpec open_grid(int rows, int cols) {  // 0.5 m cells centred on the origin
+  maps::GridSpec g;
   g.rows = rows;
   g.cols = cols;
   g.square = 0.5;
@@ -47,7 +47,7 @@ TEST(TileLayout, DistanceIsZeroInsideAndEuclideanOutside) {
 }
 
 TEST(TileLayout, ParsesColumnsByRowsOneAndAuto) {
-  const GridSpec g = open_grid(64, 64);  // 32 x 32 m
+  const maps::GridSpec g = open_grid(64, 64);  // 32 x 32 m
   EXPECT_EQ(TileLayout::parse("4x2", g, 10).nx(), 4);
   EXPECT_EQ(TileLayout::parse("4x2", g, 10).ny(), 2);
   EXPECT_EQ(TileLayout::parse("1", g, 1000).count(), 1);

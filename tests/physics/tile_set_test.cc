@@ -49,7 +49,7 @@ void run_idle(World& w, double max_s = 30) {
 }
 
 TEST_F(TileSetTest, OneTileIsTheOneModelWorldBitForBit) {
-  const SceneSpec spec = spec_of("open-8x8", {at(-1, 0, kYawEast), at(1, 0.5, kYawNorth)});
+  const SceneSpec spec = spec_of("open-8x8", {at(-1, 0, maps::kYawEast), at(1, 0.5, maps::kYawNorth)});
   World a(build_scene(spec), WorldConfig{});
   World b(spec, tiled("1"));
   EXPECT_EQ(b.tiles(), nullptr);
@@ -65,7 +65,7 @@ TEST_F(TileSetTest, OneTileIsTheOneModelWorldBitForBit) {
 TEST_F(TileSetTest, AMoveAcrossATileBorderEndsWhereItEndsInOneModel) {
   // open-8x8 is x in [-2, 2]; 2x1 tiles meet at x = 0.
   const SceneSpec spec =
-      spec_of("open-8x8", {at(-0.5, 0.25, kYawEast), at(1.25, -1.25, kYawNorth)});
+      spec_of("open-8x8", {at(-0.5, 0.25, maps::kYawEast), at(1.25, -1.25, maps::kYawNorth)});
   World one(build_scene(spec), WorldConfig{});
   World two(spec, tiled("2x1"));
   ASSERT_NE(two.tiles(), nullptr);
@@ -90,7 +90,7 @@ TEST_F(TileSetTest, AMoveAcrossATileBorderEndsWhereItEndsInOneModel) {
 // Across a border each robot meets the other's ghost, which its own tile cannot push: both
 // stop nose to nose (in one model the two push each other about; see tile_set.h).
 TEST_F(TileSetTest, RobotsMeetingAcrossABorderCollideOnceAndDoNotPassThrough) {
-  const SceneSpec spec = spec_of("open-8x8", {at(-0.6, 0, kYawEast), at(0.6, 0, kYawWest)});
+  const SceneSpec spec = spec_of("open-8x8", {at(-0.6, 0, maps::kYawEast), at(0.6, 0, maps::kYawWest)});
   World w(spec, tiled("2x1"));
   ASSERT_NE(w.tiles()->owner(0), w.tiles()->owner(1));
   w.body(0).queue_move(1.0);
@@ -108,7 +108,7 @@ TEST_F(TileSetTest, RobotsMeetingAcrossABorderCollideOnceAndDoNotPassThrough) {
 TEST_F(TileSetTest, ARangerSeesARobotOfTheNextTileAsInOneModel) {
   // Robot 1 stands just inside the east tile, broadside on, about 0.23 m ahead of robot 0's
   // front-left ranger (its chassis spans x -0.047..0.147, y -0.065..0.207).
-  const SceneSpec spec = spec_of("open-8x8", {at(-0.35, 0, kYawEast), at(0.05, 0.1, kYawNorth)});
+  const SceneSpec spec = spec_of("open-8x8", {at(-0.35, 0, maps::kYawEast), at(0.05, 0.1, maps::kYawNorth)});
   World one(build_scene(spec), WorldConfig{});
   World two(spec, tiled("2x1"));
   ASSERT_NE(two.tiles()->owner(0), two.tiles()->owner(1));
@@ -164,7 +164,7 @@ TEST_F(TileSetTest, TheTiledWorldTellsHowItIsCut) {
 TEST_F(TileSetTest, ATileThatRunsOutOfSlotsIsRecompiledLargerAndNothingIsLost) {
   // Six robots in the west tile drive into the east one, which starts with the spare slots only.
   std::vector<RobotPlacement> robots;
-  for (int i = 0; i < 6; ++i) robots.push_back(at(-0.5, -1.5 + 0.55 * i, kYawEast));
+  for (int i = 0; i < 6; ++i) robots.push_back(at(-0.5, -1.5 + 0.55 * i, maps::kYawEast));
   const SceneSpec spec = spec_of("open-8x8", robots);
   WorldConfig c = tiled("2x1");
   c.tiles.halo = 0.3;  // not ghosts next door at the start: the east tile has 2 ghost slots
@@ -189,7 +189,7 @@ TEST_F(TileSetTest, ATileThatRunsOutOfSlotsIsRecompiledLargerAndNothingIsLost) {
 }
 
 TEST_F(TileSetTest, BadTileSettingsAreRefusedByName) {
-  const SceneSpec spec = spec_of("open-8x8", {at(0, 0, kYawEast)});
+  const SceneSpec spec = spec_of("open-8x8", {at(0, 0, maps::kYawEast)});
   WorldConfig c = tiled("2x1");
   c.tiles.spare = 0;
   EXPECT_THROW(World(spec, c), std::invalid_argument);

@@ -87,8 +87,8 @@ TEST_F(WheelMotorTest, ANonServoActuatorIsRefused) {
 // The World's servo and MuJoCo's actuators give the same wheel speed traces, bit for bit: a
 // move, a pivot, timed wheel speeds and a push into another robot (contacts).
 TEST_F(WheelMotorTest, WheelSpeedTracesMatchTheActuatorsExactly) {
-  const std::vector<RobotPlacement> robots = {at(0, -1.5, kYawNorth), at(0, -0.9, kYawSouth),
-                                              at(1, 0, kYawEast)};
+  const std::vector<RobotPlacement> robots = {at(0, -1.5, maps::kYawNorth), at(0, -0.9, maps::kYawSouth),
+                                              at(1, 0, maps::kYawEast)};
   auto a = world(WheelDrive::kMujocoActuators, robots);
   auto b = world(WheelDrive::kAppliedTorque, robots);
   EXPECT_EQ(a->model()->nu, 6);

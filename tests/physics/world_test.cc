@@ -55,7 +55,7 @@ TEST_F(WorldTest, SameScenarioAndSeedGiveBitIdenticalState) {
 }
 
 TEST_F(WorldTest, RobotsDrivenIntoEachOtherRecordOneCollision) {
-  auto w = make_world("thesis-10x8", {at(-0.6, 0, kYawEast), at(0.6, 0, kYawWest)});
+  auto w = make_world("thesis-10x8", {at(-0.6, 0, maps::kYawEast), at(0.6, 0, maps::kYawWest)});
   w->body(0).queue_move(1.0);
   w->body(1).queue_move(1.0);
   w->run_until([&] { return w->body(0).idle() && w->body(1).idle(); }, 20);
@@ -83,7 +83,7 @@ TEST_F(WorldTest, RobotPutPastTheTableEdgeFallsAndTheFallIsRecorded) {
   auto w = make_world("tabletop", {p});
   w->run_for(0.5);
   EXPECT_TRUE(w->falls().empty());
-  w->body(0).place(Pose2{1.3, 0.25, kYawNorth});  // in the air beyond the east edge
+  w->body(0).place(Pose2{1.3, 0.25, maps::kYawNorth});  // in the air beyond the east edge
   w->run_for(1.5);
   ASSERT_EQ(w->falls().size(), 1u);
   EXPECT_EQ(w->falls()[0].robot_name, "r0");
@@ -93,7 +93,7 @@ TEST_F(WorldTest, RobotPutPastTheTableEdgeFallsAndTheFallIsRecorded) {
 TEST_F(WorldTest, TrajectoryAndPathLengthFollowTheRobot) {
   WorldConfig cfg;
   cfg.trajectory_period = 0.5;
-  auto w = make_world("thesis-10x8", {at(0, -1, kYawNorth)}, cfg);
+  auto w = make_world("thesis-10x8", {at(0, -1, maps::kYawNorth)}, cfg);
   w->body(0).queue_move(1.0);
   w->run_for(7.0);
   EXPECT_NEAR(w->path_length(0), 1.0, 0.01);
@@ -116,7 +116,7 @@ TEST_F(WorldTest, ControlPeriodMustBeAMultipleOfTheTimestep) {
 // every agent is parked, so each agent sees each result at the tick it ended.
 TEST_F(WorldTest, AgentThreadsDriveBodiesInLockstep) {
   LockstepGate gate({ClockMode::kLockstep, 1.0, 5000ms});
-  auto w = make_world("thesis-10x8", {at(-1, 0, kYawNorth), at(1, 0, kYawNorth)}, {}, &gate);
+  auto w = make_world("thesis-10x8", {at(-1, 0, maps::kYawNorth), at(1, 0, maps::kYawNorth)}, {}, &gate);
   constexpr int kAgents = 2;
   std::atomic<int> finished{0};
   std::vector<std::vector<std::pair<BehaviorResult, SimNanos>>> seen(kAgents);

@@ -72,7 +72,7 @@ TEST_F(FrameSequenceTest, WritesNumberedFramesWithGrowingPaths) {
   timed.show_clock = true;
   const RenderedFrame final_frame = r.render(timed, nullptr, end);
   EXPECT_TRUE(last == final_frame.image);
-  const GridSpec& g = scene.grid;
+  const maps::GridSpec& g = scene.grid;
   const PixelPoint mid =
       final_frame.layout.view.world_to_pixel(g.cell_center_x(0), g.cell_center_y(5));
   const int u = static_cast<int>(mid.u), v = static_cast<int>(mid.v);

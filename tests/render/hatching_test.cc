@@ -25,7 +25,7 @@ int count_color(const Image& img, Rgb8 c, int u0, int v0, int u1, int v1) {
 struct CellPixels {
   int u0, v0, u1, v1;  // the cell's inside (its border lines left out)
 };
-CellPixels cell_pixels(const ViewLayout& L, const GridSpec& g, int row, int col) {
+CellPixels cell_pixels(const ViewLayout& L, const maps::GridSpec& g, int row, int col) {
   const PixelPoint nw =
       L.view.world_to_pixel(g.origin_x + col * g.square, g.origin_y - row * g.square);
   const double px = g.square * L.view.pixels_per_metre;
@@ -54,7 +54,7 @@ class HatchingTest : public testing::TestModelTest {
 };
 
 TEST_F(HatchingTest, BlockedCellsAreHatchedAndFreeCellsAreNot) {
-  const GridSpec g = testing::test_grid();
+  const maps::GridSpec g = testing::test_grid();
   const RenderedFrame f = render({{0, 0}, {3, 4}});
   const Rgb8 hatch = options_.hatch;
   for (const auto& [row, col] : {std::pair{0, 0}, std::pair{3, 4}}) {

@@ -23,7 +23,7 @@ PathScene small_scene() {
 }
 
 TEST(PathScene, GridCellCentresFollowRowsSouthColumnsEast) {
-  const GridSpec g{8, 10, 0.5, -2.5, 2.0};
+  const maps::GridSpec g{8, 10, 0.5, -2.5, 2.0};
   EXPECT_DOUBLE_EQ(g.cell_center_x(0), -2.25);
   EXPECT_DOUBLE_EQ(g.cell_center_y(0), 1.75);
   EXPECT_DOUBLE_EQ(g.cell_center_x(9), 2.25);

@@ -65,11 +65,11 @@ mjModel* load_test_model() {
   return m;
 }
 
-GridSpec test_grid() {
-  return GridSpec{8, 10, 0.5, -2.5, 2.0};
+maps::GridSpec test_grid() {
+  return maps::GridSpec{8, 10, 0.5, -2.5, 2.0};
 }
 
-std::vector<PoseSample> drive(const GridSpec& g, const std::vector<std::pair<int, int>>& cells,
+std::vector<PoseSample> drive(const maps::GridSpec& g, const std::vector<std::pair<int, int>>& cells,
                               double t0) {
   std::vector<PoseSample> out;
   const double dt = 0.1, speed = 0.2, turn = 1.0;

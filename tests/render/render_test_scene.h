@@ -54,11 +54,11 @@ inline constexpr double kMarkerX = 1.85;    // centre of the blue tile, metres
 inline constexpr double kMarkerY = -0.35;   // centre of the blue tile, metres
 inline constexpr double kMarkerHalf = 0.1;  // half side of the blue tile, metres
 
-GridSpec test_grid();  // 8 rows x 10 cols, 0.5 m, NW corner (-2.5, 2.0)
+maps::GridSpec test_grid();  // 8 rows x 10 cols, 0.5 m, NW corner (-2.5, 2.0)
 
 // Poses every 0.1 s along the cell-centre waypoints at 0.2 m/s, pivoting in place at 1 rad/s
 // at each corner, facing along each leg.
-std::vector<PoseSample> drive(const GridSpec& g, const std::vector<std::pair<int, int>>& cells,
+std::vector<PoseSample> drive(const maps::GridSpec& g, const std::vector<std::pair<int, int>>& cells,
                               double t0 = 0.0);
 
 // Three robots (bodies r0, r1, r2 unless bodies == false), four targets, a title.

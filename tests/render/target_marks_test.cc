@@ -33,7 +33,7 @@ int gap(Rgb8 a, Rgb8 b) {
 // Pixels within 10 of colour `col` on the left half of a target's ring band around c (the
 // label sits upper right; the test paths reach the targets from the West or the South): the
 // ring's radii as path_overlay.cc draws them for this picture.
-int count_on_ring(const RenderedFrame& f, const RenderOptions& o, const GridSpec& g, PixelPoint c,
+int count_on_ring(const RenderedFrame& f, const RenderOptions& o, const maps::GridSpec& g, PixelPoint c,
                   Rgb8 col) {
   const double w = path_width_px(o);
   const double r_out = std::max(3.0 * w, 0.32 * g.square * f.layout.view.pixels_per_metre);

@@ -88,7 +88,7 @@ TEST_F(TopDownRendererTest, PixelsAlongEachPathHaveItsColour) {
       const auto route = testing::test_route(static_cast<int>(i));
       int checked = 0;
       for (std::size_t k = 0; k + 1 < route.size(); ++k) {
-        const GridSpec& g = scene.grid;
+        const maps::GridSpec& g = scene.grid;
         const double x0 = g.cell_center_x(route[k].second), y0 = g.cell_center_y(route[k].first);
         const double x1 = g.cell_center_x(route[k + 1].second);
         const double y1 = g.cell_center_y(route[k + 1].first);
@@ -204,7 +204,7 @@ TEST_F(TopDownRendererTest, StartEndAndTargetMarkersAndLegendAreDrawn) {
   }
   // Target 3 is nobody's: its ring (south side, clear of every path) has the target colour,
   // its centre does not.
-  const GridSpec& g = scene.grid;
+  const maps::GridSpec& g = scene.grid;
   const PixelPoint c = v.world_to_pixel(g.cell_center_x(2), g.cell_center_y(5));
   const double ring_out = std::max(3.0 * w, 0.32 * g.square * v.pixels_per_metre);
   const double ring_mid = ring_out - std::max(2.0, 0.6 * w) / 2.0;

@@ -8,7 +8,7 @@ namespace garcia::render {
 namespace {
 
 TEST(ViewLayout, GridFitsBesideTheLegendAndBelowTheTitle) {
-  const GridSpec g{8, 10, 0.5, -2.5, 2.0};
+  const maps::GridSpec g{8, 10, 0.5, -2.5, 2.0};
   const ViewLayout L = compute_layout({1280, 960}, g, 300, 40, 30.0);
   EXPECT_EQ(L.legend.x, 980);
   EXPECT_EQ(L.legend.width, 300);

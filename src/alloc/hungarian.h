@@ -1,0 +1,19 @@
+// Optimal min-sum assignment (linear sum assignment), rectangular: our own implementation of
+// the Jonker-Volgenant method (column reduction, reduction transfer, augmenting row
+// reduction, then shortest augmenting paths with Dijkstra over dense rows). A problem with
+// more robots than targets is solved transposed; one with fewer is solved as it is (rows
+// m wide, no padding), starting from zero column duals.
+#pragma once
+
+#include "alloc/allocator.h"
+
+namespace garcia::alloc {
+
+Assignment hungarian_assignment(const CostMatrix& costs);  // optimal; throws on NaN/inf
+
+class HungarianAllocator : public Allocator {
+ public:
+  Solution solve(const CostMatrix& costs) override;  // hungarian_assignment()
+};
+
+}  // namespace garcia::alloc

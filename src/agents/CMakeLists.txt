@@ -4,16 +4,20 @@
 add_library(garcia_agents
   agent_autonomous.cc
   agent_core.cc
-  agent_distributed.cc
   agent_motion.cc
-  agent_parking.cc
   agent_round.cc
-  agent_routes.cc
-  agent_thesis_rounds.cc
+  decision_strategy.cc
+  strategy_centralized.cc
+  strategy_registry.cc
+  strategy_rounds.cc
+  strategy_routes.cc
+  strategy_thesis_pref.cc
   host_console.cc
   host_controller.cc
   host_core.cc
   map_drawing.cc
+  motion_controller.cc
+  motion_parking.cc
   robot_agent.cc
   participant_loop.cc
   pref_costs.cc

@@ -8,7 +8,7 @@
 // and every robot's snapshot (targets, matrix rows) agrees.
 #include <algorithm>
 
-#include "agents/agent_core_internal.h"
+#include "agents/agent_core.h"
 #include "core/log.h"
 
 namespace garcia::agents {

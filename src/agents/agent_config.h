@@ -44,6 +44,19 @@ struct TaskService {
   double service_s = 0;  // simulated seconds to hold it
 };
 
+// How the robot's rounds follow each other (a scenario's mission.replan, docs/missions.md).
+enum class MissionPolicy {
+  kSingle,  // one decision per BEGIN, one target per robot (the thesis)
+  // A mission that replans on the host's BEGIN: a centralized allocator gives each robot a
+  // route (make_routes; one-target allocators give a route of one task) and the robot drives
+  // it task by task, holding each task's cell for its service time.
+  kRoutes,
+  // As kRoutes, and after its first round the robot tells the others which targets it served
+  // (Q DONE) and that it is idle (Q IDLE); the team starts the next round itself, without
+  // BEGIN, once every robot that is not silent has said IDLE.
+  kAutonomous,
+};
+
 struct AgentConfig {
   std::string address;  // own IPv4 (field 1 of every message it sends), required
   std::string name;     // body name for logs and the result, e.g. "r0"
@@ -68,14 +81,13 @@ struct AgentConfig {
   // setup under loss): ignored. After STOP or a failed round a BEGIN always decides again.
   double repeat_begin_window_s = 30.0;
   net::FormatOptions format;  // how its messages are written (the endpoint uses the same)
-  // A mission that replans: a centralized allocator gives each robot a route (make_routes;
-  // one-target allocators give a route of one task) and the robot drives it task by task.
-  bool routes = false;
-  std::vector<TaskService> task_service;  // hold times of the tasks (none listed: 0 s)
-  // An autonomous mission (docs/missions.md): after its first round the robot tells the others
-  // which targets it served (Q DONE) and that it is idle (Q IDLE), and the team starts the next
-  // round itself, without BEGIN, once every robot that is not silent has said IDLE.
-  bool autonomous = false;
+  MissionPolicy mission = MissionPolicy::kSingle;  // how rounds follow each other
+  std::vector<TaskService> task_service;            // hold times of the tasks (none listed: 0 s)
+
+  // A centralized allocator gives each robot a route (replanning missions).
+  bool routes() const { return mission != MissionPolicy::kSingle; }
+  // The team starts its rounds itself (DONE / IDLE).
+  bool autonomous() const { return mission == MissionPolicy::kAutonomous; }
 };
 
 // A message the agent wants sent: broadcast by UDP, or by TCP to one robot (`to`).

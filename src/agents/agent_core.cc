@@ -1,10 +1,11 @@
-// AgentCore: construction, message handling, beacons and host commands. The decision round
-// itself (WHERE/WHAT/PREF, the matrix, the allocator) is in agent_round.cc, the motion and its
-// sensor reactions in agent_motion.cc.
+// AgentCore: construction, message handling, beacons and host commands. The round's common
+// part (WHERE, PREF, WHAT) is in agent_round.cc, the decision in the robot's strategy
+// (agents/strategy_registry.h), the motion and its sensor reactions in agent_motion.cc.
 #include <algorithm>
 #include <stdexcept>
 
-#include "agents/agent_core_internal.h"
+#include "agents/agent_core.h"
+#include "agents/strategy_registry.h"
 #include "maps/compass.h"
 #include "core/log.h"
 #include "net/address.h"
@@ -59,25 +60,9 @@ AgentCore::AgentCore(AgentConfig config, const alloc::AllocatorRegistry& registr
   if (!(config_.query_interval_s > 0) || !(config_.answer_timeout_s > 0)) {
     throw std::invalid_argument("agent: query interval and answer timeout must be > 0 s");
   }
-  const alloc::AllocatorInfo* info = registry_.find(config_.allocator);
-  if (info == nullptr) {
-    std::string known;
-    for (const auto& a : registry_.list()) known += (known.empty() ? "" : ", ") + a.name;
-    throw std::invalid_argument("agent: unknown allocator '" + config_.allocator +
-                                "'; choose one of: " + known);
-  }
-  distributed_ = info->distributed;
-  wire_ = info->wire;
-  // Build one instance now so that bad parameters fail here, not in the middle of a round.
-  // A mission that replans runs centralized allocators as route solvers (route allocators
-  // need it: make() refuses them).
-  if (distributed_) {
-    (void)registry_.make_distributed(config_.allocator, config_.allocator_params);
-  } else if (config_.routes) {
-    (void)registry_.make_routes(config_.allocator, config_.allocator_params);
-  } else {
-    (void)registry_.make(config_.allocator, config_.allocator_params);
-  }
+  // The strategy builds its allocator once now, so that bad parameters fail here, not in the
+  // middle of a round.
+  strategy_ = StrategyRegistry::global().make(config_, registry_);
   const MotionReaction& mr = config_.reaction;
   if (!(mr.front_threshold_m >= 0) || !(mr.backoff_min_s >= 0) ||
       mr.backoff_max_s < mr.backoff_min_s || !(mr.blocked_for_s >= 0) || mr.max_replans < 0) {
@@ -86,6 +71,7 @@ AgentCore::AgentCore(AgentConfig config, const alloc::AllocatorRegistry& registr
         "blocked_for_s >= 0 and max_replans >= 0");
   }
   planner_ = planner ? std::move(planner) : plan::make_planner(config_.planner);
+  motion_ = std::make_unique<MotionController>(config_, body_, *planner_, reaction_rng_);
   result_.address = config_.address;
   result_.name = config_.name;
 }
@@ -128,7 +114,7 @@ void AgentCore::beacon(SimNanos now) {
   if (loc_) b.loc = *loc_;
   send_udp(b);
   ++result_.beacons_sent;
-  if (config_.autonomous) autonomous_beacon();
+  if (config_.autonomous()) autonomous_beacon();
   next_beacon_ =
       now + from_seconds(beacon_rng_.uniform(config_.beacon_min_s, config_.beacon_max_s));
 }
@@ -214,7 +200,7 @@ void AgentCore::begin_round(SimNanos now, bool pulled_in) {
   round_ = std::make_unique<Round>();
   round_->rec.index = decisions_++;
   round_->rec.allocator = config_.allocator;
-  round_->rec.distributed = distributed_;
+  round_->rec.distributed = strategy_->distributed();
   round_->rec.begin_s = to_seconds(now);
   round_->rec.pulled_in = pulled_in;
   round_->rec.trigger = pulled_in ? "pulled-in" : "begin";
@@ -222,10 +208,11 @@ void AgentCore::begin_round(SimNanos now, bool pulled_in) {
   round_->rec.begin_wall_s =
       std::chrono::duration<double>(round_->wall_begin.time_since_epoch()).count();
   round_->phase_started = now;
-  last_round_.reset();
   last_begin_ = now;
   phase_ = AgentPhase::kWaitSetup;
-  if (config_.autonomous) autonomous_round_began();
+  motion_->reset();  // a round's motion starts from nothing
+  strategy_->round_began(*this);
+  if (config_.autonomous()) autonomous_round_began();
 }
 
 void AgentCore::handle_robot(const net::Message& m, SimNanos now) {
@@ -236,7 +223,7 @@ void AgentCore::handle_robot(const net::Message& m, SimNanos now) {
                              std::holds_alternative<net::QueryPref>(m.body) ||
                              std::holds_alternative<net::QueryIterPref>(m.body) ||
                              std::holds_alternative<net::QueryBid>(m.body);
-  if (config_.autonomous && autonomous_message(m, now)) return;  // DONE, IDLE; pulls it in
+  if (config_.autonomous() && autonomous_message(m, now)) return;  // DONE, IDLE; pulls it in
   if (round_traffic && phase_ == AgentPhase::kIdle && decisions_ == 0) {
     GARCIA_LOG(kInfo, "agent") << config_.address << ": " << net::type_name(m.body) << " from "
                                << m.sender << " before any BEGIN: joining the round";
@@ -272,18 +259,9 @@ void AgentCore::handle_robot(const net::Message& m, SimNanos now) {
       GARCIA_LOG(kDebug, "agent") << config_.address << ": PREF from " << m.sender
                                   << " ignored while " << phase_name(phase_);
     }
-  } else if (auto* x = std::get_if<net::QueryIterPref>(&m.body)) {
-    auto row = row_by_target(x->entries, static_cast<int>(x->entries.size()));
-    if (!row) {
-      GARCIA_LOG(kWarn, "agent") << config_.address << ": XPREF from " << m.sender
-                                 << " does not name each target once; ignored";
-      return;
-    }
-    on_round_vector(m.sender, x->iteration, std::move(*row));
-  } else if (auto* bid = std::get_if<net::QueryBid>(&m.body)) {
-    on_round_vector(m.sender, bid->round, {static_cast<double>(bid->target), bid->amount});
+  } else {
+    strategy_->on_message(*this, m, now);  // XPREF, BID and what else the strategy speaks
   }
-  (void)now;
 }
 
 void AgentCore::apply_host_location(const net::ControlLoc& loc) {
@@ -340,7 +318,7 @@ TickNeed AgentCore::tick_need() const {
   if (finished() || !powered_) return TickNeed{kNoTickNeeded, false};  // power_on wakes it
   if (!round_) return TickNeed{next_beacon_, false};  // advance() has nothing to do
   const bool open_loop = (phase_ == AgentPhase::kMoving || phase_ == AgentPhase::kStopping) &&
-                         !round_->motion.stepwise && !round_->behaviour_ids.empty();
+                         motion_->waiting_on_body();
   // finish_motion() only takes the body's results and waits for the queued ones.
   if (open_loop) return TickNeed{next_beacon_, true};
   return TickNeed{};
@@ -349,7 +327,7 @@ TickNeed AgentCore::tick_need() const {
 void AgentCore::on_tick(SimNanos now) {
   if (finished() || !powered_) return;
   if (now >= next_beacon_) beacon(now);
-  if (config_.autonomous) autonomous_tick(now);
+  if (config_.autonomous()) autonomous_tick(now);
   advance(now);
 }
 
@@ -360,7 +338,7 @@ void AgentCore::power_off(SimNanos now) {
   outbox_.clear();  // what it had not sent yet never leaves
   pending_loc_.reset();
   powered_ = false;
-  if (config_.autonomous) autonomous_power(false, now);
+  if (config_.autonomous()) autonomous_power(false, now);
   GARCIA_LOG(kInfo, "agent") << config_.address << ": powered off at " << to_seconds(now) << " s";
 }
 
@@ -377,7 +355,7 @@ void AgentCore::power_on(SimNanos now) {
     result_.final_cell = loc_->cell;
     result_.final_dir = loc_->dir;
   }
-  if (config_.autonomous) autonomous_power(true, now);
+  if (config_.autonomous()) autonomous_power(true, now);
   beacon(now);  // the others learn it is back (and where) from this
   GARCIA_LOG(kInfo, "agent") << config_.address << ": powered on at " << to_seconds(now) << " s";
 }
@@ -390,16 +368,31 @@ void AgentCore::end_round(const std::string& outcome, const std::string& detail,
                              << outcome << (detail.empty() ? "" : ": ") << detail << " at "
                              << to_seconds(now) << " s";
   result_.decisions.push_back(round_->rec);
-  if (config_.autonomous) autonomous_round_ended(now);
+  if (config_.autonomous()) autonomous_round_ended(now);
   // ResetAllRobotsPrefs(.., true): the next decision starts from fresh preferences.
-  for (auto& [addr, peer] : peers_) {
-    peer.set_pref(std::nullopt);
-    peer.round_vectors.clear();
-  }
+  for (auto& [addr, peer] : peers_) peer.set_pref(std::nullopt);
+  strategy_->round_ended(*this);
   if (own_pref_) last_pref_ = own_pref_;
   own_pref_.reset();
-  last_round_ = std::move(round_);
+  round_.reset();
   if (phase_ != AgentPhase::kQuit) phase_ = AgentPhase::kIdle;
+}
+
+void AgentCore::reset_motion() {
+  motion_->reset();
+}
+
+void AgentCore::task_served(net::Cell cell) {
+  if (config_.autonomous()) announce_done(cell);
+}
+
+const std::vector<double>* AgentCore::peer_row(const Peer& peer, int m) const {
+  if (!peer.pref()) return nullptr;
+  if (peer.row_for_ != m) {
+    peer.row_for_ = m;
+    peer.row_ = strategy_->pref_row(*peer.pref(), m);
+  }
+  return peer.row_ ? &*peer.row_ : nullptr;
 }
 
 }  // namespace garcia::agents

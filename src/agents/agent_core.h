@@ -6,7 +6,8 @@
 // Round: BEGIN -> wait for own LOC, map and targets -> WHERE (every query_interval_s) of robots
 // whose location is unknown -> own PREF (distances + tie-break, sorted ascending as Appendix H)
 // to every known robot -> WHAT (every query_interval_s) of robots whose PREF is missing ->
-// matrix -> allocator (centralized: solve; distributed: XPREF/BID rounds) -> planner ->
+// the decision, by the robot's DecisionStrategy (agents/strategy_registry.h: centralized solve,
+// routes, XPREF/BID rounds, Appendix C iterations, or an algorithm of its own) -> planner ->
 // behaviours -> idle -> LOC from odometry, BEACON -> wait for the next BEGIN.
 //
 // Agreement: the matrix rows are the robots in ascending address order (self included) and
@@ -27,33 +28,23 @@
 
 #include "agents/agent_config.h"
 #include "agents/agent_result.h"
-#include "alloc/registry.h"
+#include "agents/decision_strategy.h"
+#include "agents/motion_controller.h"
 #include "agents/participant.h"
-#include "plan/planner.h"
+#include "agents/round_state.h"
+#include "alloc/registry.h"
 #include "core/rng.h"
 #include "core/sim_time.h"
 #include "physics/robot_hardware.h"
+#include "plan/planner.h"
 
 namespace garcia::agents {
 
-// Where the decision round is.
-enum class AgentPhase {
-  kIdle,           // waiting for BEGIN (answers queries, beacons)
-  kWaitSetup,      // BEGIN seen; waiting for own LOC, a map and targets
-  kWaitLocations,  // asking WHERE of robots whose location is unknown
-  kWaitPrefs,      // own PREF sent; asking WHAT of robots whose PREF is missing
-  kRounds,         // distributed allocator: exchanging XPREF / BID / per-iteration PREF rounds
-  kMoving,         // behaviours queued; waiting for the body to be idle
-  kStopping,       // STOP flushed the behaviours; waiting for the body to be idle
-  kServing,        // on a task of its route: holding the cell for its service time, then on
-  kQuit,           // QUIT: the agent is finished
-};
-const char* phase_name(AgentPhase p);  // "idle", "wait-setup", ...
-
-class AgentCore final : public Participant {
+class AgentCore final : public Participant, private RobotContext {
  public:
   // `registry` and `body` must outlive the core. Throws std::invalid_argument on a bad config
-  // (no address, unknown allocator or planner, beacon bounds out of order).
+  // (no address, unknown allocator or planner, beacon bounds out of order). The decision
+  // strategy comes from StrategyRegistry::global().
   AgentCore(AgentConfig config, const alloc::AllocatorRegistry& registry, RobotHardware& body,
             Rng rng);
   // Same, with `planner` instead of the built-in named by config.planner (tests, plugins).
@@ -82,18 +73,37 @@ class AgentCore final : public Participant {
   void power_on(SimNanos now);
   bool powered() const { return powered_; }  // false between power_off and power_on
 
-  AgentPhase phase() const { return phase_; }                             // where the round is
+  AgentPhase phase() const override { return phase_; }                    // where the round is
   bool finished() const override { return phase_ == AgentPhase::kQuit; }  // QUIT seen
   const AgentResult& result() const { return result_; }                   // what it did so far
-  const AgentConfig& config() const { return config_; }                   // as constructed
+  const AgentConfig& config() const override { return config_; }          // as constructed
   int map_rows() const { return map_rows_; }            // from the last MAP (0: none yet)
   int map_cols() const { return map_cols_; }            // from the last MAP (0: none yet)
   std::optional<net::ControlLoc> own_location() const;  // LOC if known
   std::vector<std::string> known_robots() const;        // addresses heard of, ascending
 
  private:
-  struct Peer;   // what it knows of another robot
-  struct Round;  // the state of the current decision
+  // RobotContext: what the decision strategy may use (agents/decision_strategy.h).
+  const alloc::AllocatorRegistry& registry() const override { return registry_; }
+  std::map<std::string, Peer>& peers() override { return peers_; }
+  bool in_round() const override { return round_ != nullptr; }
+  Round& round() override { return *round_; }
+  void set_phase(AgentPhase p) override { phase_ = p; }
+  void send(const std::string& to, net::Body body) override { send_tcp(to, std::move(body)); }
+  void set_own_pref(net::QueryPref pref) override { own_pref_ = std::move(pref); }
+  // A peer's PREF as a row of m values by the strategy's rule, null if it has none that
+  // fits; computed once per PREF (Peer caches it).
+  const std::vector<double>* peer_row(const Peer& peer, int m) const override;
+  std::vector<double> own_target_costs() const override;  // PREF values (pref_costs.h)
+  Rng& tiebreak_rng() override { return tiebreak_rng_; }
+  const plan::Planner& planner() const override { return *planner_; }
+  std::optional<net::ControlLoc> location() const override { return loc_; }
+  void drive_to(int target, SimNanos now) override { start_motion(target, now); }
+  void end_round(const std::string& outcome, const std::string& detail, SimNanos now) override;
+  void record_leg(const DecisionRecord& rec) override { result_.decisions.push_back(rec); }
+  void reset_motion() override;
+  void task_served(net::Cell cell) override;  // autonomous: DONE to every robot
+
   void learn(const std::string& address, SimNanos now);
   void handle_control(const net::Message& m, SimNanos now);
   void begin_round(SimNanos now, bool pulled_in);  // BEGIN, or a peer's round reached us first
@@ -107,51 +117,13 @@ class AgentCore final : public Participant {
   bool setup_ready() const;
   bool silent(const Peer& peer, SimNanos now) const;  // unheard for drop_silent_s (if > 0)
   void enter_locations(SimNanos now);
-  void enter_prefs(SimNanos now);
-  std::vector<double> own_target_costs() const;  // PREF values by config_.costs (pref_costs.h)
+  void advance_locations(SimNanos now);  // kWaitLocations: WHERE until every LOC is in
+  void advance_prefs(SimNanos now);      // kWaitPrefs: WHAT until every PREF is in
   bool prefs_complete(SimNanos now);
-  void decide(SimNanos now);
-  // Routes (agent_routes.cc): the task-to-task costs by the PREF's cost rule, the route
-  // allocator, the first task; then each arrival holds the task and drives on to the next.
-  void decide_routes(const alloc::CostMatrix& costs, SimNanos now);
-  alloc::CostMatrix task_costs() const;  // m x m travel between the round's targets
-  bool next_leg(SimNanos now);           // arrived: record the leg, hold, next (false: none)
-  void serve_on(SimNanos now);           // kServing: drive to the next task once held
-  void publish_round_vector(int round, const std::vector<double>& v, const std::string& to);
-  std::vector<double> wire_round_trip(int round, const std::vector<double>& v) const;
-  void on_round_vector(const std::string& from, int round, std::vector<double> v);
-  void try_advance_rounds(SimNanos now);
-  // Appendix C's exchange (WireFormat::kThesisPref, agent_thesis_rounds.cc).
-  // A peer's PREF as a row of m values (by key, or by position for kThesisPref), null if it
-  // has none that fits; computed once per PREF (Peer caches it).
-  const std::vector<double>* peer_row(const Peer& peer, int m) const;
-  std::optional<std::vector<double>> thesis_row(const std::vector<net::PrefEntry>& pref,
-                                                int m) const;  // peer_row's rule, uncached
-  void enter_thesis_prefs(SimNanos now);  // initial PREF 1 - d/d_max, in target order
-  void decide_thesis(SimNanos now);       // rows: others as learnt, self last
-  void try_thesis_iteration(SimNanos now);
-  void finish_distributed(const alloc::Step& step, SimNanos now);  // record, move or end
-  // Motion (agent_motion.cc): plan, queue, react to what the sensors report, conclude.
-  void start_motion(int target, SimNanos now);
-  plan::Plan plan_own(int target);         // this robot's plan from the round's start
-  // Before the first plan: steps onto the centre of its cell (and, for a plan that assumes
-  // the LOC's compass facing, onto that facing) when odometry puts it off (a STOP, a push).
-  std::vector<plan::MotionStep> onto_own_cell();
-  void finish_motion(SimNanos now);  // collect results; step on; conclude when idle
-  bool step_on(SimNanos now);        // stepwise: next step / reaction; true = motion over
-  void run_step(SimNanos now);       // queue the next step of the motion queue
-  void arm_rangers();                // front thresholds for the running step, this tick
-  void react(const BehaviorResult& b, SimNanos now);
-  // The front ranger that ended a move (`status`) sees a cell the map already blocks, or off it.
-  bool saw_known_obstacle(BehaviorStatus status, const Pose2& o,
-                          const maps::GridSpec& grid) const;  // a plan step ended other than NORMAL
-  void replan(SimNanos now);  // plan again from odometry around avoided cells
-  // Parking off a passage (agent_parking.cc): sets the waiting cell before the first plan.
-  void choose_parking(int target, SimNanos now);
-  bool hold_step(SimNanos now);     // at the waiting cell: wait more (true) or drive on (false)
-  bool count_replan(SimNanos now);  // false: the limit is reached (outcome set)
-  void conclude(SimNanos now);      // LOC from odometry, outcome, back to idle
-  void end_round(const std::string& outcome, const std::string& detail, SimNanos now);
+  // Motion (agent_motion.cc): the controller drives; the round concludes when it is over.
+  void start_motion(int target, SimNanos now);  // plan and queue (phase kMoving)
+  void finish_motion(SimNanos now);             // results in, next step; conclude when over
+  void conclude(SimNanos now);                  // LOC from odometry, outcome, back to idle
   void stop(SimNanos now);
 
   // Autonomous missions (agent_autonomous.cc): DONE and IDLE, and rounds the team starts itself.
@@ -169,8 +141,8 @@ class AgentCore final : public Participant {
   const alloc::AllocatorRegistry& registry_;
   RobotHardware& body_;
   std::unique_ptr<plan::Planner> planner_;
-  bool distributed_ = false;                            // the allocator runs synchronous rounds
-  alloc::WireFormat wire_ = alloc::WireFormat::kXPref;  // how its vectors travel
+  std::unique_ptr<DecisionStrategy> strategy_;  // how the team decides (its own state)
+  std::unique_ptr<MotionController> motion_;    // how it drives to its target
   AgentPhase phase_ = AgentPhase::kIdle;
   std::vector<Outgoing> outbox_;
   std::map<std::string, Peer> peers_;  // by address
@@ -194,7 +166,6 @@ class AgentCore final : public Participant {
   std::optional<net::QueryPref> last_pref_;  // the last round's: answers a late WHAT when idle
   SimNanos next_beacon_ = 0;
   std::unique_ptr<Round> round_;       // the current decision, if any
-  std::unique_ptr<Round> last_round_;  // the previous one: answers late round queries
   Rng beacon_rng_;                     // beacon intervals
   Rng tiebreak_rng_;                   // tie-break amounts
   Rng reaction_rng_;                   // backoff waits after a sensor stop

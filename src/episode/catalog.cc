@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "agents/strategy_registry.h"
 #include "alloc/registry.h"
 #include "plan/planner.h"
 #include "physics/generated_arena.h"
@@ -14,6 +15,9 @@ Catalog builtin_catalog(const std::string& models_dir) {
   Catalog c;
   for (const alloc::AllocatorInfo& a : alloc::registered_allocators())
     c.allocators.push_back(a.name);
+  // Decision algorithms of their own (agents/strategy_registry.h) are named as allocators too.
+  for (const std::string& name : agents::StrategyRegistry::global().algorithm_names())
+    c.allocators.push_back(name);
   c.planners = plan::planner_names();
   c.models_dir = models_dir;
   const std::filesystem::path dir = std::filesystem::path(models_dir) / "arenas";

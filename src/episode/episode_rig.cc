@@ -114,9 +114,11 @@ Rig::Rig(const Scenario& s, const EpisodeOptions& options, const std::string& mo
     }
     // Rounds of a mission may repeat a TAR (nothing was served): every BEGIN decides again.
     if (replans) ac.repeat_begin_window_s = 0;
-    ac.autonomous = s.mission.replan == Replan::kAutonomous;  // DONE / IDLE, rounds without BEGIN
-    // A mission that replans: routes (several tasks per robot), each task held for its service.
-    ac.routes = replans;
+    // A mission that replans drives routes (several tasks per robot), each task held for its
+    // service; an autonomous one also starts its rounds itself (DONE / IDLE, no BEGIN).
+    ac.mission = s.mission.replan == Replan::kAutonomous ? agents::MissionPolicy::kAutonomous
+                 : replans                               ? agents::MissionPolicy::kRoutes
+                                                         : agents::MissionPolicy::kSingle;
     for (std::size_t j = 0; replans && j < s.targets.size(); ++j) {
       ac.task_service.push_back(agents::TaskService{net::Cell{s.targets[j].row, s.targets[j].col},
                                                     timing_of(s, j).service_s});

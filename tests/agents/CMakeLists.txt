@@ -18,9 +18,10 @@ garcia_add_test(agents_motion_tests
   SOURCES agent_motion_test.cc
   LIBS garcia_agents garcia_physics
   TIMEOUT 600)
-# Each robot's assignment against its allocator re-run on the matrix it recorded.
+# Each robot's assignment against its allocator re-run on the matrix it recorded; a strategy
+# defined only in its test runs a team.
 garcia_add_test(agents_team_assignment_tests
-  SOURCES team_assignment_test.cc agents_loopback_support.cc
+  SOURCES team_assignment_test.cc strategy_registry_test.cc agents_loopback_support.cc
   LIBS garcia_agents garcia_physics
   TIMEOUT 300)
 garcia_add_test(agents_console_tests

@@ -36,8 +36,7 @@ AgentConfig autonomous_config(const std::string& allocator = "hungarian") {
   cfg.answer_timeout_s = 5;
   cfg.drop_silent_s = 5;
   cfg.repeat_begin_window_s = 0;
-  cfg.routes = true;
-  cfg.autonomous = true;
+  cfg.mission = MissionPolicy::kAutonomous;
   cfg.beacon_min_s = 0.5;
   cfg.beacon_max_s = 1.0;
   return cfg;
@@ -365,7 +364,7 @@ TEST(AgentAutonomous, APrefAfterAPeersIdleIsNoSignThatItBeganAgain) {
 TEST(AgentAutonomous, DoneAndIdleAreIgnoredOutsideAutonomousMissions) {
   Team t;
   AgentConfig cfg = autonomous_config();
-  cfg.autonomous = false;
+  cfg.mission = MissionPolicy::kRoutes;
   cfg.expected_robots = 1;
   for (int i = 0; i < 2; ++i) t.add(cfg);
   t.run(2);

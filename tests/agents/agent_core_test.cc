@@ -403,7 +403,7 @@ TEST(AgentCore, APeerThatFinishedStillAnswersALateWhatWithItsPref) {
   expect_agreement(t, 2, 2);
 }
 
-// The round reads each peer's PREF as a row once per PREF (agent_core_internal.h caches it): a
+// The round reads each peer's PREF as a row once per PREF (round_state.h: Peer caches it): a
 // PREF that does not fit the targets and is then replaced by one that does must be read anew,
 // and the matrix must hold the replacement's values.
 TEST(AgentCore, AReplacedPrefIsReadAgainNotFromTheCache) {

@@ -4,8 +4,8 @@
 // other than the cell they started from) or until MotionReaction::hold_max_s has passed.
 #include <algorithm>
 
-#include "agents/agent_core.h"
-#include "agents/agent_core_internal.h"
+#include "agents/motion_controller.h"
+#include "agents/motion_controller.h"
 #include "plan/grid_search.h"
 #include "plan/parking.h"
 #include "core/log.h"
@@ -24,9 +24,9 @@ maps::GridSpec map_grid(maps::GridSpec g, int rows, int cols) {
 
 }  // namespace
 
-void AgentCore::choose_parking(int target, SimNanos now) {
+void MotionController::choose_parking(int target, SimNanos now) {
   Round& r = *round_;
-  MotionState& m = r.motion;
+  MotionState& m = m_;
   const maps::OccupancyMap* occ = config_.occupancy.get();
   if (occ == nullptr || occ->empty() || target < 0) return;
   const maps::GridSpec grid = map_grid(config_.grid, r.map_rows, r.map_cols);
@@ -39,8 +39,8 @@ void AgentCore::choose_parking(int target, SimNanos now) {
     const std::string& a = r.rec.robots[i];
     const int t = r.rec.assignment[i];
     if (a == config_.address || t < 0 || t >= static_cast<int>(r.targets.size())) continue;
-    const auto it = peers_.find(a);
-    if (it == peers_.end() || !it->second.loc || !grid.contains(it->second.loc->cell)) continue;
+    const auto it = peers_->find(a);
+    if (it == peers_->end() || !it->second.loc || !grid.contains(it->second.loc->cell)) continue;
     peers.push_back({it->second.loc->cell, r.targets[static_cast<size_t>(t)]});
     addresses.push_back(a);
     facings.push_back(it->second.loc->dir);
@@ -80,11 +80,11 @@ void AgentCore::choose_parking(int target, SimNanos now) {
                              << plan::cell_label(*wait) << " until they have passed";
 }
 
-bool AgentCore::hold_step(SimNanos now) {
-  MotionState& m = round_->motion;
+bool MotionController::hold_step(SimNanos now) {
+  MotionState& m = m_;
   const bool passed = std::all_of(m.hold_for.begin(), m.hold_for.end(), [&](const auto& h) {
-    const auto it = peers_.find(h.first);
-    return it != peers_.end() && it->second.loc && !(it->second.loc->cell == h.second);
+    const auto it = peers_->find(h.first);
+    return it != peers_->end() && it->second.loc && !(it->second.loc->cell == h.second);
   });
   if (!passed && now < m.hold_until) {
     m.queue.push_back({{BehaviorKind::kWheels, kHoldPollS}, false});

@@ -1,0 +1,31 @@
+#include "agents/strategy_centralized.h"
+
+namespace garcia::agents {
+
+CentralizedStrategy::CentralizedStrategy(const AgentConfig& config,
+                                         const alloc::AllocatorRegistry& registry) {
+  // One instance now, so that bad parameters fail here, not in the middle of a round.
+  (void)registry.make(config.allocator, config.allocator_params);
+}
+
+void CentralizedStrategy::decide(RobotContext& r, SimNanos now) {
+  const alloc::CostMatrix costs = canonical_matrix(r);
+  Round& round = r.round();
+  auto solver = r.registry().make(r.config().allocator, r.config().allocator_params);
+  alloc::Solution s = solver->solve(costs);
+  round.rec.assignment = s.assignment;
+  round.rec.rounds = s.rounds;
+  round.rec.iterations = s.iterations;
+  round.rec.messages = s.messages;
+  round.rec.converged = s.converged;
+  round.rec.own_target = s.assignment.at(static_cast<size_t>(round.rec.self_row));
+  round.rec.decided_s = to_seconds(now);
+  round.stamp_decided();
+  if (round.rec.own_target < 0) {
+    r.end_round("no-target", "the allocator gave this robot no target", now);
+    return;
+  }
+  r.drive_to(round.rec.own_target, now);
+}
+
+}  // namespace garcia::agents

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "core/cell.h"
+#include "maps/compass.h"
 
 namespace garcia::maps {
 

@@ -346,27 +346,23 @@ bool MotionController::saw_known_obstacle(BehaviorStatus status, const Pose2& o,
   return false;
 }
 
-void MotionController::react(const BehaviorResult& b, SimNanos now) {
-  Round& r = *round_;
-  MotionState& m = m_;
-  const MotionReaction& cfg = config_.reaction;
-  const maps::GridSpec grid = map_grid(config_.grid, r.map_rows, r.map_cols);
+MotionController::StopSite MotionController::stop_site(const BehaviorResult& b,
+                                                        const maps::GridSpec& grid) const {
   const Pose2 o = body_.odometry();
   const int k = compass_of(o.yaw);
+  StopSite site;
   // Back to the last cell centre the move passed (plans run between centres, so a replan
-  // starts from one); `here` is that cell, `ahead` the next one along the heading.
-  const bool forward = b.kind == BehaviorKind::kMove && b.param > 0;
-  double reverse = 0;
-  net::Cell here = grid.cell_of(o.x, o.y);
-  if (forward) {
+  // starts from one); `here` is that cell.
+  site.here = grid.cell_of(o.x, o.y);
+  if (b.kind == BehaviorKind::kMove && b.param > 0) {
     const double pitch = grid.square * (k % 2 != 0 ? std::numbers::sqrt2 : 1.0);
-    const double d = std::max(0.0, along(m.step_start, o));
+    const double d = std::max(0.0, along(m_.step_start, o));
     const double n = std::floor((d + kCentreToleranceM) / pitch);
-    reverse = std::max(0.0, d - n * pitch);
-    here = grid.cell_of(m.step_start.x + n * pitch * std::cos(m.step_start.yaw),
-                        m.step_start.y + n * pitch * std::sin(m.step_start.yaw));
+    site.reverse = std::max(0.0, d - n * pitch);
+    site.here = grid.cell_of(m_.step_start.x + n * pitch * std::cos(m_.step_start.yaw),
+                             m_.step_start.y + n * pitch * std::sin(m_.step_start.yaw));
     if (b.status == BehaviorStatus::kStall || fall_stop(b.status)) {
-      reverse = std::max(reverse, kStallReverseM);  // off what it pushes / the edge, at least
+      site.reverse = std::max(site.reverse, kStallReverseM);  // off what it pushes / the edge
     }
   }
   // The cell of what stopped it: a front ranger's reading puts the object on the heading
@@ -381,7 +377,21 @@ void MotionController::react(const BehaviorResult& b, SimNanos now) {
   const double reach = front_stop(b.status) && seen_m > 0
                            ? kFrontRangerAheadM + seen_m * std::cos(kPi / 6) + 0.02
                            : kFrontRangerAheadM + 0.05;
-  const net::Cell seen = grid.cell_of(o.x + reach * std::cos(o.yaw), o.y + reach * std::sin(o.yaw));
+  site.seen = grid.cell_of(o.x + reach * std::cos(o.yaw), o.y + reach * std::sin(o.yaw));
+  return site;
+}
+
+void MotionController::react(const BehaviorResult& b, SimNanos now) {
+  Round& r = *round_;
+  MotionState& m = m_;
+  const MotionReaction& cfg = config_.reaction;
+  const maps::GridSpec grid = map_grid(config_.grid, r.map_rows, r.map_cols);
+  const Pose2 o = body_.odometry();
+  const int k = compass_of(o.yaw);
+  const bool forward = b.kind == BehaviorKind::kMove && b.param > 0;
+  const StopSite site = stop_site(b, grid);
+  const double reverse = site.reverse;
+  const net::Cell here = site.here, seen = site.seen;
   // A front ranger that saw a known obstacle (its ray meets a wall or a box of the map at a
   // shallow angle, e.g. on a diagonal beside a wall) found nothing new: the plan already keeps
   // the chassis clear of it by the map's margin, so the move goes on, its rangers off.

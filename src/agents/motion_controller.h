@@ -93,6 +93,12 @@ class MotionController {
   void run_step(SimNanos now);  // queue the next step of the motion queue
   void arm_rangers();           // front thresholds for the running step, this tick
   void react(const BehaviorResult& b, SimNanos now);  // a plan step ended other than NORMAL
+  struct StopSite {            // where a plan step that ended other than NORMAL left the robot
+    double reverse = 0;        // metres back to the last cell centre it passed
+    net::Cell here;            // that cell
+    net::Cell seen;            // the cell of what stopped it, by the rangers or the bumper
+  };
+  StopSite stop_site(const BehaviorResult& b, const maps::GridSpec& grid) const;
   // The front ranger that ended a move (`status`) sees a cell the map already blocks, or off it.
   bool saw_known_obstacle(BehaviorStatus status, const Pose2& o,
                           const maps::GridSpec& grid) const;

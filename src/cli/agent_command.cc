@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "agents/agent_config.h"
+#include "episode/robot_assembly.h"
 #include "agents/agent_rng.h"
 #include "alloc/registry.h"
 #include "agents/robot_agent.h"
@@ -155,8 +156,6 @@ void run(const AgentOptions& o) {
   cfg.expected_robots = o.expected_robots;
   cfg.tiebreak = o.tiebreak;
   const std::string models = o.models_dir.empty() ? default_models_dir() : o.models_dir;
-  // The same stream as robot `index` of an in-process run with this seed.
-  Rng rng = agents::agent_rng(o.seed, o.index);
   // The gate's realtime mode paces the clock (the World's ticks, or the bare clock's).
   LockstepGate::Options go;
   go.mode = ClockMode::kRealtime;
@@ -197,10 +196,13 @@ void run(const AgentOptions& o) {
     clock = bare_clock.get();
   }
 
-  // The onboard map of the arena, as the episode gives its robots; auto picks by it.
-  cfg.occupancy = episode::arena_occupancy(o.arena, models);
-  cfg.planner = episode::choose_planner(o.planner, *cfg.occupancy);
-  agents::RobotAgent agent(cfg, ep, {}, registry, *body, *clock, &gate, rng);
+  // Built as an episode builds its robot `index`: the arena's onboard map, auto picks by it,
+  // the same random stream.
+  cfg.planner = o.planner;
+  const std::unique_ptr<agents::RobotAgent> robot = episode::build_robot(
+      episode::RobotRecipe{cfg, o.arena, models, o.seed, o.index}, ep, {}, registry, *body,
+      *clock, &gate);
+  agents::RobotAgent& agent = *robot;
   GARCIA_LOG(kInfo, "agent") << o.address << ": standalone robot '" << o.name << "' body " << o.body
                              << ", UDP " << o.broadcast << ":" << o.udp_port << ", TCP "
                              << o.address << ":" << o.tcp_port << ", CONTROL from "

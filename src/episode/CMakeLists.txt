@@ -26,6 +26,7 @@ add_library(garcia_episode
   progress_line.cc
   records_json.cc
   result_json.cc
+  robot_assembly.cc
   scenario_json.cc
   scene_spec.cc
   slurm_backend.cc

@@ -1,4 +1,5 @@
 #include "episode/episode_rig.h"
+#include "episode/robot_assembly.h"
 
 #include <chrono>
 #include <filesystem>
@@ -105,7 +106,6 @@ Rig::Rig(const Scenario& s, const EpisodeOptions& options, const std::string& mo
     ac.allocator = s.allocator.name;
     ac.allocator_params = to_params(s.allocator.params);
     ac.planner = s.planner;
-    ac.occupancy = occupancy;
     ac.costs = s.allocator.costs;
     ac.expected_robots = external ? host_options.expected_robots : n;
     if (is_mission(s)) {
@@ -123,9 +123,10 @@ Rig::Rig(const Scenario& s, const EpisodeOptions& options, const std::string& mo
       ac.task_service.push_back(agents::TaskService{net::Cell{s.targets[j].row, s.targets[j].col},
                                                     timing_of(s, j).service_s});
     }
-    agents.push_back(std::make_unique<agents::RobotAgent>(
-        ac, endpoint(ac.address), services, registry, world->hardware(i), world->clock(), &gate,
-        agents::agent_rng(s.seed, i)));
+    RobotRecipe recipe{std::move(ac), s.arena, models_dir, s.seed, i};
+    const std::string address = recipe.config.address;
+    agents.push_back(build_robot(std::move(recipe), endpoint(address), services, registry,
+                                 world->hardware(i), world->clock(), &gate));
   }
 
   script.rows = grid.rows;

@@ -1,4 +1,4 @@
-// Route allocators driving missions end to end (src/agents/agent_routes.cc, episode_rig.cc,
+// Route allocators driving missions end to end (src/agents/strategy_routes.cc, episode_rig.cc,
 // mission_result.cc): real MuJoCo physics, agent threads, the built-in host and loopback
 // sockets in lockstep. Ports 22500-22549, distinct per TEST.
 #include <gtest/gtest.h>

@@ -76,7 +76,7 @@ void send_distance_prefs(RobotContext& r, SimNanos now) {
   round.next_query = now + 1;
 }
 
-alloc::CostMatrix canonical_matrix(RobotContext& r) {
+alloc::CostMatrix canonical_matrix(RobotContext& r, SimNanos now) {
   Round& round = r.round();
   const std::string& self = r.config().address;
   const int m = static_cast<int>(round.targets.size());
@@ -92,6 +92,8 @@ alloc::CostMatrix canonical_matrix(RobotContext& r) {
                                   ? round.own_row
                                   : *row_by_target(*r.peers().at(round.rows[i]).pref(), m);
     if (round.rows[i] == self) round.rec.self_row = static_cast<int>(i);
+    round.rec.heard_s.push_back(
+        to_seconds(round.rows[i] == self ? now : r.peers().at(round.rows[i]).last_heard));
     for (int j = 0; j < m; ++j) costs.at(static_cast<int>(i), j) = row[static_cast<size_t>(j)];
     round.rec.costs.push_back(row);
   }

@@ -94,8 +94,9 @@ class DecisionStrategy {
 void send_distance_prefs(RobotContext& r, SimNanos now);
 // The matrix in canonical order: rows are the robots of the round (self and every peer not
 // excluded) in ascending address order, each its PREF row as on the wire. Sets the round's
-// rows, rec.robots, rec.self_row and rec.costs.
-alloc::CostMatrix canonical_matrix(RobotContext& r);
+// rows, rec.robots, rec.self_row, rec.costs and rec.heard_s (when each row's robot was last
+// heard, `now` for its own).
+alloc::CostMatrix canonical_matrix(RobotContext& r, SimNanos now);
 // PREF / XPREF entries as a row by target index if they name each of 0..m-1 exactly once.
 std::optional<std::vector<double>> row_by_target(const std::vector<net::PrefEntry>& e, int m);
 // The body as it comes back through the codec (what every receiver sees); throws

@@ -9,7 +9,7 @@ CentralizedStrategy::CentralizedStrategy(const AgentConfig& config,
 }
 
 void CentralizedStrategy::decide(RobotContext& r, SimNanos now) {
-  const alloc::CostMatrix costs = canonical_matrix(r);
+  const alloc::CostMatrix costs = canonical_matrix(r, now);
   Round& round = r.round();
   auto solver = r.registry().make(r.config().allocator, r.config().allocator_params);
   alloc::Solution s = solver->solve(costs);

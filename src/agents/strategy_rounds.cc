@@ -112,7 +112,7 @@ void RoundsStrategy::on_vector(RobotContext& r, const std::string& from, int rou
 }
 
 void RoundsStrategy::decide(RobotContext& r, SimNanos now) {
-  (void)canonical_matrix(r);  // the rows, and the matrix kept in the record
+  (void)canonical_matrix(r, now);  // the rows, and the matrix kept in the record
   Round& round = r.round();
   const AgentConfig& config = r.config();
   State& s = current_.emplace();

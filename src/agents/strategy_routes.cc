@@ -46,7 +46,7 @@ alloc::CostMatrix RoutesStrategy::task_costs(RobotContext& r) const {
 }
 
 void RoutesStrategy::decide(RobotContext& r, SimNanos now) {
-  const alloc::CostMatrix costs = canonical_matrix(r);
+  const alloc::CostMatrix costs = canonical_matrix(r, now);
   Round& round = r.round();
   const std::string& allocator = r.config().allocator;
   auto solver = r.registry().make_routes(allocator, r.config().allocator_params);

@@ -78,6 +78,7 @@ void ThesisPrefStrategy::decide(RobotContext& r, SimNanos now) {
       dist_->begin(static_cast<int>(round.rows.size()), round.rec.self_row, r.own_target_costs());
   for (const auto& addr : round.rows) {
     round.rec.costs.push_back(addr == self ? round.own_row : *r.peer_row(r.peers().at(addr), m));
+    round.rec.heard_s.push_back(to_seconds(addr == self ? now : r.peers().at(addr).last_heard));
   }
   current_ = 0;
   r.set_phase(AgentPhase::kRounds);

@@ -39,7 +39,7 @@ class ClaimsInTurnStrategy final : public DecisionStrategy {
     turns_.clear();
   }
   void decide(RobotContext& r, SimNanos now) override {
-    (void)canonical_matrix(r);  // rows ascending, own row from the PREFs
+    (void)canonical_matrix(r, now);  // rows ascending, own row from the PREFs
     Round& round = r.round();
     turns_.assign(round.rows.rbegin(), round.rows.rend());  // highest address first
     r.set_phase(AgentPhase::kRounds);

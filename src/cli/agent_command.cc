@@ -20,6 +20,7 @@
 #include "cli/agent_report.h"
 #include "cli/commands.h"
 #include "cli/instant_body.h"
+#include "cli/scenario_options.h"
 #include "core/lockstep_gate.h"
 #include "core/log.h"
 #include "core/rng.h"
@@ -255,18 +256,19 @@ CLI::App* add_agent_command(CLI::App& app) {
                   "sim: a one-robot simulated Garcia; none: moves complete at once")
       ->check(CLI::IsMember({"sim", "none"}))
       ->capture_default_str();
-  cmd->add_option("--arena", o->arena, "arena name or file (grid geometry; the world for sim)")
+  cmd->add_option("--arena", o->arena,
+                  registry_help("arena: one of {arenas}, or a file (grid geometry; the world "
+                                "for sim)"))
       ->capture_default_str();
   cmd->add_option("--models-dir", o->models_dir, "models directory (default: built-in)");
   cmd->add_option("--start", o->start, "start cell ROW COL before the host's LOC")->expected(2);
-  cmd->add_option("--allocator", o->allocator, "allocator name")->capture_default_str();
+  cmd->add_option("--allocator", o->allocator, registry_help("allocator: one of {allocators}"))
+      ->capture_default_str();
   cmd->add_option("--param", o->params, "allocator parameter key=value (repeat)");
   cmd->add_option("--plugin", o->plugins, "allocator plugin shared library to load (repeat)");
   cmd->add_option("--planner", o->planner,
-                  "planner: thesis-grid, direct, astar, prioritized or thesis-grid-no-final-pivot "
-                  "(thesis-grid without its pivots to North; `arena list planners`), or "
-                  "auto: astar on an arena whose "
-                  "occupancy map blocks a cell, else thesis-grid")
+                  registry_help("planner: one of {planners}, or auto: astar on an arena whose "
+                                "occupancy map blocks a cell, else thesis-grid"))
       ->capture_default_str();
   cmd->add_option("--costs", o->costs,
                   "PREF values: euclidean (cell distance, the thesis) or path (the planner's "

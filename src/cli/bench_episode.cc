@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/scenario_options.h"
 #include "core/process_stats.h"
 #include "episode/catalog.h"
 #include "episode/default_scenario.h"
@@ -135,15 +136,11 @@ CLI::App* add_bench_episode_command(CLI::App& bench_parent) {
       ->check(CLI::Range(1, 200));
   cmd->add_option("--targets", a->overrides.targets, "Targets at random free cells")
       ->check(CLI::Range(1, 10000));
-  cmd->add_option("--arena", a->overrides.arena, "Arena (`arena list arenas`, or open-RxC)");
-  cmd->add_option("--allocator", a->overrides.allocator, "Allocator (`arena list allocators`)");
-  cmd->add_option("--planner", a->overrides.planner, "Planner, or auto");
-  cmd->add_option("--tiles", a->overrides.tiles, "Physics tiles: 1, auto or COLSxROWS");
-  cmd->add_option("--physics-threads", a->overrides.physics_threads, "Threads stepping the tiles")
-      ->check(CLI::Range(1, 64));
-  cmd->add_option("--seed", a->overrides.seed, "Seed; default: the scenario's")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--time-limit", a->overrides.time_limit, "Simulated seconds per run");
+  cmd->add_option("--allocator", a->overrides.allocator,
+                  registry_help("Allocator: one of {allocators}"));
+  add_field_options(cmd, &a->overrides,
+                    {"--arena", "--planner", "--tiles", "--physics-threads", "--seed",
+                     "--time-limit"});
   cmd->add_option("--repeat", a->repeat, "Runs")->capture_default_str()->check(CLI::Range(1, 1000));
   cmd->add_option("--udp-port", a->udp_port, "UDP port")
       ->capture_default_str()

@@ -7,6 +7,7 @@ add_library(garcia_episode
   episode.cc
   episode_collect.cc
   episode_rig.cc
+  field_catalog.cc
   fd_budget.cc
   event_effects.cc
   json_fields.cc

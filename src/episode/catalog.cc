@@ -10,12 +10,9 @@
 
 namespace garcia::episode {
 
-Catalog builtin_catalog(const std::string& models_dir) {
-  Catalog c;
-  for (const alloc::AllocatorInfo& a : alloc::registered_allocators())
-    c.allocators.push_back(a.name);
-  c.planners = plan::planner_names();
-  c.models_dir = models_dir;
+namespace {
+
+std::vector<std::filesystem::path> arena_files(const std::string& models_dir) {
   const std::filesystem::path dir = std::filesystem::path(models_dir) / "arenas";
   std::vector<std::filesystem::path> files;
   if (std::filesystem::is_directory(dir)) {
@@ -25,8 +22,26 @@ Catalog builtin_catalog(const std::string& models_dir) {
     }
   }
   std::sort(files.begin(), files.end());
-  for (const auto& f : files) c.arenas.push_back({f.stem().string(), read_arena_grid(f.string())});
+  return files;
+}
+
+}  // namespace
+
+Catalog builtin_catalog(const std::string& models_dir) {
+  Catalog c;
+  for (const alloc::AllocatorInfo& a : alloc::registered_allocators())
+    c.allocators.push_back(a.name);
+  c.planners = plan::planner_names();
+  c.models_dir = models_dir;
+  for (const auto& f : arena_files(models_dir))
+    c.arenas.push_back({f.stem().string(), read_arena_grid(f.string())});
   return c;
+}
+
+std::vector<std::string> arena_names(const std::string& models_dir) {
+  std::vector<std::string> names;
+  for (const auto& f : arena_files(models_dir)) names.push_back(f.stem().string());
+  return names;
 }
 
 std::optional<ArenaInfo> Catalog::find_arena(const std::string& name) const {

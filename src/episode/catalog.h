@@ -29,5 +29,7 @@ struct Catalog {
 
 // The built-in catalog: registered allocators and planners, arenas found under `models_dir`.
 Catalog builtin_catalog(const std::string& models_dir);
+// The arena names under `models_dir`/arenas (file stems, sorted), without reading the files.
+std::vector<std::string> arena_names(const std::string& models_dir);
 
 }  // namespace garcia::episode

@@ -25,11 +25,9 @@ namespace fs = std::filesystem;
 
 EpisodeRun run_episode(const Scenario& scenario, const EpisodeOptions& options) {
   const std::string models = options.models_dir.empty() ? default_models_dir() : options.models_dir;
-  check_scenario(scenario);
   Catalog catalog = builtin_catalog(models);
   for (const InProcessAllocator& a : options.allocators) catalog.allocators.push_back(a.name);
-  check_against(scenario, catalog);
-  check_network(scenario);
+  validate_scenario(scenario, catalog);
   // Every robot holds its sockets for the run: raise RLIMIT_NOFILE first, or say what fits.
   ensure_fd_limit(static_cast<int>(scenario.robots.size()));
   // The planner "auto" stands for is the one that runs and that result.json records.

@@ -4,9 +4,10 @@
 #include <stdexcept>
 #include <vector>
 
+#include "episode/scenario_fields.h"
+
 namespace garcia::episode {
 
-using nlohmann::json;
 
 namespace {
 
@@ -14,37 +15,6 @@ constexpr const char* kWhat = "scenario";
 
 [[noreturn]] void bad(const std::string& field, const std::string& message) {
   throw std::invalid_argument(std::string(kWhat) + ": " + field + ": " + message);
-}
-
-std::optional<EventKind> parse_kind(const std::string& k) {
-  for (EventKind e : {EventKind::kFail, EventKind::kRecover, EventKind::kStall, EventKind::kCancel,
-                      EventKind::kLoss}) {
-    if (k == to_string(e)) return e;
-  }
-  return std::nullopt;
-}
-
-bool uses_robot(EventKind k) {
-  return k == EventKind::kFail || k == EventKind::kRecover || k == EventKind::kStall;
-}
-
-EventSpec read_event(const json& j, const std::string& path) {
-  ObjectReader r(j, kWhat, path);
-  EventSpec e;
-  r.get("at_s", &e.at_s, true);
-  std::string kind;
-  r.get("kind", &kind, true);
-  const auto k = parse_kind(kind);
-  if (!k)
-    r.fail("kind", "'" + kind + "' is not an event; use fail, recover, stall, cancel or loss");
-  e.kind = *k;
-  // Only the fields of its kind are read: any other is an unknown field.
-  if (uses_robot(e.kind)) r.get("robot", &e.robot, true);
-  if (e.kind == EventKind::kCancel) r.get("target", &e.target, true);
-  if (e.kind == EventKind::kStall || e.kind == EventKind::kLoss) r.get("for_s", &e.for_s, true);
-  if (e.kind == EventKind::kLoss) r.get("p", &e.p, true);
-  r.reject_unknown();
-  return e;
 }
 
 void check_time(double v, const std::string& field, bool positive) {
@@ -57,72 +27,15 @@ void check_time(double v, const std::string& field, bool positive) {
 }  // namespace
 
 const char* to_string(Replan r) {
-  switch (r) {
-    case Replan::kNone:
-      return "none";
-    case Replan::kOnIdle:
-      return "on-idle";
-    case Replan::kAutonomous:
-      return "autonomous";
-    case Replan::kOnChange:
-      return "on-change";
-  }
-  return "none";
+  return enum_name(r);
 }
 
 const char* to_string(EventKind k) {
-  switch (k) {
-    case EventKind::kFail:
-      return "fail";
-    case EventKind::kRecover:
-      return "recover";
-    case EventKind::kStall:
-      return "stall";
-    case EventKind::kCancel:
-      return "cancel";
-    case EventKind::kLoss:
-      return "loss";
-  }
-  return "fail";
+  return enum_name(k);
 }
 
 std::optional<Replan> parse_replan(const std::string& name) {
-  for (Replan r : {Replan::kNone, Replan::kOnIdle, Replan::kAutonomous, Replan::kOnChange}) {
-    if (name == to_string(r)) return r;
-  }
-  return std::nullopt;
-}
-
-Cell read_target(const json& j, const std::string& path, TargetTiming* timing) {
-  ObjectReader r(j, kWhat, path);
-  Cell c;
-  r.get("row", &c.row, true);
-  r.get("col", &c.col, true);
-  r.get("appear_s", &timing->appear_s);
-  r.get("service_s", &timing->service_s);
-  r.reject_unknown();
-  return c;
-}
-
-void read_mission(ObjectReader& top, Scenario* s) {
-  if (top.has("mission")) {
-    ObjectReader m = top.object("mission");
-    std::string replan = to_string(s->mission.replan);
-    m.get("replan", &replan);
-    const auto p = parse_replan(replan);
-    if (!p) {
-      m.fail("replan",
-             "'" + replan + "' is not a policy; use none, on-idle, autonomous or on-change");
-    }
-    s->mission.replan = *p;
-    m.get("serve_radius_m", &s->mission.serve_radius_m);
-    m.get("silence_timeout_s", &s->mission.silence_timeout_s);
-    m.reject_unknown();
-  }
-  const auto events = top.array("events");
-  for (std::size_t i = 0; i < events.size(); ++i) {
-    s->events.push_back(read_event(*events[i], index_path("events", i)));
-  }
+  return enum_from_name<Replan>(name);
 }
 
 void check_mission(const Scenario& s) {
@@ -189,34 +102,6 @@ void check_mission(const Scenario& s) {
       }
     }
   }
-}
-
-void mission_to_json(const Scenario& s, json* out) {
-  json& targets = (*out)["targets"];
-  for (std::size_t j = 0; j < s.targets.size() && j < targets.size(); ++j) {
-    const TargetTiming t = timing_of(s, j);
-    if (t.appear_s != 0) targets[j]["appear_s"] = t.appear_s;
-    if (t.service_s != 0) targets[j]["service_s"] = t.service_s;
-  }
-  const MissionSpec d;
-  const MissionSpec& m = s.mission;
-  if (m.replan != d.replan || m.serve_radius_m != d.serve_radius_m ||
-      m.silence_timeout_s != d.silence_timeout_s) {
-    (*out)["mission"] = {{"replan", to_string(m.replan)},
-                         {"serve_radius_m", m.serve_radius_m},
-                         {"silence_timeout_s", m.silence_timeout_s}};
-  }
-  if (s.events.empty()) return;
-  json events = json::array();
-  for (const EventSpec& e : s.events) {
-    json j = {{"at_s", e.at_s}, {"kind", to_string(e.kind)}};
-    if (uses_robot(e.kind)) j["robot"] = e.robot;
-    if (e.kind == EventKind::kCancel) j["target"] = e.target;
-    if (e.kind == EventKind::kStall || e.kind == EventKind::kLoss) j["for_s"] = e.for_s;
-    if (e.kind == EventKind::kLoss) j["p"] = e.p;
-    events.push_back(j);
-  }
-  (*out)["events"] = events;
 }
 
 bool is_mission(const Scenario& s) {

@@ -1,12 +1,16 @@
 #include "episode/overrides.h"
 
 #include <stdexcept>
+#include <string>
+#include <type_traits>
 
 #include "episode/arena_occupancy.h"
 #include "episode/default_scenario.h"
+#include "episode/json_fields.h"
 #include "episode/mission_json.h"
 #include "episode/network_check.h"
 #include "episode/obstacle_check.h"
+#include "episode/scenario_fields.h"
 #include "episode/scenario_json.h"
 #include "net/address.h"
 #include "net/address_range.h"
@@ -15,14 +19,67 @@ namespace garcia::episode {
 
 namespace {
 
-// The clock and host options, which depend on each other.
-void apply_clock_and_host(const ScenarioOverrides& o, Scenario* s) {
-  if (o.rtf) {
-    s->clock.rtf = *o.rtf;
-    s->clock.mode = ClockMode::kRealtime;  // --rtf means paced, unless --clock says
+// Sets the field at `path` to an option's value (the same type, or an enum's name).
+template <class T>
+class FieldSetter {
+ public:
+  FieldSetter(std::string path, const T& value, const char* option, std::string prefix = "")
+      : path_(std::move(path)), value_(value), option_(option), prefix_(std::move(prefix)) {}
+
+  template <class U>
+  void operator()(const char* key, U& member, const char*, const Field& = {}) {
+    if (join_path(prefix_, key) != path_) return;
+    found_ = true;
+    if constexpr (std::is_same_v<U, T>) {
+      member = value_;
+    } else if constexpr (NamedEnum<U> && std::is_same_v<T, std::string>) {
+      const std::optional<U> e = enum_from_name<U>(value_);
+      if (!e) {
+        throw std::invalid_argument(std::string(option_) + ": '" + value_ + "' is not one of " +
+                                    enum_choices<U>(", ", ", "));
+      }
+      member = *e;
+    } else {
+      throw std::logic_error(std::string(option_) + ": its value is not of the type of " + path_);
+    }
   }
-  if (o.clock) s->clock.mode = *o.clock;
-  if (o.host) s->network.host = *o.host;
+  template <class B>
+  void object(const char* key, B& block, const char*, const Field& = {}) {
+    const std::string at = join_path(prefix_, key);
+    if (path_.compare(0, at.size() + 1, at + ".") != 0) return;
+    FieldSetter inner(path_, value_, option_, at);
+    fields(block, inner);
+    found_ = found_ || inner.found_;
+  }
+  template <class E>
+  void list(const char*, std::vector<E>&, const char*, const Field& = {}) {}  // no option sets
+  void targets(const char*, std::vector<Cell>&, std::vector<TargetTiming>&, const char*,
+               const Field& = {}) {}  // an array entry
+
+  bool found() const { return found_; }
+
+ private:
+  std::string path_;    // the field set
+  const T& value_;      // its new value
+  const char* option_;  // the option, for messages
+  std::string prefix_;  // path of the block visited
+  bool found_ = false;
+};
+
+// Each field option that is set, into its field (field_options).
+void apply_field_options(const ScenarioOverrides& o, Scenario* s) {
+  auto set = [s](const char* option, const char* path, const auto& value, const char*) {
+    if (!value) return;
+    FieldSetter setter(path, *value, option);
+    fields(*s, setter);
+    if (!setter.found()) throw std::logic_error(std::string(option) + ": no field " + path);
+  };
+  field_options(o, set);
+}
+
+// The rules of the options that imply another field or need one.
+void apply_option_rules(const ScenarioOverrides& o, Scenario* s) {
+  if (o.rtf && !o.clock) s->clock.mode = ClockMode::kRealtime;  // --rtf means paced
   if (o.host == HostKind::kExternal) {
     if (o.clock == ClockMode::kLockstep) {
       throw std::invalid_argument(
@@ -31,25 +88,12 @@ void apply_clock_and_host(const ScenarioOverrides& o, Scenario* s) {
     }
     s->clock.mode = ClockMode::kRealtime;
   }
-  if (o.expected_robots) {
-    if (s->network.host != HostKind::kExternal) {
-      throw std::invalid_argument(
-          "--expected-robots is for --host external (the built-in host "
-          "knows the team); leave it out or add --host external");
-    }
-    s->network.expected_robots = *o.expected_robots;
+  if (o.expected_robots && s->network.host != HostKind::kExternal) {
+    throw std::invalid_argument(
+        "--expected-robots is for --host external (the built-in host "
+        "knows the team); leave it out or add --host external");
   }
-}
-
-// --bind / --broadcast / --host-address / --allow-hosts; check_network checks them together.
-void apply_addresses(const ScenarioOverrides& o, NetworkSpec* n) {
-  if (o.broadcast) n->broadcast = *o.broadcast;
-  if (o.host_address) n->host_address = *o.host_address;
-  if (o.allow_hosts) n->allow_hosts = *o.allow_hosts;
-  if (o.bind) {
-    n->bind = *o.bind;
-    n->robot_base = net::format_ipv4(net::parse_address_range(*o.bind).first);
-  }
+  if (o.no_image) s->outputs.image = false;
 }
 
 // Cells a random robot (facing North) or target may take: those no obstacle of the arena covers
@@ -71,36 +115,16 @@ CellFilter target_cells(const std::string& arena, const Catalog& c) {
 }  // namespace
 
 Scenario apply_overrides(Scenario s, const ScenarioOverrides& o, const Catalog& catalog) {
-  const std::string costs = o.costs ? *o.costs : s.allocator.costs;  // kept by a new allocator
-  if (o.allocator) s.allocator = {*o.allocator, nlohmann::json::object(), ""};
+  if (o.allocator) s.allocator = {*o.allocator, nlohmann::json::object(), "", s.allocator.costs};
   if (o.allocator_plugin) {
     if (!o.allocator) {
       s.allocator = {plugin_allocator_name(*o.allocator_plugin, "--allocator-plugin"),
-                     nlohmann::json::object(), ""};
+                     nlohmann::json::object(), "", s.allocator.costs};
     }
     s.allocator.plugin = *o.allocator_plugin;
   }
-  s.allocator.costs = costs;
-  if (o.planner) s.planner = *o.planner;
-  if (o.replan) {
-    const std::optional<Replan> r = parse_replan(*o.replan);
-    if (!r) {
-      throw std::invalid_argument("--replan: '" + *o.replan +
-                                  "' is not one of none, on-idle, autonomous, on-change");
-    }
-    s.mission.replan = *r;
-  }
-  if (o.tiles) s.physics.tiles = *o.tiles;
-  if (o.physics_threads) s.physics.threads = *o.physics_threads;
-  if (o.arena) s.arena = *o.arena;
-  if (o.seed) s.seed = *o.seed;
-  if (o.out) s.outputs.dir = *o.out;
-  if (o.time_limit) s.time_limit_s = *o.time_limit;
-  if (o.loss) s.network.loss = *o.loss;
-  if (o.udp_port) s.network.udp_port = *o.udp_port;
-  if (o.tcp_port) s.network.tcp_port = *o.tcp_port;
-  if (o.no_image) s.outputs.image = false;
-  apply_clock_and_host(o, &s);
+  apply_field_options(o, &s);
+  apply_option_rules(o, &s);
   if (o.robots || o.targets) {
     // Random free cells need the arena's grid; an unknown arena is reported by check_against.
     std::optional<ArenaInfo> arena;
@@ -114,10 +138,8 @@ Scenario apply_overrides(Scenario s, const ScenarioOverrides& o, const Catalog& 
       place_random_targets(&s, arena->grid, *o.targets, target_cells(s.arena, catalog));
     }
   }
-  apply_addresses(o, &s.network);
-  check_network(s);
-  check_scenario(s);
-  check_against(s, catalog);
+  if (o.bind) s.network.robot_base = net::format_ipv4(net::parse_address_range(*o.bind).first);
+  validate_scenario(s, catalog);
   return s;
 }
 

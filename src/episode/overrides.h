@@ -16,34 +16,63 @@
 
 namespace garcia::episode {
 
-// Each set field replaces the scenario's; the names are the `arena run` options.
+// Each set member replaces the scenario's; the names are the `arena run` options. Most set one
+// field each (field_options below: the option, the field and its note); the others say more
+// than one field: allocator, allocator_plugin, robots, targets, no_image.
 struct ScenarioOverrides {
   std::optional<std::string> allocator;         // --allocator: name, params dropped
   std::optional<std::string> allocator_plugin;  // --allocator-plugin: its name unless --allocator
-  std::optional<std::string> arena;             // --arena: a name from `arena list arenas`
-  std::optional<std::string> planner;           // --planner (a name, or auto)
-  std::optional<std::string> replan;            // --replan: mission.replan (a policy name)
-  std::optional<std::string> tiles;             // --tiles: physics.tiles
-  std::optional<int> physics_threads;           // --physics-threads: physics.threads
-  std::optional<std::string> costs;             // --costs: allocator.costs
-  std::optional<std::uint64_t> seed;            // --seed
-  std::optional<int> robots;                    // --robots: this many at random free cells
-  std::optional<int> targets;                   // --targets: this many at random free cells
-  std::optional<ClockMode> clock;               // --clock
-  std::optional<double> rtf;                    // --rtf (implies realtime unless clock is set)
-  std::optional<std::string> out;               // --out: outputs.dir
-  std::optional<double> time_limit;             // --time-limit: time_limit_s
-  std::optional<double> loss;                   // --loss: network.loss
-  std::optional<int> udp_port;                  // --udp-port
-  std::optional<int> tcp_port;                  // --tcp-port
-  std::optional<HostKind> host;                 // --host (external implies realtime)
-  std::optional<int> expected_robots;           // --expected-robots (external host only)
-  std::optional<std::string> bind;              // --bind A-B: robot_base = A
-  std::optional<std::string> broadcast;         // --broadcast
-  std::optional<std::string> host_address;      // --host-address
-  std::optional<std::string> allow_hosts;       // --allow-hosts CIDR[,CIDR]
-  bool no_image = false;                        // --no-image: outputs.image = false
+  std::optional<std::string> arena;
+  std::optional<std::string> planner;
+  std::optional<std::string> replan;
+  std::optional<std::string> tiles;
+  std::optional<int> physics_threads;
+  std::optional<std::string> costs;
+  std::optional<std::uint64_t> seed;
+  std::optional<int> robots;   // --robots: this many at random free cells
+  std::optional<int> targets;  // --targets: this many at random free cells
+  std::optional<ClockMode> clock;
+  std::optional<double> rtf;
+  std::optional<std::string> out;
+  std::optional<double> time_limit;
+  std::optional<double> loss;
+  std::optional<int> udp_port;
+  std::optional<int> tcp_port;
+  std::optional<HostKind> host;
+  std::optional<int> expected_robots;
+  std::optional<std::string> bind;
+  std::optional<std::string> broadcast;
+  std::optional<std::string> host_address;
+  std::optional<std::string> allow_hosts;
+  bool no_image = false;  // --no-image: outputs.image = false
 };
+
+// The options that set one scenario field each, in --help order: v(option, field path, member,
+// note). The field's help and default come from scenario_fields.h; the note says what the
+// option adds (apply_overrides' rules). O is ScenarioOverrides or const ScenarioOverrides.
+template <class O, class V>
+void field_options(O& o, V& v) {
+  v("--arena", "arena", o.arena, "with --robots and --targets no scenario file is needed");
+  v("--planner", "planner", o.planner, "");
+  v("--replan", "mission.replan", o.replan, "");
+  v("--tiles", "physics.tiles", o.tiles, "");
+  v("--physics-threads", "physics.threads", o.physics_threads, "");
+  v("--costs", "allocator.costs", o.costs, "kept when --allocator changes the allocator");
+  v("--seed", "seed", o.seed, "");
+  v("--clock", "clock.mode", o.clock, "");
+  v("--rtf", "clock.rtf", o.rtf, "implies --clock realtime unless --clock says");
+  v("--out", "outputs.dir", o.out, "");
+  v("--time-limit", "time_limit_s", o.time_limit, "");
+  v("--loss", "network.loss", o.loss, "");
+  v("--udp-port", "network.udp_port", o.udp_port, "");
+  v("--tcp-port", "network.tcp_port", o.tcp_port, "");
+  v("--host", "network.host", o.host, "external implies the realtime clock");
+  v("--expected-robots", "network.expected_robots", o.expected_robots, "needs --host external");
+  v("--bind", "network.bind", o.bind, "");
+  v("--broadcast", "network.broadcast", o.broadcast, "");
+  v("--host-address", "network.host_address", o.host_address, "");
+  v("--allow-hosts", "network.allow_hosts", o.allow_hosts, "");
+}
 
 // `s` with the overrides applied, then checked (check_scenario, check_against `catalog`,
 // check_network). Throws std::invalid_argument naming the option or field.

@@ -6,13 +6,16 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
 #include "alloc/registry.h"
 #include "agents/pref_costs.h"
+#include "episode/field_json.h"
 #include "episode/json_fields.h"
 #include "episode/mission_json.h"
+#include "episode/network_check.h"
 #include "episode/obstacle_check.h"
 #include "episode/planner_choice.h"
 #include "episode/records_json.h"
@@ -34,8 +37,6 @@ constexpr int kMaxRowsCols = 100;  // MAX_ROWS_COLS of the thesis
   throw std::invalid_argument(std::string(kWhat) + ": " + field + ": " + message);
 }
 
-const std::array<const char*, 8> kFacings = {"N", "NE", "E", "SE", "S", "SW", "W", "NW"};
-
 // Parses a dotted IPv4 quad; false if malformed.
 bool parse_ipv4(const std::string& s, std::array<int, 4>* out) {
   std::istringstream in(s);
@@ -51,26 +52,6 @@ bool parse_ipv4(const std::string& s, std::array<int, 4>* out) {
   }
   std::string rest;
   return !std::getline(in, rest) || rest.empty();
-}
-
-Cell read_cell(const json& j, const std::string& path, bool with_facing, std::string* facing) {
-  ObjectReader r(j, kWhat, path);
-  Cell c;
-  r.get("row", &c.row, true);
-  r.get("col", &c.col, true);
-  if (with_facing) {
-    r.get("facing", facing);
-    std::string up = *facing;
-    std::transform(up.begin(), up.end(), up.begin(),
-                   [](unsigned char ch) { return static_cast<char>(std::toupper(ch)); });
-    if (std::find_if(kFacings.begin(), kFacings.end(), [&](const char* f) { return up == f; }) ==
-        kFacings.end()) {
-      r.fail("facing", "'" + *facing + "' is not a heading; use one of N NE E SE S SW W NW");
-    }
-    *facing = up;
-  }
-  r.reject_unknown();
-  return c;
 }
 
 void check_cell_range(const Cell& c, const std::string& path) {
@@ -106,11 +87,11 @@ void check_port(int port, const std::string& field) {
 }  // namespace
 
 const char* to_string(ClockMode k) {
-  return k == ClockMode::kLockstep ? "lockstep" : "realtime";
+  return enum_name(k);
 }
 
 const char* to_string(HostKind k) {
-  return k == HostKind::kBuiltIn ? "built-in" : "external";
+  return enum_name(k);
 }
 
 std::string robot_address(const NetworkSpec& net, int i) {
@@ -203,111 +184,26 @@ void check_scenario(const Scenario& s) {
   check_mission(s);
 }
 
+// Every field as scenario_fields.h declares it, then the two defaults that depend on another
+// field: an external host without clock.mode runs realtime; a bind range without robot_base
+// puts robot 0 on its first address.
 Scenario parse_scenario(const json& j) {
   Scenario s;
   ObjectReader r(j, kWhat, "");
-  r.get("name", &s.name);
-  r.get("arena", &s.arena);
-  const auto robots = r.array("robots", true);
-  for (std::size_t i = 0; i < robots.size(); ++i) {
-    RobotSpec rs;
-    rs.cell = read_cell(*robots[i], index_path("robots", i), true, &rs.facing);
-    s.robots.push_back(rs);
-  }
-  const auto targets = r.array("targets", true);
-  std::vector<TargetTiming> timing(targets.size());
-  for (std::size_t i = 0; i < targets.size(); ++i) {
-    s.targets.push_back(read_target(*targets[i], index_path("targets", i), &timing[i]));
-  }
-  for (const TargetTiming& t : timing) {
-    if (t.appear_s != 0 || t.service_s != 0) s.timing = timing;  // else: a static target set
-  }
-  if (r.has("allocator")) {
-    const json& aj = r.raw("allocator");
-    if (aj.is_string()) {
-      s.allocator.name = aj.get<std::string>();
-    } else {
-      ObjectReader a(aj, kWhat, "allocator");
-      a.get("name", &s.allocator.name, true);
-      a.get("plugin", &s.allocator.plugin);
-      a.get("costs", &s.allocator.costs);
-      if (a.has("params")) {
-        const json& p = a.raw("params");
-        if (!p.is_object()) a.fail("params", "expected an object, got " + json_kind(p));
-        s.allocator.params = p;
-      }
-      a.reject_unknown();
-    }
-  }
-  r.get("planner", &s.planner);
-  r.get("seed", &s.seed);
-  bool clock_mode_given = false;  // an external host defaults to the realtime clock
-  if (r.has("clock")) {
-    ObjectReader c = r.object("clock");
-    clock_mode_given = c.has("mode");
-    std::string mode = to_string(s.clock.mode);
-    c.get("mode", &mode);
-    if (mode == "lockstep") {
-      s.clock.mode = ClockMode::kLockstep;
-    } else if (mode == "realtime") {
-      s.clock.mode = ClockMode::kRealtime;
-    } else {
-      c.fail("mode", "'" + mode + "' is not a clock mode; use lockstep or realtime");
-    }
-    c.get("rtf", &s.clock.rtf);
-    c.reject_unknown();
-  }
-  if (r.has("physics")) {
-    ObjectReader p = r.object("physics");
-    p.get("tiles", &s.physics.tiles);
-    p.get("threads", &s.physics.threads);
-    p.reject_unknown();
-  }
-  if (r.has("network")) {
-    ObjectReader n = r.object("network");
-    n.get("udp_port", &s.network.udp_port);
-    n.get("tcp_port", &s.network.tcp_port);
-    n.get("host_address", &s.network.host_address);
-    n.get("robot_base", &s.network.robot_base);
-    n.get("broadcast", &s.network.broadcast);
-    n.get("loss", &s.network.loss);
-    std::string host = to_string(s.network.host);
-    n.get("host", &host);
-    if (host == "built-in") {
-      s.network.host = HostKind::kBuiltIn;
-    } else if (host == "external") {
-      s.network.host = HostKind::kExternal;
-      if (!clock_mode_given) s.clock.mode = ClockMode::kRealtime;
-    } else {
-      n.fail("host", "'" + host + "' is not a host; use built-in or external");
-    }
-    n.get("bind", &s.network.bind);
-    if (!s.network.bind.empty() && !n.has("robot_base")) {
-      try {  // robot 0 gets the range's first address; check_network checks the rest
-        s.network.robot_base = net::format_ipv4(net::parse_address_range(s.network.bind).first);
-      } catch (const std::invalid_argument& e) {
-        n.fail("bind", e.what());
-      }
-    }
-    n.get("allow_hosts", &s.network.allow_hosts);
-    n.get("expected_robots", &s.network.expected_robots);
-    n.reject_unknown();
-  }
-  r.get("time_limit_s", &s.time_limit_s);
-  r.get("reach_radius_m", &s.reach_radius_m);
-  if (r.has("outputs")) {
-    ObjectReader o = r.object("outputs");
-    o.get("dir", &s.outputs.dir);
-    o.get("trajectories", &s.outputs.trajectories);
-    o.get("messages", &s.outputs.messages);
-    o.get("image", &s.outputs.image);
-    o.get("image_width", &s.outputs.image_width);
-    o.get("image_height", &s.outputs.image_height);
-    o.get("sample_period_s", &s.outputs.sample_period_s);
-    o.reject_unknown();
-  }
-  read_mission(r, &s);
+  std::set<std::string> given;
+  FieldReader reader(r, &given);
+  fields(s, reader);
   r.reject_unknown();
+  if (s.network.host == HostKind::kExternal && given.count("clock.mode") == 0) {
+    s.clock.mode = ClockMode::kRealtime;
+  }
+  if (!s.network.bind.empty() && given.count("network.robot_base") == 0) {
+    try {  // robot 0 gets the range's first address; check_network checks the rest
+      s.network.robot_base = net::format_ipv4(net::parse_address_range(s.network.bind).first);
+    } catch (const std::invalid_argument& e) {
+      bad("network.bind", e.what());
+    }
+  }
   check_scenario(s);
   return s;
 }
@@ -377,53 +273,16 @@ void check_against(const Scenario& s, const Catalog& catalog) {
   if (!catalog.models_dir.empty()) check_obstacles(s, catalog.models_dir);
 }
 
+void validate_scenario(const Scenario& s, const Catalog& catalog) {
+  check_network(s);
+  check_scenario(s);
+  check_against(s, catalog);
+}
+
 json to_json(const Scenario& s) {
-  json robots = json::array();
-  for (const auto& r : s.robots) {
-    robots.push_back({{"row", r.cell.row}, {"col", r.cell.col}, {"facing", r.facing}});
-  }
-  json targets = json::array();
-  for (const auto& t : s.targets) targets.push_back(to_json(t));
-  json out{
-      {"name", s.name},
-      {"arena", s.arena},
-      {"robots", robots},
-      {"targets", targets},
-      {"allocator",
-       {{"name", s.allocator.name},
-        {"params", s.allocator.params},
-        {"plugin", s.allocator.plugin},
-        {"costs", s.allocator.costs}}},
-      {"planner", s.planner},
-      {"seed", s.seed},
-      {"clock", {{"mode", to_string(s.clock.mode)}, {"rtf", s.clock.rtf}}},
-      {"network",
-       {{"udp_port", s.network.udp_port},
-        {"tcp_port", s.network.tcp_port},
-        {"host_address", s.network.host_address},
-        {"robot_base", s.network.robot_base},
-        {"broadcast", s.network.broadcast},
-        {"loss", s.network.loss},
-        {"host", to_string(s.network.host)},
-        {"bind", s.network.bind},
-        {"allow_hosts", s.network.allow_hosts},
-        {"expected_robots", s.network.expected_robots}}},
-      {"time_limit_s", s.time_limit_s},
-      {"reach_radius_m", s.reach_radius_m},
-      {"outputs",
-       {{"dir", s.outputs.dir},
-        {"trajectories", s.outputs.trajectories},
-        {"messages", s.outputs.messages},
-        {"image", s.outputs.image},
-        {"image_width", s.outputs.image_width},
-        {"image_height", s.outputs.image_height},
-        {"sample_period_s", s.outputs.sample_period_s}}},
-  };
-  // Only a tiled run says how it stepped (a one-model run's scenario reads as it always did).
-  if (s.physics.tiles != PhysicsSpec{}.tiles || s.physics.threads != PhysicsSpec{}.threads) {
-    out["physics"] = {{"tiles", s.physics.tiles}, {"threads", s.physics.threads}};
-  }
-  mission_to_json(s, &out);
+  json out = json::object();
+  FieldWriter writer(&out);
+  fields(s, writer);
   return out;
 }
 

@@ -23,6 +23,10 @@ void check_scenario(const Scenario& s);
 // Check the names (arena, allocator, planner) against the catalog and every cell against the
 // arena's grid; throws std::invalid_argument naming the field.
 void check_against(const Scenario& s, const Catalog& catalog);
+// Every check, in one order: the network as a whole (check_network, whose messages name the
+// `arena run` options), the rules that need no catalog, then the names and cells against the
+// catalog. The one validation of apply_overrides and run_episode.
+void validate_scenario(const Scenario& s, const Catalog& catalog);
 
 nlohmann::json to_json(const Scenario& s);  // full form, every field written out
 nlohmann::json to_json(const Cell& c);      // {"row": r, "col": c} (records_json.cc)

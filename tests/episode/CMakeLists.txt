@@ -2,7 +2,8 @@
 # 22400-22549, 27000-27149 and 27400-27499 (missions), 24200-24299 (shipped scenarios) and
 # 27500-27509 (tiled physics) on loopback, distinct per TEST case.
 garcia_add_test(episode_tests
-  SOURCES scenario_json_test.cc overrides_test.cc records_json_test.cc episode_test.cc
+  SOURCES scenario_json_test.cc scenario_fields_test.cc overrides_test.cc records_json_test.cc
+          episode_test.cc
           paths_image_test.cc sweep_test.cc shipped_scenarios_test.cc loss_recovery_test.cc
           plugin_episode_test.cc obstacle_check_test.cc motion_outcome_test.cc
           sweep_aggregate_test.cc

@@ -103,8 +103,6 @@ class HostCore final : public Participant {
   std::vector<std::string> missing_robots() const;  // scripted robots never heard
   int resends() const { return resends_; }          // setup + BEGIN repeats sent by the script
   int feed_rounds() const { return feed_rounds_; }  // rounds the feed started (TAR + BEGIN)
-  int feed_stops() const { return feed_stops_; }    // STOPs the stop feed asked for
-  int tar_updates() const { return tar_updates_; }  // TARs the TAR feed sent (no BEGIN)
 
  private:
   TrackedRobot* find(const std::string& address);

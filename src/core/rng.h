@@ -45,7 +45,6 @@ class Rng {
     return std::uniform_int_distribution<std::int64_t>(lo, hi)(engine_);
   }
   Rng fork(std::uint64_t tag) const { return Rng(hash_tuple({seed_, tag})); }  // child stream
-  std::mt19937_64& engine() { return engine_; }                         // for std distributions
 
  private:
   std::uint64_t seed_;          // as given

@@ -101,7 +101,6 @@ class Endpoint {
 
   const EndpointConfig& config() const { return config_; }        // as constructed
   const std::string& address() const { return config_.address; }  // own address, dotted
-  std::uint32_t address_u32() const { return address_; }          // own address, host order
 
   int poll_fd() const;  // an epoll fd: readable (POLLIN) when drain() has something to do
 

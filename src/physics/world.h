@@ -81,9 +81,7 @@ class World {
   const maps::GridSpec& grid() const { return scene_.grid; }   // the arena's grid
   // Ids, arena name, MJCF; tiled: the grid, arena name and robots' names and starts only.
   const Scene& scene() const { return scene_; }
-  const WorldConfig& config() const { return config_; }  // as constructed
   const SimClock& clock() const { return clock_; }       // sim time, any thread
-  SimNanos tick_period() const { return tick_; }         // control tick, ns
 
   int num_robots() const { return static_cast<int>(bodies_.size()); }      // N
   GarciaBody& body(int i) { return *bodies_.at(static_cast<size_t>(i)); }  // robot i
@@ -94,7 +92,6 @@ class World {
   // Ticks until done() is true (checked after each tick), a stop, or max_seconds; returns done().
   bool run_until(const std::function<bool()>& done, double max_seconds);
   void request_stop();  // any thread: run_for/run_until return after this tick
-  bool stop_requested() const { return stop_.load(); }  // request_stop() was called
 
   Pose2 true_pose(int i) const;  // ground truth, body origin (axle midpoint)
   double true_z(int i) const;    // ground-truth height of the body origin

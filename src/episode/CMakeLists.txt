@@ -24,6 +24,7 @@ add_library(garcia_episode
   overrides.cc
   paths_image.cc
   planner_choice.cc
+  probe_scene.cc
   progress_line.cc
   records_json.cc
   result_json.cc

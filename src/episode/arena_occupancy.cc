@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "core/log.h"
+#include "episode/probe_scene.h"
 #include "physics/occupancy_grid.h"
 #include "physics/scene_builder.h"
 
@@ -21,14 +22,8 @@ std::shared_ptr<const maps::OccupancyMap> arena_occupancy(const std::string& are
   auto& slot = cache[{models_dir.empty() ? default_models_dir() : models_dir, arena}];
   if (slot) return slot;
   const auto start = std::chrono::steady_clock::now();
-  SceneSpec spec;
-  spec.arena = arena;
-  spec.models_dir = models_dir;
-  RobotPlacement probe;
-  probe.name = "probe";
-  probe.cell = {0, 0};
-  spec.robots.push_back(probe);
-  auto map = std::make_shared<const maps::OccupancyMap>(build_occupancy(build_scene(spec)));
+  auto map = std::make_shared<const maps::OccupancyMap>(
+      build_occupancy(*probe_scene(arena, models_dir)));
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   GARCIA_LOG(kDebug, "episode") << "occupancy map of arena " << arena << ": "

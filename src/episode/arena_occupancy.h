@@ -1,5 +1,5 @@
-// The occupancy map of an arena by name (physics/occupancy_grid.h), compiled with one probe robot
-// and computed once per process and arena: every robot of an episode shares the one const map.
+// The occupancy map of an arena by name (physics/occupancy_grid.h), computed on its probe scene
+// (probe_scene.h) once per process and arena: every robot of an episode shares the one const map.
 #pragma once
 
 #include <memory>

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "episode/probe_scene.h"
 #include "physics/obstacle_probe.h"
 #include "physics/scene_builder.h"
 
@@ -13,9 +14,9 @@ namespace garcia::episode {
 
 namespace {
 
-// One compiled arena with a single robot to probe with.
+// An arena's probe scene (probe_scene.h) and the probe of its one robot.
 struct ArenaProbe {
-  Scene scene;                           // the arena plus robot "probe" at cell (0, 0)
+  std::shared_ptr<const Scene> scene;    // the arena plus robot "probe" at cell (0, 0)
   std::unique_ptr<ObstacleProbe> probe;  // probes with that robot
 };
 
@@ -30,22 +31,15 @@ ArenaProbe& arena_probe(const std::string& arena, const std::string& models_dir)
   auto& slot = cache[{models_dir, arena}];
   if (!slot) {
     auto p = std::make_unique<ArenaProbe>();
-    SceneSpec spec;
-    spec.arena = arena;
-    spec.models_dir = models_dir;
-    RobotPlacement r;
-    r.name = "probe";
-    r.cell = {0, 0};
-    spec.robots.push_back(r);
-    p->scene = build_scene(spec);
-    p->probe = std::make_unique<ObstacleProbe>(p->scene, 0);
+    p->scene = probe_scene(arena, models_dir);
+    p->probe = std::make_unique<ObstacleProbe>(*p->scene, 0);
     slot = std::move(p);
   }
   return *slot;
 }
 
 std::vector<std::string> covered_by(ArenaProbe& a, Cell cell, double yaw) {
-  const maps::Point2 c = a.scene.grid.cell_center(cell.row, cell.col);
+  const maps::Point2 c = a.scene->grid.cell_center(cell.row, cell.col);
   std::vector<std::string> out;
   for (const int g : a.probe->overlapping({c.x, c.y, yaw})) out.push_back(a.probe->label(g));
   return out;

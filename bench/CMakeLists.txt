@@ -12,7 +12,7 @@ target_link_libraries(render_bench PRIVATE garcia_render garcia_physics benchmar
 # Physics: real-time factor and peak memory, 4/20/100/400 robots, broad phase vs mj_ray
 # (`arena bench physics --robots N` prints the same for one N).
 add_executable(physics_bench physics_bench.cc)
-target_link_libraries(physics_bench PRIVATE garcia_physics benchmark::benchmark garcia_warnings)
+target_link_libraries(physics_bench PRIVATE garcia_physics_demo benchmark::benchmark garcia_warnings)
 # Planners: one astar plan on a 100x100 map; prioritized team plans, 8 robots on 10x8 and 100
 # robots on 40x40.
 add_executable(planner_bench planner_bench.cc)

@@ -10,7 +10,6 @@ add_library(garcia_agents
   agent_round.cc
   agent_routes.cc
   agent_thesis_rounds.cc
-  host_console.cc
   host_controller.cc
   host_core.cc
   map_drawing.cc

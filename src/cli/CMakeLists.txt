@@ -1,3 +1,10 @@
+# garcia_physics_demo: the physics demo and benchmark drivers (a square patrol, the timed N-robot
+# run) that `arena demo`, `arena bench physics`, bench/physics_bench and the physics tests share;
+# outside the physics library, which holds only what an episode runs.
+add_library(garcia_physics_demo demo_drive.cc physics_bench.cc)
+target_include_directories(garcia_physics_demo PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(garcia_physics_demo PUBLIC garcia_physics PRIVATE garcia_warnings)
+
 # arena: the command-line front end. One file per subcommand; main.cc has the registration list.
 add_executable(arena
   main.cc
@@ -9,7 +16,7 @@ add_executable(arena
   demo_command.cc
 )
 target_link_libraries(arena PRIVATE garcia_core CLI11::CLI11 garcia_warnings)
-target_link_libraries(arena PRIVATE garcia_physics nlohmann_json::nlohmann_json)
+target_link_libraries(arena PRIVATE garcia_physics garcia_physics_demo nlohmann_json::nlohmann_json)
 target_link_libraries(arena PRIVATE garcia_alloc)
 target_link_libraries(arena PRIVATE garcia_render)
 target_compile_definitions(arena PRIVATE GARCIA_MODELS_DIR="${GARCIA_MODELS_DIR}")
@@ -27,5 +34,5 @@ target_link_libraries(arena PRIVATE garcia_agents)
 target_sources(arena PRIVATE run_command.cc sweep_command.cc sweep_report.cc sweep_slurm.cc
                              render_command.cc list_command.cc bench_episode.cc report_command.cc)
 target_link_libraries(arena PRIVATE garcia_episode)
-# The interactive host: `arena controller`.
-target_sources(arena PRIVATE controller_command.cc)
+# The interactive host: `arena controller` and its menu (host_console).
+target_sources(arena PRIVATE controller_command.cc host_console.cc)

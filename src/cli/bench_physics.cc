@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "cli/commands.h"
-#include "physics/physics_bench.h"
+#include "cli/physics_bench.h"
 
 namespace garcia::cli {
 namespace {

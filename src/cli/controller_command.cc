@@ -5,9 +5,9 @@
 
 #include <iostream>
 
-#include "agents/host_console.h"
 #include "agents/host_controller.h"
 #include "cli/commands.h"
+#include "cli/host_console.h"
 #include "net/address.h"
 
 namespace garcia::cli {
@@ -30,8 +30,8 @@ void run_controller(const ControllerOptions& o) {
   host.start();
   char name[256] = {};
   if (::gethostname(name, sizeof name - 1) != 0) name[0] = '\0';
-  agents::ConsoleNetInfo info{name, o.address, o.broadcast, o.udp_port, o.tcp_port};
-  agents::HostConsole console(host, info, std::cin, std::cout);
+  ConsoleNetInfo info{name, o.address, o.broadcast, o.udp_port, o.tcp_port};
+  HostConsole console(host, info, std::cin, std::cout);
   console.run();
   host.stop();
 }

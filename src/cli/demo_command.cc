@@ -8,8 +8,9 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/demo_drive.h"
 #include "core/log.h"
-#include "physics/demo_drive.h"
+#include "physics/placements.h"
 #include "physics/world.h"
 
 namespace garcia::cli {

@@ -11,12 +11,11 @@ target_link_libraries(garcia_hardware PUBLIC garcia_maps garcia_core PRIVATE gar
 
 add_library(garcia_physics
   contact_monitor.cc
-  demo_drive.cc
   garcia_body.cc
   wheel_motor.cc
   obstacle_probe.cc
   occupancy_grid.cc
-  physics_bench.cc
+  placements.cc
   ray_caster.cc
   generated_arena.cc
   scene_builder.cc

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "physics/demo_drive.h"
+#include "physics/placements.h"
 
 namespace garcia {
 

@@ -23,11 +23,3 @@ garcia_add_test(agents_team_assignment_tests
   SOURCES team_assignment_test.cc agents_loopback_support.cc
   LIBS garcia_agents garcia_physics
   TIMEOUT 300)
-garcia_add_test(agents_console_tests
-  SOURCES host_console_test.cc
-  LIBS garcia_agents garcia_physics
-  TIMEOUT 300)
-# The console test runs the arena binary.
-if(TARGET arena)
-  add_dependencies(agents_console_tests arena)
-endif()

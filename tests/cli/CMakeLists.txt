@@ -33,3 +33,10 @@ garcia_add_test(cli_agent_reproduces_tests
   LIBS garcia_agents nlohmann_json::nlohmann_json mujoco::mujoco
   TIMEOUT 120)
 add_dependencies(cli_agent_reproduces_tests arena)
+# `arena controller` (its menu: src/cli/host_console.*) through a pipe against in-process robot
+# agents (ports 21100-21101, addresses 127.0.6.x).
+garcia_add_test(cli_console_tests
+  SOURCES host_console_test.cc
+  LIBS garcia_agents garcia_physics
+  TIMEOUT 300)
+add_dependencies(cli_console_tests arena)

@@ -4,4 +4,4 @@ garcia_add_test(physics_tests
           pure_models_test.cc
           ray_caster_test.cc scene_builder_test.cc
           tile_layout_test.cc tile_set_test.cc wheel_motor_test.cc world_test.cc
-  LIBS garcia_physics)
+  LIBS garcia_physics garcia_physics_demo)

@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "core/rng.h"
-#include "physics/demo_drive.h"
+#include "physics/placements.h"
 #include "physics_test_support.h"
 
 namespace garcia {

@@ -10,7 +10,8 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "physics/demo_drive.h"
+#include "cli/demo_drive.h"
+#include "physics/placements.h"
 #include "physics_test_support.h"
 
 namespace garcia {
@@ -126,7 +127,7 @@ TEST_F(TileSetTest, ResultsDoNotDependOnTheThreadsSteppingTheTiles) {
   spec.robots = spread_placements(arena_grid(spec.arena, spec.models_dir), 24);
   auto run = [&](int threads) {
     World w(spec, tiled("2x2", threads));
-    std::vector<SquarePatrol> patrols(24, SquarePatrol(1.5));
+    std::vector<cli::SquarePatrol> patrols(24, cli::SquarePatrol(1.5));
     for (int t = 0; t < 600; ++t) {
       for (int i = 0; i < 24; ++i) patrols[static_cast<size_t>(i)].update(w.body(i));
       w.tick();

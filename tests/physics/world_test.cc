@@ -7,8 +7,9 @@
 #include <numbers>
 #include <thread>
 
+#include "cli/demo_drive.h"
 #include "core/lockstep_gate.h"
-#include "physics/demo_drive.h"
+#include "physics/placements.h"
 #include "physics_test_support.h"
 
 namespace garcia {
@@ -29,7 +30,7 @@ std::vector<double> run_scenario(std::uint64_t seed) {
   spec.models_dir = GARCIA_MODELS_DIR;
   spec.robots = spread_placements(build_scene(spec).grid, 4);
   World w(build_scene(spec), cfg);
-  std::vector<SquarePatrol> patrols(4, SquarePatrol(0.75));
+  std::vector<cli::SquarePatrol> patrols(4, cli::SquarePatrol(0.75));
   for (int i = 0; i < 4; ++i) w.body(i).set_ranger_threshold(Ranger::kFrontLeft, 0.2);
   for (int t = 0; t < 1500; ++t) {
     for (int i = 0; i < 4; ++i) patrols[static_cast<size_t>(i)].update(w.body(i));

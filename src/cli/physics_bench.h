@@ -10,7 +10,7 @@
 #include "physics/scene_builder.h"
 #include "physics/tile_set.h"
 
-namespace garcia {
+namespace garcia::cli {
 
 struct PhysicsBenchOptions {
   int robots = 4;                                             // how many
@@ -50,4 +50,4 @@ struct PhysicsBenchResult {
 
 PhysicsBenchResult run_physics_bench(const PhysicsBenchOptions& o);  // builds, runs, measures
 
-}  // namespace garcia
+}  // namespace garcia::cli

@@ -1,21 +1,14 @@
-// Helpers for headless demos and benchmarks (not used by agents): spread N robots over a
-// grid, and a patrol that keeps a robot driving small squares through RobotHardware.
+// For headless demos and benchmarks (`arena demo`, `arena bench physics`, not used by agents): a
+// patrol that keeps a robot driving small squares through RobotHardware. Robots are spread
+// over the grid by physics/placements.h.
 #pragma once
 
 #include <map>
 #include <string>
-#include <vector>
 
-#include "maps/grid.h"
 #include "physics/robot_hardware.h"
-#include "physics/scene_builder.h"
 
-namespace garcia {
-
-// N placements on distinct cells spread evenly over the grid, facing North, leaving the
-// cell to the North and East of each free where the grid allows (room for a square).
-// Throws std::invalid_argument if the grid has fewer than n cells.
-std::vector<RobotPlacement> spread_placements(const maps::GridSpec& grid, int n);
+namespace garcia::cli {
 
 // Drives a square of `side` metres (move, pivot -pi/2, four times), again and again.
 class SquarePatrol {
@@ -32,4 +25,4 @@ class SquarePatrol {
   std::map<std::string, int> statuses_;  // e.g. {"NORMAL": 12}
 };
 
-}  // namespace garcia
+}  // namespace garcia::cli

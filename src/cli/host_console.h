@@ -17,7 +17,7 @@
 
 #include "agents/host_controller.h"
 
-namespace garcia::agents {
+namespace garcia::cli {
 
 // What 'n' shows (_displayNetInfo).
 struct ConsoleNetInfo {
@@ -30,7 +30,8 @@ struct ConsoleNetInfo {
 
 class HostConsole {
  public:
-  HostConsole(HostController& host, ConsoleNetInfo net, std::istream& in, std::ostream& out);
+  HostConsole(agents::HostController& host, ConsoleNetInfo net, std::istream& in,
+              std::ostream& out);
   int run();  // the menu loop until 'x' or end of input; returns 0
 
  private:
@@ -51,10 +52,10 @@ class HostConsole {
   // The CONTROL body for a typed message, or nullopt with the reason printed.
   std::optional<net::Body> typed_message(const std::string& text, int which, bool to_all);
 
-  HostController& host_;
+  agents::HostController& host_;
   ConsoleNetInfo net_;
   std::istream& in_;
   std::ostream& out_;
 };
 
-}  // namespace garcia::agents
+}  // namespace garcia::cli

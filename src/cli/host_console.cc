@@ -1,11 +1,11 @@
-#include "agents/host_console.h"
+#include "cli/host_console.h"
 
 #include <algorithm>
 #include <cctype>
 
 #include "agents/map_drawing.h"
 
-namespace garcia::agents {
+namespace garcia::cli {
 
 namespace {
 std::string lower(std::string s) {
@@ -23,7 +23,7 @@ bool parse_nonneg(const std::string& s, int* out) {
 }
 }  // namespace
 
-HostConsole::HostConsole(HostController& host, ConsoleNetInfo net, std::istream& in,
+HostConsole::HostConsole(agents::HostController& host, ConsoleNetInfo net, std::istream& in,
                          std::ostream& out)
     : host_(host), net_(std::move(net)), in_(in), out_(out) {}
 
@@ -265,7 +265,7 @@ void HostConsole::show_map() {
   HostCore s = host_.snapshot();
   std::vector<net::Cell> robots;
   for (const auto& r : s.robots()) robots.push_back(r.cell);
-  out_ << draw_map(s.map_rows(), s.map_cols(), robots, s.targets()) << std::flush;
+  out_ << agents::draw_map(s.map_rows(), s.map_cols(), robots, s.targets()) << std::flush;
 }
 
 void HostConsole::set_locations() {
@@ -354,4 +354,4 @@ void HostConsole::set_targets() {
   out_ << "DONE\n" << std::flush;
 }
 
-}  // namespace garcia::agents
+}  // namespace garcia::cli

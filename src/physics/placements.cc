@@ -1,8 +1,7 @@
-#include "physics/demo_drive.h"
+#include "physics/placements.h"
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 
 #include "physics/generated_arena.h"
@@ -40,14 +39,6 @@ std::vector<RobotPlacement> spread_placements(const maps::GridSpec& grid, int n)
     out.push_back(p);
   }
   return out;
-}
-
-void SquarePatrol::update(RobotHardware& hw) {
-  for (const BehaviorResult& r : hw.take_results()) ++statuses_[to_string(r.status)];
-  if (!hw.idle()) return;
-  hw.queue_move(side_);
-  hw.queue_pivot(-std::numbers::pi / 2);
-  ++legs_;
 }
 
 }  // namespace garcia

@@ -1,4 +1,4 @@
-#include "physics/physics_bench.h"
+#include "cli/physics_bench.h"
 
 #include <sys/resource.h>
 
@@ -7,10 +7,11 @@
 #include <stdexcept>
 #include <vector>
 
-#include "physics/demo_drive.h"
+#include "cli/demo_drive.h"
+#include "physics/placements.h"
 #include "physics/world.h"
 
-namespace garcia {
+namespace garcia::cli {
 namespace {
 
 double cpu_seconds() {
@@ -99,4 +100,4 @@ PhysicsBenchResult run_physics_bench(const PhysicsBenchOptions& o) {
   return r;
 }
 
-}  // namespace garcia
+}  // namespace garcia::cli

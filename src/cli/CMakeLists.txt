@@ -31,7 +31,7 @@ target_sources(arena PRIVATE agent_command.cc agent_report.cc instant_body.cc)
 target_link_libraries(arena PRIVATE garcia_agents)
 # Episodes: `arena run`, `arena sweep` (local or Slurm, and its collect / resume), `arena render`,
 # `arena list`, `arena bench episode`.
-target_sources(arena PRIVATE run_command.cc sweep_command.cc sweep_report.cc sweep_slurm.cc
+target_sources(arena PRIVATE run_command.cc scenario_options.cc sweep_command.cc sweep_report.cc sweep_slurm.cc
                              render_command.cc list_command.cc bench_episode.cc report_command.cc)
 target_link_libraries(arena PRIVATE garcia_episode)
 # The interactive host: `arena controller` and its menu (host_console).

@@ -132,7 +132,7 @@ void HostConsole::net_info() {
 }
 
 void HostConsole::show_robots(bool short_list) {
-  HostCore s = host_.snapshot();
+  agents::HostCore s = host_.snapshot();
   if (!short_list) out_ << "\n| DISPLAY all known robots |\n\n";
   if (s.robots().empty()) {
     out_ << "\n\nNo robots known at this time\n";
@@ -140,7 +140,7 @@ void HostConsole::show_robots(bool short_list) {
   }
   out_ << "[[ " << s.robots().size() << " robot(s) known ]] \n\n";
   for (size_t i = 0; i < s.robots().size(); ++i) {
-    const TrackedRobot& r = s.robots()[i];
+    const agents::TrackedRobot& r = s.robots()[i];
     if (short_list) {
       out_ << "[" << i << "] IP: " << r.address << " Loc: " << r.cell.row << "-" << r.cell.col
            << " (ROW: " << r.cell.row << " COL: " << r.cell.col << ")\n";
@@ -155,7 +155,7 @@ void HostConsole::show_robots(bool short_list) {
 
 std::optional<net::Body> HostConsole::typed_message(const std::string& text, int which,
                                                     bool to_all) {
-  HostCore s = host_.snapshot();
+  agents::HostCore s = host_.snapshot();
   const std::string t = lower(text);
   if (t == "begin") return net::ControlBegin{};
   if (t == "stop") return net::ControlStop{};
@@ -180,7 +180,7 @@ std::optional<net::Body> HostConsole::typed_message(const std::string& text, int
               "Location interface.\n";
       return std::nullopt;
     }
-    const TrackedRobot& r = s.robots().at(static_cast<size_t>(which));
+    const agents::TrackedRobot& r = s.robots().at(static_cast<size_t>(which));
     return net::ControlLoc{r.cell, r.dir};
   }
   out_ << "\n\n'" << text << "' is not a message this host sends; type begin, stop, quit, map, "
@@ -190,7 +190,7 @@ std::optional<net::Body> HostConsole::typed_message(const std::string& text, int
 
 void HostConsole::send_tcp(bool to_all) {
   out_ << "\n| SEND TCP msg to robot(s) |\n\n";
-  HostCore s = host_.snapshot();
+  agents::HostCore s = host_.snapshot();
   if (s.robots().empty()) {
     out_ << "No robots known at this time\n";
     return;
@@ -214,7 +214,7 @@ void HostConsole::send_tcp(bool to_all) {
   if (!text) return;
   std::optional<net::Body> body = typed_message(*text, which, to_all);
   if (!body) return;
-  host_.with_core([&](HostCore& h, SimNanos) {
+  host_.with_core([&](agents::HostCore& h, SimNanos) {
     if (to_all) {
       h.send_tcp_all(*body);
     } else {
@@ -228,7 +228,7 @@ void HostConsole::send_tcp(bool to_all) {
 
 void HostConsole::send_udp() {
   out_ << "\n| SEND UDP msg to all robots |\n\n";
-  HostCore s = host_.snapshot();
+  agents::HostCore s = host_.snapshot();
   if (s.robots().empty()) {
     out_ << "No robots known at this time\n";
     return;
@@ -240,7 +240,7 @@ void HostConsole::send_udp() {
   if (!text) return;
   std::optional<net::Body> body = typed_message(*text, -1, true);
   if (!body) return;
-  host_.with_core([&](HostCore& h, SimNanos) { h.broadcast(*body); });
+  host_.with_core([&](agents::HostCore& h, SimNanos) { h.broadcast(*body); });
   out_ << "\n\n****** UDP MSG BEING BROADCAST by me (" << net_.address << ")\n";
 }
 
@@ -257,12 +257,12 @@ void HostConsole::build_map() {
     return;
   }
   out_ << "\n\nCreating the map of size " << *rows << " x " << *cols << "...";
-  host_.with_core([&](HostCore& h, SimNanos) { h.build_map(*rows, *cols); });
+  host_.with_core([&](agents::HostCore& h, SimNanos) { h.build_map(*rows, *cols); });
   out_ << "\nBroadcasting map " << *rows << "x" << *cols << std::endl;
 }
 
 void HostConsole::show_map() {
-  HostCore s = host_.snapshot();
+  agents::HostCore s = host_.snapshot();
   std::vector<net::Cell> robots;
   for (const auto& r : s.robots()) robots.push_back(r.cell);
   out_ << agents::draw_map(s.map_rows(), s.map_cols(), robots, s.targets()) << std::flush;
@@ -289,7 +289,7 @@ void HostConsole::set_locations() {
         out_ << "\n\nNo robots known at this time\n";
         continue;
       }
-      HostCore s = host_.snapshot();
+      agents::HostCore s = host_.snapshot();
       out_ << "\nOK Let's set the locations of the robots.\n (Type s to skip that robot at "
               "either prompt for ROW or COL)\n\nMap's Size:"
            << s.map_rows() << " x " << s.map_cols() << " # of Robots: " << n;
@@ -303,8 +303,8 @@ void HostConsole::set_locations() {
 }
 
 void HostConsole::set_robot_location(int which) {
-  HostCore s = host_.snapshot();
-  const TrackedRobot r = s.robots().at(static_cast<size_t>(which));
+  agents::HostCore s = host_.snapshot();
+  const agents::TrackedRobot r = s.robots().at(static_cast<size_t>(which));
   out_ << "\n[" << which << "] IP: " << r.address << " Current Loc: " << r.cell.row << "-"
        << r.cell.col << " (facing " << net::dir_name(r.dir)
        << ")\n\nROW (or s to skip):" << std::flush;
@@ -325,14 +325,14 @@ void HostConsole::set_robot_location(int which) {
     dir = net::parse_dir(up);
     if (!dir) out_ << "Whoah there! " << *d << " is not one of N NE E SE S SW W NW u.";
   }
-  host_.with_core([&](HostCore& h, SimNanos) {
+  host_.with_core([&](agents::HostCore& h, SimNanos) {
     h.set_robot_location(r.address, net::Cell{*row, *col}, *dir);
   });
   out_ << "...sending location to " << r.address << "......DONE";
 }
 
 void HostConsole::set_targets() {
-  HostCore s = host_.snapshot();
+  agents::HostCore s = host_.snapshot();
   out_ << "\nOK Let's set the locations of the targets.\n (or type d when done, to return to "
           "the menu)\n\n";
   std::vector<net::Cell> targets;
@@ -346,11 +346,11 @@ void HostConsole::set_targets() {
     targets.push_back({*row, *col});
   }
   if (targets.empty()) {  // the listing clears the targets first and sends nothing
-    host_.with_core([](HostCore& h, SimNanos) { h.set_targets({}); });
+    host_.with_core([](agents::HostCore& h, SimNanos) { h.set_targets({}); });
     return;
   }
   out_ << "...sending targets to all robots...";
-  host_.with_core([&](HostCore& h, SimNanos) { h.set_targets(targets); });
+  host_.with_core([&](agents::HostCore& h, SimNanos) { h.set_targets(targets); });
   out_ << "DONE\n" << std::flush;
 }
 

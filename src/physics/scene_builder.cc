@@ -275,21 +275,16 @@ std::string arena_stem(const std::string& arena, const std::string& models_dir) 
   return path.empty() ? arena : fs::path(path).stem().string();
 }
 
-std::string compose_scene_xml(const SceneSpec& spec, maps::GridSpec* grid_out) {
-  const std::string models_dir = spec.models_dir.empty() ? default_models_dir() : spec.models_dir;
-  XMLDocument arena;
-  const std::string arena_path = load_arena(arena, spec.arena, models_dir);
-  if (!(spec.timestep > 0) || spec.timestep > 0.02) {
-    throw std::invalid_argument("physics timestep must be in (0, 0.02] s (got " +
-                                fmt(spec.timestep) + ")");
-  }
-  const maps::GridSpec grid = parse_grid(arena, arena_path);
-  const std::vector<RobotPlacement> robots = check_placements(spec, grid, spec.arena);
+namespace {
 
-  XMLDocument tmpl;
-  const std::string robot_path = (fs::path(models_dir) / "garcia.xml").string();
-  load_xml(tmpl, robot_path, "robot model");
-  XMLElement* troot = tmpl.RootElement();
+// "x y z" into out[0..2] (what a stream reads of it; missing numbers stay as they were).
+void read_xyz(const char* text, double out[3]) {
+  std::istringstream in(text);
+  in >> out[0] >> out[1] >> out[2];
+}
+
+// The template's <worldbody><body name="garcia">; throws naming the file when there is none.
+XMLElement* template_body(XMLElement* troot, const std::string& robot_path) {
   XMLElement* twb = troot->FirstChildElement("worldbody");
   XMLElement* tbody = twb != nullptr ? twb->FirstChildElement("body") : nullptr;
   while (tbody != nullptr && (tbody->Attribute("name") == nullptr ||
@@ -300,12 +295,14 @@ std::string compose_scene_xml(const SceneSpec& spec, maps::GridSpec* grid_out) {
     throw std::runtime_error("robot model '" + robot_path +
                              "' has no <worldbody><body name=\"garcia\">");
   }
-  double tpos[3] = {0, 0, 0};
-  if (const char* pos = tbody->Attribute("pos")) {
-    std::istringstream in(pos);
-    in >> tpos[0] >> tpos[1] >> tpos[2];
-  }
+  return tbody;
+}
 
+// The arena's <compiler> (asset directories: its own, as the scene loads from memory),
+// <option> (timestep, integrator, cone, solver) and <size> (the constraint budget and stack
+// sized for `n` robots and the ghosts).
+void set_compiler_and_size(XMLDocument& arena, const std::string& arena_path,
+                           const SceneSpec& spec, int n) {
   XMLElement* root = arena.RootElement();
   if (root->FirstChildElement("include") != nullptr) {
     throw std::invalid_argument("arena '" + arena_path +
@@ -329,7 +326,6 @@ std::string compose_scene_xml(const SceneSpec& spec, maps::GridSpec* grid_out) {
   option->SetAttribute("cone", "elliptic");
   // CG: MuJoCo 2.2.2's Newton solver factors a dense nv x nv Hessian (O(N^2) memory, O(N^3)).
   option->SetAttribute("solver", "CG");
-  const int n = static_cast<int>(robots.size());
   const int extra = std::max(0, spec.extra_contacts_per_robot);
   // Measured (`arena bench physics`, maxuse_con / maxuse_efc): robots on the floor use exactly
   // 3 contacts and 7 rows each (wheels condim 3 = 3 rows in the elliptic cone, caster condim 1 =
@@ -349,8 +345,11 @@ std::string compose_scene_xml(const SceneSpec& spec, maps::GridSpec* grid_out) {
   const long long nbody = 3LL * n + std::max(0, spec.ghosts) + 64;
   size->SetAttribute("nstack",
                      static_cast<std::int64_t>(100000 + 200LL * njmax + nbody * nbody / 2));
+}
 
-  // Defaults and assets of the template, once.
+// The template's <default> and <asset> children, once, into the arena.
+void copy_template_defaults(XMLDocument& arena, XMLElement* troot) {
+  XMLElement* root = arena.RootElement();
   if (XMLElement* tdef = troot->FirstChildElement("default")) {
     XMLElement* def = child(arena, root, "default", true);
     for (XMLElement* c = tdef->FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) {
@@ -363,14 +362,18 @@ std::string compose_scene_xml(const SceneSpec& spec, maps::GridSpec* grid_out) {
       asset->InsertEndChild(c->DeepClone(&arena));
     }
   }
+}
 
-  // The robots.
-  XMLElement* wb = child(arena, root, "worldbody", false);
+// One copy of the template body per robot, its names prefixed "<name>/", at its pose and
+// `z`, with its actuators (unless the World applies torque itself), sensors, tendons,
+// equalities and contact pairs.
+void add_robots(XMLDocument& arena, XMLElement* wb, XMLElement* troot, const XMLElement* tbody,
+                const std::vector<RobotPlacement>& robots, double z, WheelDrive wheels) {
+  XMLElement* root = arena.RootElement();
   for (const RobotPlacement& p : robots) {
     const std::string prefix = p.name + "/";
     XMLElement* body = tbody->DeepClone(&arena)->ToElement();
     prefix_names(body, prefix);
-    const double z = grid.surface_z + tpos[2];
     body->SetAttribute("pos", (fmt(p.pose->x) + " " + fmt(p.pose->y) + " " + fmt(z)).c_str());
     body->SetAttribute(
         "quat",
@@ -380,7 +383,7 @@ std::string compose_scene_xml(const SceneSpec& spec, maps::GridSpec* grid_out) {
       XMLElement* ts = troot->FirstChildElement(section);
       if (ts == nullptr) continue;
       // Applied torque: the World runs the actuators' servo itself (physics/wheel_motor.h).
-      if (spec.wheels == WheelDrive::kAppliedTorque && std::strcmp(section, "actuator") == 0) {
+      if (wheels == WheelDrive::kAppliedTorque && std::strcmp(section, "actuator") == 0) {
         continue;
       }
       XMLElement* s = child(arena, root, section, false);
@@ -391,12 +394,15 @@ std::string compose_scene_xml(const SceneSpec& spec, maps::GridSpec* grid_out) {
       }
     }
   }
+}
 
-  // Ghosts: a mocap body per ghost with the template's chassis and ray-visible geoms (child
-  // bodies flattened into it by their offsets), no joints, sites or ground-touching geoms
-  // (contype 2: the wheels and the caster), parked high above the arena's north-west corner.
-  if (spec.ghosts < 0) throw std::invalid_argument("ghost count must be >= 0");
-  for (int j = 0; j < spec.ghosts; ++j) {
+// Ghosts: a mocap body per ghost with the template's chassis and ray-visible geoms (child
+// bodies flattened into it by their offsets), no joints, sites or ground-touching geoms
+// (contype 2: the wheels and the caster), parked high above the arena's north-west corner.
+void add_ghosts(XMLDocument& arena, XMLElement* wb, const XMLElement* tbody,
+                const maps::GridSpec& grid, int ghosts) {
+  if (ghosts < 0) throw std::invalid_argument("ghost count must be >= 0");
+  for (int j = 0; j < ghosts; ++j) {
     XMLElement* g = arena.NewElement("body");
     g->SetAttribute("name", ("g" + std::to_string(j)).c_str());
     g->SetAttribute("mocap", "true");
@@ -412,10 +418,7 @@ std::string compose_scene_xml(const SceneSpec& spec, maps::GridSpec* grid_out) {
       }
       XMLElement* copy = geom->DeepClone(&arena)->ToElement();
       double pos[3] = {0, 0, 0};
-      if (const char* gp = geom->Attribute("pos")) {
-        std::istringstream in(gp);
-        in >> pos[0] >> pos[1] >> pos[2];
-      }
+      if (const char* gp = geom->Attribute("pos")) read_xyz(gp, pos);
       copy->SetAttribute(
           "pos",
           (fmt(pos[0] + off[0]) + " " + fmt(pos[1] + off[1]) + " " + fmt(pos[2] + off[2])).c_str());
@@ -430,10 +433,7 @@ std::string compose_scene_xml(const SceneSpec& spec, maps::GridSpec* grid_out) {
     for (const XMLElement* b = tbody->FirstChildElement("body"); b != nullptr;
          b = b->NextSiblingElement("body")) {
       double off[3] = {0, 0, 0};
-      if (const char* bp = b->Attribute("pos")) {
-        std::istringstream in(bp);
-        in >> off[0] >> off[1] >> off[2];
-      }
+      if (const char* bp = b->Attribute("pos")) read_xyz(bp, off);
       for (const XMLElement* c = b->FirstChildElement("geom"); c != nullptr;
            c = c->NextSiblingElement("geom")) {
         keep(c, off);
@@ -441,6 +441,34 @@ std::string compose_scene_xml(const SceneSpec& spec, maps::GridSpec* grid_out) {
     }
     wb->InsertEndChild(g);
   }
+}
+
+}  // namespace
+
+std::string compose_scene_xml(const SceneSpec& spec, maps::GridSpec* grid_out) {
+  const std::string models_dir = spec.models_dir.empty() ? default_models_dir() : spec.models_dir;
+  XMLDocument arena;
+  const std::string arena_path = load_arena(arena, spec.arena, models_dir);
+  if (!(spec.timestep > 0) || spec.timestep > 0.02) {
+    throw std::invalid_argument("physics timestep must be in (0, 0.02] s (got " +
+                                fmt(spec.timestep) + ")");
+  }
+  const maps::GridSpec grid = parse_grid(arena, arena_path);
+  const std::vector<RobotPlacement> robots = check_placements(spec, grid, spec.arena);
+
+  XMLDocument tmpl;
+  const std::string robot_path = (fs::path(models_dir) / "garcia.xml").string();
+  load_xml(tmpl, robot_path, "robot model");
+  XMLElement* troot = tmpl.RootElement();
+  const XMLElement* tbody = template_body(troot, robot_path);
+  double tpos[3] = {0, 0, 0};
+  if (const char* pos = tbody->Attribute("pos")) read_xyz(pos, tpos);
+
+  set_compiler_and_size(arena, arena_path, spec, static_cast<int>(robots.size()));
+  copy_template_defaults(arena, troot);
+  XMLElement* wb = child(arena, arena.RootElement(), "worldbody", false);
+  add_robots(arena, wb, troot, tbody, robots, grid.surface_z + tpos[2], spec.wheels);
+  add_ghosts(arena, wb, tbody, grid, spec.ghosts);
 
   tinyxml2::XMLPrinter printer;
   arena.Print(&printer);

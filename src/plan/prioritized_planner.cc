@@ -129,20 +129,11 @@ void validate_team(const TeamPlanRequest& t) {
   }
 }
 
-}  // namespace
-
-Plan PrioritizedPlanner::plan(const PlanRequest& request) const {
-  return AStarPlanner().plan(request);
-}
-
-std::vector<Plan> PrioritizedPlanner::plan_team(const TeamPlanRequest& t) const {
-  validate_team(t);
-  const MoveRules base(t.grid, t.occupancy, {});
-  const MotionTiming timing(t.grid.square, t.speed_mps, t.accel_mps2, kTeamSlotSeconds);
-  const int margin = timing.slots(t.margin_s);
-  const size_t n = t.members.size();
-  std::vector<Robot> robots(n);
-  for (size_t i = 0; i < n; ++i) {
+// Each member as the planner ranks it: its start yaw, its target, its astar path alone, and
+// whether it stays (no target, already there, or no path).
+std::vector<Robot> team_robots(const TeamPlanRequest& t, const MoveRules& base) {
+  std::vector<Robot> robots(t.members.size());
+  for (size_t i = 0; i < robots.size(); ++i) {
     Robot& r = robots[i];
     r.m = &t.members[i];
     r.yaw = r.m->start_yaw ? *r.m->start_yaw : maps::dir_to_yaw(r.m->facing);
@@ -156,6 +147,22 @@ std::vector<Plan> PrioritizedPlanner::plan_team(const TeamPlanRequest& t) const 
     r.alone = astar_plan(req, base);
     r.stays = !r.has_target || r.target == r.m->start || !r.alone.reachable;
   }
+  return robots;
+}
+
+}  // namespace
+
+Plan PrioritizedPlanner::plan(const PlanRequest& request) const {
+  return AStarPlanner().plan(request);
+}
+
+std::vector<Plan> PrioritizedPlanner::plan_team(const TeamPlanRequest& t) const {
+  validate_team(t);
+  const MoveRules base(t.grid, t.occupancy, {});
+  const MotionTiming timing(t.grid.square, t.speed_mps, t.accel_mps2, kTeamSlotSeconds);
+  const int margin = timing.slots(t.margin_s);
+  const size_t n = t.members.size();
+  std::vector<Robot> robots = team_robots(t, base);
   std::vector<size_t> order(n);
   for (size_t i = 0; i < n; ++i) order[i] = i;
   std::sort(order.begin(), order.end(),

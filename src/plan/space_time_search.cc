@@ -89,6 +89,82 @@ double pivot_angle(int from, int to, double start_yaw) {
   return from == kRealYaw ? maps::wrap_angle(heading_yaw(to) - start_yaw) : pivot_between(from, to);
 }
 
+// The compass heading (0..7) the robot starts facing, or kRealYaw when it faces between them.
+int start_heading(double start_yaw) {
+  int h0 = kRealYaw;
+  for (int h = 0; h < kHeadings; ++h) {
+    if (std::abs(maps::wrap_angle(heading_yaw(h) - start_yaw)) < 1e-9) h0 = h;
+  }
+  return h0;
+}
+
+// Slots of the pivot from heading `from` (or the real start yaw) to compass heading `to`.
+int pivot_cost_slots(int from, int to, const std::array<int, 5>& pivot, const MotionTiming& timing,
+                     double start_yaw) {
+  if (from == kRealYaw) {
+    return std::max(1, timing.slots(timing.pivot_seconds(pivot_angle(from, to, start_yaw))));
+  }
+  return pivot[static_cast<size_t>(
+      std::abs(((to - from) % kHeadings + kHeadings + 4) % kHeadings - 4))];
+}
+
+// True when a run of `len` cells heading `h` from `from`, started at slot `t`, keeps clear of
+// every reservation: each cell it crosses for its span, and on a diagonal the two side cells.
+bool run_is_clear(const MoveRules& rules, const ReservationTable& table, const RunSpan& span,
+                  Cell from, int h, int len, int t) {
+  const int dr = maps::kMoveDRow[static_cast<size_t>(h)], dc = maps::kMoveDCol[static_cast<size_t>(h)];
+  const bool diagonal = h % 2 == 1;
+  bool ok = true;
+  for (int j = 0; j <= len && ok; ++j) {
+    const Cell c{from.row + j * dr, from.col + j * dc};
+    const auto [b, e] = span.cell[static_cast<size_t>(j)];
+    ok = table.free(rules.index(c), t + b, t + e);
+    if (ok && diagonal && j < len) {
+      const auto [sb, se] = span.side[static_cast<size_t>(j)];
+      ok = table.free(rules.index({c.row + dr, c.col}), t + sb, t + se) &&
+           table.free(rules.index({c.row, c.col + dc}), t + sb, t + se);
+    }
+  }
+  return ok;
+}
+
+// The timed actions along a found chain of search nodes (start first): a move per run, a
+// pivot per heading change, consecutive waits as one.
+std::vector<TimedAction> actions_of(const std::vector<Node>& chain, const MoveRules& rules,
+                                    const MotionTiming& timing, double start_yaw) {
+  std::vector<TimedAction> actions;
+  for (size_t i = 1; i < chain.size(); ++i) {
+    const Node& a = chain[i - 1];
+    const Node& b = chain[i];
+    TimedAction act;
+    act.from = rules.cell(a.cell);
+    act.heading = b.h;
+    act.begin = a.t;
+    act.end = b.t;
+    if (a.cell != b.cell) {
+      const Cell to = rules.cell(b.cell);
+      act.kind = TimedAction::Kind::kMove;
+      act.cells = std::max(std::abs(to.row - act.from.row), std::abs(to.col - act.from.col));
+      act.value = act.cells * step_metres(b.h, rules.square());
+      act.seconds = timing.move_seconds(act.value);
+    } else if (a.h != b.h) {
+      act.kind = TimedAction::Kind::kPivot;
+      act.value = pivot_angle(a.h, b.h, start_yaw);
+      act.seconds = timing.pivot_seconds(act.value);
+    } else {
+      act.kind = TimedAction::Kind::kWait;
+      if (!actions.empty() && actions.back().kind == TimedAction::Kind::kWait) {
+        actions.back().end = b.t;  // one wait, however many slots
+        actions.back().seconds = (b.t - actions.back().begin) * timing.slot_s();
+        continue;
+      }
+      act.seconds = (b.t - a.t) * timing.slot_s();
+    }
+    actions.push_back(act);
+  }
+  return actions;
+}
+
 }  // namespace
 
 SpaceTimeResult space_time_search(const SpaceTimeQuery& q) {
@@ -99,16 +175,9 @@ SpaceTimeResult space_time_search(const SpaceTimeQuery& q) {
   const int start = rules.index(q.start), goal = rules.index(q.target);
   const std::array<int, 5> pivot = pivot_slots(timing);
   const std::vector<int> to_go = slots_to(rules, timing, q.target, pivot);
-  int h0 = kRealYaw;
-  for (int h = 0; h < kHeadings; ++h) {
-    if (std::abs(maps::wrap_angle(heading_yaw(h) - q.start_yaw)) < 1e-9) h0 = h;
-  }
+  const int h0 = start_heading(q.start_yaw);
   auto pivot_cost = [&](int from, int to) {  // slots of the pivot between two headings
-    if (from == kRealYaw) {
-      return std::max(1, timing.slots(timing.pivot_seconds(pivot_angle(from, to, q.start_yaw))));
-    }
-    return pivot[static_cast<size_t>(
-        std::abs(((to - from) % kHeadings + kHeadings + 4) % kHeadings - 4))];
+    return pivot_cost_slots(from, to, pivot, timing, q.start_yaw);
   };
   int start_to_go = kUnreached;  // from the real yaw: the best first pivot
   for (int h = 0; h < kHeadings; ++h) {
@@ -175,19 +244,9 @@ SpaceTimeResult space_time_search(const SpaceTimeQuery& q) {
       prev = {prev.row + dr, prev.col + dc};
       const RunSpan& span = timing.run(len, diagonal);
       if (n.t + span.slots > q.horizon) break;
-      const Cell from = rules.cell(n.cell);
-      bool ok = true;
-      for (int j = 0; j <= len && ok; ++j) {
-        const Cell c{from.row + j * dr, from.col + j * dc};
-        const auto [b, e] = span.cell[static_cast<size_t>(j)];
-        ok = table.free(rules.index(c), n.t + b, n.t + e);
-        if (ok && diagonal && j < len) {
-          const auto [sb, se] = span.side[static_cast<size_t>(j)];
-          ok = table.free(rules.index({c.row + dr, c.col}), n.t + sb, n.t + se) &&
-               table.free(rules.index({c.row, c.col + dc}), n.t + sb, n.t + se);
-        }
+      if (run_is_clear(rules, table, span, rules.cell(n.cell), n.h, len, n.t)) {
+        push(top.node, rules.index(prev), n.h, n.t + span.slots);
       }
-      if (ok) push(top.node, rules.index(prev), n.h, n.t + span.slots);
     }
   }
   if (found < 0) {
@@ -201,35 +260,7 @@ SpaceTimeResult space_time_search(const SpaceTimeQuery& q) {
     chain.push_back(nodes[static_cast<size_t>(i)]);
   }
   std::reverse(chain.begin(), chain.end());
-  for (size_t i = 1; i < chain.size(); ++i) {
-    const Node& a = chain[i - 1];
-    const Node& b = chain[i];
-    TimedAction act;
-    act.from = rules.cell(a.cell);
-    act.heading = b.h;
-    act.begin = a.t;
-    act.end = b.t;
-    if (a.cell != b.cell) {
-      const Cell to = rules.cell(b.cell);
-      act.kind = TimedAction::Kind::kMove;
-      act.cells = std::max(std::abs(to.row - act.from.row), std::abs(to.col - act.from.col));
-      act.value = act.cells * step_metres(b.h, rules.square());
-      act.seconds = timing.move_seconds(act.value);
-    } else if (a.h != b.h) {
-      act.kind = TimedAction::Kind::kPivot;
-      act.value = pivot_angle(a.h, b.h, q.start_yaw);
-      act.seconds = timing.pivot_seconds(act.value);
-    } else {
-      act.kind = TimedAction::Kind::kWait;
-      if (!res.actions.empty() && res.actions.back().kind == TimedAction::Kind::kWait) {
-        res.actions.back().end = b.t;  // one wait, however many slots
-        res.actions.back().seconds = (b.t - res.actions.back().begin) * timing.slot_s();
-        continue;
-      }
-      act.seconds = (b.t - a.t) * timing.slot_s();
-    }
-    res.actions.push_back(act);
-  }
+  res.actions = actions_of(chain, rules, timing, q.start_yaw);
   res.found = true;
   res.arrival = chain.back().t;
   return res;

@@ -43,8 +43,9 @@ void run(const RunArgs& a) {
   // named after its arena (not the default's "thesis-figure-24").
   const episode::ScenarioOverrides& o = a.overrides;
   if (a.scenario.empty() && o.arena && o.robots && o.targets) base.name = *o.arena;
-  const episode::Scenario s =
-      episode::apply_overrides(std::move(base), a.overrides, episode::builtin_catalog(models));
+  const episode::CheckedScenario checked =
+      episode::apply_checked(std::move(base), a.overrides, episode::builtin_catalog(models));
+  const episode::Scenario& s = checked.scenario();
   // --quiet: no progress line and no info lines; warnings and errors still show.
   if (a.quiet && garcia::log_level() < garcia::LogLevel::kWarn) {
     garcia::set_log_level(garcia::LogLevel::kWarn);
@@ -62,7 +63,7 @@ void run(const RunArgs& a) {
       progress.update(line);
     };
   }
-  const episode::EpisodeRun result = episode::run_episode(s, options);
+  const episode::EpisodeRun result = episode::run_episode(checked, options);
   progress.finish();
   episode::write_episode_outputs(result);
   const std::string summary = episode::one_line_summary(result.result);

@@ -27,7 +27,12 @@ EpisodeRun run_episode(const Scenario& scenario, const EpisodeOptions& options) 
   const std::string models = options.models_dir.empty() ? default_models_dir() : options.models_dir;
   Catalog catalog = builtin_catalog(models);
   for (const InProcessAllocator& a : options.allocators) catalog.allocators.push_back(a.name);
-  validate_scenario(scenario, catalog);
+  return run_episode(check_scenario_against(scenario, catalog), options);
+}
+
+EpisodeRun run_episode(const CheckedScenario& checked, const EpisodeOptions& options) {
+  const std::string models = options.models_dir.empty() ? default_models_dir() : options.models_dir;
+  const Scenario& scenario = checked.scenario();
   // Every robot holds its sockets for the run: raise RLIMIT_NOFILE first, or say what fits.
   ensure_fd_limit(static_cast<int>(scenario.robots.size()));
   // The planner "auto" stands for is the one that runs and that result.json records.

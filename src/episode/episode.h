@@ -17,6 +17,7 @@
 #include "episode/paths_image.h"
 #include "episode/result.h"
 #include "episode/scenario.h"
+#include "episode/scenario_json.h"
 #include "episode/trajectory_csv.h"
 
 namespace garcia::episode {
@@ -61,6 +62,9 @@ struct EpisodeRun {
 // process's open-file limit when the team needs it (fd_budget.h). Throws std::runtime_error when
 // that limit cannot hold the team or sockets cannot be bound (e.g. the ports are taken).
 EpisodeRun run_episode(const Scenario& scenario, const EpisodeOptions& options = {});
+// The same for a scenario already checked against the built-in catalog of options.models_dir
+// (apply_checked: `arena run`), which is not checked again.
+EpisodeRun run_episode(const CheckedScenario& scenario, const EpisodeOptions& options = {});
 
 // Writes result.json and, as the scenario's outputs ask, trajectories.csv and paths.png into
 // the scenario's outputs.dir.

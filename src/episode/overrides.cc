@@ -115,6 +115,10 @@ CellFilter target_cells(const std::string& arena, const Catalog& c) {
 }  // namespace
 
 Scenario apply_overrides(Scenario s, const ScenarioOverrides& o, const Catalog& catalog) {
+  return apply_checked(std::move(s), o, catalog).scenario();
+}
+
+CheckedScenario apply_checked(Scenario s, const ScenarioOverrides& o, const Catalog& catalog) {
   if (o.allocator) s.allocator = {*o.allocator, nlohmann::json::object(), "", s.allocator.costs};
   if (o.allocator_plugin) {
     if (!o.allocator) {
@@ -139,8 +143,7 @@ Scenario apply_overrides(Scenario s, const ScenarioOverrides& o, const Catalog& 
     }
   }
   if (o.bind) s.network.robot_base = net::format_ipv4(net::parse_address_range(*o.bind).first);
-  validate_scenario(s, catalog);
-  return s;
+  return check_scenario_against(std::move(s), catalog);
 }
 
 }  // namespace garcia::episode

@@ -13,6 +13,7 @@
 
 #include "episode/catalog.h"
 #include "episode/scenario.h"
+#include "episode/scenario_json.h"
 
 namespace garcia::episode {
 
@@ -77,5 +78,7 @@ void field_options(O& o, V& v) {
 // `s` with the overrides applied, then checked (check_scenario, check_against `catalog`,
 // check_network). Throws std::invalid_argument naming the option or field.
 Scenario apply_overrides(Scenario s, const ScenarioOverrides& o, const Catalog& catalog);
+// The same, kept as checked: run_episode then runs it without checking it again.
+CheckedScenario apply_checked(Scenario s, const ScenarioOverrides& o, const Catalog& catalog);
 
 }  // namespace garcia::episode

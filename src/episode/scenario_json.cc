@@ -279,6 +279,11 @@ void validate_scenario(const Scenario& s, const Catalog& catalog) {
   check_against(s, catalog);
 }
 
+CheckedScenario check_scenario_against(Scenario s, const Catalog& catalog) {
+  validate_scenario(s, catalog);
+  return CheckedScenario(std::move(s));
+}
+
 json to_json(const Scenario& s) {
   json out = json::object();
   FieldWriter writer(&out);

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 
 #include "episode/catalog.h"
 #include "episode/scenario.h"
@@ -27,6 +28,20 @@ void check_against(const Scenario& s, const Catalog& catalog);
 // `arena run` options), the rules that need no catalog, then the names and cells against the
 // catalog. The one validation of apply_overrides and run_episode.
 void validate_scenario(const Scenario& s, const Catalog& catalog);
+
+// A scenario that passed validate_scenario against a catalog, and so needs no second check:
+// what apply_checked (overrides.h) returns and run_episode takes as it is.
+class CheckedScenario {
+ public:
+  const Scenario& scenario() const { return s_; }  // the scenario checked
+
+ private:
+  friend CheckedScenario check_scenario_against(Scenario s, const Catalog& catalog);
+  explicit CheckedScenario(Scenario s) : s_(std::move(s)) {}
+  Scenario s_;
+};
+// `s` checked (validate_scenario); throws std::invalid_argument naming the field or option.
+CheckedScenario check_scenario_against(Scenario s, const Catalog& catalog);
 
 nlohmann::json to_json(const Scenario& s);  // full form, every field written out
 nlohmann::json to_json(const Cell& c);      // {"row": r, "col": c} (records_json.cc)

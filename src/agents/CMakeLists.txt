@@ -12,7 +12,6 @@ add_library(garcia_agents
   strategy_rounds.cc
   strategy_routes.cc
   strategy_thesis_pref.cc
-  host_console.cc
   host_controller.cc
   host_core.cc
   map_drawing.cc

@@ -7,6 +7,7 @@ add_library(garcia_episode
   episode.cc
   episode_collect.cc
   episode_rig.cc
+  field_catalog.cc
   fd_budget.cc
   event_effects.cc
   json_fields.cc
@@ -23,6 +24,7 @@ add_library(garcia_episode
   overrides.cc
   paths_image.cc
   planner_choice.cc
+  probe_scene.cc
   progress_line.cc
   records_json.cc
   result_json.cc

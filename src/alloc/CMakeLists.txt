@@ -7,6 +7,7 @@ add_library(garcia_alloc
   column_decided.cc
   cost_csv.cc
   cost_matrix.cc
+  forbidden.cc
   costs.cc
   coupled_selection.cc
   coupled_selection_thesis.cc
@@ -34,3 +35,11 @@ target_link_libraries(garcia_alloc PUBLIC garcia_core Eigen3::Eigen nlohmann_jso
 add_executable(garcia-plugin-worker plugin_worker_main.cc)
 target_link_libraries(garcia-plugin-worker PRIVATE garcia_alloc garcia_warnings)
 set_target_properties(garcia-plugin-worker PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# garcia_arena::plugin_api: the plugin ABI (two C headers, no library) that allocator plugins
+# build against; exported by `cmake --install` for find_package(garcia_arena) (cmake/).
+add_library(garcia_plugin_api INTERFACE)
+target_include_directories(garcia_plugin_api INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/src>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/garcia_arena>)
+set_target_properties(garcia_plugin_api PROPERTIES EXPORT_NAME plugin_api)
+add_library(garcia_arena::plugin_api ALIAS garcia_plugin_api)

@@ -1,15 +1,29 @@
 #include "alloc/allocate_once.h"
 
 #include <chrono>
+#include <stdexcept>
+#include <string>
 
 #include "alloc/costs.h"
+#include "alloc/forbidden.h"
 #include "core/rng.h"
 
 namespace garcia::alloc {
 
 nlohmann::ordered_json allocate_once(const AllocatorRegistry& registry, const AllocateRequest& r) {
   std::unique_ptr<Allocator> solver = registry.make(r.allocator, r.params);
-  r.costs.check_finite();
+  const AllocatorInfo* info = registry.find(r.allocator);
+  check_no_nan_or_minus_inf(r.costs);
+  if (has_forbidden_pairs(r.costs)) {  // +inf: forbidden pairs, for the allocators that take them
+    if (info == nullptr || !info->forbidden_pairs)
+      throw std::invalid_argument(
+          "allocator '" + r.allocator +
+          "' does not take forbidden pairs (a cost of inf); hungarian does (the optimum over "
+          "the allowed pairs, as scipy's linear_sum_assignment), or give every pair a finite "
+          "cost");
+    if (const std::string why = infeasibility(r.costs); !why.empty())
+      throw std::invalid_argument(why);
+  }
   CostMatrix used = r.costs;
   if (r.tiebreak_seed) {
     Rng rng(*r.tiebreak_seed);
@@ -19,11 +33,11 @@ nlohmann::ordered_json allocate_once(const AllocatorRegistry& registry, const Al
   const Solution s = solver->solve(used);
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  const AllocatorInfo* info = registry.find(r.allocator);
   nlohmann::ordered_json j;
   j["allocator"] = r.allocator;
   j["assignment"] = s.assignment;
-  const std::string problem = validity_problem(s.assignment, r.costs.rows(), r.costs.cols());
+  std::string problem = validity_problem(s.assignment, r.costs.rows(), r.costs.cols());
+  if (problem.empty()) problem = forbidden_pair_given(r.costs, s.assignment);
   j["valid"] = problem.empty();
   if (!problem.empty()) j["invalid_because"] = problem;
   j["cost"] = total_cost(r.costs, s.assignment);  // on the costs as given

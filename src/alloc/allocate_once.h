@@ -23,7 +23,9 @@ struct AllocateRequest {
 
 // {allocator, assignment, valid, [invalid_because], cost (on the costs as given), solve_ms,
 // robots, targets, tiebreak, and for distributed ones rounds, messages, converged, agreed}.
-// Throws std::invalid_argument for an unknown name, bad parameters or a non-finite cost, and
+// +inf costs are forbidden pairs, taken by the allocators whose info says forbidden_pairs (others
+// are refused); the matrix must then be feasible (forbidden.h). Throws std::invalid_argument
+// for an unknown name, bad parameters, a NaN or -inf cost, an infeasible matrix, and
 // whatever the solver throws (e.g. a plugin's refused output, std::runtime_error).
 nlohmann::ordered_json allocate_once(const AllocatorRegistry& registry, const AllocateRequest& r);
 

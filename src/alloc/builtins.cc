@@ -96,6 +96,7 @@ std::vector<EntryPtr> builtin_entries() {
   list.push_back(centralized("hungarian",
                              "optimal min-sum assignment (Jonker-Volgenant), rectangular",
                              [] { return std::make_unique<HungarianAllocator>(); }));
+  list.back()->info.forbidden_pairs = true;  // inf: a forbidden pair, as scipy's solver
   {
     auto e = std::make_unique<AllocatorRegistry::Entry>();
     e->info = {"auction",

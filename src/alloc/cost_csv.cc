@@ -51,9 +51,12 @@ CostMatrix parse_cost_csv(std::string_view text, const std::string& source) {
         if (field.front() == '+') field.remove_prefix(1);
         double v = 0;
         auto [ptr, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
-        if (ec != std::errc() || ptr != field.data() + field.size() || !std::isfinite(v))
+        const std::string text_field(line.substr(b, e - b));
+        if (ec != std::errc() || ptr != field.data() + field.size())
+          fail(source, line_no, col, "'" + text_field + "' is not a number");
+        if (std::isnan(v) || v == -INFINITY)  // +inf is a forbidden pair (forbidden.h)
           fail(source, line_no, col,
-               "'" + std::string(line.substr(b, e - b)) + "' is not a finite number");
+               "'" + text_field + "' is not a cost: give a number, or inf for a forbidden pair");
         row.push_back(v);
         if (comma == line.size()) break;
         start = comma + 1;

@@ -10,8 +10,9 @@
 
 namespace garcia::alloc {
 
-// Parses `text`. Throws std::invalid_argument("<source>:<line>:<col>: <what>") for an empty
-// input, a field that is not a finite number, or a row whose length differs from the first's.
+// Parses `text`. A field is a number or inf (also +inf, infinity: a forbidden pair). Throws
+// std::invalid_argument("<source>:<line>:<col>: <what>") for an empty input, a field that is
+// not a number, NaN or -inf, or a row whose length differs from the first's.
 CostMatrix parse_cost_csv(std::string_view text, const std::string& source = "costs");
 // Reads and parses a file; throws std::runtime_error if it cannot be read.
 CostMatrix read_cost_csv(const std::string& path);

@@ -13,12 +13,19 @@
 // dense pass per settled column: relax_row() (hungarian_scan.h) lowers the tentative distances
 // from that column's row and returns the next closest column in the same pass. Settled
 // columns are excluded by setting their dual to -inf for the duration of the search.
+//
+// Forbidden pairs (+inf costs, forbidden.h): the reductions would subtract inf from inf, so a
+// matrix with any skips them and starts every row free from zero duals; the shortest paths
+// never take an inf entry (its distance stays +inf), and a feasible matrix (checked first)
+// always has a finite augmenting path, so no forbidden pair is assigned and the optimum is the
+// optimum over the allowed pairs.
 #include "alloc/hungarian.h"
 
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
 
+#include "alloc/forbidden.h"
 #include "alloc/hungarian_scan.h"
 #include "alloc/index.h"
 
@@ -176,8 +183,9 @@ void augment(Problem& p, const std::vector<int>& free_rows) {
   }
 }
 
-// n <= m problem, row-major costs. Returns the column of every row.
-std::vector<int> solve(const double* c, int n, int m) {
+// n <= m problem, row-major costs. Returns the column of every row. `forbidden`: some costs
+// are +inf (no reductions).
+std::vector<int> solve(const double* c, int n, int m, bool forbidden) {
   Problem p{c,
             n,
             m,
@@ -186,12 +194,12 @@ std::vector<int> solve(const double* c, int n, int m) {
             std::vector<double>(at(m), 0.0)};
   if (n == 1 && m == 1) return {0};
   std::vector<int> free_rows;
-  if (n == m) {
+  if (n == m && !forbidden) {
     free_rows = reduce_columns(p);
   } else {
     for (int i = 0; i < n; ++i) free_rows.push_back(i);
   }
-  free_rows = reduce_rows(p, std::move(free_rows));
+  if (!forbidden) free_rows = reduce_rows(p, std::move(free_rows));
   augment(p, free_rows);
   return p.x;
 }
@@ -199,7 +207,12 @@ std::vector<int> solve(const double* c, int n, int m) {
 }  // namespace
 
 Assignment hungarian_assignment(const CostMatrix& costs) {
-  costs.check_finite();
+  check_no_nan_or_minus_inf(costs);
+  const bool forbidden = has_forbidden_pairs(costs);
+  if (forbidden) {
+    const std::string why = infeasibility(costs);
+    if (!why.empty()) throw std::invalid_argument(why);
+  }
   const int n = costs.rows(), m = costs.cols();
   if (n == 0) return {};
   if (m == 0) return Assignment(at(n), -1);
@@ -210,7 +223,7 @@ Assignment hungarian_assignment(const CostMatrix& costs) {
     for (int j = 0; j < m; ++j) a[at(tx[at(j)])] = j;
     return a;
   }
-  return solve(costs.data().data(), n, m);
+  return solve(costs.data().data(), n, m, forbidden);
 }
 
 Solution HungarianAllocator::solve(const CostMatrix& costs) {

@@ -9,7 +9,9 @@
 
 namespace garcia::alloc {
 
-Assignment hungarian_assignment(const CostMatrix& costs);  // optimal; throws on NaN/inf
+// Optimal; +inf entries are forbidden pairs (forbidden.h), never assigned. Throws
+// std::invalid_argument on NaN, -inf or an infeasible matrix.
+Assignment hungarian_assignment(const CostMatrix& costs);
 
 class HungarianAllocator : public Allocator {
  public:

@@ -23,6 +23,7 @@ struct AllocatorInfo {
   WireFormat wire = WireFormat::kXPref;  // for distributed ones: how their vectors travel
   std::string source = "built-in";       // "built-in" or the plugin's path
   bool routes = false;  // true: time-extended, gives routes (make_routes() only, not make())
+  bool forbidden_pairs = false;  // true: honours +inf costs exactly (forbidden.h); others refuse
 };
 
 // "centralized", "distributed, XPREF rounds", "distributed, BID rounds" or "routes,

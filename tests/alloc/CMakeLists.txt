@@ -1,7 +1,7 @@
 # Tests of src/alloc (no physics, no network).
 garcia_add_test(alloc_tests
   SOURCES allocate_once_test.cc auction_test.cc builtins_test.cc column_decided_test.cc cost_csv_test.cc
-          cost_matrix_test.cc costs_test.cc coupled_selection_test.cc
+          cost_matrix_test.cc forbidden_test.cc costs_test.cc coupled_selection_test.cc
           coupled_selection_thesis_test.cc greedy_online_test.cc greedy_test.cc
           hungarian_test.cc hungarian_exact_test.cc hungarian_scan_test.cc round_runner_test.cc
           route_optimum_test.cc routes_test.cc ssi_auction_test.cc

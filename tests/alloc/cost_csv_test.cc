@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -25,6 +26,15 @@ TEST(CostCsv, ParsesRowsWithSpacesCommentsAndCrLf) {
   EXPECT_DOUBLE_EQ(c.at(1, 2), 6.0);
 }
 
+TEST(CostCsv, InfIsAForbiddenPairInAnySpelling) {
+  const CostMatrix c = parse_cost_csv("inf, 1, +inf\nInfinity, 2, INF\n");
+  for (int j : {0, 2}) {
+    EXPECT_TRUE(std::isinf(c.at(0, j)) && c.at(0, j) > 0);
+    EXPECT_TRUE(std::isinf(c.at(1, j)) && c.at(1, j) > 0);
+  }
+  EXPECT_DOUBLE_EQ(c.at(1, 1), 2.0);
+}
+
 TEST(CostCsv, EmptyInputNamesLineOne) {
   EXPECT_EQ(error_of(""),
             "f.csv:1:1: no cost rows: expected one line of comma-separated costs per robot");
@@ -32,9 +42,12 @@ TEST(CostCsv, EmptyInputNamesLineOne) {
 }
 
 TEST(CostCsv, NonNumberNamesLineAndColumn) {
-  EXPECT_EQ(error_of("1,2\n3,abc\n"), "f.csv:2:3: 'abc' is not a finite number");
-  EXPECT_EQ(error_of("1,nan\n"), "f.csv:1:3: 'nan' is not a finite number");
-  EXPECT_EQ(error_of("1,2x\n"), "f.csv:1:3: '2x' is not a finite number");
+  EXPECT_EQ(error_of("1,2\n3,abc\n"), "f.csv:2:3: 'abc' is not a number");
+  EXPECT_EQ(error_of("1,nan\n"),
+            "f.csv:1:3: 'nan' is not a cost: give a number, or inf for a forbidden pair");
+  EXPECT_EQ(error_of("1, -inf\n"),
+            "f.csv:1:4: '-inf' is not a cost: give a number, or inf for a forbidden pair");
+  EXPECT_EQ(error_of("1,2x\n"), "f.csv:1:3: '2x' is not a number");
   EXPECT_EQ(error_of("1,,2\n"), "f.csv:1:3: empty field: expected a number");
 }
 

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -24,6 +26,32 @@ TEST(Hungarian, EqualsBruteForceUpToSeven) {
     EXPECT_NEAR(total_cost(in.costs, a), testing::brute_force_min_cost(in.costs), 1e-9)
         << in.n << "x" << in.m << " instance " << t;
   }
+}
+
+// +inf entries are forbidden pairs: never assigned, and the optimum over the allowed pairs is
+// brute force's; a matrix with no finite full assignment is refused with the reason.
+TEST(Hungarian, ForbiddenPairsEqualBruteForceAndInfeasibleIsRefused) {
+  Rng rng(17);
+  int feasible = 0, refused = 0;
+  for (int t = 0; t < 1500; ++t) {
+    auto in = testing::random_instance(rng, 1, 7);
+    const double share = 0.6 * rng.uniform();
+    for (int i = 0; i < in.n; ++i)
+      for (int j = 0; j < in.m; ++j)
+        if (rng.uniform() < share) in.costs.at(i, j) = std::numeric_limits<double>::infinity();
+    const double best = testing::brute_force_min_cost(in.costs);
+    if (!std::isfinite(best)) {
+      EXPECT_THROW(hungarian_assignment(in.costs), std::invalid_argument) << "instance " << t;
+      ++refused;
+      continue;
+    }
+    const Assignment a = hungarian_assignment(in.costs);
+    ASSERT_TRUE(is_valid(a, in.n, in.m)) << validity_problem(a, in.n, in.m);
+    EXPECT_NEAR(total_cost(in.costs, a), best, 1e-9) << in.n << "x" << in.m << " instance " << t;
+    ++feasible;
+  }
+  EXPECT_GT(feasible, 500);
+  EXPECT_GT(refused, 50);  // 76 with this seed: both outcomes are exercised
 }
 
 TEST(Hungarian, ExactTiesAndDegenerateCosts) {

@@ -143,6 +143,46 @@ TEST(AllocateCommand, BadCsvNamesFileLineAndColumn) {
   EXPECT_FALSE(has(out, "\"assignment\"")) << out;
 }
 
+// inf is a forbidden pair, as for scipy's linear_sum_assignment: hungarian gives the optimum
+// over the allowed pairs; an infeasible matrix, NaN and -inf exit 2 with the reason; the
+// allocators that do not take forbidden pairs say so.
+TEST(AllocateCommand, InfIsAForbiddenPairNanAndMinusInfAreErrors) {
+  TempDir tmp("alloc-inf");
+  const std::string csv = tmp.file("inf.csv");
+  // scipy's square case with positive infinities: rows 0->0, 1->2, 2->1, cost 10 + 1 + 7.
+  std::ofstream(csv) << "10, inf, inf\ninf, inf, 1\ninf, 7, inf\n";
+  std::string out;
+  ASSERT_EQ(allocate("--allocator hungarian --costs '" + csv + "'", &out), 0) << out;
+  auto j = nlohmann::json::parse(out);
+  EXPECT_EQ(j.at("assignment"), nlohmann::json::parse("[0, 2, 1]"));
+  EXPECT_EQ(j.at("valid"), true);
+  EXPECT_DOUBLE_EQ(j.at("cost").get<double>(), 18);
+  // Rectangular, 3 robots for 2 targets: 0->0 and 2->1 (4) beat 1->0 and 2->1 (5).
+  std::ofstream(csv, std::ios::trunc) << "1, inf\n2, 5\ninf, 3\n";
+  ASSERT_EQ(allocate("--allocator hungarian --costs '" + csv + "' --no-tiebreak", &out), 0) << out;
+  j = nlohmann::json::parse(out);
+  EXPECT_EQ(j.at("assignment"), nlohmann::json::parse("[0, -1, 1]"));
+  EXPECT_DOUBLE_EQ(j.at("cost").get<double>(), 4);
+
+  std::ofstream(csv, std::ios::trunc) << "1, inf, 2\ninf, inf, inf\n";
+  EXPECT_EQ(allocate("--allocator hungarian --costs '" + csv + "'", &out), 2);
+  EXPECT_TRUE(has(out, "arena: cost matrix is infeasible: robot 1 has no finite cost to any "
+                       "target"))
+      << out;
+  EXPECT_FALSE(has(out, "\"assignment\"")) << out;
+
+  std::ofstream(csv, std::ios::trunc) << "1, 2\n3, inf\n";
+  EXPECT_EQ(allocate("--allocator greedy --costs '" + csv + "'", &out), 2);
+  EXPECT_TRUE(has(out, "allocator 'greedy' does not take forbidden pairs (a cost of inf)")) << out;
+
+  std::ofstream(csv, std::ios::trunc) << "1, 2\n3, nan\n";
+  EXPECT_EQ(allocate("--allocator hungarian --costs '" + csv + "'", &out), 2);
+  EXPECT_TRUE(has(out, csv + ":2:4: 'nan' is not a cost")) << out;
+  std::ofstream(csv, std::ios::trunc) << "1, -inf\n3, 4\n";
+  EXPECT_EQ(allocate("--allocator hungarian --costs '" + csv + "'", &out), 2);
+  EXPECT_TRUE(has(out, csv + ":1:4: '-inf' is not a cost")) << out;
+}
+
 TEST(AllocateCommand, UnknownAllocatorListsTheKnownOnes) {
   TempDir tmp("alloc-unknown");
   const std::string csv = tmp.file("c.csv");

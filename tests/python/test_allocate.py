@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import garcia_arena as ga
-from conftest import arena
+from conftest import arena, cli_error
 
 BUILT_IN = [a["name"] for a in ga.list_allocators()
             if a["source"] == "built-in" and not a["kind"].startswith("routes")]
@@ -67,3 +67,46 @@ def test_allocate_takes_any_numeric_matrix_layout():
     b = ga.allocate("hungarian", np.asfortranarray(m.T).T, tiebreak=False)  # not C-contiguous
     assert b["assignment"] == a["assignment"]
     assert ga.allocate("hungarian", m.tolist(), tiebreak=False)["assignment"] == [1, 0, 2]
+
+
+def test_inf_is_a_forbidden_pair_as_for_scipy(tmp_path):
+    # `arena allocate` and allocate() read +inf as scipy's linear_sum_assignment does: the
+    # optimum over the allowed pairs, or "infeasible" when no full assignment is allowed.
+    from scipy.optimize import linear_sum_assignment
+
+    rng = np.random.default_rng(27)
+    outcomes = {"feasible": 0, "infeasible": 0}
+    for k in range(40):
+        n, m = (int(x) for x in rng.integers(1, 7, size=2))
+        c = rng.uniform(0.0, 10.0, size=(n, m))
+        c[rng.uniform(size=(n, m)) < 0.45] = np.inf
+        csv = write_csv(tmp_path / f"c{k}.csv", c)
+        code, out, err = arena("allocate", "--allocator", "hungarian", "--costs", csv,
+                               "--no-tiebreak")
+        try:
+            rows, cols = linear_sum_assignment(c)
+        except ValueError as e:
+            assert "infeasible" in str(e)
+            assert code == 2 and cli_error(err).startswith("cost matrix is infeasible: "), err
+            with pytest.raises(ValueError, match="cost matrix is infeasible"):
+                ga.allocate("hungarian", c, tiebreak=False)
+            outcomes["infeasible"] += 1
+            continue
+        assert code == 0, err
+        got = json.loads(out)
+        assert got["valid"] is True
+        assert all(np.isfinite(c[i, j]) for i, j in enumerate(got["assignment"]) if j >= 0)
+        assert got["cost"] == pytest.approx(float(c[rows, cols].sum()), abs=1e-9)
+        assert ga.allocate("hungarian", c, tiebreak=False)["assignment"] == got["assignment"]
+        outcomes["feasible"] += 1
+    assert min(outcomes.values()) >= 8, outcomes
+    # NaN and -inf stay errors, as scipy's "invalid numeric entries".
+    for bad in (np.nan, -np.inf):
+        c = np.array([[1.0, bad], [3.0, 4.0]])
+        with pytest.raises(ValueError):
+            linear_sum_assignment(c)
+        code, _, err = arena("allocate", "--allocator", "hungarian", "--costs",
+                             write_csv(tmp_path / "bad.csv", c))
+        assert code == 2 and "is not a cost" in cli_error(err), err
+        with pytest.raises(ValueError, match="cost of robot 0 to target 1 is"):
+            ga.allocate("hungarian", c)

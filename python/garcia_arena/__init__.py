@@ -16,6 +16,7 @@ prints.
 
 from ._core import (
     TRAJECTORY_COLUMNS,
+    __version__,
     Run,
     allocate,
     check_scenario,

@@ -12,9 +12,6 @@ target_link_libraries(arena PRIVATE garcia_core CLI11::CLI11 garcia_warnings)
 target_link_libraries(arena PRIVATE garcia_physics nlohmann_json::nlohmann_json)
 target_link_libraries(arena PRIVATE garcia_alloc)
 target_link_libraries(arena PRIVATE garcia_render)
-target_compile_definitions(arena PRIVATE GARCIA_MODELS_DIR="${GARCIA_MODELS_DIR}")
-# `arena report` runs scripts/arena_report.py from the source tree (GARCIA_REPORT_SCRIPT overrides).
-target_compile_definitions(arena PRIVATE GARCIA_SCRIPTS_DIR="${CMAKE_SOURCE_DIR}/scripts")
 # The binary sits at the top of the build tree: build/arena.
 set_target_properties(arena PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # Allocator plugins run in garcia-plugin-worker, found beside arena.

@@ -4,6 +4,7 @@
 #include <exception>
 
 #include "cli/commands.h"
+#include "core/data_dir.h"
 #include "core/log.h"
 
 int main(int argc, char** argv) {
@@ -12,6 +13,9 @@ int main(int argc, char** argv) {
       "Garcia robots speaking the 2008 thesis protocol.\nRun 'arena <command> --help' for the "
       "options of a command."};
   app.require_subcommand(1);
+  app.set_version_flag(
+      "--version", [] { return garcia::version_text(); },
+      "Print the version and the data directory (models, arenas, scenarios) it reads, then exit");
   std::string level = "info";
   app.add_option("--log-level", level, "debug, info, warn, error or off")
       ->capture_default_str()

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "core/data_dir.h"
 #include "episode/slurm_client.h"
 
 namespace garcia::cli {
@@ -25,7 +26,7 @@ std::string report_script() {
   if (const char* env = std::getenv("GARCIA_REPORT_SCRIPT"); env != nullptr && *env != '\0') {
     return env;
   }
-  return std::string(GARCIA_SCRIPTS_DIR) + "/arena_report.py";
+  return data_file("scripts/arena_report.py");
 }
 
 std::string find_python(const std::string& wanted) {
@@ -51,10 +52,12 @@ void report(const ReportArgs& a) {
                               "(with summary.csv) or an episode directory (with result.json)");
   }
   const std::string script = report_script();
-  if (!fs::exists(script, ec)) {
-    throw CommandError(1, "report: the report script " + script +
-                              " is missing; set GARCIA_REPORT_SCRIPT to scripts/arena_report.py "
-                              "of the source tree");
+  if (script.empty() || !fs::exists(script, ec)) {
+    throw CommandError(1, "report: the report script " +
+                              (script.empty() ? "scripts/arena_report.py" : script) +
+                              " is missing (garcia-arena's data: " + find_data().looked +
+                              "); install garcia-arena or set GARCIA_REPORT_SCRIPT to "
+                              "scripts/arena_report.py of the source tree");
   }
   const std::string py = find_python(a.python);
   if (py.empty()) {

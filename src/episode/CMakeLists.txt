@@ -44,4 +44,3 @@ target_link_libraries(garcia_episode
   PUBLIC garcia_agents garcia_alloc garcia_net garcia_physics garcia_render garcia_core
          nlohmann_json::nlohmann_json
   PRIVATE garcia_warnings)
-target_compile_definitions(garcia_episode PRIVATE GARCIA_MODELS_DIR="${GARCIA_MODELS_DIR}")

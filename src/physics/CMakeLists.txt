@@ -29,4 +29,3 @@ target_include_directories(garcia_physics PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(garcia_physics
   PUBLIC garcia_hardware garcia_core mujoco::mujoco
   PRIVATE tinyxml2::tinyxml2 garcia_warnings)
-target_compile_definitions(garcia_physics PRIVATE GARCIA_MODELS_DIR="${GARCIA_MODELS_DIR}")

@@ -14,11 +14,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/data_dir.h"
 #include "physics/generated_arena.h"
-
-#ifndef GARCIA_MODELS_DIR
-#define GARCIA_MODELS_DIR "models"
-#endif
 
 namespace garcia {
 namespace {
@@ -233,9 +230,7 @@ std::string data_limit_note(const SceneSpec& spec) {
 }  // namespace
 
 std::string default_models_dir() {
-  const char* env = std::getenv("GARCIA_MODELS_DIR");
-  if (env != nullptr && *env != '\0') return env;
-  return GARCIA_MODELS_DIR;
+  return models_dir_or_throw();
 }
 
 std::string resolve_arena_path(const std::string& arena, const std::string& models_dir) {

@@ -78,7 +78,7 @@ struct Scene {
   std::string xml;               // the composed MJCF (for debugging and tests)
 };
 
-std::string default_models_dir();  // $GARCIA_MODELS_DIR, else the source tree's models/
+std::string default_models_dir();  // core/data_dir.h's models directory; throws if none is found
 // The file of an arena given by name (models_dir/arenas/<name>.xml) or path; "" for a generated
 // name (open-RxC, physics/generated_arena.h) with no file of that name. Throws on an unknown
 // name, listing the known ones.

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/data_dir.h"
 #include "core/log.h"
 #include "physics/scene_builder.h"
 #include "python/allocator_bindings.h"
@@ -33,8 +34,10 @@ PYBIND11_MODULE(_core, m) {
       "or off.");
   m.def(
       "models_dir", [] { return garcia::default_models_dir(); },
-      "Where arenas and the robot model are read from ($GARCIA_MODELS_DIR, else the source "
-      "tree's models/).");
+      "Where arenas and the robot model are read from: <prefix>/share/garcia-arena/models of "
+      "the installed package, else $GARCIA_MODELS_DIR, else (a build tree's module) the source "
+      "tree's models/. Raises RuntimeError when none is found.");
+  m.attr("__version__") = garcia::garcia_version();
   // Python allocators hold Python objects: drop them while the interpreter can still take them.
   py::module_::import("atexit").attr("register")(
       py::cpp_function([] { garcia::python::clear_python_allocators(); }));

@@ -20,6 +20,9 @@ PKGS=(
   slurm-wlm munge
   # libmujoco-dev's CMake target lists /usr/include/libqhull_r, which only this package makes.
   libqhull-dev
+  # cpack's Debian package: dpkg-shlibdeps (dpkg-dev) computes Depends, `file` finds the ELF
+  # files for it; the install tests hide the trees with unshare and mount (util-linux, mount)
+  dpkg-dev file util-linux mount
 )
 missing=()
 for p in "${PKGS[@]}"; do

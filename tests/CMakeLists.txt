@@ -40,6 +40,9 @@ endif()
 # The garcia_arena Python package (pytest).
 if(GARCIA_BUILD_PYTHON)
   add_subdirectory(python)
+  # cmake --install and the Debian package, run from where they are installed (they include
+  # the Python package).
+  add_subdirectory(install)
 endif()
 # The thesis's own robot program, transcribed, as a peer of this project's robots (loopback).
 add_subdirectory(thesis)

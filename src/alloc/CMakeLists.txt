@@ -4,6 +4,12 @@ add_library(garcia_alloc
   allocate_once.cc
   auction.cc
   builtins.cc
+  cbba_agent.cc
+  cbba_allocator.cc
+  cbba_message.cc
+  cbba_runner.cc
+  cbba_score.cc
+  cbba_table.cc
   column_decided.cc
   cost_csv.cc
   cost_matrix.cc

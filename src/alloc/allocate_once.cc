@@ -31,7 +31,7 @@ nlohmann::ordered_json allocate_once(const AllocatorRegistry& registry, const Al
   j["robots"] = r.costs.rows();
   j["targets"] = r.costs.cols();
   j["tiebreak"] = r.tiebreak_seed.has_value();
-  if (info && info->distributed) {
+  if (info && (info->distributed || s.rounds > 0)) {  // cbba: centralized, played in rounds
     j["rounds"] = s.rounds;
     j["messages"] = s.messages;
     j["converged"] = s.converged;

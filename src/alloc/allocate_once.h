@@ -22,7 +22,8 @@ struct AllocateRequest {
 };
 
 // {allocator, assignment, valid, [invalid_because], cost (on the costs as given), solve_ms,
-// robots, targets, tiebreak, and for distributed ones rounds, messages, converged, agreed}.
+// robots, targets, tiebreak, and for distributed ones (and cbba, played in rounds) rounds,
+// messages, converged, agreed}.
 // Throws std::invalid_argument for an unknown name, bad parameters or a non-finite cost, and
 // whatever the solver throws (e.g. a plugin's refused output, std::runtime_error).
 nlohmann::ordered_json allocate_once(const AllocatorRegistry& registry, const AllocateRequest& r);

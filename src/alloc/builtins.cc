@@ -1,5 +1,6 @@
 // The one registration list of built-in allocators.
 #include "alloc/auction.h"
+#include "alloc/cbba_allocator.h"
 #include "alloc/column_decided.h"
 #include "alloc/coupled_selection.h"
 #include "alloc/coupled_selection_thesis.h"
@@ -115,6 +116,23 @@ std::vector<EntryPtr> builtin_entries() {
   }
   list.push_back(centralized("greedy", "repeatedly the closest free robot-target pair",
                              [] { return std::make_unique<GreedyAllocator>(); }));
+  {
+    auto e = std::make_unique<AllocatorRegistry::Entry>();
+    e->info = {"cbba",
+               "consensus-based bundle algorithm (Choi, Brunet, How 2009), every robot's agent "
+               "played on the full graph; bundles of one = CBAA, bundle_length > 1 plans routes",
+               false,
+               WireFormat::kXPref,
+               "built-in",
+               false};
+    e->make = [](const Params& p) -> std::unique_ptr<Allocator> {
+      return std::make_unique<CbbaAllocator>(cbba_config_from(p));
+    };
+    e->make_routes = [](const Params& p) -> std::unique_ptr<RouteAllocator> {
+      return std::make_unique<CbbaRouteAllocator>(cbba_config_from(p));
+    };
+    list.push_back(std::move(e));
+  }
   list.push_back(routes("ssi-auction",
                         "sequential single-item auction: each round the lowest marginal-cost "
                         "bid to insert an unsold task into a robot's route wins (minisum)",

@@ -75,6 +75,23 @@ void ParamReader::get(const std::string& key, std::uint64_t* out) {
   *out = v;
 }
 
+void ParamReader::get(const std::string& key, std::string* out,
+                      const std::vector<std::string>& choices) {
+  used_.insert(key);
+  auto it = params_.find(key);
+  if (it == params_.end()) return;
+  for (const std::string& c : choices) {
+    if (c == it->second) {
+      *out = c;
+      return;
+    }
+  }
+  std::string list;
+  for (const std::string& c : choices) list += (list.empty() ? "" : ", ") + c;
+  throw std::invalid_argument(allocator_ + ": parameter " + key + "='" + it->second +
+                              "' is not one of " + list);
+}
+
 void ParamReader::finish() const {
   for (const auto& [key, value] : params_) {
     if (used_.count(key) == 0) {

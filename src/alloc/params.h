@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "alloc/allocator.h"
 
@@ -22,6 +23,8 @@ class ParamReader {
   void get(const std::string& key, float* out, double lo, double hi);      // as double
   void get(const std::string& key, int* out, long long lo, long long hi);  // integers
   void get(const std::string& key, std::uint64_t* out);                    // any uint64
+  // A word from `choices`; throws std::invalid_argument naming them for any other value.
+  void get(const std::string& key, std::string* out, const std::vector<std::string>& choices);
   void finish() const;  // throws std::invalid_argument for keys no get() asked for
 
  private:

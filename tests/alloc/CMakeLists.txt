@@ -1,6 +1,6 @@
 # Tests of src/alloc (no physics, no network).
 garcia_add_test(alloc_tests
-  SOURCES allocate_once_test.cc auction_test.cc builtins_test.cc column_decided_test.cc cost_csv_test.cc
+  SOURCES allocate_once_test.cc auction_test.cc builtins_test.cc cbba_agent_test.cc cbba_test.cc column_decided_test.cc cost_csv_test.cc
           cost_matrix_test.cc costs_test.cc coupled_selection_test.cc
           coupled_selection_thesis_test.cc greedy_online_test.cc greedy_test.cc
           hungarian_test.cc hungarian_exact_test.cc hungarian_scan_test.cc round_runner_test.cc

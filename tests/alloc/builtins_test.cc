@@ -17,7 +17,7 @@ TEST(Builtins, RegisteredInOrderWithDescriptions) {
   EXPECT_EQ(names,
             (std::vector<std::string>{"column-decided", "column-decided-corrected",
                                       "coupled-selection", "coupled-selection-thesis", "hungarian",
-                                      "auction", "greedy", "ssi-auction", "greedy-online"}));
+                                      "auction", "greedy", "cbba", "ssi-auction", "greedy-online"}));
 }
 
 TEST(Builtins, EveryCorrectedAllocatorIsAlwaysValid) {

@@ -5,6 +5,7 @@ add_executable(arena
   bench_physics.cc
   allocate_command.cc
   bench_alloc.cc
+  bench_cbba.cc
   bench_render.cc
   demo_command.cc
 )

@@ -6,7 +6,8 @@
 // per matrix, best of k runs of ours, then best of k in a python3 child on that matrix
 // (written to a temporary file), matrix after matrix, with the load average beside them.
 // Then the route allocators on n robots x m tasks (10 x 50 and 100 x 300 by default), CPU
-// time, both objectives.
+// time, both objectives. Last CBBA's rounds, messages and bytes against team size and
+// network diameter (bench_cbba.cc).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -22,6 +23,7 @@
 #include "alloc/hungarian.h"
 #include "alloc/hungarian_scan.h"
 #include "alloc/registry.h"
+#include "cli/bench_cbba.h"
 #include "cli/commands.h"
 #include "core/rng.h"
 
@@ -39,6 +41,8 @@ struct BenchAllocOptions {
   std::string python;                           // interpreter; "" = python3, then /usr/bin/python3
   int coupled_max_n = 100;                      // coupled selection only up to this n
   std::vector<std::string> route_sizes = {"10x50", "100x300"};  // robots x tasks ("": none)
+  int cbba_max_n = 100;                      // cbba (every robot's agent) only up to this n
+  std::vector<int> cbba_teams = {5, 10, 20};  // team sizes of the CBBA rounds/bytes table
 };
 
 // Euclidean distances between n robots and n targets uniform in [0, side)^2.
@@ -229,10 +233,11 @@ void bench_allocators(const BenchAllocOptions& o, const std::string& family, int
   alloc::AllocatorRegistry reg;
   const std::vector<std::string> names = {
       "hungarian",        "auction", "greedy", "column-decided", "column-decided-corrected",
-      "coupled-selection"};
+      "coupled-selection", "cbba"};
   const std::vector<alloc::CostMatrix> mats = matrices(o, family, n);
   for (const std::string& name : names) {
     if (name == "coupled-selection" && n > o.coupled_max_n) continue;
+    if (name == "cbba" && n > o.cbba_max_n) continue;
     auto solver = reg.make(name);
     std::vector<double> ms, cpu;
     double cost = 0;
@@ -253,7 +258,7 @@ void bench_allocators(const BenchAllocOptions& o, const std::string& family, int
         "mean_cost=%.4f valid=%d/%d",
         name.c_str(), family.c_str(), n, o.reps, median(ms), median(cpu),
         *std::min_element(ms.begin(), ms.end()), cost / o.reps, valid, o.reps);
-    if (reg.find(name)->distributed)
+    if (reg.find(name)->distributed || rounds > 0)
       std::printf(" mean_rounds=%.1f mean_messages=%.0f", static_cast<double>(rounds) / o.reps,
                   static_cast<double>(messages) / o.reps);
     std::printf("\n");
@@ -345,6 +350,7 @@ void run_bench(const BenchAllocOptions& o) {
   }
   const alloc::AllocatorRegistry reg;
   run_route_bench(o, reg);
+  run_cbba_bench(o.cbba_teams, o.reps, o.seed, o.side);
 }
 
 }  // namespace
@@ -380,6 +386,14 @@ CLI::App* add_bench_alloc_command(CLI::App& bench) {
       ->capture_default_str();
   cmd->add_option("--route-sizes", o->route_sizes,
                   "route problems ROBOTSxTASKS for ssi-auction and greedy-online ('' : none)")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--cbba-max-n", o->cbba_max_n,
+                  "run cbba (every robot's agent on the full graph) only up to this n")
+      ->capture_default_str();
+  cmd->add_option("--cbba-teams", o->cbba_teams,
+                  "team sizes of the CBBA table: rounds, messages and bytes on a full graph, "
+                  "a ring and a line (0: none)")
       ->delimiter(',')
       ->capture_default_str();
   cmd->callback([o] { run_bench(*o); });

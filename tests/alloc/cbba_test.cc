@@ -211,5 +211,32 @@ TEST(Cbba, PlanValueAgainstTheExhaustiveOptimum) {
               sum_mean / 60, sum_worst, span_mean / 60);
 }
 
+TEST(Cbba, RegisteredWithItsParameters) {
+  AllocatorRegistry reg;
+  ASSERT_NE(reg.find("cbba"), nullptr);
+  EXPECT_EQ(kind_of(*reg.find("cbba")), "centralized");
+  EXPECT_NO_THROW(reg.make("cbba", {{"score", "exp"}, {"scale", "3"}, {"c_max", "20"}}));
+  EXPECT_THROW(reg.make("cbba", {{"score", "log"}}), std::invalid_argument);
+  EXPECT_THROW(reg.make("cbba", {{"scale", "0"}}), std::invalid_argument);
+  EXPECT_THROW(reg.make("cbba", {{"bundle_length", "-1"}}), std::invalid_argument);
+  EXPECT_THROW(reg.make("cbba", {{"epsilon", "1"}}), std::invalid_argument);
+  try {  // longer bundles are routes: it says where they run
+    reg.make("cbba", {{"bundle_length", "2"}});
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("plans routes"), std::string::npos) << e.what();
+  }
+  // Routes through the registry: unlimited bundles place every task.
+  Rng rng(2306);
+  const RouteProblem p = testing::random_route_problem(rng, 3, 7);
+  const RouteSolution s = reg.make_routes("cbba", {{"bundle_length", "0"}})->solve(p);
+  EXPECT_EQ(route_problem_of(s.routes, 3, 7), "");
+  EXPECT_GT(s.rounds, 0);
+  EXPECT_EQ(s.messages, static_cast<long long>(s.rounds) * 3 * 2);  // full graph: n(n-1)
+  // Bundles of one as a route allocator: one task each, the others wait.
+  const RouteSolution one = reg.make_routes("cbba")->solve(p);
+  for (const auto& r : one.routes) EXPECT_EQ(r.size(), 1u);
+}
+
 }  // namespace
 }  // namespace garcia::alloc

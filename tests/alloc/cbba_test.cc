@@ -38,13 +38,14 @@ Assignment first_tasks(const CbbaRun& run) {
 // one and of several tasks: every run settles, agrees, holds no task twice, within the bound.
 TEST(Cbba, ConflictFreeAndWithinTheBoundOnRandomConnectedGraphs) {
   Rng rng(2301);
-  int worst_bound_use = 0;
+  int worst_bound_use = 0, widest = 0;
   for (int t = 0; t < 200; ++t) {
     const testing::Instance in = testing::random_instance(rng);
     const RouteProblem rp = testing::random_route_problem(rng, in.n, in.m);
     const Adjacency g = testing::random_connected_graph(rng, in.n, rng.uniform(0.0, 0.5));
     ASSERT_TRUE(is_connected(g));
     const int d = std::max(1, graph_diameter(g));
+    widest = std::max(widest, d);
     for (const auto& [len, score] : {std::pair{1, CbbaScoreKind::kLinear},
                                      {1, CbbaScoreKind::kExp}, {2, CbbaScoreKind::kLinear},
                                      {0, CbbaScoreKind::kLinear}, {0, CbbaScoreKind::kExp}}) {
@@ -73,7 +74,8 @@ TEST(Cbba, ConflictFreeAndWithinTheBoundOnRandomConnectedGraphs) {
       }
     }
   }
-  std::printf("settled_round at most %d%% of tasks x diameter\n", worst_bound_use);
+  std::printf("settled_round at most %d%% of tasks x diameter; diameters up to %d\n",
+              worst_bound_use, widest);
 }
 
 // Bundles of one with everyone in range is sequential greedy, ties broken as `greedy` does

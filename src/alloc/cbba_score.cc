@@ -88,15 +88,21 @@ double CbbaScorer::path_score(const std::vector<int>& path) const {
 
 CbbaInsertion CbbaScorer::best_insertion(const std::vector<int>& path, int task) const {
   const std::vector<double> t = arrivals(path);
+  const std::size_t len = path.size();
+  // after[n]: the rewards of the tasks from place n on. A detour of d delays each of them by
+  // d: linear rewards lose d each, exp ones are scaled by exp(-d / scale).
+  std::vector<double> after(len + 1, 0.0);
+  for (std::size_t k = len; k-- > 0;) after[k] = after[k + 1] + reward(t[k]);
   const auto j = static_cast<std::size_t>(task);
   CbbaInsertion best{-std::numeric_limits<double>::infinity(), 0};
-  for (std::size_t n = 0; n <= path.size(); ++n) {
-    // j's own arrival, then how much later every task after it is reached (the detour).
+  for (std::size_t n = 0; n <= len; ++n) {
     const double at_j = n == 0 ? own_[j] : t[n - 1] + task_task_.at(path[n - 1], task);
     double marginal = reward(at_j);
-    if (n < path.size()) {
+    if (n < len) {
       const double delay = at_j + task_task_.at(task, path[n]) - t[n];
-      for (std::size_t k = n; k < path.size(); ++k) marginal += reward(t[k] + delay) - reward(t[k]);
+      marginal += config_.score == CbbaScoreKind::kExp
+                      ? after[n] * (std::exp(-delay / config_.scale) - 1.0)
+                      : -delay * static_cast<double>(len - n);
     }
     if (n == 0 || marginal > best.marginal) best = {marginal, static_cast<int>(n)};
   }

@@ -203,5 +203,34 @@ TEST(AllocateCommand, RefusedPluginOutputExitsTwoNamingThePlugin) {
   EXPECT_FALSE(has(out, "\"assignment\"")) << out;
 }
 
+// cbba: greedy's assignment with bundles of one, its rounds and messages printed; routes with
+// --task-costs and unlimited bundles; longer bundles without task costs refused, exit 2.
+TEST(AllocateCommand, CbbaAssignsAndPlansRoutes) {
+  TempDir tmp("alloc-cbba");
+  const std::string csv = tmp.file("c.csv"), tasks = tmp.file("t.csv");
+  std::ofstream(csv) << "1, 2\n2, 100\n";
+  std::ofstream(tasks) << "0, 3\n3, 0\n";
+  std::string out;
+  ASSERT_EQ(allocate("--allocator cbba --costs '" + csv + "' --no-tiebreak", &out), 0) << out;
+  const auto j = nlohmann::json::parse(out);
+  EXPECT_EQ(j.at("assignment"), nlohmann::json::parse("[0, 1]"));  // as greedy
+  EXPECT_GT(j.at("rounds").get<int>(), 0);
+  EXPECT_EQ(j.at("messages").get<int>(), 2 * j.at("rounds").get<int>());
+  EXPECT_EQ(j.at("converged"), true);
+  EXPECT_EQ(j.at("agreed"), true);
+  ASSERT_EQ(allocate("--allocator cbba --costs '" + csv + "' --task-costs '" + tasks +
+                         "' --no-tiebreak --param bundle_length=0",
+                     &out),
+            0)
+      << out;
+  const auto r = nlohmann::json::parse(out);
+  EXPECT_EQ(r.at("valid"), true) << out;
+  EXPECT_EQ(r.at("routes"), nlohmann::json::parse("[[0, 1], []]")) << out;  // 1 then 3 more
+  EXPECT_EQ(allocate("--allocator cbba --costs '" + csv + "' --param bundle_length=2", &out), 2);
+  EXPECT_TRUE(has(out, "plans routes")) << out;
+  EXPECT_EQ(allocate("--allocator cbba --costs '" + csv + "' --param score=log", &out), 2);
+  EXPECT_TRUE(has(out, "linear, exp")) << out;
+}
+
 }  // namespace
 }  // namespace garcia::episode

@@ -37,6 +37,7 @@ TEST(ListCommand, AllocatorsCarryTheirKindAndPluginsTheirPath) {
       << out;
   EXPECT_NE(line_of(out, "ssi-auction").find("[routes, centralized]"), std::string::npos) << out;
   EXPECT_NE(line_of(out, "greedy-online").find("[routes, centralized]"), std::string::npos) << out;
+  EXPECT_NE(line_of(out, "cbba").find("[centralized]"), std::string::npos) << out;
   EXPECT_NE(line_of(out, "nearest-bid")
                 .find("[distributed, BID rounds; plugin " GARCIA_EXAMPLE_ROUND_PLUGIN "]"),
             std::string::npos)

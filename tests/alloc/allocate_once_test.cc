@@ -58,6 +58,17 @@ TEST(AllocateOnce, DistributedAllocatorsReportTheirRounds) {
   EXPECT_GT(j["rounds"].get<int>(), 0);
 }
 
+TEST(AllocateOnce, CbbaReportsItsRoundsToo) {  // centralized, but played in rounds
+  AllocatorRegistry reg;
+  AllocateRequest r = request("cbba", {{1, 2}, {2, 100}});
+  r.tiebreak_seed.reset();
+  const auto j = allocate_once(reg, r);
+  EXPECT_EQ(j["assignment"], (std::vector<int>{0, 1}));  // greedy's, not the optimum {1, 0}
+  EXPECT_GT(j["rounds"].get<int>(), 0);
+  EXPECT_EQ(j["messages"].get<int>(), 2 * j["rounds"].get<int>());
+  EXPECT_TRUE(j["converged"].get<bool>() && j["agreed"].get<bool>());
+}
+
 // A centralized allocator of the process that gives every robot target 0.
 class AllZero : public Allocator {
  public:

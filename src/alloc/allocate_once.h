@@ -22,7 +22,8 @@ struct AllocateRequest {
 };
 
 // {allocator, assignment, valid, [invalid_because], cost (on the costs as given), solve_ms,
-// robots, targets, tiebreak, and for distributed ones rounds, messages, converged, agreed}.
+// robots, targets, tiebreak, and for distributed ones (and cbba, played in rounds) rounds,
+// messages, converged, agreed}.
 // +inf costs are forbidden pairs, taken by the allocators whose info says forbidden_pairs (others
 // are refused); the matrix must then be feasible (forbidden.h). Throws std::invalid_argument
 // for an unknown name, bad parameters, a NaN or -inf cost, an infeasible matrix, and

@@ -15,7 +15,7 @@
 namespace {
 
 using namespace garcia;
-using namespace garcia::agents;
+using namespace garcia::plan;
 
 maps::OccupancyMap open_map(int rows, int cols) {
   maps::OccupancyMap m;
@@ -27,7 +27,7 @@ maps::OccupancyMap open_map(int rows, int cols) {
   for (int r = 0; r < rows; ++r) {
     for (int c = 0; c < cols; ++c) {
       for (int k = 0; k < maps::kCompassMoves; ++k) {
-        const net::Cell to{r + maps::kMoveDRow[static_cast<size_t>(k)],
+        const garcia::Cell to{r + maps::kMoveDRow[static_cast<size_t>(k)],
                            c + maps::kMoveDCol[static_cast<size_t>(k)]};
         if (!m.inside(to)) m.moves[static_cast<size_t>((r * cols + c) * maps::kCompassMoves + k)] = 1;
       }
@@ -52,15 +52,15 @@ BENCHMARK(AStar100x100)->Unit(benchmark::kMillisecond);
 // n robots, distinct random starts and distinct random targets, robot i -> target i.
 plan::TeamPlanRequest team(int rows, int cols, int n, std::uint64_t seed, const maps::OccupancyMap* m) {
   Rng rng(seed);
-  std::vector<net::Cell> a, b;
+  std::vector<garcia::Cell> a, b;
   for (int r = 0; r < rows; ++r) {
     for (int c = 0; c < cols; ++c) a.push_back({r, c});
   }
   b = a;
-  auto draw = [&](std::vector<net::Cell>& pool) {
+  auto draw = [&](std::vector<garcia::Cell>& pool) {
     const auto k =
         static_cast<size_t>(rng.uniform_int(0, static_cast<std::int64_t>(pool.size()) - 1));
-    const net::Cell c = pool[k];
+    const garcia::Cell c = pool[k];
     pool.erase(pool.begin() + static_cast<std::ptrdiff_t>(k));
     return c;
   };

@@ -12,7 +12,7 @@
 namespace garcia {
 namespace {
 
-TEST(maps::GridSpec, CellCentresAndLookupFollowTheMapConvention) {
+TEST(GridSpec, CellCentresAndLookupFollowTheMapConvention) {
   maps::GridSpec g;  // 10 x 8 of 0.5 m
   g.origin_x = -2.0;
   g.origin_y = 2.5;

@@ -1,5 +1,7 @@
 #include "cli/scenario_options.h"
 
+#include <exception>
+
 #include <algorithm>
 #include <type_traits>
 
@@ -11,7 +13,15 @@
 namespace garcia::cli {
 
 std::string registry_help(const std::string& help) {
-  return episode::expand_registries(help, default_models_dir());
+  // Help texts are built before any command runs: a binary without its data (a copy outside
+  // its install) must still print --version and --help, so the arena list is then empty.
+  std::string models;
+  try {
+    models = default_models_dir();
+  } catch (const std::exception&) {
+    models.clear();
+  }
+  return episode::expand_registries(help, models);
 }
 
 void add_field_options(CLI::App* cmd, episode::ScenarioOverrides* o,

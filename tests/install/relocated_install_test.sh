@@ -85,7 +85,11 @@ grep -q '"assignment":\[0,1\]\|"assignment": \[0, 1\]' <<<"$out" || fail "plugin
 
 # pkg-config: the same headers for a build without CMake.
 cflags=$(PKG_CONFIG_PATH="$P/share/pkgconfig" pkg-config --cflags garcia_arena)
-[ "$cflags" = "-I$P/include/garcia_arena" ] || fail "pkg-config --cflags: $cflags"
+# The .pc file is relocatable (paths relative to itself): the one -I must resolve to the headers.
+read -r -a words <<<"$cflags"
+[ "${#words[@]}" -eq 1 ] && [ "${words[0]:0:2}" = "-I" ] &&
+  [ "$(realpath "${words[0]:2}")" = "$(realpath "$P/include/garcia_arena")" ] ||
+  fail "pkg-config --cflags: $cflags"
 cc -shared -fPIC -std=c11 $cflags "$P/share/garcia-arena/examples/nearest_bid_plugin.c" -o pc.so
 "$P/bin/arena" allocate --allocator-plugin ./pc.so --allocator nearest-bid --costs c.csv \
   --no-tiebreak >/dev/null || fail "allocate with the pkg-config plugin"

@@ -76,7 +76,7 @@ def test_inf_is_a_forbidden_pair_as_for_scipy(tmp_path):
 
     rng = np.random.default_rng(27)
     outcomes = {"feasible": 0, "infeasible": 0}
-    for k in range(40):
+    for k in range(60):
         n, m = (int(x) for x in rng.integers(1, 7, size=2))
         c = rng.uniform(0.0, 10.0, size=(n, m))
         c[rng.uniform(size=(n, m)) < 0.45] = np.inf

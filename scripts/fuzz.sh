@@ -15,7 +15,8 @@ mkdir -p "$OUT/obj"
 LAUNCHER=$(command -v ccache || true)  # rebuilds of unchanged sources come from the cache
 FLAGS=(-std=c++20 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined
   -fno-sanitize-recover=all -Isrc)
-NET=(src/net/codec_parse.cc src/net/codec_format.cc src/net/message.cc src/net/address.cc)
+NET=(src/net/codec_parse.cc src/net/codec_format.cc src/net/message.cc src/net/address.cc
+  src/core/ipv4.cc)
 ENDPOINT=(src/net/endpoint.cc src/net/chunking.cc src/net/directory.cc src/net/tap.cc src/net/fault.cc
   src/net/tcp_server.cc src/net/tcp_client.cc src/net/udp_socket.cc src/net/allow_list.cc
   src/core/log.cc src/core/lockstep_gate.cc)

@@ -35,6 +35,8 @@ find_package(tinyxml2 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# MCAP chunk compression (src/mcap): Debian's libzstd-dev.
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 
 # Where the models live, compiled into the binaries as the default search path.
 set(GARCIA_MODELS_DIR "${CMAKE_SOURCE_DIR}/models")
@@ -50,6 +52,8 @@ add_subdirectory(src/plan)
 add_subdirectory(src/agents)
 add_subdirectory(src/render)
 add_subdirectory(src/episode)
+add_subdirectory(src/mcap)
+add_subdirectory(src/view)
 add_subdirectory(src/cli)
 
 # The garcia_arena Python package: Debian's interpreter (python3-dev, python3-numpy), not

@@ -29,3 +29,6 @@ target_sources(arena PRIVATE run_command.cc sweep_command.cc sweep_report.cc swe
 target_link_libraries(arena PRIVATE garcia_episode)
 # The interactive host: `arena controller`.
 target_sources(arena PRIVATE controller_command.cc)
+# The replay page and MCAP export: `arena view`, `arena export` (and run --view / --mcap).
+target_sources(arena PRIVATE view_command.cc)
+target_link_libraries(arena PRIVATE garcia_view)

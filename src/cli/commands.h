@@ -44,6 +44,14 @@ CLI::App* add_sweep_collect_command(CLI::App& sweep);
 CLI::App* add_sweep_resume_command(CLI::App& sweep);
 // `arena report DIR`: report.html and PNG plots of a sweep or episode (report_command.cc).
 CLI::App* add_report_command(CLI::App& app);
+// `arena view DIR`: DIR/replay.html, the episode's replay page (view_command.cc).
+CLI::App* add_view_command(CLI::App& app);
+// `arena export DIR --mcap FILE`: the episode as an MCAP recording (view_command.cc).
+CLI::App* add_export_command(CLI::App& app);
+// After `arena run`: the replay page when `page`, the MCAP file when `mcap_path` is not ""
+// (view_command.cc); throws CommandError like the commands.
+void write_run_views(const std::string& dir, bool page, const std::string& mcap_path,
+                     const std::string& compression);
 // `arena render DIR`: paths.png / frames from a result directory (render_command.cc).
 CLI::App* add_render_command(CLI::App& app);
 // `arena list`: arenas, allocators, planners (list_command.cc).

@@ -35,6 +35,8 @@ int main(int argc, char** argv) {
   garcia::cli::add_sweep_resume_command(*sweep);
   garcia::cli::add_render_command(app);
   garcia::cli::add_report_command(app);
+  garcia::cli::add_view_command(app);
+  garcia::cli::add_export_command(app);
   garcia::cli::add_list_command(app);
   garcia::cli::add_bench_episode_command(*bench);
   garcia::cli::add_controller_command(app);

@@ -34,6 +34,9 @@ struct RunArgs {
   std::optional<std::string> clock;      // lockstep or realtime (into overrides.clock)
   std::string host = "built-in";         // built-in or external (into overrides.host)
   bool quiet = false;                    // no progress line
+  bool view = false;                     // also write replay.html
+  std::string mcap;                      // also write this MCAP file ("" = none)
+  std::string mcap_compression = "zstd";  // its chunk compression
 };
 
 void run(RunArgs a) {
@@ -70,6 +73,7 @@ void run(RunArgs a) {
   const episode::EpisodeRun result = episode::run_episode(s, options);
   progress.finish();
   episode::write_episode_outputs(result);
+  write_run_views(s.outputs.dir, a.view, a.mcap, a.mcap_compression);
   const std::string summary = episode::one_line_summary(result.result);
   std::printf("%s\n", summary.c_str());
   std::printf("outputs in %s/\n", s.outputs.dir.c_str());
@@ -185,6 +189,11 @@ CLI::App* add_run_command(CLI::App& app) {
                   "ignored; default: everyone");
   cmd->add_flag("--no-image", a->overrides.no_image, "Do not render paths.png");
   cmd->add_flag("--quiet,-q", a->quiet, "No progress line and no info log lines");
+  cmd->add_flag("--view", a->view, "Also write replay.html (as `arena view` does)");
+  cmd->add_option("--mcap", a->mcap, "Also write the run as this MCAP file (as `arena export`)");
+  cmd->add_option("--mcap-compression", a->mcap_compression, "zstd or none")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"zstd", "none"}));
   cmd->callback([a] { run(*a); });
   return cmd;
 }

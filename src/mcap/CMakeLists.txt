@@ -1,6 +1,5 @@
 # garcia_mcap: an MCAP file writer (records, CRC-32, chunks, summary), written against the
 # public specification; zstd chunk compression through Debian's libzstd (libzstd-dev).
-pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 add_library(garcia_mcap
   compression.cc
   crc32.cc

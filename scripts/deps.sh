@@ -18,6 +18,13 @@ PKGS=(
   pybind11-dev python3-dev python3-pytest
   # the Slurm sweep tests start a single-node cluster (slurmctld, slurmd, munged) of their own
   slurm-wlm munge
+  # arena export / run --mcap compress the MCAP file's chunks with it (src/mcap)
+  libzstd-dev
+  # the view tests open replay.html in it, headless, and the README's report screenshots come from it
+  chromium
+  # the view tests run the reference readers under node: puppeteer-core (driving chromium) and
+  # @mcap/core, installed by npm ci from tests/view/package-lock.json into the build directory
+  nodejs npm
   # libmujoco-dev's CMake target lists /usr/include/libqhull_r, which only this package makes.
   libqhull-dev
 )

@@ -26,7 +26,7 @@ function(garcia_add_test name)
 endfunction()
 
 add_subdirectory(core)
-foreach(layer maps physics net alloc plan agents render episode cli)
+foreach(layer maps physics net alloc plan agents render episode mcap view cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "net/message.h"
 #include "plan/planner.h"
 
 namespace garcia::agents {

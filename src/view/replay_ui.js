@@ -21,7 +21,10 @@
   function panel() {
     const rows = D.robots.map((r) => {
       const ph = Model.phase(r.index, t);
-      const view = r.view.map((v, k) => `r${k}:${fmtTarget(v)}`).join(' ');
+      // Small teams: the whole view; large ones: how far it is from the targets as run.
+      const view = r.view.length === 0 ? '' : D.robots.length <= 12 ? r.view.map((v, k) => `r${k}:${fmtTarget(v)}`).join(' ')
+        : (() => { const d = r.view.filter((v, k) => v !== D.robots[k].target).length;
+                   return d === 0 ? 'as run' : `${d} robots differ from the run`; })();
       return `<tr><td>r${r.index}</td><td class="phase-${ph}">${ph}</td>` +
              `<td>${fmtTarget(Model.robotTargets(t)[r.index])}</td><td>${esc(view) || '-'}</td></tr>`;
     }).join('');

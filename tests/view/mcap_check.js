@@ -34,7 +34,7 @@ async function main() {
   });
   // The data section's CRC: everything before the Data End record (13 bytes before the summary).
   const dataEnd = Number(reader.footer.summaryStart) - 13;
-  check(bytes[dataEnd] === 0x0b, 'no Data End record before the summary');
+  check(bytes[dataEnd] === 0x0f, 'no Data End record (opcode 0x0f) before the summary');
   check(reader.dataSectionCrc === crc32(new Uint8Array(bytes.buffer, bytes.byteOffset, dataEnd)),
         'data section CRC mismatch');
   check(reader.chunkIndexes.length > 0, 'no chunk indexes');

@@ -23,7 +23,9 @@ add_custom_target(view_node_modules DEPENDS ${view_node_dir}/node_modules/.packa
 garcia_add_test(view_tests
   SOURCES replay_page_test.cc mcap_export_test.cc
   LIBS garcia_core nlohmann_json::nlohmann_json mujoco::mujoco
-  TIMEOUT 300)
+  TIMEOUT 300
+  # ctest runs each case in its own process, and each runs its episode on the same ports.
+  RESOURCE_LOCK garcia_view_ports_32000)
 add_dependencies(view_tests arena view_node_modules)
 target_compile_definitions(view_tests PRIVATE
   GARCIA_VIEW_NODE_PATH="${view_node_dir}/node_modules"

@@ -35,6 +35,8 @@ find_package(tinyxml2 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# MCAP chunk compression (src/mcap): Debian's libzstd-dev.
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 
 # The source tree's models: for the test programs only (tests/CMakeLists.txt). The installed
 # binaries find their data at run time (src/core/data_dir.h), never through a path compiled in.
@@ -83,6 +85,8 @@ add_subdirectory(src/plan)
 add_subdirectory(src/agents)
 add_subdirectory(src/render)
 add_subdirectory(src/episode)
+add_subdirectory(src/mcap)
+add_subdirectory(src/view)
 add_subdirectory(src/cli)
 
 # The garcia_arena Python package (pybind11).

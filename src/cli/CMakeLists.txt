@@ -34,3 +34,6 @@ target_sources(arena PRIVATE run_command.cc scenario_options.cc sweep_command.cc
 target_link_libraries(arena PRIVATE garcia_episode)
 # The interactive host: `arena controller` and its menu (host_console).
 target_sources(arena PRIVATE controller_command.cc host_console.cc)
+# The replay page and MCAP export: `arena view`, `arena export` (and run --view / --mcap).
+target_sources(arena PRIVATE view_command.cc)
+target_link_libraries(arena PRIVATE garcia_view)

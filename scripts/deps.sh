@@ -33,6 +33,8 @@ PKGS=(
 )
 missing=()
 for p in "${PKGS[@]}"; do
+  # A node.js from another archive bundles its npm (and conflicts with Debian's): take it.
+  if [ "$p" = npm ] && command -v npm >/dev/null; then continue; fi
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 if [ ${#missing[@]} -gt 0 ]; then

@@ -8,17 +8,6 @@
 
 namespace garcia::agents {
 
-namespace {
-
-// The arena's grid with the rows and columns of the round's MAP.
-maps::GridSpec map_grid(maps::GridSpec g, int rows, int cols) {
-  g.rows = rows;
-  g.cols = cols;
-  return g;
-}
-
-}  // namespace
-
 void AgentCore::start_motion(int target, SimNanos now) {
   motion_->start(*round_, peers_, target, now);
   phase_ = AgentPhase::kMoving;

@@ -44,12 +44,6 @@ std::string ledge_text(net::Cell c) {
 double along(const Pose2& start, const Pose2& now) {
   return (now.x - start.x) * std::cos(start.yaw) + (now.y - start.y) * std::sin(start.yaw);
 }
-// The arena's grid with the rows and columns of the round's MAP.
-maps::GridSpec map_grid(maps::GridSpec g, int rows, int cols) {
-  g.rows = rows;
-  g.cols = cols;
-  return g;
-}
 std::uint64_t queue_step(RobotHardware& body, const plan::MotionStep& s) {
   switch (s.kind) {
     case BehaviorKind::kPivot:

@@ -16,12 +16,6 @@ namespace {
 
 constexpr double kHoldPollS = 1.0;  // a wait in place between two looks at the others' LOCs
 
-maps::GridSpec map_grid(maps::GridSpec g, int rows, int cols) {
-  g.rows = rows;
-  g.cols = cols;
-  return g;
-}
-
 }  // namespace
 
 void MotionController::choose_parking(int target, SimNanos now) {

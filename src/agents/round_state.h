@@ -33,6 +33,13 @@ enum class AgentPhase {
 };
 const char* phase_name(AgentPhase p);  // "idle", "wait-setup", ...
 
+// The arena's grid with the rows and columns of a round's MAP.
+inline maps::GridSpec map_grid(maps::GridSpec g, int rows, int cols) {
+  g.rows = rows;
+  g.cols = cols;
+  return g;
+}
+
 // What a robot knows of another robot.
 struct Peer {
   SimNanos first_heard = 0;                          // sim time it was first heard of

@@ -101,4 +101,15 @@ alloc::CostMatrix canonical_matrix(RobotContext& r, SimNanos now) {
   return costs;
 }
 
+void act_on_decision(RobotContext& r, const std::string& why_none, SimNanos now) {
+  Round& round = r.round();
+  round.rec.decided_s = to_seconds(now);
+  round.stamp_decided();
+  if (round.rec.own_target < 0) {
+    r.end_round("no-target", why_none, now);
+    return;
+  }
+  r.drive_to(round.rec.own_target, now);
+}
+
 }  // namespace garcia::agents

@@ -97,6 +97,9 @@ void send_distance_prefs(RobotContext& r, SimNanos now);
 // rows, rec.robots, rec.self_row, rec.costs and rec.heard_s (when each row's robot was last
 // heard, `now` for its own).
 alloc::CostMatrix canonical_matrix(RobotContext& r, SimNanos now);
+// The decision is made and rec.own_target set (-1: none): stamp the decision time, then drive
+// to the target, or end the round "no-target" saying `why_none`.
+void act_on_decision(RobotContext& r, const std::string& why_none, SimNanos now);
 // PREF / XPREF entries as a row by target index if they name each of 0..m-1 exactly once.
 std::optional<std::vector<double>> row_by_target(const std::vector<net::PrefEntry>& e, int m);
 // The body as it comes back through the codec (what every receiver sees); throws

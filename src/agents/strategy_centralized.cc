@@ -19,13 +19,7 @@ void CentralizedStrategy::decide(RobotContext& r, SimNanos now) {
   round.rec.messages = s.messages;
   round.rec.converged = s.converged;
   round.rec.own_target = s.assignment.at(static_cast<size_t>(round.rec.self_row));
-  round.rec.decided_s = to_seconds(now);
-  round.stamp_decided();
-  if (round.rec.own_target < 0) {
-    r.end_round("no-target", "the allocator gave this robot no target", now);
-    return;
-  }
-  r.drive_to(round.rec.own_target, now);
+  act_on_decision(r, "the allocator gave this robot no target", now);
 }
 
 }  // namespace garcia::agents

@@ -93,13 +93,7 @@ void RoutesStrategy::decide(RobotContext& r, SimNanos now) {
   round.rec.rounds = s.rounds;
   round.rec.messages = s.messages;
   round.rec.own_target = route_.empty() ? -1 : route_.front();
-  round.rec.decided_s = to_seconds(now);
-  round.stamp_decided();
-  if (round.rec.own_target < 0) {
-    r.end_round("no-target", "the allocator gave this robot no task", now);
-    return;
-  }
-  r.drive_to(round.rec.own_target, now);
+  act_on_decision(r, "the allocator gave this robot no task", now);
 }
 
 bool RoutesStrategy::on_arrival(RobotContext& r, SimNanos now) {

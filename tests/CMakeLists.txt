@@ -14,6 +14,10 @@ function(garcia_add_test name)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
+  # Every test carries its layer's label (layer.net, layer.episode, ...): scripts/sanitizers.sh
+  # picks the threaded layers by it.
+  get_filename_component(layer ${CMAKE_CURRENT_SOURCE_DIR} NAME)
+  list(APPEND T_LABELS layer.${layer})
   # An empty LABELS value would vanish from the list and make the next keyword a label.
   set(props TIMEOUT ${T_TIMEOUT})
   if(T_LABELS)
@@ -24,6 +28,60 @@ function(garcia_add_test name)
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${props})
 endfunction()
+
+# The port table (port_blocks.cmake): each test file's loopback ports. An overlap fails here, at
+# configure time; the `port_blocks` test checks that the test files use only their own blocks.
+set_property(GLOBAL PROPERTY GARCIA_PORT_BLOCKS "")
+function(garcia_port_block owner first last)
+  set_property(GLOBAL APPEND PROPERTY GARCIA_PORT_BLOCKS "${owner}|${first}|${last}")
+endfunction()
+function(garcia_not_a_port file number why)  # read by check_port_blocks.py only
+endfunction()
+function(garcia_check_port_blocks)
+  get_property(blocks GLOBAL PROPERTY GARCIA_PORT_BLOCKS)
+  set(seen "")
+  foreach(b IN LISTS blocks)
+    string(REPLACE "|" ";" f "${b}")
+    list(GET f 0 owner)
+    list(GET f 1 first)
+    list(GET f 2 last)
+    if(first GREATER last)
+      message(FATAL_ERROR "tests/port_blocks.cmake: ${owner}: ${first}-${last} is empty")
+    endif()
+    foreach(o IN LISTS seen)
+      string(REPLACE "|" ";" g "${o}")
+      list(GET g 0 other)
+      list(GET g 1 ofirst)
+      list(GET g 2 olast)
+      if(NOT (last LESS ofirst OR first GREATER olast))
+        message(FATAL_ERROR "tests/port_blocks.cmake: ports ${first}-${last} of ${owner} overlap "
+                            "${ofirst}-${olast} of ${other}; give one of them a free block")
+      endif()
+    endforeach()
+    list(APPEND seen "${b}")
+  endforeach()
+endfunction()
+include(${CMAKE_CURRENT_SOURCE_DIR}/port_blocks.cmake)
+garcia_check_port_blocks()
+add_test(NAME port_blocks
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_port_blocks.py
+                 ${CMAKE_CURRENT_SOURCE_DIR}/port_blocks.cmake ${CMAKE_CURRENT_SOURCE_DIR})
+# The checker itself must fail on a table with an overlap and on a file outside its block.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/port_blocks_overlap.cmake
+     "garcia_port_block(net/endpoint_test.cc 20000 20499)\n"
+     "garcia_port_block(net/fault_test.cc 20400 20699)\n")
+add_test(NAME port_blocks.an_overlap_fails
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_port_blocks.py
+                 ${CMAKE_CURRENT_BINARY_DIR}/port_blocks_overlap.cmake
+                 ${CMAKE_CURRENT_SOURCE_DIR} --table-only)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/port_blocks_outside.cmake
+     "garcia_port_block(net/endpoint_test.cc 20000 20099)\n")
+add_test(NAME port_blocks.a_port_outside_its_block_fails
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_port_blocks.py
+                 ${CMAKE_CURRENT_BINARY_DIR}/port_blocks_outside.cmake
+                 ${CMAKE_CURRENT_SOURCE_DIR} --only net/endpoint_test.cc)
+set_tests_properties(port_blocks.an_overlap_fails port_blocks.a_port_outside_its_block_fails
+                     PROPERTIES WILL_FAIL TRUE)
 
 add_subdirectory(core)
 foreach(layer maps physics net alloc plan agents render episode cli)

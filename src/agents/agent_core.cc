@@ -193,6 +193,8 @@ void AgentCore::handle_control(const net::Message& m, SimNanos now) {
     if (round_) end_round("quit", "QUIT from the host", now);
     phase_ = AgentPhase::kQuit;
     result_.quit = true;
+    result_.quit_s = to_seconds(now);
+    result_.quit_from = m.sender;
   }
 }
 

@@ -77,6 +77,8 @@ struct AgentResult {
   std::uint64_t beacons_sent = 0;           // UDP beacons
   std::uint64_t messages_handled = 0;       // messages acted on (own broadcasts excluded)
   bool quit = false;                        // ended by QUIT
+  double quit_s = -1;                       // sim time of that QUIT (-1: none)
+  std::string quit_from;                    // who sent it (field 1 of the CONTROL message)
 };
 
 }  // namespace garcia::agents

@@ -2,7 +2,8 @@
 // Figure 24 setup). Options override scenario fields. Writes result.json, trajectories.csv,
 // messages.jsonl and paths.png into --out. Exit 0 when the episode completed (every robot
 // decided and every robot with a target reached it); 3 time limit, 4 no agreement, 5 could not
-// run, 6 no decision, 7 not reached; 1 for a bad scenario or option (the message names the field).
+// run (a port held by another program, a World that cannot be built), 6 no decision, 7 not
+// reached; 1 for a bad scenario or option (the message names the field).
 // --host external leaves the host to a program outside the process; --bind/--broadcast put the
 // robots on any interface; --allow-hosts limits who may command them. This file only parses: the
 // options become episode::ScenarioOverrides, applied and checked by the episode (overrides.h).
@@ -67,7 +68,15 @@ void run(RunArgs a) {
       progress.update(line);
     };
   }
-  const episode::EpisodeRun result = episode::run_episode(s, options);
+  std::optional<episode::EpisodeRun> ran;
+  try {
+    ran.emplace(episode::run_episode(s, options));
+  } catch (const episode::EpisodeFailed& e) {  // a valid scenario that could not run: exit 5
+    progress.finish();
+    throw CommandError(episode::exit_code(episode::Outcome::kFailed),
+                       "episode failed: " + std::string(e.what()));
+  }
+  const episode::EpisodeRun& result = *ran;
   progress.finish();
   episode::write_episode_outputs(result);
   const std::string summary = episode::one_line_summary(result.result);
@@ -89,7 +98,9 @@ CLI::App* add_run_command(CLI::App& app) {
       "10x8 map, 3 robots, 4 targets (Figure 24), column-decided, thesis-grid, lockstep. Writes "
       "result.json, trajectories.csv, messages.jsonl and paths.png. Exit status: 0 completed "
       "(every robot decided and every robot with a target ended within reach_radius_m, default "
-      "0.10 m, of its target cell's centre), 3 time limit, 4 no agreement, 5 could not run, 6 "
+      "0.10 m, of its target cell's centre), 3 time limit, 4 no agreement, 5 failed: could not "
+      "run (a UDP or TCP port held by another program, a World that cannot be built: the "
+      "message names the cause), 6 "
       "no decision (a robot's decision failed: an allocator, plugin or planner threw, or it "
       "never decided), 7 not reached (every robot stopped, but one with a target is not there: "
       "the reason names it and why, e.g. a STALL against an obstacle), 1 bad scenario or option "

@@ -41,8 +41,17 @@ EpisodeRun run_episode(const Scenario& scenario, const EpisodeOptions& options) 
                                 "' for arena " + s.arena +
                                 ", which is not built in; name a planner from `arena list`");
   }
-  Rig rig(s, options, models);
-  const RigRun ran = run_rig(rig, s, options);
+  Rig rig(s, options, models);  // EpisodeFailed when a port is taken or the World cannot be built
+  RigRun ran;
+  try {
+    ran = run_rig(rig, s, options);
+  } catch (const std::invalid_argument&) {
+    throw;
+  } catch (const EpisodeFailed&) {
+    throw;
+  } catch (const std::runtime_error& e) {  // e.g. a thread that could not start
+    throw EpisodeFailed(std::string("could not run: ") + e.what());
+  }
   return collect_result(s, rig, ran);
 }
 

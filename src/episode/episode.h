@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,14 @@ struct EpisodeOptions {
   std::vector<InProcessAllocator> allocators;     // known to the checks and every robot
 };
 
+// Thrown by run_episode when a valid scenario could not run (outcome "failed", exit 5): a port
+// held by another program, a World MuJoCo could not build, a thread that could not start. The
+// message names the cause ("could not run: robot r0 (127.0.0.11): cannot listen on TCP ...").
+class EpisodeFailed : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // What run_episode() produced: the result and the sampled ground-truth/odometry trajectories.
 struct EpisodeRun {
   EpisodeResult result;                      // for result.json
@@ -59,7 +68,8 @@ struct EpisodeRun {
 // a robot). The scenario's network block says who hosts (network.host) and who may command the
 // robots. Writes <outputs.dir>/messages.jsonl while it runs when outputs.messages. Raises the
 // process's open-file limit when the team needs it (fd_budget.h). Throws std::runtime_error when
-// that limit cannot hold the team or sockets cannot be bound (e.g. the ports are taken).
+// that limit cannot hold the team; EpisodeFailed when the episode could not run (e.g. a port is
+// taken: the message names the endpoint and the port).
 EpisodeRun run_episode(const Scenario& scenario, const EpisodeOptions& options = {});
 
 // Writes result.json and, as the scenario's outputs ask, trajectories.csv and paths.png into

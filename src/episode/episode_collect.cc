@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <string>
 #include <vector>
@@ -51,6 +52,31 @@ std::string describe_undecided(const std::vector<RobotOut>& robots) {
            ("robot " + std::to_string(r.index) + " (" + r.address + "): never decided");
   }
   return out;
+}
+
+// "robot 0 (127.0.0.10): QUIT from 127.0.0.2 at 2.03 s; robot 2 (127.0.0.12): failed at 5.00 s,
+// no recover event" for every robot that quit or failed for good; "" when none did.
+std::string describe_gone(const std::vector<agents::AgentResult>& results, const Rig& rig) {
+  std::string out;
+  const std::vector<std::optional<double>> failed = rig.mission->failed_s();
+  char at[32];
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const agents::AgentResult& ar = results[i];
+    const std::string who = "robot " + std::to_string(i) + " (" + rig.addresses[i] + "): ";
+    if (ar.quit) {
+      std::snprintf(at, sizeof at, "%.2f", ar.quit_s);
+      out += (out.empty() ? "" : "; ") + who + "QUIT from " + ar.quit_from + " at " + at + " s";
+    } else if (rig.mission->failed_for_good(static_cast<int>(i)) && failed[i]) {
+      std::snprintf(at, sizeof at, "%.2f", *failed[i]);
+      out += (out.empty() ? "" : "; ") + who + "failed at " + at + " s, no recover event";
+    }
+  }
+  return out;
+}
+
+// True when robot `r` has no decision that derived an assignment (none, or one QUIT cut short).
+bool undecided(const RobotOut& r) {
+  return r.decision_outcome.empty() || r.decision_outcome == "quit";
 }
 
 // `a` and `b` joined by "; " (either may be empty).
@@ -268,7 +294,15 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
   res.mission = mission_out(mi);
   res.mission.optimum = mission_optimum(s, results);
 
-  if (replans) {
+  // Every robot quit or failed for good before the run completed: the run ended then, and says
+  // why (not at the time limit).
+  const std::string gone = ran.all_finished ? describe_gone(results, rig) : "";
+  char ended_at[96];
+  std::snprintf(ended_at, sizeof ended_at, "every robot had finished at %.2f s: ", res.sim_time_s);
+  if (replans && !gone.empty()) {
+    res.outcome = tracker.all_done() ? Outcome::kCompleted : Outcome::kNotReached;
+    res.reason = ended_at + gone + (tracker.all_done() ? "" : "; " + tracker.describe_open());
+  } else if (replans) {
     // A mission ends by its targets: every one served or cancelled, or the time limit. Under
     // an external host the run ends by QUIT, and the tracker says whether that was the end.
     if (completed && (!external || tracker.all_done())) {
@@ -290,6 +324,17 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
                  std::to_string(idle) + " of " + std::to_string(n) +
                  " robots idle after a decision" +
                  (external ? ", " + std::to_string(quit) + " quit by the external host" : "");
+  } else if (!external && !gone.empty() &&
+             std::any_of(res.robots.begin(), res.robots.end(), undecided)) {
+    // The built-in host's run, ended because every robot quit (a QUIT from elsewhere) or failed
+    // before every one decided: no decision, with who and when.
+    res.outcome = Outcome::kNoDecision;
+    std::string who;
+    for (const RobotOut& r : res.robots) {
+      if (!undecided(r)) continue;
+      who += (who.empty() ? "" : ", ") + std::to_string(r.index);
+    }
+    res.reason = ended_at + gone + "; never decided: robot " + who;
   } else if (external && static_cast<int>(views.size()) < n) {
     // A robot that never decided: no decision, whoever ended the run (not no_agreement: nobody
     // disagreed).
@@ -325,6 +370,9 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
       res.reason = "ended by QUIT from the external host" +
                    (res.reason.empty() ? std::string() : "; " + res.reason);
     }
+  }
+  if (!gone.empty() && res.reason.rfind(ended_at, 0) != 0) {
+    res.reason = join(ended_at + gone, res.reason);
   }
   if (res.watchdog_fires > 0) {
     GARCIA_LOG(kWarn, "episode") << "the lockstep watchdog fired " << res.watchdog_fires

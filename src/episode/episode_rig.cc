@@ -36,6 +36,20 @@ alloc::Params to_params(const nlohmann::json& p) {
   return out;
 }
 
+// f(), with a std::runtime_error it throws (a port another program holds, a model MuJoCo
+// cannot compile) rethrown as EpisodeFailed naming `what`; a bad scenario stays
+// std::invalid_argument.
+template <typename F>
+auto could_not_run(const std::string& what, F&& f) {
+  try {
+    return f();
+  } catch (const std::invalid_argument&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    throw EpisodeFailed("could not run: " + what + ": " + e.what());
+  }
+}
+
 LockstepGate::Options gate_options(const Scenario& s, const EpisodeOptions& options) {
   LockstepGate::Options o;
   o.mode = s.clock.mode;
@@ -62,7 +76,9 @@ Rig::Rig(const Scenario& s, const EpisodeOptions& options, const std::string& mo
   wc.trajectory_period = s.outputs.sample_period_s;
   wc.tiles.layout = s.physics.tiles;
   wc.tiles.threads = s.physics.threads;
-  world = std::make_unique<World>(scene_spec_of(s, models_dir), wc, &gate);
+  world = could_not_run("the World could not be built", [&] {
+    return std::make_unique<World>(scene_spec_of(s, models_dir), wc, &gate);
+  });
   const maps::GridSpec grid = world->grid();
   occupancy = arena_occupancy(s.arena, models_dir);
   mission = std::make_unique<MissionDriver>(s, grid);
@@ -94,8 +110,10 @@ Rig::Rig(const Scenario& s, const EpisodeOptions& options, const std::string& mo
 
   const bool external = host_options.external;
   if (!external) {
-    host = std::make_unique<agents::HostController>(endpoint(s.network.host_address), services,
-                                                    &world->clock(), &gate);
+    host = could_not_run("the host (" + s.network.host_address + ")", [&] {
+      return std::make_unique<agents::HostController>(endpoint(s.network.host_address), services,
+                                                      &world->clock(), &gate);
+    });
   }
   for (int i = 0; i < n; ++i) {
     agents::AgentConfig ac;
@@ -121,9 +139,11 @@ Rig::Rig(const Scenario& s, const EpisodeOptions& options, const std::string& mo
       ac.task_service.push_back(agents::TaskService{net::Cell{s.targets[j].row, s.targets[j].col},
                                                     timing_of(s, j).service_s});
     }
-    agents.push_back(std::make_unique<agents::RobotAgent>(
-        ac, endpoint(ac.address), services, registry, world->hardware(i), world->clock(), &gate,
-        agents::agent_rng(s.seed, i)));
+    agents.push_back(could_not_run("robot " + ac.name + " (" + ac.address + ")", [&] {
+      return std::make_unique<agents::RobotAgent>(ac, endpoint(ac.address), services, registry,
+                                                  world->hardware(i), world->clock(), &gate,
+                                                  agents::agent_rng(s.seed, i));
+    }));
   }
 
   script.rows = grid.rows;
@@ -168,20 +188,25 @@ RigRun run_rig(Rig& rig, const Scenario& s, const EpisodeOptions& options) {
     });
   }
 
-  // Done = every robot idle after a decision (external host: every robot quit). Checked in the
-  // tick callback, which runs after the gate saw every agent parked (lockstep), so the check
-  // does not race the agents.
+  // Done = every robot idle after a decision (external host: every robot quit; a mission: every
+  // target served or cancelled), or every robot finished and nothing else can happen: each
+  // quit (QUIT), failed with no recover event to come, or (one decision, no mission) idle after
+  // its decision. Checked in the tick callback, which runs after the gate saw every agent parked
+  // (lockstep), so the check does not race the agents.
   bool done = false;
+  bool all_finished = false;
   auto last_report = wall_start;
   world.set_tick_callback([&](const World& w) {
     // settled: idle after a decision (ends the run); decided: has a target (moving to it, or
     // its last decision gave one); arrived: its last decision ended "arrived". A failed
     // decision settles a robot but neither decides nor arrives it, on the progress line.
     int settled = 0, decided = 0, arrived = 0, quit = 0;
+    int ended = 0;  // robots that can do nothing more: quit, failed for good, settled (one-shot)
     std::vector<RobotTick> ticks;
     std::vector<agents::AgentPhase> phases;
     for (int i = 0; i < n; ++i) {
       auto& a = rig.agents[static_cast<std::size_t>(i)];
+      const bool gone = a->finished() || mission.failed_for_good(i);
       quit += a->finished() ? 1 : 0;
       const agents::RobotAgent::Progress p = a->progress();
       const Pose2 truth = w.true_pose(i);
@@ -200,6 +225,10 @@ RigRun run_rig(Rig& rig, const Scenario& s, const EpisodeOptions& options) {
         decided += p.last_target >= 0 ? 1 : 0;
         arrived += p.last_arrived ? 1 : 0;
       }
+      // Settled ends a one-shot robot of the built-in host (no round follows); an external
+      // host may still send one.
+      const bool settled_now = p.phase == agents::AgentPhase::kIdle && p.decisions > 0;
+      ended += gone || (settled_now && replan == Replan::kNone && !external) ? 1 : 0;
     }
     for (const EventSpec& e : mission.on_tick(w.clock().now_s(), ticks, phases)) {
       // Every agent is parked here (lockstep): the switch takes effect at the next tick.
@@ -217,6 +246,9 @@ RigRun run_rig(Rig& rig, const Scenario& s, const EpisodeOptions& options) {
     } else {
       done = mission.finished();
     }
+    // Nothing else can happen: end now, with the reason, instead of at the time limit.
+    all_finished = !done && ended == n && !mission.service_pending();
+    done = done || all_finished;
     if (options.on_progress) {
       const auto now = std::chrono::steady_clock::now();
       if (done || now - last_report >= options.progress_every) {
@@ -229,6 +261,7 @@ RigRun run_rig(Rig& rig, const Scenario& s, const EpisodeOptions& options) {
   });
   RigRun run;
   run.completed = world.run_until([&] { return done; }, s.time_limit_s);
+  run.all_finished = run.completed && all_finished;
   run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   world.set_tick_callback(nullptr);
 

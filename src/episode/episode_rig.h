@@ -48,7 +48,11 @@ struct Rig {
 struct RigRun {
   bool completed = false;  // every robot idle after a decision (external: every robot quit;
                            // a mission with a replan policy: every target served or cancelled)
-  double wall_s = 0;       // wall time from the start of the threads to the end
+  // Ended before the time limit because every robot had finished (quit, failed for good, or
+  // idle after a decision) and nothing else could happen, though the run did not complete as
+  // above (e.g. the host's QUIT reached every robot before it decided). Then completed is true.
+  bool all_finished = false;
+  double wall_s = 0;  // wall time from the start of the threads to the end
 };
 
 // Starts the host and the agents, runs the world until done or the time limit (reporting

@@ -38,6 +38,17 @@ std::vector<Cell> MissionDriver::initial_targets() const {
   return out;
 }
 
+bool MissionDriver::failed_for_good(int robot) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const std::size_t r = static_cast<std::size_t>(robot);
+  if (r >= failed_since_.size() || !failed_since_[r]) return false;
+  for (std::size_t k = next_event_; k < scenario_.events.size(); ++k) {
+    const EventSpec& e = scenario_.events[k];
+    if (e.kind == EventKind::kRecover && e.robot == robot) return false;
+  }
+  return true;
+}
+
 std::vector<EventSpec> MissionDriver::on_tick(double now_s, const std::vector<RobotTick>& robots,
                                               const std::vector<agents::AgentPhase>& phases) {
   std::lock_guard<std::mutex> lock(mutex_);

@@ -40,6 +40,9 @@ class MissionDriver {
   std::vector<Cell> initial_targets() const;  // the targets known at t = 0 (the first TAR)
   std::vector<std::optional<double>> failed_s() const;   // robot i's first failure (null: none)
   std::vector<double> failed_for_s(double end_s) const;  // robot i's time failed up to end_s
+  // Robot i is failed (powered off) and no event still to come recovers it: it can do nothing
+  // more in this run.
+  bool failed_for_good(int robot) const;
 
  private:
   mutable std::mutex mutex_;  // the World thread writes, the host thread takes rounds

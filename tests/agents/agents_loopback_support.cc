@@ -3,12 +3,13 @@
 #include <algorithm>
 
 #include "core/rng.h"
+#include "../test_watchdog.h"
 
 namespace garcia::agents::testing {
 
 LoopbackTeam::LoopbackTeam(const TeamSpec& spec) : spec_(spec) {
   LockstepGate::Options go;
-  go.watchdog = std::chrono::seconds(20);  // a loaded machine must not force a tick
+  go.watchdog = kTestWatchdog;  // a loaded machine must not force a tick
   gate_ = std::make_unique<LockstepGate>(go);
   directory_ = std::make_unique<net::InProcessDirectory>(gate_.get());
   SceneSpec scene;

@@ -13,6 +13,7 @@
 
 #include "core/sim_clock.h"
 #include "net/directory.h"
+#include "../test_watchdog.h"
 
 namespace garcia::agents {
 namespace {
@@ -82,7 +83,7 @@ struct Rig {
   }
   static LockstepGate::Options options() {
     LockstepGate::Options o;
-    o.watchdog = std::chrono::milliseconds(20000);  // never forced on a loaded machine
+    o.watchdog = kTestWatchdog;  // never forced on a loaded machine
     return o;
   }
   // One control tick, as the World does it: wait for quiescence, advance, release.

@@ -1,6 +1,8 @@
-# Tests of the arena binary's episode commands (they exec it). Ports 22200-22399 on loopback.
+# Tests of the arena binary's episode commands (they exec it), on loopback; each file's ports
+# are in tests/port_blocks.cmake.
 garcia_add_test(cli_tests
   SOURCES run_command_test.cc run_options_test.cc report_command_test.cc bench_episode_test.cc
+          run_failures_test.cc run_early_end_test.cc
   LIBS garcia_core nlohmann_json::nlohmann_json mujoco::mujoco
   TIMEOUT 600)
 add_dependencies(cli_tests arena)

@@ -1,6 +1,6 @@
 // Tests of the episode commands of the arena binary (src/cli/run_command.cc, render_command.cc,
 // sweep_command.cc, list_command.cc): exit codes, messages naming the field, the files written.
-// Ports 22200-22399, distinct per TEST.
+// Ports 22200-22299 (tests/port_blocks.cmake), distinct per TEST.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -117,7 +117,7 @@ TEST(RunCommand, ARobotThatDidNotReachItsTargetExitsSeven) {
       "robots": [{"row": 1, "col": 6}, {"row": 7, "col": 0}],
       "targets": [{"row": 0, "col": 3}, {"row": 4, "col": 0}], "time_limit_s": 60})");
   std::string out;
-  EXPECT_EQ(run_scenario(tmp, j, &out, 22386), 7) << out;
+  EXPECT_EQ(run_scenario(tmp, j, &out, 22250), 7) << out;
   EXPECT_NE(out.find("not_reached: 2 robots, 2 targets, reached 1 of 2"), std::string::npos) << out;
   EXPECT_NE(out.find("robot 0 (127.0.0.10): target 0 at (0, 3) not reached"), std::string::npos)
       << out;
@@ -136,7 +136,7 @@ TEST(RunCommand, ACellAnObstacleCoversIsRefused) {
   const json j = json::parse(R"({"arena": "obstacles",
       "robots": [{"row": 7, "col": 0}], "targets": [{"row": 2, "col": 2}]})");
   std::string out;
-  EXPECT_EQ(run_scenario(tmp, j, &out, 22388), 1) << out;
+  EXPECT_EQ(run_scenario(tmp, j, &out, 22252), 1) << out;
   EXPECT_NE(out.find("targets[0]: cell (2, 2) is covered by obstacle 'box_a'"), std::string::npos)
       << out;
   EXPECT_FALSE(std::filesystem::exists(tmp.file("out/result.json")));
@@ -193,7 +193,7 @@ TEST(SweepCommand, WritesSummaryAndAggregate) {
                      {"allocators", {"column-decided", "greedy"}},
                      {"seeds", {1, 2}},
                      {"out", tmp.file("sw")},
-                     {"base_port", 22300}};
+                     {"base_port", 22240}};
   std::ofstream(tmp.file("spec.json")) << spec.dump(2);
   std::string out;
   const int rc = testing::run_command(
@@ -213,7 +213,7 @@ TEST(SweepCommand, AnEpisodeWithoutAnOutcomeFailsTheSweep) {
   // Killed by the wall-clock limit long before it can write result.json: the row says so and
   // the sweep's exit status counts it (it exited 0 before).
   TempDir tmp("cli-sweep-killed");
-  const json spec = {{"base", good()}, {"out", tmp.file("sw")}, {"base_port", 22390}};
+  const json spec = {{"base", good()}, {"out", tmp.file("sw")}, {"base_port", 22260}};
   std::ofstream(tmp.file("spec.json")) << spec.dump(2);
   std::string out;
   const int rc = testing::run_command(

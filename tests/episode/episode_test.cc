@@ -31,7 +31,7 @@ Scenario on_ports(Scenario s, int udp, const std::string& dir) {
 TEST_F(EpisodeTest, DefaultEpisodeEndToEnd) {
   TempDir tmp("default");
   const Scenario s = on_ports(default_scenario(), 22000, tmp.str());
-  const EpisodeRun run = run_episode(s);
+  const EpisodeRun run = run_episode(s, testing::test_options());
   write_episode_outputs(run);
   const EpisodeResult& r = run.result;
   EXPECT_EQ(r.outcome, Outcome::kCompleted) << r.reason;
@@ -107,7 +107,7 @@ TEST_F(EpisodeTest, PathCostsChangeTheAssignment) {
     TempDir tmp("costs-" + costs);
     s.allocator.costs = costs;
     const EpisodeResult r =
-        run_episode(on_ports(s, costs == "path" ? 22096 : 22094, tmp.str())).result;
+        run_episode(on_ports(s, costs == "path" ? 22096 : 22094, tmp.str()), testing::test_options()).result;
     ASSERT_EQ(r.outcome, Outcome::kCompleted) << costs << ": " << r.reason;
     const std::vector<std::optional<int>> want = costs == "path"
                                                      ? std::vector<std::optional<int>>{1, 0}
@@ -125,8 +125,8 @@ TEST_F(EpisodeTest, LockstepIsDeterministic) {
   Scenario s = default_scenario();
   s.outputs.image = false;
   s.seed = 7;
-  const EpisodeRun ra = run_episode(on_ports(s, 22010, a.str()));
-  const EpisodeRun rb = run_episode(on_ports(s, 22010, b.str()));
+  const EpisodeRun ra = run_episode(on_ports(s, 22010, a.str()), testing::test_options());
+  const EpisodeRun rb = run_episode(on_ports(s, 22010, b.str()), testing::test_options());
   write_episode_outputs(ra);
   write_episode_outputs(rb);
   nlohmann::json ja = without_run_dependent(to_json(ra.result));
@@ -143,7 +143,7 @@ TEST_F(EpisodeTest, RealtimeClockIsPaced) {
   s.clock.mode = ClockMode::kRealtime;
   s.clock.rtf = 40;
   s.outputs.image = false;
-  const EpisodeRun run = run_episode(s);
+  const EpisodeRun run = run_episode(s, testing::test_options());
   EXPECT_EQ(run.result.outcome, Outcome::kCompleted) << run.result.reason;
   EXPECT_TRUE(run.result.valid);
   // Paced at 40x: the wall time is at least sim/40 (minus scheduling slack), never far faster.
@@ -158,7 +158,7 @@ TEST_F(EpisodeTest, MoreRobotsThanTargetsShowsTheListingFlaw) {
                    (testing::source_dir() / "scenarios/more-robots-than-targets.json").string()),
                22020, tmp.str());
   s.outputs.image = false;
-  const EpisodeRun run = run_episode(s);
+  const EpisodeRun run = run_episode(s, testing::test_options());
   const EpisodeResult& r = run.result;
   // Two robots on one target cannot both stand on it: the episode did not complete (it said
   // `completed` before robots had to reach their targets, which was not true).
@@ -184,7 +184,7 @@ TEST_F(EpisodeTest, MoreRobotsThanTargetsShowsTheListingFlaw) {
   TempDir tmp2("flaw-fixed");
   Scenario fixed = on_ports(s, 22022, tmp2.str());
   fixed.allocator.name = "column-decided-corrected";
-  const EpisodeRun run2 = run_episode(fixed);
+  const EpisodeRun run2 = run_episode(fixed, testing::test_options());
   EXPECT_TRUE(run2.result.valid);
   EXPECT_EQ(run2.result.outcome, Outcome::kCompleted) << run2.result.reason;
 }
@@ -194,7 +194,7 @@ TEST_F(EpisodeTest, TimeLimitIsReported) {
   Scenario s = on_ports(default_scenario(), 22040, tmp.str());
   s.time_limit_s = 3;  // the far robot needs ~20 s
   s.outputs.image = false;
-  const EpisodeRun run = run_episode(s);
+  const EpisodeRun run = run_episode(s, testing::test_options());
   EXPECT_EQ(run.result.outcome, Outcome::kTimeLimit);
   EXPECT_EQ(exit_code(run.result.outcome), 3);
   EXPECT_NE(run.result.reason.find("time limit"), std::string::npos);
@@ -216,7 +216,7 @@ TEST_F(EpisodeTest, ATeamWhosePrefsDoNotFitDecidesOnTheOpenArena) {
     s.network.loss = loss;
     s.outputs.image = false;
     s.outputs.trajectories = false;
-    const EpisodeResult r = run_episode(on_ports(s, loss > 0 ? 22092 : 22090, tmp.str())).result;
+    const EpisodeResult r = run_episode(on_ports(s, loss > 0 ? 22092 : 22090, tmp.str()), testing::test_options()).result;
     EXPECT_TRUE(r.agreement) << r.reason;
     EXPECT_TRUE(r.valid) << r.reason;
     ASSERT_EQ(r.robots.size(), 10u);
@@ -236,7 +236,7 @@ TEST_F(EpisodeTest, InvalidScenarioThrowsNamingTheField) {
   Scenario s = default_scenario();
   s.targets[2] = {12, 3};
   try {
-    run_episode(s);
+    run_episode(s, testing::test_options());
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("targets[2].row"), std::string::npos) << e.what();

@@ -41,8 +41,8 @@ Scenario sixteen(const std::string& tiles, int threads, int udp, const std::stri
 
 TEST_F(EpisodeTilesTest, ATiledTeamDecidesAsOneModelDoesAndReachesItsTargetsAcrossBorders) {
   TempDir a("tiles-one"), b("tiles-four");
-  const EpisodeResult one = run_episode(sixteen("1", 1, 27500, a.str())).result;
-  const EpisodeResult four = run_episode(sixteen("2x2", 2, 27502, b.str())).result;
+  const EpisodeResult one = run_episode(sixteen("1", 1, 27500, a.str()), testing::test_options()).result;
+  const EpisodeResult four = run_episode(sixteen("2x2", 2, 27502, b.str()), testing::test_options()).result;
   ASSERT_EQ(one.outcome, Outcome::kCompleted) << one.reason;
   EXPECT_EQ(four.outcome, Outcome::kCompleted) << four.reason;
   EXPECT_EQ(four.assignment, one.assignment) << "the decision does not see the physics' tiles";
@@ -68,8 +68,8 @@ TEST_F(EpisodeTilesTest, ATiledTeamDecidesAsOneModelDoesAndReachesItsTargetsAcro
 
 TEST_F(EpisodeTilesTest, TheSameTiledScenarioGivesTheSameResultWhateverTheThreads) {
   TempDir a("tiles-t1"), b("tiles-t2");
-  const EpisodeResult r1 = run_episode(sixteen("2x2", 1, 27504, a.str())).result;
-  const EpisodeResult r2 = run_episode(sixteen("2x2", 2, 27506, b.str())).result;
+  const EpisodeResult r1 = run_episode(sixteen("2x2", 1, 27504, a.str()), testing::test_options()).result;
+  const EpisodeResult r2 = run_episode(sixteen("2x2", 2, 27506, b.str()), testing::test_options()).result;
   ASSERT_EQ(r1.robots.size(), r2.robots.size());
   for (std::size_t i = 0; i < r1.robots.size(); ++i) {
     EXPECT_EQ(r1.robots[i].final_pose.x, r2.robots[i].final_pose.x) << "robot " << i;
@@ -87,7 +87,7 @@ TEST_F(EpisodeTilesTest, ABadTileSettingIsRefusedNamingTheFieldAndWhatIsWrong) {
     Scenario s = default_scenario();
     s.physics.tiles = tiles;
     try {
-      run_episode(s);
+      run_episode(s, testing::test_options());
       ADD_FAILURE() << tiles << ": no exception";
     } catch (const std::invalid_argument& e) {
       EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();

@@ -2,7 +2,8 @@
 // scenario with column-decided-corrected at 10, 20 and 30% loss of every UDP datagram and TCP
 // message, over several seeds. Every episode must complete with agreement and validity, every
 // robot on its target, and result.json must count what the recovery cost (docs/protocol.md,
-// "Loss"). Ports 22300-22399 (one pair per loss level), addresses 127.0.<block>.x.
+// "Loss"). Ports 22300-22339 (22300 + percent, one pair per loss level; tests/port_blocks.cmake),
+// addresses 127.0.<block>.x.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -38,9 +39,7 @@ TEST_P(LossRecovery, DefaultScenarioCompletesOnEverySeed) {
     s.outputs.image = false;
     s.outputs.messages = false;
     s.outputs.trajectories = false;
-    EpisodeOptions o;
-    o.watchdog = std::chrono::milliseconds(20000);
-    const EpisodeResult r = run_episode(s, o).result;
+    const EpisodeResult r = run_episode(s, testing::test_options()).result;
     EXPECT_EQ(r.outcome, Outcome::kCompleted) << percent << "% seed " << seed << ": " << r.reason;
     EXPECT_TRUE(r.agreement) << percent << "% seed " << seed;
     EXPECT_TRUE(r.valid) << percent << "% seed " << seed;

@@ -121,7 +121,7 @@ TEST_F(MissionAutonomousTest, TwelveTasksServeEveryTargetOnceWithEachAllocator) 
     SCOPED_TRACE(allocator);
     TempDir tmp("mission-auto-" + allocator);
     const EpisodeRun run =
-        run_episode(testing::twelve_tasks(Replan::kAutonomous, allocator, port, tmp.str()));
+        run_episode(testing::twelve_tasks(Replan::kAutonomous, allocator, port, tmp.str()), testing::test_options());
     port += 2;
     const EpisodeResult& r = run.result;
     expect_served_once_without_begin(r, 2);
@@ -141,7 +141,7 @@ TEST_F(MissionAutonomousTest, TwelveTasksServeEveryTargetOnceWithEachAllocator) 
 TEST_F(MissionAutonomousTest, AFailedRobotsTargetIsServedByAnother) {
   TempDir tmp("mission-auto-failure");
   const Scenario s = autonomous("robot-failure.json", 27020, tmp.str());
-  const EpisodeRun run = run_episode(s);
+  const EpisodeRun run = run_episode(s, testing::test_options());
   const EpisodeResult& r = run.result;
   expect_served_once_without_begin(r, 2);
   const MissionRobotOut& failed = r.mission.robots[1];
@@ -180,7 +180,7 @@ Scenario fail_and_recover(int udp, const std::string& dir) {
 TEST_F(MissionAutonomousTest, ARecoveredRobotJoinsTheTeamAgain) {
   TempDir tmp("mission-auto-recover");
   const Scenario s = fail_and_recover(27024, tmp.str());
-  const EpisodeRun run = run_episode(s);
+  const EpisodeRun run = run_episode(s, testing::test_options());
   const EpisodeResult& r = run.result;
   expect_served_once_without_begin(r, 2);
   bool served_after_recovery = false;

@@ -54,9 +54,9 @@ inline Scenario shipped_with(Replan replan, const std::string& name, int udp,
 // Runs `s` twice, the second time into `other_dir`, expects the same result.json (wall fields
 // aside) and returns the first run.
 inline EpisodeRun expect_same_on_repeat(Scenario s, const std::string& other_dir) {
-  EpisodeRun first = run_episode(s);
+  EpisodeRun first = run_episode(s, testing::test_options());
   s.outputs.dir = other_dir;
-  const EpisodeRun second = run_episode(s);
+  const EpisodeRun second = run_episode(s, testing::test_options());
   EXPECT_EQ(without_run_dependent(to_json(first.result)),
             without_run_dependent(to_json(second.result)));
   return first;

@@ -26,7 +26,7 @@ Scenario shipped(const std::string& name, int udp, const std::string& dir) {
 TEST_F(MissionEpisodeTest, OneShotRunHasOneRoundMission) {
   TempDir tmp("mission-one-shot");
   const Scenario s = shipped("thesis-figure-24.json", 22400, tmp.str());
-  const EpisodeRun run = run_episode(s);
+  const EpisodeRun run = run_episode(s, testing::test_options());
   const EpisodeResult& r = run.result;
   EXPECT_EQ(r.outcome, Outcome::kCompleted) << r.reason;
   EXPECT_EQ(r.mission.rounds, 1);
@@ -56,7 +56,7 @@ TEST_F(MissionEpisodeTest, TwelveTasksOnIdleServeEveryTargetOnceWithEachAllocato
     Scenario s = shipped("mission-12-tasks.json", port, tmp.str());
     port += 2;
     s.allocator.name = allocator;
-    const EpisodeRun run = run_episode(s);
+    const EpisodeRun run = run_episode(s, testing::test_options());
     const EpisodeResult& r = run.result;
     ASSERT_EQ(r.outcome, Outcome::kCompleted) << r.reason;
     testing::expect_all_served_once(r);
@@ -83,7 +83,7 @@ TEST_F(MissionEpisodeTest, CancelledTargetIsNotServedAndTheMissionCompletes) {
   cancel.kind = EventKind::kCancel;
   cancel.target = 11;  // appears at 120 s: cancelled before anyone knew of it
   s.events.push_back(cancel);
-  const EpisodeResult r = run_episode(s).result;
+  const EpisodeResult r = run_episode(s, testing::test_options()).result;
   ASSERT_EQ(r.outcome, Outcome::kCompleted) << r.reason;
   EXPECT_FALSE(r.mission.targets[11].served_s.has_value());
   EXPECT_FALSE(r.mission.targets[11].first_assigned_s.has_value());
@@ -94,7 +94,7 @@ TEST_F(MissionEpisodeTest, TimeLimitNamesTheOpenTargets) {
   TempDir tmp("mission-limit");
   Scenario s = shipped("mission-12-tasks.json", 22450, tmp.str());
   s.time_limit_s = 60;  // targets appear until 120 s
-  const EpisodeResult r = run_episode(s).result;
+  const EpisodeResult r = run_episode(s, testing::test_options()).result;
   EXPECT_EQ(r.outcome, Outcome::kTimeLimit);
   EXPECT_NE(r.reason.find("open targets"), std::string::npos) << r.reason;
   EXPECT_NE(r.reason.find("11 (5, 7)"), std::string::npos) << r.reason;
@@ -104,7 +104,7 @@ TEST_F(MissionEpisodeTest, TimeLimitNamesTheOpenTargets) {
 TEST_F(MissionEpisodeTest, AFailedRobotsTargetIsServedByAnother) {
   TempDir tmp("mission-failure");
   const Scenario s = shipped("robot-failure.json", 22460, tmp.str());
-  const EpisodeRun run = run_episode(s);
+  const EpisodeRun run = run_episode(s, testing::test_options());
   const EpisodeResult& r = run.result;
   ASSERT_EQ(r.outcome, Outcome::kCompleted) << r.reason;
   // Robot 1 was sent to a target, failed on its way at 6 s and never served it.

@@ -86,7 +86,7 @@ TEST_F(MissionEventsTest, AStalledRobotReportsStallStaysPutAndItsTargetIsServedL
   TempDir tmp("events-stall");
   constexpr double kAt = 6, kFor = 12;
   const Scenario s = mission(27100, tmp.str(), {stall(kAt, 1, kFor)});
-  const EpisodeRun run = run_episode(s);
+  const EpisodeRun run = run_episode(s, testing::test_options());
   const EpisodeResult& r = run.result;
   ASSERT_EQ(r.outcome, Outcome::kCompleted) << r.reason;
   expect_all_served(r);
@@ -136,7 +136,7 @@ TEST_F(MissionEventsTest, StallOfAFailedRobotAndOverlappingStallsRunAndTheMissio
   recover.kind = EventKind::kRecover;
   const Scenario s =
       mission(27102, tmp.str(), {fail, stall(5, 0, 4), stall(6, 2, 4), stall(8, 2, 6), recover});
-  const EpisodeRun run = run_episode(s);
+  const EpisodeRun run = run_episode(s, testing::test_options());
   const EpisodeResult& r = run.result;
   ASSERT_EQ(r.outcome, Outcome::kCompleted) << r.reason;
   expect_all_served(r);
@@ -162,7 +162,7 @@ TEST_F(MissionEventsTest, LossBurstDropsOnlyInItsWindowAndRepeatsExactly) {
   TempDir base_dir("events-loss-base");
   Scenario s = mission(27110, base_dir.str(), {}, true);
   s.outputs.messages = true;
-  const EpisodeResult base = run_episode(s).result;
+  const EpisodeResult base = run_episode(s, testing::test_options()).result;
   ASSERT_EQ(base.outcome, Outcome::kCompleted) << base.reason;
   EXPECT_EQ(base.messages.dropped, 0u);
   const std::vector<double> begins =
@@ -184,7 +184,7 @@ TEST_F(MissionEventsTest, LossBurstDropsOnlyInItsWindowAndRepeatsExactly) {
   TempDir a("events-loss-a"), b("events-loss-b");
   s = mission(27112, a.str(), {loss(at, for_s, 0.5)}, true);
   s.outputs.messages = true;
-  const EpisodeRun first = run_episode(s);
+  const EpisodeRun first = run_episode(s, testing::test_options());
   const EpisodeResult& r = first.result;
   ASSERT_EQ(r.outcome, Outcome::kCompleted) << r.reason;
   expect_all_served(r);
@@ -215,7 +215,7 @@ TEST_F(MissionEventsTest, LossBurstDropsOnlyInItsWindowAndRepeatsExactly) {
   s.outputs.dir = b.str();
   s.network.udp_port = 27114;
   s.network.tcp_port = 27115;
-  const EpisodeRun second = run_episode(s);
+  const EpisodeRun second = run_episode(s, testing::test_options());
   nlohmann::json j1 = without_run_dependent(to_json(first.result));
   nlohmann::json j2 = without_run_dependent(to_json(second.result));
   for (nlohmann::json* j : {&j1, &j2}) {  // the ports and directory differ by design
@@ -231,7 +231,7 @@ TEST_F(MissionEventsTest, LossBurstDropsOnlyInItsWindowAndRepeatsExactly) {
 TEST_F(MissionEventsTest, LossBurstOverTheSetupStretchesTheHostsResend) {
   TempDir tmp("events-loss-setup");
   Scenario s = mission(27120, tmp.str(), {loss(0, 3, 0.5)});
-  const EpisodeResult r = run_episode(s).result;
+  const EpisodeResult r = run_episode(s, testing::test_options()).result;
   ASSERT_EQ(r.outcome, Outcome::kCompleted) << r.reason;
   expect_all_served(r);
   EXPECT_GT(r.messages.dropped, 0u);

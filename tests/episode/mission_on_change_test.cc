@@ -41,7 +41,7 @@ TEST_F(OnChangeTest, TwelveTasksServeEveryTargetOnceWithEachAllocator) {
     SCOPED_TRACE(allocator);
     TempDir tmp("on-change-12-" + allocator);
     const EpisodeRun run =
-        run_episode(testing::twelve_tasks(Replan::kOnChange, allocator, port, tmp.str()));
+        run_episode(testing::twelve_tasks(Replan::kOnChange, allocator, port, tmp.str()), testing::test_options());
     port += 2;
     const EpisodeResult& r = run.result;
     ASSERT_EQ(r.outcome, Outcome::kCompleted) << r.reason;
@@ -70,7 +70,7 @@ TEST_F(OnChangeTest, AnAppearingTargetFlushesTheQueueAndTurnsARobotTowardIt) {
   s.targets = {{0, 0}, {0, 7}, {8, 1}};
   s.timing = {{}, {}, {4.0, 0.0}};
   s.allocator.name = "hungarian";
-  const EpisodeRun run = run_episode(s);
+  const EpisodeRun run = run_episode(s, testing::test_options());
   const EpisodeResult& r = run.result;
   ASSERT_EQ(r.outcome, Outcome::kCompleted) << r.reason;
   testing::expect_all_served_once(r);
@@ -100,7 +100,7 @@ TEST_F(OnChangeTest, AnAppearingTargetFlushesTheQueueAndTurnsARobotTowardIt) {
 TEST_F(OnChangeTest, AFailedRobotsTargetIsServedByAnother) {
   TempDir tmp("on-change-failure");
   const Scenario s = on_change("robot-failure.json", 27430, tmp.str());
-  const EpisodeResult r = run_episode(s).result;
+  const EpisodeResult r = run_episode(s, testing::test_options()).result;
   ASSERT_EQ(r.outcome, Outcome::kCompleted) << r.reason;
   const MissionRobotOut& failed = r.mission.robots[1];
   EXPECT_EQ(failed.failed_s, std::optional<double>(6.0));

@@ -37,7 +37,7 @@ TEST_F(MissionRoutesTest, TwelveTasksOnIdleServeEveryTargetOnceWithRouteAllocato
     // Map-aware, step by step: a robot parked on a served task is an obstacle a route's later
     // legs must go around (thesis-grid drives open loop into it and ends the round blocked).
     s.planner = "astar";
-    const EpisodeRun run = run_episode(s);
+    const EpisodeRun run = run_episode(s, testing::test_options());
     const EpisodeResult& r = run.result;
     ASSERT_EQ(r.outcome, Outcome::kCompleted) << r.reason;
     const MissionOut& m = r.mission;
@@ -80,7 +80,7 @@ TEST_F(MissionRoutesTest, SmallStaticMissionReportsTheGapToTheExhaustiveOptimum)
   s.timing.resize(std::min<std::size_t>(s.timing.size(), 4));
   s.allocator.name = "ssi-auction";
   s.planner = "astar";
-  const EpisodeRun run = run_episode(s);
+  const EpisodeRun run = run_episode(s, testing::test_options());
   const EpisodeResult& r = run.result;
   ASSERT_EQ(r.outcome, Outcome::kCompleted) << r.reason;
   ASSERT_TRUE(r.mission.optimum.has_value());
@@ -104,7 +104,7 @@ TEST_F(MissionRoutesTest, SmallStaticMissionReportsTheGapToTheExhaustiveOptimum)
   later.targets.resize(8);  // 8 targets but some appear after 0: not static
   later.timing.resize(std::min<std::size_t>(later.timing.size(), 8));
   later.time_limit_s = 30;  // the first round has decided and driven; the run need not end
-  const EpisodeResult r2 = run_episode(later).result;
+  const EpisodeResult r2 = run_episode(later, testing::test_options()).result;
   EXPECT_FALSE(r2.mission.optimum.has_value());
   EXPECT_FALSE(to_json(r2)["mission"].contains("optimum"));
 }

@@ -167,7 +167,7 @@ TEST(NetworkCheck, RunEpisodeRefusesAnInconsistentNetwork) {
   s.network.broadcast = "10.255.255.255";
   EXPECT_THROW(check_network(s), std::invalid_argument);
   try {
-    run_episode(s);
+    run_episode(s, testing::test_options());
     ADD_FAILURE() << "run_episode ran an episode whose broadcast reaches no robot";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("does not reach 127.0.0.10"), std::string::npos)
@@ -175,11 +175,11 @@ TEST(NetworkCheck, RunEpisodeRefusesAnInconsistentNetwork) {
   }
   s = default_scenario();
   s.network.allow_hosts = "10.0.0.0/8";
-  EXPECT_THROW(run_episode(s), std::invalid_argument);
+  EXPECT_THROW(run_episode(s, testing::test_options()), std::invalid_argument);
   s = default_scenario();
   s.network.host = HostKind::kExternal;  // with the default lockstep clock
   try {
-    run_episode(s);
+    run_episode(s, testing::test_options());
     ADD_FAILURE() << "run_episode ran an external host with the lockstep clock";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("clock.mode: an external host needs the realtime"),

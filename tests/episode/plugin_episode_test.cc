@@ -37,7 +37,7 @@ TEST(PluginEpisode, TheExamplePluginDrivesEveryRobotToItsTarget) {
   testing::TempDir tmp("plugin-example");
   Scenario s = quick(22340, 91, tmp.str());
   s.allocator = {"nearest-first", nlohmann::json::object(), GARCIA_EXAMPLE_PLUGIN};
-  const EpisodeRun run = run_episode(s);
+  const EpisodeRun run = run_episode(s, testing::test_options());
   const EpisodeResult& r = run.result;
   ASSERT_EQ(r.outcome, Outcome::kCompleted) << r.reason;
   EXPECT_TRUE(r.agreement);
@@ -59,7 +59,7 @@ TEST(PluginEpisode, APluginThatAnswersOutOfRangeEndsEachRoundRecordedNotTheProce
   Scenario s = quick(22342, 92, tmp.str());
   s.allocator = {"bad-output", nlohmann::json::object(), GARCIA_BAD_OUT_OF_RANGE_PLUGIN};
   s.time_limit_s = 60;
-  const EpisodeResult r = run_episode(s).result;
+  const EpisodeResult r = run_episode(s, testing::test_options()).result;
   EXPECT_EQ(r.outcome, Outcome::kNoDecision) << r.reason;
   EXPECT_EQ(exit_code(r.outcome), 6);
   EXPECT_NE(r.reason.find("robot 0 (127.0.92.10): decision failed: "), std::string::npos)
@@ -82,7 +82,7 @@ TEST(PluginEpisode, TheRoundPluginBidsOverTheWireAndDrivesEveryRobotToItsTarget)
   testing::TempDir tmp("plugin-round");
   Scenario s = quick(22352, 95, tmp.str());
   s.allocator = {"nearest-bid", nlohmann::json::object(), GARCIA_EXAMPLE_ROUND_PLUGIN};
-  const EpisodeRun run = run_episode(s);
+  const EpisodeRun run = run_episode(s, testing::test_options());
   const EpisodeResult& r = run.result;
   ASSERT_EQ(r.outcome, Outcome::kCompleted) << r.reason;
   EXPECT_TRUE(r.agreement);

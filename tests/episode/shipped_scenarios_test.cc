@@ -66,7 +66,7 @@ void expect_shipped(const std::string& name, int port, const Expected& want) {
   const fs::path p = testing::source_dir() / "scenarios" / name;
   TempDir tmp("shipped-" + p.stem().string());
   const Scenario loaded = load_scenario_file(p.string());
-  const EpisodeRun run = run_episode(quick(loaded, port, tmp.str()));
+  const EpisodeRun run = run_episode(quick(loaded, port, tmp.str()), testing::test_options());
   const EpisodeResult& r = run.result;
   EXPECT_EQ(to_string(r.outcome), std::string(to_string(want.outcome))) << r.reason;
   EXPECT_EQ(r.valid, want.valid) << r.reason;
@@ -136,7 +136,7 @@ TEST_F(ShippedTest, WallPathCostsChangeTheOptimalAssignment) {
     TempDir tmp("shipped-wall-" + costs);
     Scenario s = quick(load_scenario_file(p.string()), 24210, tmp.str());
     s.allocator.costs = costs;
-    const EpisodeRun run = run_episode(s);
+    const EpisodeRun run = run_episode(s, testing::test_options());
     const EpisodeResult& r = run.result;
     EXPECT_EQ(to_string(r.outcome), std::string("completed")) << r.reason;
     ASSERT_EQ(r.robots.size(), 2u);
@@ -260,7 +260,7 @@ TEST_F(ShippedTest, TenPercentLossStillCompletes) {
   Scenario s = quick(default_scenario(), 24240, tmp.str());
   s.network.loss = 0.1;
   s.seed = 5;
-  const EpisodeRun run = run_episode(s);
+  const EpisodeRun run = run_episode(s, testing::test_options());
   const EpisodeResult& r = run.result;
   EXPECT_EQ(r.outcome, Outcome::kCompleted) << r.reason;
   EXPECT_TRUE(r.valid);
@@ -284,7 +284,7 @@ TEST_F(ShippedTest, NoAgreementIsReportedWithExitStatusFour) {
   s.allocator.name = "coupled-selection-thesis";
   s.allocator.params = {{"max_iterations", 1}};
   s.time_limit_s = 120;
-  const EpisodeRun run = run_episode(s);
+  const EpisodeRun run = run_episode(s, testing::test_options());
   const EpisodeResult& r = run.result;
   EXPECT_EQ(r.outcome, Outcome::kNoAgreement) << r.reason;
   EXPECT_EQ(exit_code(r.outcome), 4);

@@ -213,7 +213,7 @@ TEST(SlurmScript, ATaskRunsItsSliceAndCollectExplainsTheRest) {
 TEST(SlurmScript, AnEpisodeOverItsWallLimitIsKilledAndSaysSo) {
   TempDir tmp("slurm-wall");
   const std::string dir = tmp.file("sw");
-  json spec = small_spec(dir, 24536, {"hungarian"});
+  json spec = small_spec(dir, 24538, {"hungarian"});
   spec["seeds"] = {1};
   // Paced at real time, the default episode (19.5 s simulated) cannot end within the 0.3 s
   // limit however fast the machine: a lockstep episode can (0.5 s here, idle).

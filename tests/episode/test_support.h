@@ -1,4 +1,5 @@
-// Shared helpers of the episode tests: a MuJoCo warning recorder, temporary directories,
+// Shared helpers of the episode tests: a MuJoCo warning recorder, temporary directories, the
+// options of a test episode (a watchdog a loaded machine cannot trip),
 // schema validation through tests/episode/validate_json.py, and running the arena binary.
 #pragma once
 
@@ -16,7 +17,9 @@
 #include <string>
 #include <vector>
 
+#include "../test_watchdog.h"
 #include "episode/catalog.h"
+#include "episode/episode.h"
 #include "episode/scenario_json.h"
 
 namespace garcia::episode::testing {
@@ -110,6 +113,14 @@ inline std::string read_file(const std::string& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+// The options every test episode runs with: the load-immune watchdog (test_watchdog.h), so a
+// test asserting watchdog_fires == 0 cannot be failed by a busy machine; the rest default.
+inline EpisodeOptions test_options() {
+  EpisodeOptions o;
+  o.watchdog = kTestWatchdog;
+  return o;
 }
 
 // A shipped scenario (scenarios/NAME) on ports udp, udp + 1, writing into `dir`, no image.

@@ -9,6 +9,7 @@
 #include "core/lockstep_gate.h"
 #include "net/endpoint.h"
 #include "net_test_util.h"
+#include "../test_watchdog.h"
 
 namespace garcia::net {
 namespace {
@@ -18,7 +19,7 @@ using testing::poll_until;
 
 LockstepGate::Options gate_options() {
   LockstepGate::Options o;
-  o.watchdog = std::chrono::seconds(20);  // far beyond any stall of a loaded machine
+  o.watchdog = kTestWatchdog;  // far beyond any stall of a loaded machine
   return o;
 }
 

@@ -10,6 +10,7 @@
 #include "core/lockstep_gate.h"
 #include "physics/demo_drive.h"
 #include "physics_test_support.h"
+#include "../test_watchdog.h"
 
 namespace garcia {
 namespace {
@@ -115,7 +116,7 @@ TEST_F(WorldTest, ControlPeriodMustBeAMultipleOfTheTimestep) {
 // (a move, then a pivot), and parks after handling each tick. The World may advance only when
 // every agent is parked, so each agent sees each result at the tick it ended.
 TEST_F(WorldTest, AgentThreadsDriveBodiesInLockstep) {
-  LockstepGate gate({ClockMode::kLockstep, 1.0, 5000ms});
+  LockstepGate gate({ClockMode::kLockstep, 1.0, kTestWatchdog});
   auto w = make_world("thesis-10x8", {at(-1, 0, maps::kYawNorth), at(1, 0, maps::kYawNorth)}, {}, &gate);
   constexpr int kAgents = 2;
   std::atomic<int> finished{0};

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "maps/compass.h"
 #include "maps/grid.h"
 #include "physics/mujoco_ptr.h"
 #include "physics/robot_hardware.h"

@@ -143,5 +143,32 @@ TEST(MissionDriverRules, AFailedRobotIsNotWaitedForAndItsFailureIsAChange) {
   EXPECT_TRUE(d->take_round());
 }
 
+// A failed robot is failed for good (the run need not wait for it) only while no recover event
+// for it is still to come; a working robot never is.
+TEST(MissionDriverRules, AFailedRobotIsFailedForGoodOnlyWithNoRecoverToCome) {
+  Scenario s = two_robots(Replan::kOnIdle);
+  EventSpec fail0, fail1, recover1;
+  fail0.at_s = 2;
+  fail0.kind = EventKind::kFail;
+  fail0.robot = 0;
+  fail1 = fail0;
+  fail1.robot = 1;
+  recover1.at_s = 8;
+  recover1.kind = EventKind::kRecover;
+  recover1.robot = 1;
+  s.events = {fail0, fail1, recover1};
+  Driver d(s);
+  d.tick(1, away(0), away(0), AgentPhase::kMoving, AgentPhase::kMoving);
+  EXPECT_FALSE(d->failed_for_good(0));  // not failed yet
+  EXPECT_FALSE(d->failed_for_good(1));
+  d.tick(2, away(0), away(0), AgentPhase::kMoving, AgentPhase::kMoving);
+  EXPECT_TRUE(d->failed_for_good(0));   // no recover event for robot 0
+  EXPECT_FALSE(d->failed_for_good(1));  // its recover at 8 s is still to come
+  d.tick(8, away(0), away(0), AgentPhase::kIdle, AgentPhase::kIdle);
+  EXPECT_TRUE(d->failed_for_good(0));
+  EXPECT_FALSE(d->failed_for_good(1));  // recovered: working again
+  EXPECT_FALSE(d->failed_for_good(2));  // no such robot
+}
+
 }  // namespace
 }  // namespace garcia::episode

@@ -238,6 +238,31 @@ TEST_F(MissionEventsTest, LossBurstOverTheSetupStretchesTheHostsResend) {
   EXPECT_GE(r.decision.host_resends, 10);  // every second for 13 s after BEGIN, minus slack
 }
 
+// Every robot fails at 3 s with no recover event: nobody is left to serve the open targets, so
+// the mission ends then (not at its time limit) and says who failed when.
+TEST_F(MissionEventsTest, EveryRobotFailedForGoodEndsTheMissionAtOnce) {
+  TempDir tmp("events-all-failed");
+  std::vector<EventSpec> events;
+  for (int robot = 0; robot < 3; ++robot) {
+    EventSpec fail;
+    fail.at_s = 3;
+    fail.kind = EventKind::kFail;
+    fail.robot = robot;
+    events.push_back(fail);
+  }
+  const EpisodeResult r =
+      run_episode(mission(27130, tmp.str(), events), testing::test_options()).result;
+  EXPECT_EQ(r.outcome, Outcome::kNotReached) << r.reason;
+  EXPECT_LT(r.sim_time_s, 4.0) << r.reason;  // the tick after the failures, far from the limit
+  EXPECT_EQ(r.reason.rfind("every robot had finished at ", 0), 0u) << r.reason;
+  for (const char* who : {"robot 0 (", "robot 1 (", "robot 2 ("}) {
+    EXPECT_NE(r.reason.find(std::string(who)), std::string::npos) << r.reason;
+  }
+  EXPECT_NE(r.reason.find("failed at 3.0"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find(" s, no recover event"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("open targets"), std::string::npos) << r.reason;
+}
+
 TEST(MissionEventsErrors, BadStallAndLossEventsNameTheField) {
   Scenario s =
       load_scenario_file((testing::source_dir() / "scenarios/robot-failure.json").string());

@@ -62,7 +62,6 @@ garcia_port_block(reserved:cbba 37000 37999)
 garcia_port_block(reserved:fields 38000 38999)
 garcia_port_block(reserved:lead 39000 39999)
 
-garcia_not_a_port(test_watchdog.h 20000 "the watchdog in milliseconds")
 garcia_not_a_port(net/codec_test.cc 20000 "a loop count")
 garcia_not_a_port(net/fault_test.cc 20000 "a loop count")
 garcia_not_a_port(episode/fd_budget_test.cc 20000 "an open-file limit")

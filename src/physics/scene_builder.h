@@ -9,7 +9,6 @@
 #include <string>
 #include <vector>
 
-#include "maps/compass.h"
 #include "maps/grid.h"
 #include "physics/mujoco_ptr.h"
 #include "physics/robot_hardware.h"

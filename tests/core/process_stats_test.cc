@@ -34,6 +34,9 @@ TEST(ProcessStats, CountsOpenDescriptorsAndThreads) {
   close_all(more);
   EXPECT_EQ(open_fds(), fds);
 
+  // ThreadSanitizer's runtime starts a thread of its own with the process's first thread (and
+  // keeps it): one thread started and joined first, so the count below sees only ours.
+  std::thread([] {}).join();
   const int threads = thread_count();
   ASSERT_GE(threads, 1);
   std::atomic<bool> go{false};

@@ -14,6 +14,7 @@
 #include "episode/result_json.h"
 #include "episode/scenario_json.h"
 #include "test_support.h"
+#include "test_options.h"
 
 namespace garcia::episode {
 namespace {
@@ -86,7 +87,7 @@ TEST_F(MissionEventsTest, AStalledRobotReportsStallStaysPutAndItsTargetIsServedL
   TempDir tmp("events-stall");
   constexpr double kAt = 6, kFor = 12;
   const Scenario s = mission(27100, tmp.str(), {stall(kAt, 1, kFor)});
-  const EpisodeRun run = run_episode(s);
+  const EpisodeRun run = run_episode(s, testing::test_options());
   const EpisodeResult& r = run.result;
   ASSERT_EQ(r.outcome, Outcome::kCompleted) << r.reason;
   expect_all_served(r);
@@ -136,7 +137,7 @@ TEST_F(MissionEventsTest, StallOfAFailedRobotAndOverlappingStallsRunAndTheMissio
   recover.kind = EventKind::kRecover;
   const Scenario s =
       mission(27102, tmp.str(), {fail, stall(5, 0, 4), stall(6, 2, 4), stall(8, 2, 6), recover});
-  const EpisodeRun run = run_episode(s);
+  const EpisodeRun run = run_episode(s, testing::test_options());
   const EpisodeResult& r = run.result;
   ASSERT_EQ(r.outcome, Outcome::kCompleted) << r.reason;
   expect_all_served(r);
@@ -162,7 +163,7 @@ TEST_F(MissionEventsTest, LossBurstDropsOnlyInItsWindowAndRepeatsExactly) {
   TempDir base_dir("events-loss-base");
   Scenario s = mission(27110, base_dir.str(), {}, true);
   s.outputs.messages = true;
-  const EpisodeResult base = run_episode(s).result;
+  const EpisodeResult base = run_episode(s, testing::test_options()).result;
   ASSERT_EQ(base.outcome, Outcome::kCompleted) << base.reason;
   EXPECT_EQ(base.messages.dropped, 0u);
   const std::vector<double> begins =
@@ -184,7 +185,7 @@ TEST_F(MissionEventsTest, LossBurstDropsOnlyInItsWindowAndRepeatsExactly) {
   TempDir a("events-loss-a"), b("events-loss-b");
   s = mission(27112, a.str(), {loss(at, for_s, 0.5)}, true);
   s.outputs.messages = true;
-  const EpisodeRun first = run_episode(s);
+  const EpisodeRun first = run_episode(s, testing::test_options());
   const EpisodeResult& r = first.result;
   ASSERT_EQ(r.outcome, Outcome::kCompleted) << r.reason;
   expect_all_served(r);
@@ -215,7 +216,7 @@ TEST_F(MissionEventsTest, LossBurstDropsOnlyInItsWindowAndRepeatsExactly) {
   s.outputs.dir = b.str();
   s.network.udp_port = 27114;
   s.network.tcp_port = 27115;
-  const EpisodeRun second = run_episode(s);
+  const EpisodeRun second = run_episode(s, testing::test_options());
   nlohmann::json j1 = without_run_dependent(to_json(first.result));
   nlohmann::json j2 = without_run_dependent(to_json(second.result));
   for (nlohmann::json* j : {&j1, &j2}) {  // the ports and directory differ by design
@@ -231,11 +232,36 @@ TEST_F(MissionEventsTest, LossBurstDropsOnlyInItsWindowAndRepeatsExactly) {
 TEST_F(MissionEventsTest, LossBurstOverTheSetupStretchesTheHostsResend) {
   TempDir tmp("events-loss-setup");
   Scenario s = mission(27120, tmp.str(), {loss(0, 3, 0.5)});
-  const EpisodeResult r = run_episode(s).result;
+  const EpisodeResult r = run_episode(s, testing::test_options()).result;
   ASSERT_EQ(r.outcome, Outcome::kCompleted) << r.reason;
   expect_all_served(r);
   EXPECT_GT(r.messages.dropped, 0u);
   EXPECT_GE(r.decision.host_resends, 10);  // every second for 13 s after BEGIN, minus slack
+}
+
+// Every robot fails at 3 s with no recover event: nobody is left to serve the open targets, so
+// the mission ends then (not at its time limit) and says who failed when.
+TEST_F(MissionEventsTest, EveryRobotFailedForGoodEndsTheMissionAtOnce) {
+  TempDir tmp("events-all-failed");
+  std::vector<EventSpec> events;
+  for (int robot = 0; robot < 3; ++robot) {
+    EventSpec fail;
+    fail.at_s = 3;
+    fail.kind = EventKind::kFail;
+    fail.robot = robot;
+    events.push_back(fail);
+  }
+  const EpisodeResult r =
+      run_episode(mission(27130, tmp.str(), events), testing::test_options()).result;
+  EXPECT_EQ(r.outcome, Outcome::kNotReached) << r.reason;
+  EXPECT_LT(r.sim_time_s, 4.0) << r.reason;  // the tick after the failures, far from the limit
+  EXPECT_EQ(r.reason.rfind("every robot had finished at ", 0), 0u) << r.reason;
+  for (const char* who : {"robot 0 (", "robot 1 (", "robot 2 ("}) {
+    EXPECT_NE(r.reason.find(std::string(who)), std::string::npos) << r.reason;
+  }
+  EXPECT_NE(r.reason.find("failed at 3.0"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find(" s, no recover event"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("open targets"), std::string::npos) << r.reason;
 }
 
 TEST(MissionEventsErrors, BadStallAndLossEventsNameTheField) {

@@ -38,6 +38,7 @@ add_library(garcia_episode
   sweep_summary.cc
   sweep_aggregate.cc
   trajectory_csv.cc
+  unknown_fields.cc
 )
 target_include_directories(garcia_episode PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(garcia_episode

@@ -76,9 +76,16 @@ std::string one_line_summary(const EpisodeResult& r) {
     if (!r.reason.empty()) out += " -- " + r.reason;
     return out;
   }
+  // Without a decision there is no chosen assignment, so no cost to set beside the optimum.
+  char cost[64];
+  if (r.decided) {
+    std::snprintf(cost, sizeof cost, "%.2f m", r.cost.chosen_m);
+  } else {
+    std::snprintf(cost, sizeof cost, "n/a (no decision)");
+  }
   std::snprintf(
       buf, sizeof buf,
-      "%s: %zu robots, %zu targets, reached %d of %d, agreement %s, valid %s, cost %.2f m "
+      "%s: %zu robots, %zu targets, reached %d of %d, agreement %s, valid %s, cost %s "
       "(optimal %.2f m), %.1f s sim in %.2f s wall (%.1fx), %llu messages, %zu collisions, "
       "%zu falls",
       to_string(r.outcome), r.robots.size(), r.scenario.targets.size(), r.reached, r.with_target,
@@ -88,7 +95,7 @@ std::string one_line_summary(const EpisodeResult& r) {
       !r.decided ? "n/a"
       : r.valid  ? "yes"
                  : "no",
-      r.cost.chosen_m, r.cost.optimal_m, r.sim_time_s, r.wall_time_s, r.rtf,
+      cost, r.cost.optimal_m, r.sim_time_s, r.wall_time_s, r.rtf,
       static_cast<unsigned long long>(r.messages.total), r.collisions.size(), r.falls.size());
   std::string out = buf;
   if (!r.reason.empty()) out += " -- " + r.reason;

@@ -69,8 +69,8 @@ void write_episode_outputs(const EpisodeRun& run, const PathsImageOptions& image
 // (a mission: "completed: 3 robots, 12 targets, served 12 of 12 in 7 rounds, makespan ...")
 // "completed: 3 robots, 4 targets, reached 3 of 3, agreement yes, valid yes, cost 7.21 m
 // (optimal 7.21 m), 31.2 s sim in 0.9 s wall (34.7x), 145 messages, 0 collisions, 0 falls" --
-// the line printed at the end of a run; agreement and valid say "n/a" when not every robot
-// decided.
+// the line printed at the end of a run; agreement, valid and cost say "n/a" when not every
+// robot decided.
 std::string one_line_summary(const EpisodeResult& r);
 
 }  // namespace garcia::episode

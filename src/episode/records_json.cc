@@ -1,5 +1,9 @@
 #include "episode/records_json.h"
 
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
@@ -93,10 +97,27 @@ json to_json(const agents::DecisionRecord& d) {
 }
 
 json read_json_file(const std::string& path, const std::string& what, const std::string& hint) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(what + ": cannot open '" + path + "'" + hint);
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw std::runtime_error(what + ": '" + path + "' is a directory; give a JSON file" + hint);
+  }
+  // fopen, not ifstream: its errno says why ("Permission denied", "No such file or directory").
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) {
+    throw std::runtime_error(what + ": cannot open '" + path + "': " + std::strerror(errno) + hint);
+  }
+  std::string text;
+  char buf[65536];
+  std::size_t n = 0;
+  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
+  const int read_error = std::ferror(f) ? errno : 0;
+  std::fclose(f);
+  if (read_error != 0) {
+    throw std::runtime_error(what + ": cannot read '" + path + "': " + std::strerror(read_error) +
+                             hint);
+  }
   try {
-    return json::parse(in);
+    return json::parse(text);
   } catch (const json::parse_error& e) {
     throw std::invalid_argument(what + ": " + path + " is not valid JSON: " + e.what());
   }

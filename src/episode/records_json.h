@@ -23,8 +23,8 @@ nlohmann::json to_json(const FallOut& f);              // {"time_s", "robot"}
 nlohmann::json to_json(const agents::DecisionRecord& d);  // one decision of one robot, every
                                                           // field, behaviours as above
 
-// The JSON in `path`. Throws std::runtime_error "<what>: cannot open '<path>'" (plus `hint`)
-// and std::invalid_argument "<what>: <path> is not valid JSON: ..." -- both name the file.
+// The JSON in `path`. Throws std::runtime_error "<what>: cannot open '<path>': <strerror>"
+// (or "... is a directory"; plus `hint`) and std::invalid_argument "<what>: <path> is not valid JSON: ..." -- both name the file.
 nlohmann::json read_json_file(const std::string& path, const std::string& what,
                               const std::string& hint = "");
 // Writes `j` to `path` (pretty, trailing newline). Throws std::runtime_error naming the file.

@@ -16,6 +16,7 @@
 #include "episode/obstacle_check.h"
 #include "episode/planner_choice.h"
 #include "episode/records_json.h"
+#include "episode/unknown_fields.h"
 #include "net/address.h"
 #include "net/address_range.h"
 #include "physics/generated_arena.h"
@@ -204,6 +205,7 @@ void check_scenario(const Scenario& s) {
 }
 
 Scenario parse_scenario(const json& j) {
+  reject_unknown_scenario_fields(j);  // before any read: a typo is named, not "missing field"
   Scenario s;
   ObjectReader r(j, kWhat, "");
   r.get("name", &s.name);

@@ -70,7 +70,8 @@ TEST(RecordsJson, ReadAndWriteNameTheFile) {
     ADD_FAILURE() << "no error for a missing file";
   } catch (const std::runtime_error& e) {
     EXPECT_EQ(std::string(e.what()),
-              "render: cannot open '" + tmp.file("missing.json") + "'; give the --out directory");
+              "render: cannot open '" + tmp.file("missing.json") +
+                  "': No such file or directory; give the --out directory");
   }
   std::ofstream(tmp.file("bad.json")) << "{\"x\": ";
   try {

@@ -1,6 +1,5 @@
-// `arena sweep SPEC.json`: the cartesian product allocators x planners x arenas x robots x
-// targets x seeds x loss,
-// each episode an `arena run` child process with its own ports and loopback block, up to the
+// `arena sweep SPEC.json`: the cartesian product allocators (and allocator_plugins) x replans x
+// planners x arenas x robots x targets x seeds x loss (docs/sweeps.md), each episode an `arena run` child process with its own ports and loopback block, up to the
 // number of cores at a time. Writes summary.csv (one row per episode, failures with their
 // reason) and aggregate.csv (per group of varied axis values) and prints the aggregate table. Exit
 // 0 when every episode ran to an outcome (whatever it was), 5 when one crashed, was killed or wrote
@@ -105,14 +104,21 @@ void sweep(const SweepArgs& a) {
 CLI::App* add_sweep_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "sweep",
-      "Run the cartesian product allocators x planners x arenas x robots x targets x seeds x "
-      "loss of a sweep spec (schemas/sweep.schema.json) as parallel `arena run` processes; "
-      "write summary.csv (one row per episode, a failed one with its reason) and aggregate.csv "
+      "Run the cartesian product of a sweep spec (schemas/sweep.schema.json, docs/sweeps.md) "
+      "as parallel `arena run` processes. Axes (a left-out one keeps the base scenario's "
+      "value): allocators (built-in names) and allocator_plugins (shared libraries: each "
+      "plugin's allocator joins the allocators axis), replans (mission.replan: none, on-idle, "
+      "autonomous, on-change), planners, arenas, robots (counts), targets (counts, or "
+      "\"robots\"), seeds (a list, or {\"from\", \"count\"}), loss (rates). Paths in the spec "
+      "(base, allocator_plugins, out) are relative to the spec file's directory; --out is "
+      "relative to the current directory. Writes into out: "
+      "summary.csv (one row per episode, a failed one with its reason) and aggregate.csv "
       "(one row per combination of the varied axes, seeds as replicates: counts, reached %, "
       "and mean, sd and 95% CI of cost gap, decision time, messages, collisions, path length "
       "and time to reach over every episode with an outcome). Exit "
       "status: 0 every episode ran to an outcome (completed or not: see summary.csv), 5 an "
-      "episode crashed, was killed or wrote no result.json, 1 bad spec or option");
+      "episode failed (exited without a result.json) or crashed (a signal, the wall-clock "
+      "kill), 1 bad spec or option");
   auto a = std::make_shared<SweepArgs>();
   // No ExistingFile check (it would hide an unknown option); loading names a missing file.
   // Not required(): `arena sweep collect DIR` has none; the callback asks for it.
@@ -120,7 +126,9 @@ CLI::App* add_sweep_command(CLI::App& app) {
   cmd->add_option("--jobs,-j", a->jobs,
                   "Parallel episodes; default: the spec's jobs, 0 = number of cores")
       ->check(CLI::Range(0, 256));
-  cmd->add_option("--out", a->out, "Output directory; default: the spec's out, sweep-out");
+  cmd->add_option("--out", a->out,
+                  "Output directory, relative to the current directory; default: the spec's "
+                  "out, relative to the spec file (sweep-out beside it)");
   cmd->add_option("--base-port", a->base_port,
                   "Episode k uses UDP base+2k, TCP base+2k+1; default: the spec's, 30000")
       ->check(CLI::Range(1024, 65000));

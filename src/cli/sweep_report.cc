@@ -16,22 +16,26 @@ void report_sweep(const std::vector<episode::SweepRow>& rows, const std::string&
   const auto agg = episode::aggregate(rows);
   episode::write_aggregate_csv(agg, agg_path);
   std::printf("%s", episode::format_aggregate_table(agg).c_str());
-  std::size_t failed = 0, crashed = 0;
+  std::size_t with_reason = 0, no_outcome = 0, crashed = 0;
   for (const auto& r : rows) {
-    failed += r.reason.empty() ? 0 : 1;
-    crashed += episode::ran_to_outcome(r) ? 0 : 1;
+    with_reason += r.reason.empty() ? 0 : 1;
+    no_outcome += episode::ran_to_outcome(r) ? 0 : 1;
+    crashed += episode::row_outcome(r) == "crashed" ? 1 : 0;
   }
+  const std::size_t failed = no_outcome - crashed;  // exited without a result
   char wall[64] = "";
   if (wall_s >= 0) std::snprintf(wall, sizeof wall, ", %.1f s wall", wall_s);
   std::printf(
-      "sweep: %zu episodes, %zu completed cleanly, %zu with a reason, %zu without an outcome%s; "
-      "%s, %s\n",
-      rows.size(), rows.size() - failed, failed, crashed, wall, summary.c_str(), agg_path.c_str());
-  if (crashed > 0) {
-    throw CommandError(5, std::to_string(crashed) + " of " + std::to_string(rows.size()) +
-                              " episodes did not run to an outcome (crash, signal, wall-clock "
-                              "kill, lost array task or no result.json); see their rows in " +
-                              summary);
+      "sweep: %zu episodes, %zu completed cleanly, %zu with a reason, %zu without an outcome "
+      "(%zu failed, %zu crashed)%s; %s, %s\n",
+      rows.size(), rows.size() - with_reason, with_reason, no_outcome, failed, crashed, wall,
+      summary.c_str(), agg_path.c_str());
+  if (no_outcome > 0) {
+    throw CommandError(5, std::to_string(no_outcome) + " of " + std::to_string(rows.size()) +
+                              " episodes did not run to an outcome (" + std::to_string(failed) +
+                              " failed: exited without a result; " + std::to_string(crashed) +
+                              " crashed: a signal, the wall-clock kill or a lost array task); "
+                              "see their rows and reasons in " + summary);
   }
 }
 

@@ -52,8 +52,12 @@ void add_episode(const json& j, Samples* s) {
   auto push = [](std::vector<double>* v, double x) {
     if (std::isfinite(x)) v->push_back(x);
   };
-  push(&s->gap_m, field(j, "cost", "gap_m"));
-  push(&s->gap_ratio, field(j, "cost", "gap_ratio"));
+  // A gap only where every robot decided (agreement not null): else result.json's chosen cost
+  // is 0 and the "gap" -optimal, which pulled group means below 0.
+  if (!(j.contains("agreement") && j["agreement"].is_null())) {
+    push(&s->gap_m, field(j, "cost", "gap_m"));
+    push(&s->gap_ratio, field(j, "cost", "gap_ratio"));
+  }
   push(&s->decision_sim_s, field(j, "decision", "sim_time_s"));
   push(&s->decision_wall_s, field(j, "decision", "wall_time_s"));
   push(&s->messages, field(j, "messages", "total"));
@@ -173,13 +177,14 @@ std::vector<GroupAggregate> aggregate(const std::vector<SweepRow>& rows) {
     Samples& s = samples[static_cast<std::size_t>(it - agg.begin())];
     ++it->episodes;
     const bool have = r.result.is_object();
-    if (!ran_to_outcome(r)) ++it->crashed;
-    const std::string outcome = have ? r.result.value("outcome", std::string()) : "";
+    const std::string outcome = row_outcome(r);  // the word summary.csv's row says too
+    if (outcome == "crashed") ++it->crashed;
+    if (!ran_to_outcome(r) && outcome == "failed") ++it->failed;
     if (r.exit_code == 0 && outcome == "completed") {
       ++it->completed;
     } else {
       ++it->failures;
-      ++it->failure_outcomes[ran_to_outcome(r) && !outcome.empty() ? outcome : "crashed"];
+      ++it->failure_outcomes[outcome];
     }
     if (!have) continue;
     if (outcome == "not_reached") ++it->not_reached;
@@ -217,15 +222,15 @@ void write_aggregate_csv(const std::vector<GroupAggregate>& agg, const std::stri
                                  "messages", "collisions", "robot_collisions", "path_m",
                                  "reach_s",  "makespan_s", "latency_mean_s",   "wasted_m"};
   out << "allocator,planner,arena,robots,targets,loss,episodes,completed,failures,not_reached,"
-         "crashed,invalid,robots_reached,robots_with_target,reached_pct";
+         "failed,crashed,invalid,robots_reached,robots_with_target,reached_pct";
   for (const char* s : kStats)
     out << ',' << s << "_n," << s << "_mean," << s << "_sd," << s << "_ci95";
   out << ",failure_outcomes,replan\n";
   for (const GroupAggregate& a : agg) {
     out << csv_field(a.allocator) << ',' << csv_field(a.planner) << ',' << csv_field(a.arena) << ','
         << a.robots << ',' << a.targets << ',' << fmt(a.loss) << ',' << a.episodes << ','
-        << a.completed << ',' << a.failures << ',' << a.not_reached << ',' << a.crashed << ','
-        << a.invalid << ',' << a.robots_reached << ',' << a.robots_with_target << ','
+        << a.completed << ',' << a.failures << ',' << a.not_reached << ',' << a.failed << ','
+        << a.crashed << ',' << a.invalid << ',' << a.robots_reached << ',' << a.robots_with_target << ','
         << fmt(a.reached_pct());
     for (const Stat* s : {&a.gap_m, &a.gap_ratio, &a.decision_sim_s, &a.decision_wall_s,
                           &a.messages, &a.collisions, &a.robot_collisions, &a.path_m, &a.reach_s,
@@ -273,27 +278,29 @@ std::string format_aggregate_table(const std::vector<GroupAggregate>& agg) {
     return !a.replan.empty() && a.replan != "none";
   });
   if (missions) {
-    std::snprintf(line, sizeof line, "%-*s %8s %9s %8s %8s %10s %9s %10s %9s %10s %8s\n", w,
-                  "group", "episodes", "completed", "crashed", "invalid", "makespan_s", "ci95",
-                  "latency_s", "ci95", "wasted_m", "ci95");
+    std::snprintf(line, sizeof line, "%-*s %8s %9s %6s %8s %8s %10s %9s %10s %9s %10s %8s\n", w,
+                  "group", "episodes", "completed", "failed", "crashed", "invalid", "makespan_s",
+                  "ci95", "latency_s", "ci95", "wasted_m", "ci95");
   } else {
-    std::snprintf(line, sizeof line, "%-*s %8s %9s %8s %11s %8s %8s %10s %9s %8s %9s %10s %8s\n",
-                  w, "group", "episodes", "completed", "reached%", "not_reached", "crashed",
+    std::snprintf(line, sizeof line,
+                  "%-*s %8s %9s %8s %11s %6s %8s %8s %10s %9s %8s %9s %10s %8s\n", w, "group",
+                  "episodes", "completed", "reached%", "not_reached", "failed", "crashed",
                   "invalid", "gap_m", "gap_ci95", "path_m", "reach_s", "collisions", "robot-robot");
   }
   out += line;
   for (std::size_t i = 0; i < agg.size(); ++i) {
     const GroupAggregate& a = agg[i];
     if (missions) {
-      std::snprintf(line, sizeof line, "%-*s %8d %9d %8d %8d %10.1f %9.1f %10.2f %9.2f %10.2f %8.2f\n",
-                    w, names[i].c_str(), a.episodes, a.completed, a.crashed, a.invalid,
+      std::snprintf(line, sizeof line,
+                    "%-*s %8d %9d %6d %8d %8d %10.1f %9.1f %10.2f %9.2f %10.2f %8.2f\n", w,
+                    names[i].c_str(), a.episodes, a.completed, a.failed, a.crashed, a.invalid,
                     a.makespan_s.mean, a.makespan_s.ci95, a.latency_mean_s.mean,
                     a.latency_mean_s.ci95, a.wasted_m.mean, a.wasted_m.ci95);
     } else {
       std::snprintf(line, sizeof line,
-                    "%-*s %8d %9d %8.1f %11d %8d %8d %10.3f %9.3f %8.2f %9.1f %10.2f %8.2f\n", w,
-                    names[i].c_str(), a.episodes, a.completed, a.reached_pct(), a.not_reached,
-                    a.crashed, a.invalid, a.gap_m.mean, a.gap_m.ci95, a.path_m.mean,
+                    "%-*s %8d %9d %8.1f %11d %6d %8d %8d %10.3f %9.3f %8.2f %9.1f %10.2f %8.2f\n",
+                    w, names[i].c_str(), a.episodes, a.completed, a.reached_pct(), a.not_reached,
+                    a.failed, a.crashed, a.invalid, a.gap_m.mean, a.gap_m.ci95, a.path_m.mean,
                     a.reach_s.mean, a.collisions.mean, a.robot_collisions.mean);
     }
     out += line;

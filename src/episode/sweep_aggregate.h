@@ -33,12 +33,13 @@ struct GroupAggregate {
   int completed = 0;           // outcome completed (exit 0)
   int failures = 0;            // rows that did not complete (any other outcome, or none)
   int not_reached = 0;         // outcome not_reached
-  int crashed = 0;             // no outcome (crash, signal, kill, no result.json)
+  int failed = 0;              // exited without a result (could not run; row_outcome "failed")
+  int crashed = 0;             // did not exit: signal, wall-clock kill, lost array task
   int invalid = 0;             // rows whose result says valid false
   int robots_reached = 0;      // robots that reached their target (rows with a result)
   int robots_with_target = 0;  // robots that had a target (same rows)
   double reached_pct() const;  // 100 * robots_reached / robots_with_target (0 if none)
-  std::map<std::string, int> failure_outcomes;  // failures by outcome ("crashed": no outcome)
+  std::map<std::string, int> failure_outcomes;  // failures by row_outcome
   std::string failures_text() const;            // "not_reached 3; time_limit 1", "" if none
   // Per-episode values over the rows that ran to an outcome.
   Stat gap_m;             // chosen - optimal assignment cost (rows with a decision)

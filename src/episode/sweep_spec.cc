@@ -57,6 +57,19 @@ std::vector<T> read_list(ObjectReader& r, const std::string& key, Check check) {
   throw std::invalid_argument(std::string(kWhat) + ": " + field + ": " + message);
 }
 
+// A path of the spec: relative ones are relative to the spec's directory (`spec_dir`, itself
+// as given: relative to the current directory, or absolute).
+std::string spec_path(const std::string& spec_dir, const std::string& p) {
+  const std::filesystem::path path(p);
+  if (path.is_absolute()) return p;
+  return (std::filesystem::path(spec_dir) / path).lexically_normal().string();
+}
+
+// The same as an absolute path, for what an episode process opens from its own directory.
+std::string absolute_path(const std::string& spec_dir, const std::string& p) {
+  return std::filesystem::absolute(spec_path(spec_dir, p)).lexically_normal().string();
+}
+
 std::string format_loss(double loss) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", loss);
@@ -143,12 +156,19 @@ SweepSpec parse_sweep_spec(const json& j, const std::string& spec_dir) {
   ObjectReader r(j, kWhat, "");
   if (r.has("base")) {
     const json& b = r.raw("base");
+    // Each episode's scenario.json lives in its own directory, where a relative plugin path
+    // would be looked up: the base's plugin is made absolute here.
     if (b.is_string()) {
-      std::filesystem::path p = b.get<std::string>();
-      if (p.is_relative()) p = std::filesystem::path(spec_dir) / p;
-      s.base = load_scenario_file(p.string());
+      s.base = load_scenario_file(spec_path(spec_dir, b.get<std::string>()));
+      // load_scenario_file made it relative to the current directory (from its file's).
+      if (!s.base.allocator.plugin.empty()) {
+        s.base.allocator.plugin = absolute_path(".", s.base.allocator.plugin);
+      }
     } else if (b.is_object()) {
       s.base = parse_scenario(b);
+      if (!s.base.allocator.plugin.empty()) {  // an inline base's paths are the spec's
+        s.base.allocator.plugin = absolute_path(spec_dir, s.base.allocator.plugin);
+      }
     } else {
       r.fail("base", "expected a scenario file name or an inline scenario object");
     }
@@ -160,9 +180,7 @@ SweepSpec parse_sweep_spec(const json& j, const std::string& spec_dir) {
       read_list<std::string>(r, "allocator_plugins", [](const std::string& a, auto& f) {
         if (a.empty()) bad(f, "must not be empty");
       });
-  for (std::string& p : s.allocator_plugins) {
-    if (std::filesystem::path(p).is_relative()) p = (std::filesystem::path(spec_dir) / p).string();
-  }
+  for (std::string& p : s.allocator_plugins) p = absolute_path(spec_dir, p);
   s.replans = read_list<std::string>(r, "replans", [](const std::string& a, auto& f) {
     if (!parse_replan(a)) bad(f, "'" + a + "' is not one of none, on-idle, autonomous, on-change");
   });
@@ -202,6 +220,7 @@ SweepSpec parse_sweep_spec(const json& j, const std::string& spec_dir) {
   });
   r.get("out", &s.out);
   if (s.out.empty()) r.fail("out", "must not be empty");
+  s.out = spec_path(spec_dir, s.out);  // like base: relative to the spec, given or default
   r.get("jobs", &s.jobs);
   if (s.jobs < 0 || s.jobs > 256) r.fail("jobs", "must be 0 (= cores) .. 256");
   r.get("base_port", &s.base_port);

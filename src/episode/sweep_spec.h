@@ -21,7 +21,7 @@ struct SweepSpec {
   Scenario base;                        // the scenario every episode starts from
   std::vector<std::string> allocators;  // empty: the base's allocator only
   // User allocators: each plugin's allocator joins the allocators axis under its own name.
-  std::vector<std::string> allocator_plugins;  // shared libraries (relative: to the spec)
+  std::vector<std::string> allocator_plugins;  // shared libraries (absolute once parsed)
   std::vector<std::string> replans;            // mission.replan policies; empty: the base's only
   std::vector<std::string> planners;           // planner names; empty: the base's planner only
   std::vector<std::string> arenas;             // arena names; empty: the base's arena only
@@ -30,7 +30,8 @@ struct SweepSpec {
   bool targets_as_robots = false;    // "targets": "robots": as many targets as robots
   std::vector<std::uint64_t> seeds;  // empty: the base's seed only
   std::vector<double> loss;          // loss rates; empty: the base's loss only
-  std::string out = "sweep-out";     // output directory (one sub-directory per episode)
+  std::string out = "sweep-out";     // output directory, one sub-directory per episode
+                                     // (once parsed: relative to the spec's directory)
   int jobs = 0;                      // parallel processes; 0 = number of cores
   int base_port = 30000;             // episode k uses UDP base+2k and TCP base+2k+1
   SlurmOptions slurm;                // the job array's options (`--backend slurm` only)
@@ -52,7 +53,9 @@ struct SweepEpisode {
   Scenario scenario;  // the full scenario (outputs.dir = <out>/<id>)
 };
 
-// Parse a sweep spec; `spec_dir` resolves a relative "base" scenario path. Throws
+// Parse a sweep spec. Every relative path in it (base, an inline base's allocator.plugin,
+// allocator_plugins, out) is relative to `spec_dir`, the spec file's directory; plugin paths
+// come back absolute (an episode runs from its own scenario.json). Throws
 // std::invalid_argument naming the field.
 SweepSpec parse_sweep_spec(const nlohmann::json& j, const std::string& spec_dir);
 SweepSpec load_sweep_spec_file(const std::string& path);  // read and parse a file

@@ -72,6 +72,14 @@ bool ran_to_outcome(const SweepRow& r) {
   return r.exit_code >= 0 && r.result.is_object();
 }
 
+std::string row_outcome(const SweepRow& r) {
+  if (ran_to_outcome(r)) {
+    const json& o = r.result.contains("outcome") ? r.result["outcome"] : json();
+    return o.is_string() ? o.get<std::string>() : "failed";
+  }
+  return r.exit_code >= 0 ? "failed" : "crashed";
+}
+
 std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
   std::string out = "\"";
@@ -96,14 +104,18 @@ void write_summary_csv(const std::vector<SweepRow>& rows, const std::string& pat
     const SweepEpisode& e = r.episode;
     const json& j = r.result;
     const bool have = j.is_object();
-    std::string outcome = have ? j.value("outcome", std::string("failed")) : "failed";
+    const std::string outcome = row_outcome(r);
     out << csv_field(e.id) << ',' << csv_field(e.allocator) << ',' << e.robots << ',' << e.targets
         << ',' << e.seed << ',' << fmt(e.loss) << ',' << outcome << ',' << r.exit_code << ','
         << csv_field(r.reason) << ',' << (have ? flag(j, "agreement") : "") << ','
         << (have ? flag(j, "valid") : "") << ',';
     if (have) {
-      out << fmt(num(j, "cost", "chosen_m")) << ',' << fmt(num(j, "cost", "optimal_m")) << ','
-          << fmt(num(j, "cost", "gap_m")) << ',' << fmt(num(j, "cost", "gap_ratio")) << ','
+      // Without a decision there is no chosen assignment: no cost and no gap (result.json's
+      // chosen_m is 0 then, which would make the gap -optimal).
+      const bool decided = !(j.contains("agreement") && j["agreement"].is_null());
+      const auto cost = [&](const char* k) { return decided ? fmt(num(j, "cost", k)) : ""; };
+      out << cost("chosen_m") << ',' << fmt(num(j, "cost", "optimal_m")) << ',' << cost("gap_m")
+          << ',' << cost("gap_ratio") << ','
           << fmt(num(j, "decision", "iterations")) << ',' << fmt(num(j, "decision", "sim_time_s"))
           << ',' << fmt(num(j, "decision", "wall_time_s")) << ','
           << fmt(num(j, "messages", "total")) << ',' << fmt(num(j, "messages", "bytes")) << ','

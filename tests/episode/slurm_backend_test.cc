@@ -192,11 +192,11 @@ TEST(SlurmSweep, ACancelledTaskLeavesReasonsAndResumeRunsOnlyTheMissing) {
       << summary;
   const std::string agg = testing::read_file(dir + "/aggregate.csv");
   // Per allocator (the only varied axis): 2 episodes, 1 completed, 1 failure, 0 not_reached,
-  // 1 crashed (lost with its task).
-  EXPECT_NE(agg.find("\ncolumn-decided,thesis-grid,thesis-10x8,3,4,0,2,1,1,0,1,"),
+  // 0 failed, 1 crashed (lost with its task).
+  EXPECT_NE(agg.find("\ncolumn-decided,thesis-grid,thesis-10x8,3,4,0,2,1,1,0,0,1,"),
             std::string::npos)
       << agg;
-  EXPECT_NE(agg.find("\nhungarian,thesis-grid,thesis-10x8,3,4,0,2,1,1,0,1,"), std::string::npos)
+  EXPECT_NE(agg.find("\nhungarian,thesis-grid,thesis-10x8,3,4,0,2,1,1,0,0,1,"), std::string::npos)
       << agg;
   // Resume submits episodes 1 and 3 only, as a second array; then every episode has a result.
   ASSERT_EQ(run("sweep resume -q --wait --slurm-poll 0.3 '" + dir + "'", &out), 0) << out;

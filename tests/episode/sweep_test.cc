@@ -326,13 +326,13 @@ TEST(SweepSummary, CsvCarriesReachedCountsAndNaForUnknownAgreement) {
   write_aggregate_csv(aggregate(rows), tmp.file("aggregate.csv"));
   const std::string agg = testing::read_file(tmp.file("aggregate.csv"));
   EXPECT_NE(agg.find("allocator,planner,arena,robots,targets,loss,episodes,completed,failures,"
-                     "not_reached,crashed,invalid,robots_reached,robots_with_target,reached_pct,"
+                     "not_reached,failed,crashed,invalid,robots_reached,robots_with_target,reached_pct,"
                      "gap_m_n,gap_m_mean,gap_m_sd,gap_m_ci95,"),
             std::string::npos)
       << agg;
   // greedy, thesis-grid, t8, 0 robots, 0 targets, loss 0: 4 episodes, 1 completed, 3 failures,
-  // 1 not_reached, 1 crashed, 1 invalid, 4 of 6 robots reached (66.7%).
-  EXPECT_NE(agg.find("greedy,thesis-grid,t8,0,0,0,4,1,3,1,1,1,4,6,66.6667,"), std::string::npos)
+  // 1 not_reached, 0 failed, 1 crashed, 1 invalid, 4 of 6 robots reached (66.7%).
+  EXPECT_NE(agg.find("greedy,thesis-grid,t8,0,0,0,4,1,3,1,0,1,1,4,6,66.6667,"), std::string::npos)
       << agg;
   EXPECT_NE(agg.find(",failure_outcomes,replan\n"), std::string::npos) << agg;
   EXPECT_NE(agg.find(",crashed 1; no_decision 1; not_reached 1,\n"), std::string::npos) << agg;

@@ -8,8 +8,10 @@ loss), one line per allocator (or per planner when only one allocator was swept)
 the episodes of each point with its 95% confidence interval (Student t over seeds and the
 other axes; an axis that varies with another, as targets set to "robots", is plotted once); with no varied axis, one bar per series. Means cover every episode that ran to an
 outcome, failed ones included; a table per condition counts failures by outcome.
-Episode (DIR/result.json): the outcome, a table per robot, paths.png, and each robot's distance
-to its target over time (trajectories.csv).
+Episode (DIR/result.json): the outcome (for a mission: the targets served), a table per robot,
+paths.png, and each robot's distance to the target it was driving to over time
+(trajectories.csv; the arena's grid, which turns target cells into world points, comes from
+`arena report` as --grid).
 """
 import base64
 import csv
@@ -39,6 +41,10 @@ MISSION_METRICS = [
     ("latency_mean_s", "task latency, appear to served (mean)", "s"),
     ("wasted_m", "wasted travel (team)", "m"),
 ]
+# Every metric is a count, a length, a time or a share: none is below 0, and a share is at
+# most 100%. A mean's symmetric interval can cross those bounds; the plots clip it there.
+BOUNDS = {"reached_pct": (0.0, 100.0)}
+DEFAULT_BOUNDS = (0.0, None)
 NUMERIC_AXES = {"robots", "targets", "loss"}
 AXES = ["replan", "planner", "arena", "robots", "targets", "loss"]
 
@@ -76,7 +82,10 @@ def episode_metrics(row):
 
 
 def ran_to_outcome(row):
-    return row.get("outcome") not in (None, "", "failed") and (number(row.get("exit_code")) or 0) >= 0
+    """Did the episode run to an outcome? "failed" (exited without a result) and "crashed"
+    (did not exit by itself) are the sweep's words for the rows that did not."""
+    return (row.get("outcome") not in (None, "", "failed", "crashed")
+            and (number(row.get("exit_code")) or 0) >= 0)
 
 
 def axis_value(row, axis):
@@ -90,6 +99,47 @@ def axis_value(row, axis):
 def embed(path):
     with open(path, "rb") as f:
         return "data:image/png;base64," + base64.b64encode(f.read()).decode("ascii")
+
+
+def interval(metric, mean, ci):
+    """The 95% interval (low, high) of a mean, clipped to what the metric can be."""
+    if mean is None:
+        return None, None
+    lo_bound, hi_bound = BOUNDS.get(metric, DEFAULT_BOUNDS)
+    lo, hi = mean - (ci or 0.0), mean + (ci or 0.0)
+    if lo_bound is not None:
+        lo = max(lo, lo_bound)
+    if hi_bound is not None:
+        hi = min(hi, hi_bound)
+    return lo, hi
+
+
+def clip_axis(ax, metric, data):
+    """Keeps the value axis inside what the metric can be (a share within 0..100%, nothing
+    below 0), at least a tenth of the range wide, and records the limits in `data`."""
+    lo_bound, hi_bound = BOUNDS.get(metric, DEFAULT_BOUNDS)
+    lo, hi = ax.get_ylim()
+    if lo_bound is not None:
+        lo = max(lo, lo_bound)
+    if hi_bound is not None:
+        hi = min(hi, hi_bound)
+        if lo_bound is not None and hi - lo < (hi_bound - lo_bound) / 10:
+            lo = max(lo_bound, hi - (hi_bound - lo_bound) / 10)
+    if hi <= lo:
+        hi = lo + 1.0
+    ax.set_ylim(lo, hi)
+    data["ylim"] = [lo, hi]
+
+
+def errorbars(ax, xs, means, los, his, **kw):
+    """Points with their (asymmetric, clipped) intervals; clip_on off so that a point on the
+    axis's limit (100%, 0) is drawn whole."""
+    have = [(x, m, lo, hi) for x, m, lo, hi in zip(xs, means, los, his) if m is not None]
+    if not have:
+        return
+    ax.errorbar([h[0] for h in have], [h[1] for h in have],
+                yerr=[[h[1] - h[2] for h in have], [h[3] - h[1] for h in have]],
+                capsize=kw.pop("capsize", 3), clip_on=False, **kw)
 
 
 def fmt(v, digits=3):
@@ -107,7 +157,8 @@ def plot_lines(plt, out_dir, metric, label, unit, axis, series_axis, rows):
     fig, ax = plt.subplots(figsize=(6.4, 4.0), dpi=100)
     numeric = axis in NUMERIC_AXES and all(not isinstance(x, str) for x in xs)
     for k, name in enumerate(series_names):
-        s = {"name": name, "x": [], "n": [], "mean": [], "sd": [], "ci95": []}
+        s = {"name": name, "x": [], "n": [], "mean": [], "sd": [], "ci95": [], "low": [],
+             "high": []}
         for i, x in enumerate(xs):
             vals = [episode_metrics(r)[metric] for r in rows
                     if r[series_axis] == name and axis_value(r, axis) == x and ran_to_outcome(r)]
@@ -115,15 +166,15 @@ def plot_lines(plt, out_dir, metric, label, unit, axis, series_axis, rows):
             s["x"].append(x)
             for key in ("n", "mean", "sd", "ci95"):
                 s[key].append(st[key])
+            lo, hi = interval(metric, st["mean"], st["ci95"])
+            s["low"].append(lo)
+            s["high"].append(hi)
         data["series"].append(s)
         # Series side by side (a small dodge), so that equal values do not hide each other.
         span = (max(xs) - min(xs)) if numeric and len(xs) > 1 else 1.0
         dodge = (k - (len(series_names) - 1) / 2) * 0.015 * span
         pos = [x + dodge for x in s["x"]] if numeric else [i + dodge * 5 for i in range(len(xs))]
-        have = [(p, m, c) for p, m, c in zip(pos, s["mean"], s["ci95"]) if m is not None]
-        if have:
-            ax.errorbar([h[0] for h in have], [h[1] for h in have], yerr=[h[2] for h in have],
-                        marker="o", capsize=3, label=name)
+        errorbars(ax, pos, s["mean"], s["low"], s["high"], marker="o", label=name)
     if not numeric:
         ax.set_xticks(range(len(xs)))
         ax.set_xticklabels([str(x) for x in xs])
@@ -132,6 +183,7 @@ def plot_lines(plt, out_dir, metric, label, unit, axis, series_axis, rows):
         ax.set_xticklabels([f"{x:g}" for x in xs])
     ax.set_xlabel(axis)
     ax.set_ylabel(label + (f" ({unit})" if unit else ""))
+    clip_axis(ax, metric, data)
     ax.set_title(f"{label} by {axis} (mean, 95% CI)")
     ax.grid(True, alpha=0.3)
     ax.legend(title=series_axis, fontsize=8)
@@ -150,13 +202,17 @@ def plot_bars(plt, out_dir, metric, label, unit, series_axis, rows):
     for i, name in enumerate(names):
         vals = [episode_metrics(r)[metric] for r in rows if r[series_axis] == name and ran_to_outcome(r)]
         st = stat([v for v in vals if v is not None])
+        lo, hi = interval(metric, st["mean"], st["ci95"])
         data["series"].append({"name": name, "x": [None], "n": [st["n"]], "mean": [st["mean"]],
-                               "sd": [st["sd"]], "ci95": [st["ci95"]]})
+                               "sd": [st["sd"]], "ci95": [st["ci95"]], "low": [lo],
+                               "high": [hi]})
         if st["mean"] is not None:
-            ax.bar(i, st["mean"], yerr=st["ci95"], capsize=4, label=name)
+            ax.bar(i, st["mean"], label=name)
+            errorbars(ax, [i], [st["mean"]], [lo], [hi], capsize=4, fmt="none", ecolor="black")
     ax.set_xticks(range(len(names)))
     ax.set_xticklabels(names, rotation=15, fontsize=8)
     ax.set_ylabel(label + (f" ({unit})" if unit else ""))
+    clip_axis(ax, metric, data)
     ax.set_title(f"{label} (mean, 95% CI)")
     ax.grid(True, axis="y", alpha=0.3)
     fig.tight_layout()
@@ -269,54 +325,160 @@ def sweep_report(plt, d):
     return write_html(d, f"Sweep report: {os.path.basename(os.path.abspath(d))}", parts), len(plots)
 
 
-def episode_report(plt, d):
+# How the robot table prints what result.json leaves null or boolean, per column.
+ROBOT_COLUMNS = [
+    ("address", "address", None),
+    ("target", "target", "none"),
+    ("reached", "reached", "no target"),
+    ("stopped_by", "stopped by", "nothing ran"),
+    ("path_length_m", "path m", None),
+    ("arrival_s", "arrival s", "not reached"),
+    ("distance_to_target_m", "distance to target m", "no target"),
+    ("replans", "replans", None),
+    ("min_robot_distance_m", "closest robot m", "no other robot"),
+]
+
+
+def robot_cell(value, when_null):
+    """A robot table cell: yes/no for booleans, the column's meaning of null, numbers to 2
+    decimals; never Python's None, True or False."""
+    if value is None:
+        return html.escape(when_null) if when_null else "&ndash;"
+    if isinstance(value, bool):
+        return "yes" if value else "no"
+    if isinstance(value, float):
+        return fmt(value, 2)
+    return html.escape(str(value))
+
+
+def is_mission(res):
+    mission = res.get("scenario", {}).get("mission") or {}
+    return mission.get("replan", "none") != "none"
+
+
+def headline(res):
+    """The outcome line: for a mission the targets served (what it is judged by), else the
+    robots that reached their target."""
+    outcome = html.escape(str(res.get("outcome")))
+    tail = (f"{len(res.get('collisions', []))} collisions, "
+            f"{res.get('sim_time_s', 0):.1f} s simulated. {html.escape(str(res.get('reason') or ''))}")
+    if is_mission(res):
+        m = res.get("mission") or {}
+        targets = m.get("targets", [])
+        served = sum(t.get("served_s") is not None for t in targets)
+        cancelled = {e.get("target") for e in res.get("scenario", {}).get("events", [])
+                     if e.get("kind") == "cancel"}
+        extra = f" ({len(cancelled)} cancelled)" if cancelled else ""
+        makespan = m.get("makespan_s")
+        span = f", makespan {makespan:.1f} s" if isinstance(makespan, (int, float)) else ""
+        return (f"<b>{outcome}</b>: served {served} of {len(targets)} targets{extra} in "
+                f"{m.get('rounds', 0)} rounds{span}; {tail}")
+    reached = res.get("reached", {})
+    return (f"<b>{outcome}</b>: reached {reached.get('robots', 0)} of {reached.get('of', 0)} "
+            f"robots with a target; {tail}")
+
+
+def cell_xy(grid, cell):
+    """World (x, y) of a cell's centre on grid (rows, cols, square, x0, y0)."""
+    _, _, square, x0, y0 = grid
+    return x0 + (cell["col"] + 0.5) * square, y0 - (cell["row"] + 0.5) * square
+
+
+def robot_segments(res, i, end_s):
+    """The targets robot i drove to, as (target index, from s, to s): in a one-shot run its
+    target for the whole run; in a mission each task of its sequence from when it was first
+    assigned (or the previous task was served) until this robot served it, failed, or the run
+    ended."""
+    robot = res.get("robots", [])[i]
+    if not is_mission(res):
+        t = robot.get("target")
+        return [] if t is None else [(t, 0.0, end_s)]
+    m = res.get("mission") or {}
+    targets = m.get("targets", [])
+    mr = next((r for r in m.get("robots", []) if r.get("index") == i), {})
+    stop = mr.get("failed_s")
+    stop = end_s if stop is None else min(stop, end_s)
+    out, begin = [], 0.0
+    for t in mr.get("tasks", []):
+        info = targets[t] if 0 <= t < len(targets) else {}
+        first = info.get("first_assigned_s")
+        start = max(begin, first if first is not None else begin)
+        served = info.get("served_s") if info.get("served_by") == i else None
+        finish = min(served, stop) if served is not None else stop
+        if finish > start:
+            out.append((t, start, finish))
+        begin = max(begin, finish)
+        if begin >= stop:
+            break
+    return out
+
+
+def distance_plot(plt, d, res, grid):
+    """Each robot's ground-truth distance to the target it was driving to, over time."""
+    series = {}
+    with open(os.path.join(d, "trajectories.csv"), newline="") as f:
+        for row in csv.DictReader(f):
+            series.setdefault(int(row["robot"]), []).append(
+                (float(row["t"]), float(row["x"]), float(row["y"])))
+    cells = res.get("scenario", {}).get("targets", [])
+    end_s = max((p[0] for pts in series.values() for p in pts), default=0.0)
+    fig, ax = plt.subplots(figsize=(6.4, 4.0), dpi=100)
+    data = {"file": "report-distance.png", "metric": "distance_to_target_m", "axis": "t",
+            "series": []}
+    for i, r in enumerate(res.get("robots", [])):
+        ts, ds, goals = [], [], []
+        for target, start, finish in robot_segments(res, i, end_s):
+            if not 0 <= target < len(cells):
+                continue
+            gx, gy = cell_xy(grid, cells[target])
+            points = [(t, math.hypot(x - gx, y - gy), target)
+                      for t, x, y in series.get(i, []) if start <= t <= finish]
+            if ts and points:
+                points.insert(0, (None, None, None))  # a break between two targets' lines
+            for t, dist, goal in points:
+                ts.append(t)
+                ds.append(dist)
+                goals.append(goal)
+        if not any(t is not None for t in ts):
+            continue
+        # Every 10th sample and the last, so the data ends where the run did.
+        keep = sorted(set(range(0, len(ts), 10)) | {len(ts) - 1})
+        data["series"].append({"name": r.get("address"), "x": [ts[k] for k in keep],
+                               "mean": [ds[k] for k in keep],
+                               "target": [goals[k] for k in keep]})
+        ax.plot([t if t is not None else math.nan for t in ts],
+                [v if v is not None else math.nan for v in ds], label=str(r.get("address")))
+    ax.set_xlabel("simulated time (s)")
+    ax.set_ylabel("distance to its target (m)")
+    ax.set_title("distance to target over time")
+    ax.grid(True, alpha=0.3)
+    if data["series"]:
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(d, data["file"]))
+    plt.close(fig)
+    return data
+
+
+def episode_report(plt, d, grid=None):
     with open(os.path.join(d, "result.json")) as f:
         res = json.load(f)
     robots = res.get("robots", [])
     name = res.get("scenario", {}).get("name", os.path.basename(os.path.abspath(d)))
-    reached = res.get("reached", {})
     cls = "" if res.get("outcome") == "completed" else " class='bad'"
-    parts = [f"<p{cls}><b>{html.escape(str(res.get('outcome')))}</b>: reached "
-             f"{reached.get('robots', 0)} of {reached.get('of', 0)}, "
-             f"{len(res.get('collisions', []))} collisions, {res.get('sim_time_s', 0):.1f} s simulated. "
-             f"{html.escape(str(res.get('reason') or ''))}</p>"]
-    cols = ["address", "target", "reached", "stopped_by", "path_length_m", "arrival_s",
-            "distance_to_target_m", "replans", "min_robot_distance_m"]
-    rows = "".join("<tr>" + "".join(
-        f"<td>{fmt(r.get(c), 2) if isinstance(r.get(c), float) else html.escape(str(r.get(c)))}</td>"
-        for c in cols) + "</tr>" for r in robots)
-    parts.append("<h2>Robots</h2><table><tr>" + "".join(f"<th>{c}</th>" for c in cols) +
+    parts = [f"<p{cls}>{headline(res)}</p>"]
+    rows = "".join("<tr>" + "".join(f"<td>{robot_cell(r.get(key), null)}</td>"
+                                    for key, _, null in ROBOT_COLUMNS) + "</tr>" for r in robots)
+    parts.append("<h2>Robots</h2><table><tr>" +
+                 "".join(f"<th>{html.escape(label)}</th>" for _, label, _ in ROBOT_COLUMNS) +
                  f"</tr>{rows}</table>")
     plots = []
     traj = os.path.join(d, "trajectories.csv")
-    if os.path.exists(traj) and robots:
-        series = {}
-        with open(traj, newline="") as f:
-            for row in csv.DictReader(f):
-                series.setdefault(int(row["robot"]), []).append(
-                    (float(row["t"]), float(row["x"]), float(row["y"])))
-        fig, ax = plt.subplots(figsize=(6.4, 4.0), dpi=100)
-        data = {"file": "report-distance.png", "metric": "distance_to_target_m", "axis": "t",
-                "series": []}
-        for i, r in enumerate(robots):
-            pts = series.get(i, [])
-            if not pts or not isinstance(r.get("target_xy"), dict):
-                continue  # no target
-            gx, gy = r["target_xy"]["x"], r["target_xy"]["y"]
-            ts = [p[0] for p in pts]
-            ds = [math.hypot(p[1] - gx, p[2] - gy) for p in pts]
-            data["series"].append({"name": r.get("address"), "x": ts[::10], "mean": ds[::10]})
-            ax.plot(ts, ds, label=str(r.get("address")))
-        ax.set_xlabel("simulated time (s)")
-        ax.set_ylabel("distance to its target (m)")
-        ax.set_title("distance to target over time")
-        ax.grid(True, alpha=0.3)
-        if data["series"]:
-            ax.legend(fontsize=8)
-        fig.tight_layout()
-        fig.savefig(os.path.join(d, data["file"]))
-        plt.close(fig)
-        plots.append(data)
+    if os.path.exists(traj) and robots and grid:
+        plots.append(distance_plot(plt, d, res, grid))
+    elif os.path.exists(traj) and robots:
+        parts.append("<p>No distance plot: the arena's grid is unknown here (run the report "
+                     "with <code>arena report</code>, which passes it).</p>")
     parts.append("<h2>Plots</h2><div class='plots'>")
     png = os.path.join(d, "paths.png")
     if os.path.exists(png):
@@ -329,10 +491,24 @@ def episode_report(plt, d):
     return write_html(d, f"Episode report: {name}", parts), len(plots)
 
 
+def parse_grid(text):
+    """--grid "rows cols square_m x0 y0" (what `arena report` passes for an episode)."""
+    try:
+        rows, cols, square, x0, y0 = text.split()
+        return int(rows), int(cols), float(square), float(x0), float(y0)
+    except ValueError:
+        raise SystemExit(f"arena report: --grid '{text}' is not 'rows cols square_m x0 y0'")
+
+
 def main():
-    if len(sys.argv) != 2:
-        raise SystemExit("usage: arena_report.py DIR")
-    d = sys.argv[1]
+    args = sys.argv[1:]
+    grid = None
+    if len(args) == 3 and args[1] == "--grid":
+        grid = parse_grid(args[2])
+        args = args[:1]
+    if len(args) != 1:
+        raise SystemExit("usage: arena_report.py DIR [--grid 'rows cols square_m x0 y0']")
+    d = args[0]
     if os.path.exists(os.path.join(d, "summary.csv")):
         kind = sweep_report
     elif os.path.exists(os.path.join(d, "result.json")):
@@ -344,7 +520,7 @@ def main():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     try:
-        path, n = kind(plt, d)
+        path, n = kind(plt, d, grid) if kind is episode_report else kind(plt, d)
     except (OSError, ValueError, KeyError, csv.Error) as e:
         raise SystemExit(f"arena report: cannot read {d}: {e}")
     print(f"report: {path} ({n} plots)")

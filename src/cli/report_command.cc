@@ -10,7 +10,10 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "episode/catalog.h"
+#include "episode/records_json.h"
 #include "episode/slurm_client.h"
+#include "physics/scene_builder.h"
 
 namespace garcia::cli {
 
@@ -42,6 +45,28 @@ std::string find_python(const std::string& wanted) {
   return "";
 }
 
+// The grid of an episode directory's arena as "rows cols square_m x0 y0", for the script's
+// distance plot (it turns target cells into world points); "" for a sweep directory or when
+// the arena is unknown here (the report then says why the plot is missing).
+std::string episode_grid(const std::string& dir) {
+  namespace fs = std::filesystem;
+  const fs::path result = fs::path(dir) / "result.json";
+  if (fs::exists(fs::path(dir) / "summary.csv") || !fs::exists(result)) return "";
+  try {
+    const nlohmann::json j = episode::read_json_file(result.string(), "report");
+    const std::string arena = j.at("scenario").at("arena").get<std::string>();
+    const auto info = episode::builtin_catalog(default_models_dir()).find_arena(arena);
+    if (!info) return "";
+    const maps::GridSpec& g = info->grid;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%d %d %.17g %.17g %.17g", g.rows, g.cols, g.square,
+                  g.origin_x, g.origin_y);
+    return buf;
+  } catch (const std::exception&) {
+    return "";  // the script reads result.json itself and names what is wrong with it
+  }
+}
+
 void report(const ReportArgs& a) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -62,7 +87,11 @@ void report(const ReportArgs& a) {
                               (a.python.empty() ? std::string() : " (tried " + a.python + ")") +
                               "; install them: apt-get install python3-matplotlib python3-numpy");
   }
-  const auto r = episode::run_program({py, script, a.dir});
+  std::vector<std::string> argv = {py, script, a.dir};
+  if (const std::string grid = episode_grid(a.dir); !grid.empty()) {
+    argv.insert(argv.end(), {"--grid", grid});
+  }
+  const auto r = episode::run_program(argv);
   std::fputs(r.out.c_str(), stdout);
   if (r.exit_code != 0) {
     std::string why = r.err;

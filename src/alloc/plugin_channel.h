@@ -13,10 +13,10 @@ namespace garcia::alloc::channel {
 // The first field of every request: what the worker is to do.
 enum Op : std::uint8_t {
   kLoad = 1,  // dlopen a path and describe its entry points
-  kSolve,     // ABI 1 solve()
-  kCreate,    // ABI 2 create()
-  kBegin,     // ABI 2 begin()
-  kAdvance,   // ABI 2 advance()
+  kSolve,     // centralized solve()
+  kCreate,    // round create()
+  kBegin,     // round begin()
+  kAdvance,   // round advance()
 };
 
 constexpr std::uint32_t kMaxFrame = 256u << 20;  // a frame above this is refused (256 MiB)

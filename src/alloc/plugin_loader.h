@@ -1,5 +1,5 @@
-// An allocator plugin library (plugin_api.h: ABI 1, centralized solve; round_plugin_api.h:
-// ABI 2, distributed rounds; a library may export either or both). Its code never runs in
+// An allocator plugin library (plugin_api.h: centralized solve; round_plugin_api.h:
+// distributed rounds; each entry point versioned on its own; a library may export either or both). Its code never runs in
 // this process: the library is loaded and checked in a worker process (plugin_process.h), and
 // every allocator made from it runs its calls in a worker of its own.
 #pragma once
@@ -18,9 +18,9 @@ class PluginProcess;  // a worker (plugin_process.h)
 struct PluginDescription {
   std::string name;                      // registry name (both entries share it)
   std::string description;               // "" if the plugin gave none
-  bool solver = false;                   // exports a usable ABI 1 descriptor
-  bool round = false;                    // exports a usable ABI 2 descriptor
-  WireFormat wire = WireFormat::kXPref;  // ABI 2: how its vectors travel
+  bool solver = false;                   // exports a usable centralized descriptor
+  bool round = false;                    // exports a usable round descriptor
+  WireFormat wire = WireFormat::kXPref;  // round plugin: how its vectors travel
 };
 
 // Starts a worker, has it load `path` and checks both descriptors. Throws std::runtime_error
@@ -37,10 +37,10 @@ class PluginLibrary {
   const PluginDescription& description() const { return desc_; }
   const std::string& name() const { return desc_.name; }
   std::string who() const { return "allocator plugin '" + desc_.name + "' (" + path_ + ")"; }
-  // A centralized solver: ABI 1's solve(), or (ABI 2 only) every robot's instance run through
+  // A centralized solver: the centralized solve(), or (round only) every robot's instance run through
   // run_rounds(). Bad parameters are reported by the first solve().
   std::unique_ptr<Allocator> make_solver(const Params& params) const;
-  // One robot's ABI 2 instance; throws std::invalid_argument for an ABI-1-only library, bad
+  // One robot's round instance; throws std::invalid_argument for a centralized-only library, bad
   // host parameters, or when the plugin's create() refuses the parameters.
   std::unique_ptr<DistributedAllocator> make_round(const Params& params) const;
 

@@ -1,4 +1,4 @@
-// One robot's instance of an ABI 2 (round) plugin (round_plugin_api.h), a DistributedAllocator
+// One robot's instance of a round (distributed) plugin (round_plugin_api.h), a DistributedAllocator
 // like the built-in auction or coupled selection. Its plugin instance lives in a worker process
 // of its own, created (with the parameters) by the constructor. Every output is checked:
 // vector length, NaN/inf, BID targets, assignment entries, own target, host pointers. A crash,

@@ -1,4 +1,4 @@
-// A centralized allocator from an ABI 1 plugin (plugin_api.h): each solve() runs the plugin's
+// A centralized allocator from a centralized plugin (plugin_api.h): each solve() runs the plugin's
 // solve() in this solver's own worker process (started at the first solve) and checks what it
 // wrote. A crash, hang or bad output throws std::runtime_error naming the plugin.
 #pragma once

@@ -18,11 +18,11 @@ using channel::Writer;
 
 constexpr std::size_t kErrSize = 512;  // the message buffer every plugin call gets
 
-// The loaded library and, for ABI 2, this worker's one instance.
+// The loaded library and, for a round plugin, this worker's one instance.
 struct Worker {
   void* handle = nullptr;
-  const garcia_alloc_plugin* solver = nullptr;  // ABI 1 descriptor, if exported and matching
-  const garcia_round_plugin* round = nullptr;   // ABI 2 descriptor, if exported and matching
+  const garcia_alloc_plugin* solver = nullptr;  // centralized descriptor, if exported and matching
+  const garcia_round_plugin* round = nullptr;   // round descriptor, if exported and matching
   void* instance = nullptr;                     // from round->create()
 };
 

@@ -1,5 +1,5 @@
-/* The C entry point of a distributed (round) allocator plugin: ABI 2 beside plugin_api.h's
- * centralized one. A library may export either entry point or both (then with the same name).
+/* The C entry point of a distributed (round) allocator plugin, beside plugin_api.h's
+ * centralized one; each has its own ABI version (both 1 today). A library may export either entry point or both (then with the same name).
  *     const garcia_round_plugin* garcia_round_plugin_entry(void);
  * returns a pointer to a static descriptor whose abi_version is GARCIA_ROUND_PLUGIN_ABI.
  * One instance runs per robot. The robots play synchronous rounds: in round k every robot

@@ -30,7 +30,7 @@ foreach(mode ${bad_output_modes})
   list(APPEND bad_output_libs ${lib})
   math(EXPR mode_number "${mode_number} + 1")
 endforeach()
-# Round (ABI 2) plugins, correct or broken one way each (bad_round_plugin.cc).
+# Round (distributed) plugins, correct or broken one way each (bad_round_plugin.cc).
 set(bad_round_modes good wrong_abi null_descriptor null_advance out_of_range wrong_length nan
     crash abort hang bad_bid replaced_pointer own_mismatch overrun refuse_params bad_wire
     crash_in_entry)

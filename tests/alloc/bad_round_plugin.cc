@@ -1,4 +1,4 @@
-// Round (ABI 2) plugins that break round_plugin_api.h in one way each, chosen at build time by
+// Round (distributed) plugins that break round_plugin_api.h in one way each, chosen at build time by
 // BAD_ROUND_MODE; kGood is a correct one (everyone done in round 0, robot i on target i). The
 // host must refuse every other one with a message naming the plugin, never fall over itself.
 #include <cmath>

@@ -1,4 +1,4 @@
-// Round (ABI 2) plugins through the registry: the example plays distributed rounds like a
+// Round (distributed) plugins through the registry: the example plays distributed rounds like a
 // built-in, and every way bad_round_plugin.cc breaks the contract (wrong ABI, NULL entry or
 // function, out-of-range target, wrong vector length, NaN, crash, abort, hang) becomes an
 // exception naming the plugin and the problem, with this process unharmed.

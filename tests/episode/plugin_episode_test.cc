@@ -2,7 +2,7 @@
 // the scenario, by `arena run --allocator-plugin` and by a sweep spec drives every robot; a
 // plugin that answers nonsense ends each robot's round with a recorded failure (outcome
 // no_decision, exit 6), never the process; so does one that crashes (its code runs in worker
-// processes). A round (ABI 2) plugin plays its rounds over the wire like the built-in auction.
+// processes). A round (distributed) plugin plays its rounds over the wire like the built-in auction.
 // Ports 22340-22359, addresses 127.0.9x.x.
 #include <gtest/gtest.h>
 

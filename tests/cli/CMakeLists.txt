@@ -33,3 +33,15 @@ garcia_add_test(cli_agent_reproduces_tests
   LIBS garcia_agents nlohmann_json::nlohmann_json mujoco::mujoco
   TIMEOUT 120)
 add_dependencies(cli_agent_reproduces_tests arena)
+
+# What a first use of the binary tripped over: sweep paths and outcome words, scenario errors,
+# report contents (through `arena run`, `arena sweep` and `arena report`). Ports 33000-33999.
+garcia_add_test(cli_first_use_tests
+  SOURCES sweep_paths_test.cc scenario_errors_test.cc report_content_test.cc
+  LIBS garcia_core nlohmann_json::nlohmann_json mujoco::mujoco
+  TIMEOUT 600)
+add_dependencies(cli_first_use_tests arena garcia_example_allocator
+                 garcia_test_bad_out_of_range_plugin)
+target_compile_definitions(cli_first_use_tests PRIVATE
+  GARCIA_EXAMPLE_PLUGIN="$<TARGET_FILE:garcia_example_allocator>"
+  GARCIA_BAD_OUT_OF_RANGE_PLUGIN="$<TARGET_FILE:garcia_test_bad_out_of_range_plugin>")

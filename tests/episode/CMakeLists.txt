@@ -50,3 +50,10 @@ garcia_add_test(motion_scenario_tests
   LIBS garcia_episode
   TIMEOUT 900)
 add_dependencies(motion_scenario_tests arena)
+
+# Unknown scenario fields (unknown_fields.cc) and the documentation against the code and the
+# schemas. No network.
+garcia_add_test(episode_fields_tests
+  SOURCES unknown_fields_test.cc docs_consistency_test.cc
+  LIBS garcia_episode
+  TIMEOUT 120)

@@ -16,6 +16,18 @@
 
 namespace garcia::agents {
 
+// One decision's exchange. At namespace scope, not nested: clang cannot use a nested struct's
+// default member initializers inside its enclosing class (std::optional<State> was not
+// constructible there), so the sanitizer trees did not compile.
+struct RoundsExchange {
+  std::unique_ptr<alloc::DistributedAllocator> dist;
+  std::vector<std::string> rows;                 // the robots of the decision
+  int current = 0;                               // round being collected
+  std::vector<std::vector<double>> own_history;  // own vector per round, as on the wire
+  bool done = false;                             // the allocator gave its answer
+  std::vector<double> final_outgoing;            // when done: answer to later-round queries
+};
+
 class RoundsStrategy final : public DecisionStrategy {
  public:
   // Throws std::invalid_argument for an unknown allocator or bad parameters (made once now).
@@ -28,14 +40,7 @@ class RoundsStrategy final : public DecisionStrategy {
   void round_ended(RobotContext& r) override;  // kept to answer late vectors
 
  private:
-  struct State {                                   // one decision's exchange
-    std::unique_ptr<alloc::DistributedAllocator> dist;
-    std::vector<std::string> rows;                 // the robots of the decision
-    int current = 0;                               // round being collected
-    std::vector<std::vector<double>> own_history;  // own vector per round, as on the wire
-    bool done = false;                             // the allocator gave its answer
-    std::vector<double> final_outgoing;            // when done: answer to later-round queries
-  };
+  using State = RoundsExchange;
   void on_vector(RobotContext& r, const std::string& from, int round, std::vector<double> v);
   void publish(RobotContext& r, int round, const std::vector<double>& v, const std::string& to);
   std::vector<double> round_trip(const AgentConfig& config, int round,

@@ -19,6 +19,7 @@
 #include "episode/obstacle_check.h"
 #include "episode/planner_choice.h"
 #include "episode/records_json.h"
+#include "episode/unknown_fields.h"
 #include "net/address.h"
 #include "net/address_range.h"
 #include "physics/generated_arena.h"
@@ -188,6 +189,7 @@ void check_scenario(const Scenario& s) {
 // field: an external host without clock.mode runs realtime; a bind range without robot_base
 // puts robot 0 on its first address.
 Scenario parse_scenario(const json& j) {
+  reject_unknown_scenario_fields(j);  // before any read: a typo is named, not "missing field"
   Scenario s;
   ObjectReader r(j, kWhat, "");
   std::set<std::string> given;

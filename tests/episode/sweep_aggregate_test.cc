@@ -94,7 +94,7 @@ TEST(SweepAggregate, CsvHasOneRowPerGroupWithEveryAxis) {
   rows.push_back(row("astar", 2, "completed", {{4.0, 12}}, json::array()));
   write_aggregate_csv(aggregate(rows), tmp.file("aggregate.csv"));
   const std::string csv = testing::read_file(tmp.file("aggregate.csv"));
-  EXPECT_NE(csv.find("\nhungarian,astar,obstacles,1,1,0,2,2,0,0,0,0,2,2,100,"), std::string::npos)
+  EXPECT_NE(csv.find("\nhungarian,astar,obstacles,1,1,0,2,2,0,0,0,0,0,2,2,100,"), std::string::npos)
       << csv;
   // path_m: n 2, mean 3, sd sqrt(2), ci95 12.706 * sqrt(2) / sqrt(2).
   EXPECT_NE(csv.find(",2,3,1.41421,12.706,"), std::string::npos) << csv;

@@ -68,9 +68,10 @@ std::uint32_t fnv1a32(std::string_view bytes) {
   return h;
 }
 
-std::vector<std::string> format_wire(const Message& m, const FormatOptions& options) {
+std::vector<std::string> format_wire(const Message& m, const FormatOptions& options,
+                                     std::size_t limit) {
   std::string whole = format_message(m, options);
-  if (whole.size() <= kMaxMessageBytes) return {whole};
+  if (whole.size() <= limit) return {whole};
   std::size_t header_fields = 0, items = 0;  // fields before the pairs; pair count
   if (const auto* tar = std::get_if<ControlTar>(&m.body)) {
     header_fields = 4;
@@ -98,7 +99,7 @@ std::vector<std::string> format_wire(const Message& m, const FormatOptions& opti
   if (auto* t = std::get_if<ControlTarPart>(&empty)) t->first = n;
   const std::size_t header =
       format_message(Message{m.sender, empty}, options).size() - 1 + digits(items);
-  const std::size_t budget = kMaxMessageBytes - header;
+  const std::size_t budget = limit - header;
   std::vector<std::size_t> starts{0};
   std::size_t used = 0;
   for (std::size_t k = 0; k < items; ++k) {

@@ -22,8 +22,10 @@ std::uint32_t fnv1a32(std::string_view bytes);
 
 // The bytes to send for `m`: its thesis form if that fits in kMaxMessageBytes, else the parts
 // (TAR, PREF and XPREF only; anything else that does not fit comes back whole, and the
-// endpoint refuses it as too long). Throws as format_message does.
-std::vector<std::string> format_wire(const Message& m, const FormatOptions& options = {});
+// endpoint refuses it as too long). `limit`: the bytes each piece may take (less than 512
+// when the endpoint appends a tag, net/auth.h). Throws as format_message does.
+std::vector<std::string> format_wire(const Message& m, const FormatOptions& options = {},
+                                     std::size_t limit = kMaxMessageBytes);
 
 // Collects parts and returns whole messages. Not thread-safe: one owner (an endpoint).
 class Reassembler {

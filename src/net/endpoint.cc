@@ -66,6 +66,9 @@ struct Endpoint::Impl {
   std::unique_ptr<UdpSocket> udp;  // 0.0.0.0:udp_port
   std::unique_ptr<TcpServer> tcp;  // address:tcp_port
   Reassembler parts;               // TARC / PREFC / XPREFC parts received
+  Signer signer;                   // tags what we send (control auth sign / require)
+  Verifier verifier;               // judges the tags of what we receive
+  Impl(const AuthConfig& auth, const std::string& own) : signer(auth, own), verifier(auth) {}
   // The read-timeout deadline the timer is armed for (nullopt: disarmed), so that a drain
   // with nothing new makes no timer system calls.
   std::optional<TcpServer::Clock::time_point> armed;
@@ -78,7 +81,7 @@ Endpoint::Endpoint(EndpointConfig config, EndpointServices services)
       broadcast_(must_parse(config_.broadcast_address, "broadcast address")),
       gate_(services.directory ? services.directory->gate() : nullptr),
       faults_(config_.faults),
-      impl_(std::make_unique<Impl>()) {
+      impl_(std::make_unique<Impl>(config_.auth, config_.address)) {
   if ((config_.open_udp && config_.udp_port == 0) || (config_.open_tcp && config_.tcp_port == 0)) {
     throw std::invalid_argument("endpoint " + config_.address +
                                 ": UDP and TCP ports must be 1..65535 (defaults 8025, 8100)");
@@ -159,12 +162,13 @@ void Endpoint::handle_bytes(std::string_view bytes, std::size_t size, bool trunc
   const std::string source_text = format_ipv4(source);
   if (t == Transport::kUdp && source == address_) {  // our own broadcast, back from the kernel
     ++stats_.own;
-    tap(Verdict::kOwn, t, source_text, config_.address, size, parse_message(bytes, context_).type,
+    tap(Verdict::kOwn, t, source_text, config_.address, size, parse_message(split_tag(bytes).message, context_).type,
         {}, now);
     uncount(counted);
     return;
   }
   ParseResult r;
+  SplitMessage split;  // the message without its tag (net/auth.h)
   if (!cut.empty()) {
     r.reason = "TCP message cut: " + cut;
     r.type = "?";
@@ -173,7 +177,8 @@ void Endpoint::handle_bytes(std::string_view bytes, std::size_t size, bool trunc
                std::to_string(kMaxMessageBytes) + "-byte limit";
     r.type = "?";
   } else {
-    r = parse_message(bytes, context_);
+    split = split_tag(bytes);
+    r = parse_message(split.message, context_);
   }
   if (!r.ok()) {
     bool ignored = r.status == ParseStatus::kIgnoredUnknownType;
@@ -187,6 +192,10 @@ void Endpoint::handle_bytes(std::string_view bytes, std::size_t size, bool trunc
   if (t == Transport::kUdp && sender == address_) {  // field 1 is us: the thesis ignores it
     ++stats_.own;
     tap(Verdict::kOwn, t, r.message.sender, config_.address, size, r.type, {}, now);
+    uncount(counted);
+    return;
+  }
+  if (!authenticate(split, r, sender, t, size, now)) {
     uncount(counted);
     return;
   }
@@ -245,6 +254,29 @@ void Endpoint::handle_bytes(std::string_view bytes, std::size_t size, bool trunc
     out->push_back(std::move(copy));
   }
   out->push_back(std::move(a));
+}
+
+bool Endpoint::authenticate(const SplitMessage& split, const ParseResult& r, std::uint32_t sender,
+                            Transport t, std::size_t size, SimNanos now) {
+  const AuthCheck c = impl_->verifier.check(split, r.message, sender, AuthChannel{t, address_});
+  switch (c.outcome) {
+    case AuthCheck::Outcome::kVerified:
+      ++stats_.auth_verified;
+      return true;
+    case AuthCheck::Outcome::kNotNeeded:
+      return true;
+    case AuthCheck::Outcome::kUntagged:
+      ++stats_.auth_untagged;
+      tap(Verdict::kUntagged, t, r.message.sender, config_.address, size, r.type, {}, now);
+      return true;
+    case AuthCheck::Outcome::kRefused:
+      break;
+  }
+  ++stats_.auth_refused;
+  GARCIA_LOG(kInfo, "net") << config_.address << ": refused " << r.type << ": " << c.reason;
+  tap(Verdict::kRefused, t, r.message.sender, config_.address, size, r.type,
+      c.code + ": " + c.reason, now);
+  return false;
 }
 
 std::vector<Incoming> Endpoint::drain(SimNanos now, bool ready) {
@@ -410,9 +442,18 @@ SendResult Endpoint::send_tcp_bytes(std::uint32_t to, std::uint16_t port, const 
   return r;
 }
 
+std::vector<std::string> Endpoint::pieces_of(const Body& body, const AuthChannel& channel) {
+  const bool tagged = impl_->signer.active() && needs_tag(body);
+  const std::size_t room = kMaxMessageBytes - (tagged ? impl_->signer.overhead() : 0);
+  std::vector<std::string> pieces = format_wire(Message{config_.address, body}, config_.format, room);
+  if (tagged) {
+    for (std::string& p : pieces) p = impl_->signer.sign(p, channel);
+  }
+  return pieces;
+}
+
 SendResult Endpoint::broadcast(const Body& body) {
-  const std::vector<std::string> pieces =
-      format_wire(Message{config_.address, body}, config_.format);
+  const std::vector<std::string> pieces = pieces_of(body, AuthChannel{Transport::kUdp, 0});
   SendResult r;
   for (const std::string& p : pieces) {
     add_result(&r, send_udp_bytes(p, piece_type(body, pieces.size())));
@@ -427,8 +468,7 @@ SendResult Endpoint::send_tcp(const std::string& to, const Body& body) {
 SendResult Endpoint::send_tcp(const std::string& to, std::uint16_t port, const Body& body) {
   // A TAR, PREF or XPREF too long for 512 bytes goes as parts, one connection each.
   const std::uint32_t dest = must_parse(to, "TCP destination");
-  const std::vector<std::string> pieces =
-      format_wire(Message{config_.address, body}, config_.format);
+  const std::vector<std::string> pieces = pieces_of(body, AuthChannel{Transport::kTcp, dest});
   SendResult r;
   for (const std::string& p : pieces) {
     add_result(&r, send_tcp_bytes(dest, port, p, piece_type(body, pieces.size())));
@@ -437,13 +477,13 @@ SendResult Endpoint::send_tcp(const std::string& to, std::uint16_t port, const B
 }
 
 SendResult Endpoint::broadcast_raw(std::string_view bytes) {
-  return send_udp_bytes(std::string(bytes), parse_message(bytes).type);
+  return send_udp_bytes(std::string(bytes), parse_message(split_tag(bytes).message).type);
 }
 
 SendResult Endpoint::send_tcp_raw(const std::string& to, std::uint16_t port,
                                   std::string_view bytes) {
   return send_tcp_bytes(must_parse(to, "TCP destination"), port, std::string(bytes),
-                        parse_message(bytes).type);
+                        parse_message(split_tag(bytes).message).type);
 }
 
 }  // namespace garcia::net

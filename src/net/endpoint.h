@@ -27,6 +27,7 @@
 #include "core/sim_clock.h"
 #include "net/address.h"
 #include "net/allow_list.h"
+#include "net/auth.h"
 #include "net/codec.h"
 #include "net/directory.h"
 #include "net/fault.h"
@@ -49,6 +50,7 @@ struct EndpointConfig {
   FormatOptions format;                                // float format, BEACON NUL
   FaultConfig faults;                                  // applied to what this endpoint receives
   AllowList allow_control;  // CONTROL only from sources (socket and field 1) in it; default all
+  AuthConfig auth;          // control auth (net/auth.h): off (default), sign or require
 };
 
 // Shared services of the run; all optional.
@@ -88,6 +90,9 @@ struct EndpointStats {
   std::uint64_t dropped = 0, delayed = 0, duplicated = 0;  // fault injection
   std::uint64_t parts = 0;        // TARC / PREFC / XPREFC parts that reached reassembly
   std::uint64_t reassembled = 0;  // whole messages made from them (delivered: in received)
+  std::uint64_t auth_verified = 0;  // messages whose tag verified (parts counted each)
+  std::uint64_t auth_untagged = 0;  // untagged where a tag belongs, accepted (sign mode)
+  std::uint64_t auth_refused = 0;   // refused by the verifier (tap verdict "refused")
 };
 
 class Endpoint {
@@ -120,11 +125,13 @@ class Endpoint {
   const ParseContext& parse_context() const { return context_; }  // current limits
 
   // Send with field 1 = own address. A TAR, PREF or XPREF over 512 bytes goes as TARC /
-  // PREFC / XPREFC parts (net/chunking.h); anything else over 512 bytes is refused.
+  // PREFC / XPREFC parts (net/chunking.h); anything else over 512 bytes is refused. Under
+  // control auth sign or require, each piece that needs a tag gets one (net/auth.h).
   SendResult broadcast(const Body& body);                        // UDP to broadcast:udp_port
   SendResult send_tcp(const std::string& to, const Body& body);  // TCP to to:config tcp_port
   SendResult send_tcp(const std::string& to, std::uint16_t port, const Body& body);  // explicit
-  // Raw bytes, for host tools and tests (counted and tapped like any other message).
+  // Raw bytes, for host tools and tests (counted and tapped like any other message; never
+  // tagged: they leave exactly as given).
   SendResult broadcast_raw(std::string_view bytes);
   SendResult send_tcp_raw(const std::string& to, std::uint16_t port, std::string_view bytes);
 
@@ -145,6 +152,11 @@ class Endpoint {
   // Release held messages due at `now`, sort, count and tap: the delivering half of drain().
   std::vector<Incoming> deliver(std::vector<Arrival>& arrivals, SimNanos now);
   void release(Arrival a, bool counted, SimNanos now, std::vector<Arrival>* out);
+  // The verifier's verdict on a parsed message (tapped and counted); false: refused.
+  bool authenticate(const SplitMessage& split, const ParseResult& r, std::uint32_t sender,
+                    Transport t, std::size_t size, SimNanos now);
+  // The bytes to send for `body` on `channel`: its pieces (net/chunking.h), tagged if due.
+  std::vector<std::string> pieces_of(const Body& body, const AuthChannel& channel);
   SendResult send_udp_bytes(const std::string& bytes, const std::string& type);
   SendResult send_tcp_bytes(std::uint32_t to, std::uint16_t port, const std::string& bytes,
                             const std::string& type);

@@ -38,6 +38,10 @@ const char* verdict_name(Verdict v) {
       return "duplicated";
     case Verdict::kRejected:
       return "rejected";
+    case Verdict::kRefused:
+      return "refused";
+    case Verdict::kUntagged:
+      return "untagged";
     case Verdict::kIgnored:
       return "ignored";
   }
@@ -45,10 +49,12 @@ const char* verdict_name(Verdict v) {
 }
 
 nlohmann::json TapCounters::to_json() const {
-  return {{"by_verdict", count_map(by_verdict)},
-          {"sent_by_transport", count_map(by_transport)},
-          {"sent_by_type", count_map(by_type)},
-          {"by_key", count_map(by_key)}};
+  nlohmann::json j = {{"by_verdict", count_map(by_verdict)},
+                      {"sent_by_transport", count_map(by_transport)},
+                      {"sent_by_type", count_map(by_type)},
+                      {"by_key", count_map(by_key)}};
+  if (!by_refusal.empty()) j["by_refusal"] = count_map(by_refusal);
+  return j;
 }
 
 MessageTap::MessageTap(Options options)
@@ -95,6 +101,7 @@ void MessageTap::record(TapRecord r) {
     add(counters_.by_type[r.type]);
   }
   add(counters_.by_key[std::string(verdict) + "/" + transport_name(r.transport) + "/" + r.type]);
+  if (r.verdict == Verdict::kRefused) add(counters_.by_refusal[r.reason.substr(0, r.reason.find(':'))]);
   if (file_.is_open()) file_ << line << '\n';
   if (options_.keep_records) records_.push_back(std::move(r));
 }

@@ -26,6 +26,8 @@ enum class Verdict {
   kDuplicated,  // an extra copy made by fault injection (its delivery is logged as kReceived)
   kRejected,    // malformed (the reason says why)
   kIgnored,     // unknown message type, ignored as the thesis ignores it
+  kRefused,     // failed authentication (net/auth.h); the reason starts with its code
+  kUntagged,    // accepted without a tag under control auth sign (its delivery: kReceived)
 };
 const char* verdict_name(Verdict v);  // "sent", "send_failed", "received", "own", ...
 
@@ -52,6 +54,7 @@ struct TapCounters {
   std::map<std::string, TapCount> by_transport;  // sent messages by "udp" / "tcp"
   std::map<std::string, TapCount> by_type;       // sent messages by qualified type
   std::map<std::string, TapCount> by_key;        // every record by "verdict/transport/type"
+  std::map<std::string, TapCount> by_refusal;    // refused records by code (reason to ':')
   nlohmann::json to_json() const;                // for the episode result file
 };
 

@@ -7,3 +7,7 @@ garcia_add_test(net_endpoint_tests
   SOURCES endpoint_test.cc endpoint_lockstep_test.cc endpoint_retry_test.cc fault_test.cc
           endpoint_oversize_test.cc tcp_server_test.cc
   LIBS garcia_net)
+# Control auth (net/auth.h): pure tests, and real sockets on ports 34000-34099.
+garcia_add_test(net_auth_tests
+  SOURCES auth_test.cc endpoint_auth_test.cc
+  LIBS garcia_net)

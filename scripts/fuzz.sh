@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with clang-14 (ASan + UBSan) and runs each for FUZZ_SECONDS
-# (default 30 each, two fuzzers): net_parse_fuzzer (the wire parser) and
-# endpoint_receive_fuzzer (the endpoint's receive path). Each run starts from the committed
+# (default 30 each, three fuzzers): net_parse_fuzzer (the wire parser),
+# endpoint_receive_fuzzer (the endpoint's receive path) and auth_verify_fuzzer (the control-auth
+# verifier and its replay window). Each run starts from the committed
 # corpus fuzz/corpus/<fuzzer>/ and merges what it found back into it (-merge=1, minimized:
 # only inputs that add coverage), so runs build on each other; commit the grown corpus. Fails on any
 # crash, sanitizer report or broken invariant. ctest replays the corpus with the normal build.
@@ -16,9 +17,11 @@ LAUNCHER=$(command -v ccache || true)  # rebuilds of unchanged sources come from
 FLAGS=(-std=c++20 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined
   -fno-sanitize-recover=all -Isrc)
 NET=(src/net/codec_parse.cc src/net/codec_format.cc src/net/message.cc src/net/address.cc)
+AUTH=(src/net/auth.cc src/net/auth_crypto.cc src/net/key_file.cc src/net/replay_window.cc
+  src/core/log.cc)
 ENDPOINT=(src/net/endpoint.cc src/net/chunking.cc src/net/directory.cc src/net/tap.cc src/net/fault.cc
   src/net/tcp_server.cc src/net/tcp_client.cc src/net/udp_socket.cc src/net/allow_list.cc
-  src/core/log.cc src/core/lockstep_gate.cc)
+  src/core/lockstep_gate.cc)
 
 # build <fuzzer> <sources...>: one object per source (cached), linked to $OUT/<fuzzer>.
 build() {
@@ -30,7 +33,7 @@ build() {
     $LAUNCHER "$CXX_FUZZ" "${FLAGS[@]}" -c "$src" -o "$obj"
     objs+=("$obj")
   done
-  "$CXX_FUZZ" "${FLAGS[@]}" "${objs[@]}" -o "$OUT/$name"
+  "$CXX_FUZZ" "${FLAGS[@]}" "${objs[@]}" -lcrypto -o "$OUT/$name"
 }
 
 # run <fuzzer> [more seed dirs...]: fuzz from the corpus, then merge new finds into it.
@@ -68,6 +71,9 @@ run() {
 }
 
 build net_parse_fuzzer fuzz/net_parse_fuzzer.cc "${NET[@]}"
-build endpoint_receive_fuzzer fuzz/endpoint_receive_fuzzer.cc "${NET[@]}" "${ENDPOINT[@]}"
+build endpoint_receive_fuzzer fuzz/endpoint_receive_fuzzer.cc "${NET[@]}" "${ENDPOINT[@]}" \
+  "${AUTH[@]}"
+build auth_verify_fuzzer fuzz/auth_verify_fuzzer.cc "${NET[@]}" "${AUTH[@]}"
 run net_parse_fuzzer fuzz/seeds
 run endpoint_receive_fuzzer
+run auth_verify_fuzzer

@@ -61,6 +61,8 @@ struct AgentOptions {
   int expected_robots = 0;         // team size to wait for (0: whoever is known)
   bool tiebreak = true;            // the thesis's random tie-break on distances
   std::string allow_hosts;         // CIDR list; empty = everyone
+  std::string control_key;         // team key file (docs/security.md); empty = none
+  std::string control_auth;        // off, sign, require; empty = require with a key
   std::uint64_t seed = 1;          // the run's seed
   int index = 0;                   // robot index in the run (its random stream)
   double rtf = 1.0;                // sim seconds per wall second
@@ -108,6 +110,7 @@ net::EndpointConfig endpoint_config(const AgentOptions& o) {
   e.udp_port = static_cast<std::uint16_t>(o.udp_port);
   e.tcp_port = static_cast<std::uint16_t>(o.tcp_port);
   if (!o.allow_hosts.empty()) e.allow_control = net::AllowList::parse(o.allow_hosts);
+  e.auth = net::auth_config(o.control_auth, o.control_key);
   return e;
 }
 
@@ -226,6 +229,7 @@ void run(const AgentOptions& o) {
     j["sim_s"] = clock->now_s();
     j["endpoint"] = endpoint_stats_json(agent.endpoint_stats());
     j["allow_hosts"] = ep.allow_control.to_string();
+    j["control_auth"] = net::auth_mode_name(ep.auth.mode);
     if (world) {
       const Pose2 p = world->true_pose(0);
       j["true_pose"] = {p.x, p.y, p.yaw};
@@ -289,6 +293,10 @@ CLI::App* add_agent_command(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("!--no-tiebreak", o->tiebreak, "no random tie-break on distances");
   cmd->add_option("--allow-hosts", o->allow_hosts, "CONTROL only from CIDR[,CIDR] (default all)");
+  cmd->add_option("--control-key", o->control_key,
+                  "Team key file: sign and verify CONTROL and robot claims (docs/security.md)");
+  cmd->add_option("--control-auth", o->control_auth,
+                  "off, sign or require (default: require with a key, off without)");
   cmd->add_option("--seed", o->seed, "seed of the robot's random streams")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);

@@ -28,7 +28,10 @@ nlohmann::json endpoint_stats_json(const net::EndpointStats& s) {
           {"refused", s.refused},
           {"dropped", s.dropped},
           {"delayed", s.delayed},
-          {"duplicated", s.duplicated}};
+          {"duplicated", s.duplicated},
+          {"auth_verified", s.auth_verified},
+          {"auth_untagged", s.auth_untagged},
+          {"auth_refused", s.auth_refused}};
 }
 
 }  // namespace garcia::cli

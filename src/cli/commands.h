@@ -58,5 +58,7 @@ CLI::App* add_bench_alloc_command(CLI::App& bench);
 
 // `arena controller`: the host's interactive menu (controller_command.cc).
 CLI::App* add_controller_command(CLI::App& app);
+// `arena rogue`: a rogue robot spoofing the team's addresses (rogue_command.cc, docs/security.md).
+CLI::App* add_rogue_command(CLI::App& app);
 
 }  // namespace garcia::cli

@@ -9,6 +9,7 @@
 #include "agents/host_controller.h"
 #include "cli/commands.h"
 #include "net/address.h"
+#include "net/auth.h"
 
 namespace garcia::cli {
 
@@ -18,6 +19,8 @@ struct ControllerOptions {
   std::string broadcast = net::kLoopbackBroadcast;  // UDP broadcast address
   std::uint16_t udp_port = net::kDefaultUdpPort;    // UDP port
   std::uint16_t tcp_port = net::kDefaultTcpPort;    // TCP port
+  std::string control_key;                          // team key file; empty = none
+  std::string control_auth;                         // off, sign, require ("": by the key)
 };
 
 void run_controller(const ControllerOptions& o) {
@@ -26,6 +29,7 @@ void run_controller(const ControllerOptions& o) {
   e.broadcast_address = o.broadcast;
   e.udp_port = o.udp_port;
   e.tcp_port = o.tcp_port;
+  e.auth = net::auth_config(o.control_auth, o.control_key);
   agents::HostController host(e, {}, nullptr, nullptr);  // wall clock, no lockstep
   host.start();
   char name[256] = {};
@@ -48,6 +52,10 @@ CLI::App* add_controller_command(CLI::App& app) {
   c->add_option("--broadcast", opts->broadcast, "UDP broadcast address")->capture_default_str();
   c->add_option("--udp-port", opts->udp_port, "UDP port")->capture_default_str();
   c->add_option("--tcp-port", opts->tcp_port, "TCP port")->capture_default_str();
+  c->add_option("--control-key", opts->control_key,
+                "Team key file: sign CONTROL, verify the robots (docs/security.md)");
+  c->add_option("--control-auth", opts->control_auth,
+                "off, sign or require (default: require with a key, off without)");
   c->callback([opts] { run_controller(*opts); });
   return c;
 }

@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   garcia::cli::add_list_command(app);
   garcia::cli::add_bench_episode_command(*bench);
   garcia::cli::add_controller_command(app);
+  garcia::cli::add_rogue_command(app);
 
   try {
     app.parse(argc, argv);

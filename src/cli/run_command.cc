@@ -183,6 +183,12 @@ CLI::App* add_run_command(CLI::App& app) {
   cmd->add_option("--allow-hosts", a->overrides.allow_hosts,
                   "CONTROL (STOP, QUIT, ...) only from CIDR[,CIDR]; others are logged and "
                   "ignored; default: everyone");
+  cmd->add_option("--control-key", a->overrides.control_key,
+                  "Team key file: sign and verify CONTROL and the robots' claims "
+                  "(docs/security.md); default: the scenario's, none");
+  cmd->add_option("--control-auth", a->overrides.control_auth,
+                  "off, sign (mixed teams: untagged accepted and counted) or require; default "
+                  "require with a key, off without");
   cmd->add_flag("--no-image", a->overrides.no_image, "Do not render paths.png");
   cmd->add_flag("--quiet,-q", a->quiet, "No progress line and no info log lines");
   cmd->callback([a] { run(*a); });

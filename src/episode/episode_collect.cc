@@ -239,6 +239,14 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
   res.messages.bytes = count(tc.by_verdict, "sent").bytes;
   res.messages.dropped = count(tc.by_verdict, "dropped").messages;
   res.messages.rejected = count(tc.by_verdict, "rejected").messages;
+  if (rig.host_options.auth.mode != net::AuthMode::kOff) {
+    AuthOut a;
+    a.mode = net::auth_mode_name(rig.host_options.auth.mode);
+    a.refused = count(tc.by_verdict, "refused").messages;
+    a.untagged = count(tc.by_verdict, "untagged").messages;
+    for (const auto& [k, v] : tc.by_refusal) a.refused_by[k] = v.messages;
+    res.messages.auth = a;
+  }
   for (const auto& [k, v] : tc.by_type) res.messages.by_type[k] = v.messages;
   for (const auto& [k, v] : tc.by_transport) res.messages.by_transport[k] = v.messages;
 

@@ -89,6 +89,7 @@ Rig::Rig(const Scenario& s, const EpisodeOptions& options, const std::string& mo
     e.tcp_port = static_cast<std::uint16_t>(s.network.tcp_port);
     e.faults = faults;
     e.allow_control = host_options.allow_control;
+    e.auth = host_options.auth;
     return e;
   };
 

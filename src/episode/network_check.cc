@@ -85,6 +85,7 @@ HostOptions host_options(const NetworkSpec& n) {
   h.external = n.host == HostKind::kExternal;
   h.expected_robots = n.expected_robots;
   if (!n.allow_hosts.empty()) h.allow_control = net::AllowList::parse(n.allow_hosts);
+  h.auth = net::auth_config(n.control_auth, n.control_key_file);
   return h;
 }
 

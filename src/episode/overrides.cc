@@ -46,6 +46,8 @@ void apply_addresses(const ScenarioOverrides& o, NetworkSpec* n) {
   if (o.broadcast) n->broadcast = *o.broadcast;
   if (o.host_address) n->host_address = *o.host_address;
   if (o.allow_hosts) n->allow_hosts = *o.allow_hosts;
+  if (o.control_key) n->control_key_file = *o.control_key;
+  if (o.control_auth) n->control_auth = *o.control_auth;
   if (o.bind) {
     n->bind = *o.bind;
     n->robot_base = net::format_ipv4(net::parse_address_range(*o.bind).first);

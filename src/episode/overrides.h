@@ -42,6 +42,8 @@ struct ScenarioOverrides {
   std::optional<std::string> broadcast;         // --broadcast
   std::optional<std::string> host_address;      // --host-address
   std::optional<std::string> allow_hosts;       // --allow-hosts CIDR[,CIDR]
+  std::optional<std::string> control_key;       // --control-key FILE: network.control_key_file
+  std::optional<std::string> control_auth;      // --control-auth off|sign|require
   bool no_image = false;                        // --no-image: outputs.image = false
 };
 

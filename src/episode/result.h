@@ -77,6 +77,14 @@ struct DecisionOut {
   int pulled_in = 0;      // robots that lost BEGIN and were started by a peer's query
 };
 
+// Control auth at the receivers (net/auth.h), in a keyed run only.
+struct AuthOut {
+  std::string mode;                                // sign or require (off: no auth block)
+  std::uint64_t refused = 0;                       // messages the verifiers refused
+  std::map<std::string, std::uint64_t> refused_by; // by code: untagged, bad_tag, replayed, ...
+  std::uint64_t untagged = 0;                      // accepted without a tag (sign)
+};
+
 struct MessagesOut {
   std::uint64_t total = 0;                            // messages sent (all endpoints)
   std::map<std::string, std::uint64_t> by_type;       // "PREF" -> count, ...
@@ -84,6 +92,7 @@ struct MessagesOut {
   std::uint64_t bytes = 0;                            // payload bytes sent
   std::uint64_t dropped = 0;                          // dropped by fault injection
   std::uint64_t rejected = 0;                         // malformed input rejected by receivers
+  std::optional<AuthOut> auth;                        // keyed runs: what the verifiers did
 };
 
 struct CollisionOut {

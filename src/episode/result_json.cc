@@ -188,6 +188,13 @@ json to_json(const EpisodeResult& r) {
                       {"handovers", r.physics.handovers},
                       {"regrown", r.physics.regrown}};
   }
+  if (r.messages.auth) {  // a keyed run only: an unkeyed run's result reads as it always did
+    const AuthOut& a = *r.messages.auth;
+    out["messages"]["auth"] = {{"mode", a.mode},
+                               {"refused", a.refused},
+                               {"refused_by", a.refused_by},
+                               {"untagged", a.untagged}};
+  }
   return out;
 }
 

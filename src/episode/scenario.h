@@ -62,6 +62,8 @@ struct NetworkSpec {
   std::string allow_hosts;                    // CONTROL only from "CIDR[,CIDR]" ("" = everyone)
   int expected_robots = 0;                    // external host: team size each robot waits for
                                               // (0: whoever is known at BEGIN)
+  std::string control_key_file;               // team key file (docs/security.md); "" = none
+  std::string control_auth;                   // off, sign or require ("": require with a key)
 };
 
 // What files the episode writes and how.

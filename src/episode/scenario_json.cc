@@ -291,6 +291,8 @@ Scenario parse_scenario(const json& j) {
     }
     n.get("allow_hosts", &s.network.allow_hosts);
     n.get("expected_robots", &s.network.expected_robots);
+    n.get("control_key_file", &s.network.control_key_file);
+    n.get("control_auth", &s.network.control_auth);
     n.reject_unknown();
   }
   r.get("time_limit_s", &s.time_limit_s);
@@ -329,6 +331,11 @@ Scenario load_scenario_file(const std::string& path) {
     if (!s.allocator.plugin.empty() && std::filesystem::path(s.allocator.plugin).is_relative()) {
       s.allocator.plugin =
           (std::filesystem::path(path).parent_path() / s.allocator.plugin).lexically_normal();
+    }
+    // So is a relative control key file.
+    std::string& key = s.network.control_key_file;
+    if (!key.empty() && std::filesystem::path(key).is_relative()) {
+      key = (std::filesystem::path(path).parent_path() / key).lexically_normal();
     }
     return s;
   } catch (const std::invalid_argument& e) {
@@ -423,6 +430,11 @@ json to_json(const Scenario& s) {
   if (s.physics.tiles != PhysicsSpec{}.tiles || s.physics.threads != PhysicsSpec{}.threads) {
     out["physics"] = {{"tiles", s.physics.tiles}, {"threads", s.physics.threads}};
   }
+  // Only a keyed run names its key file and auth mode (an unkeyed one reads as it always did).
+  if (!s.network.control_key_file.empty()) {
+    out["network"]["control_key_file"] = s.network.control_key_file;
+  }
+  if (!s.network.control_auth.empty()) out["network"]["control_auth"] = s.network.control_auth;
   mission_to_json(s, &out);
   return out;
 }

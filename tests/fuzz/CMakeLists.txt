@@ -19,3 +19,4 @@ endfunction()
 
 garcia_fuzz_replay(net_parse_fuzzer garcia_net)
 garcia_fuzz_replay(endpoint_receive_fuzzer garcia_net)
+garcia_fuzz_replay(auth_verify_fuzzer garcia_net)

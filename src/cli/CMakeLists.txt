@@ -22,7 +22,7 @@ add_dependencies(arena garcia-plugin-worker)
 # Real endpoints: `arena agent` (a standalone robot) and its no-physics body.
 target_sources(arena PRIVATE agent_command.cc agent_report.cc instant_body.cc)
 # The rogue robot of the control-auth demonstration (docs/security.md).
-target_sources(arena PRIVATE rogue_command.cc)
+target_sources(arena PRIVATE rogue_command.cc bench_net.cc)
 target_link_libraries(arena PRIVATE garcia_agents)
 # Episodes: `arena run`, `arena sweep` (local or Slurm, and its collect / resume), `arena render`,
 # `arena list`, `arena bench episode`.

@@ -144,6 +144,8 @@ CLI::App* add_bench_episode_command(CLI::App& bench_parent) {
   cmd->add_option("--seed", a->overrides.seed, "Seed; default: the scenario's")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--time-limit", a->overrides.time_limit, "Simulated seconds per run");
+  cmd->add_option("--control-key", a->overrides.control_key,
+                  "Team key file: run keyed (control auth require; docs/security.md)");
   cmd->add_option("--repeat", a->repeat, "Runs")->capture_default_str()->check(CLI::Range(1, 1000));
   cmd->add_option("--udp-port", a->udp_port, "UDP port")
       ->capture_default_str()

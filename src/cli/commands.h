@@ -58,6 +58,8 @@ CLI::App* add_bench_alloc_command(CLI::App& bench);
 
 // `arena controller`: the host's interactive menu (controller_command.cc).
 CLI::App* add_controller_command(CLI::App& app);
+// `arena bench net`: control auth's bytes and time per message (bench_net.cc).
+CLI::App* add_bench_net_command(CLI::App& bench);
 // `arena rogue`: a rogue robot spoofing the team's addresses (rogue_command.cc, docs/security.md).
 CLI::App* add_rogue_command(CLI::App& app);
 

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   garcia::cli::add_bench_physics_command(*bench);
   garcia::cli::add_allocate_command(app);
   garcia::cli::add_bench_alloc_command(*bench);
+  garcia::cli::add_bench_net_command(*bench);
   garcia::cli::add_bench_render_command(*bench);
   garcia::cli::add_agent_command(app);
   garcia::cli::add_run_command(app);

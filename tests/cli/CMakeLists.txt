@@ -33,3 +33,9 @@ garcia_add_test(cli_agent_reproduces_tests
   LIBS garcia_agents nlohmann_json::nlohmann_json mujoco::mujoco
   TIMEOUT 120)
 add_dependencies(cli_agent_reproduces_tests arena)
+# The rogue robot beside the shipped scenario, without and with control auth (real time).
+garcia_add_test(cli_rogue_tests
+  SOURCES rogue_test.cc
+  LIBS garcia_core nlohmann_json::nlohmann_json mujoco::mujoco
+  TIMEOUT 300)
+add_dependencies(cli_rogue_tests arena)

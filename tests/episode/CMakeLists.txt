@@ -50,3 +50,8 @@ garcia_add_test(motion_scenario_tests
   LIBS garcia_episode
   TIMEOUT 900)
 add_dependencies(motion_scenario_tests arena)
+# Whole episodes under control auth (docs/security.md), ports 34400-34405.
+garcia_add_test(episode_auth_tests
+  SOURCES episode_auth_test.cc
+  LIBS garcia_episode
+  TIMEOUT 300)

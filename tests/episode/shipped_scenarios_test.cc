@@ -2,7 +2,8 @@
 // ports, no image, so each is short); the sweep spec loads with the sweep loader and expands;
 // every shipped JSON (scenarios/*.json, ```json blocks of docs/*.md and README.md) validates
 // against its schema. Also the outcomes that no shipped file shows: loss in a full episode, and
-// no agreement with its exit status. Ports 24200-24299, distinct per TEST.
+// no agreement with its exit status. Ports 24200-24299, distinct per TEST (and 34200-34201 for
+// the rogue-robot scenario).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -89,7 +90,7 @@ void expect_shipped(const std::string& name, int port, const Expected& want) {
 TEST_F(ShippedTest, EveryShippedScenarioHasItsTest) {
   const std::set<std::string> covered = {"thesis-figure-24.json", "more-robots-than-targets.json",
                                          "lossy-network.json", "realtime.json",
-                                         "wall-path-costs.json",
+                                         "wall-path-costs.json", "rogue-robot.json",
                                          // missions: mission_driver_test.cc runs them
                                          "mission-12-tasks.json", "robot-failure.json"};
   int episodes = 0;
@@ -123,6 +124,12 @@ TEST_F(ShippedTest, LossyNetworkCompletesDespiteLoss) {
 // Shipped for the realtime clock; run here in lockstep (same decisions, faster).
 TEST_F(ShippedTest, RealtimeScenarioCompletes) {
   expect_shipped("realtime.json", 24206, {});
+}
+
+// Without its rogue (`arena rogue`, tests/cli/rogue_test.cc runs the two together) the
+// rogue-robot scenario is the default team in real time: run here in lockstep, it completes.
+TEST_F(ShippedTest, RogueRobotScenarioCompletesWithoutItsRogue) {
+  expect_shipped("rogue-robot.json", 34200, {});
 }
 
 // A wall between robot 0 and its nearest target: on straight-line costs the optimum sends it to

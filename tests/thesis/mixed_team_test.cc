@@ -9,7 +9,11 @@
 //    Two AppServers livelock, and so does the mixed team; our result says it did not converge.
 //    (On layouts where rows fill with 1s, the listing's unsynchronized rounds can count two 1s
 //    of one robot as "decided:2" and stop, so those are no reliable livelock.)
-// Real time (the listing sleeps in seconds): RESOURCE_LOCK thesis_peers. Ports 25300-25399.
+//  - the converging layout again with our robot keyed under control auth `sign`: its PREF and
+//    LOC carry tags the AppServer ignores, the AppServer's and the host's untagged messages are
+//    accepted and counted (docs/security.md).
+// Real time (the listing sleeps in seconds): RESOURCE_LOCK thesis_peers. Ports 25300-25399,
+// and 34100-34101 for the keyed team.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -109,7 +113,7 @@ ListingRun parse_listing(const std::string& log) {
 // max_iterations > 0 the scenario names the allocator and its limit (--allocator would reset
 // the scenario's parameters); otherwise --allocator coupled-selection-thesis, as a user types it.
 int arena_run(const TempDir& tmp, int udp, const std::string& ip, int max_iterations,
-              std::string* out) {
+              std::string* out, const std::string& extra = "") {
   std::string allocator = "--allocator coupled-selection-thesis";
   std::ofstream scenario(tmp.file("scenario.json"));
   scenario << R"({"robots": [{"row": 0, "col": 0}], "targets": [{"row": 2, "col": 1}])";
@@ -125,7 +129,7 @@ int arena_run(const TempDir& tmp, int udp, const std::string& ip, int max_iterat
                          "--robots 1 --expected-robots 2 " +
                          allocator + " --seed 3 --rtf 2 --time-limit 200 --udp-port " +
                          std::to_string(udp) + " --tcp-port " + std::to_string(udp + 1) +
-                         " --bind " + ip + "-" + ip + " --allow-hosts 127.0.0.80/28",
+                         " --bind " + ip + "-" + ip + " --allow-hosts 127.0.0.80/28" + extra,
                      out);
 }
 
@@ -167,38 +171,65 @@ TEST(ThesisPeers, TwoAppServersLivelockOnTheOtherLayout) {
   }
 }
 
-TEST(ThesisPeers, MixedTeamDecidesAndAgrees) {
-  TempDir tmp("thesis-mixed");
-  std::thread a = appserver("127.0.0.86", 25320, tmp.file("a.log"), 80);
+// One AppServer on `theirs` and one robot of ours on `ours` (with `extra` arena options) on
+// the converging layout: both decide, on distinct targets, with the same assignment. Returns
+// our result.json.
+json mixed_team_decides(const TempDir& tmp, int udp, const std::string& ours,
+                        const std::string& theirs, const std::string& extra) {
+  std::thread a = appserver(theirs, udp, tmp.file("a.log"), 80);
   std::string run_out;
   std::thread run([&] {
     std::this_thread::sleep_for(std::chrono::milliseconds(500));  // after the AppServer
-    const int rc = arena_run(tmp, 25320, "127.0.0.85", 0, &run_out);
+    const int rc = arena_run(tmp, udp, ours, 0, &run_out, extra);
     run_out = "exit " + std::to_string(rc) + "\n" + run_out;
   });
-  host(25320, "127.0.0.80", "127.0.0.85", "127.0.0.86", kConverging, 14, tmp.file("h.json"));
+  host(udp, "127.0.0.80", ours, theirs, kConverging, 14, tmp.file("h.json"));
   run.join();
   a.join();
   const ListingRun listing = parse_listing(tmp.file("a.log"));
-  ASSERT_EQ(listing.final_matrix.size(), 2u) << listing.text << run_out;
+  EXPECT_EQ(listing.final_matrix.size(), 2u) << listing.text << run_out;
+  if (listing.final_matrix.size() != 2u) return json();
   EXPECT_EQ(listing.counts.back(), std::make_pair(2, 2)) << listing.text;
   // The AppServer saw preferences, not distances, in our row of its matrix.
   EXPECT_EQ(listing.text.find("2.23607"), std::string::npos) << listing.text;
   const json r = json::parse(read_file(tmp.file("out/result.json")));
   EXPECT_EQ(r["outcome"], "completed") << r.dump(2) << run_out;
-  ASSERT_EQ(r["robots"].size(), 1u);
-  const json& ours = r["robots"][0];
-  ASSERT_TRUE(ours["target"].is_number()) << ours.dump(2);
-  const int our_target = ours["target"].get<int>();
+  EXPECT_EQ(r["robots"].size(), 1u);
+  const json& ours_r = r["robots"][0];
+  EXPECT_TRUE(ours_r["target"].is_number()) << ours_r.dump(2);
+  if (!ours_r["target"].is_number()) return r;
+  const int our_target = ours_r["target"].get<int>();
   EXPECT_NE(our_target, listing.own_target()) << "each robot a distinct target";
   EXPECT_GE(listing.own_target(), 0);
   // The same assignment on both: the AppServer's row for us is our choice, and our view of the
   // AppServer (logged by the agent) is its own choice.
   EXPECT_EQ(ListingRun::first_one(listing.final_matrix[0]), our_target) << listing.text;
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(run_out, m, std::regex(R"(127\.0\.0\.86->t(-?\d+))"))) << run_out;
-  EXPECT_EQ(std::stoi(m[1]), listing.own_target()) << run_out;
-  EXPECT_LT(ours["distance_to_target_m"].get<double>(), 0.05) << ours.dump(2);
+  const std::string peer = std::regex_replace(theirs, std::regex(R"(\.)"), R"(\.)");
+  EXPECT_TRUE(std::regex_search(run_out, m, std::regex(peer + R"(->t(-?\d+))"))) << run_out;
+  if (m.size() > 1) EXPECT_EQ(std::stoi(m[1]), listing.own_target()) << run_out;
+  EXPECT_LT(ours_r["distance_to_target_m"].get<double>(), 0.05) << ours_r.dump(2);
+  return r;
+}
+
+TEST(ThesisPeers, MixedTeamDecidesAndAgrees) {
+  TempDir tmp("thesis-mixed");
+  const json r = mixed_team_decides(tmp, 25320, "127.0.0.85", "127.0.0.86", "");
+  EXPECT_FALSE(r.contains("messages") && r["messages"].contains("auth")) << "unkeyed: no auth";
+}
+
+TEST(ThesisPeers, MixedTeamUnderSignDecidesAndAgrees) {
+  TempDir tmp("thesis-mixed-sign");
+  std::ofstream(tmp.file("team.key"))
+      << "k1 9f8e7d6c5b4a39281706f5e4d3c2b1a09f8e7d6c5b4a39281706f5e4d3c2b1a0\n";
+  const json r = mixed_team_decides(tmp, 34100, "127.0.0.89", "127.0.0.90",
+                                    " --control-key team.key --control-auth sign");
+  ASSERT_TRUE(r.contains("messages")) << r.dump(2);
+  const json& auth = r["messages"]["auth"];
+  EXPECT_EQ(auth["mode"], "sign") << auth.dump();
+  EXPECT_EQ(auth["refused"], 0) << auth.dump();
+  // The host's MAP/LOC/TAR/BEGIN and the AppServer's LOC/PREF came untagged and were taken.
+  EXPECT_GE(auth["untagged"].get<int>(), 4) << auth.dump();
 }
 
 TEST(ThesisPeers, MixedTeamLivelocksWhereAppServersDo) {

@@ -18,6 +18,8 @@ PKGS=(
   pybind11-dev python3-dev python3-pytest
   # the Slurm sweep tests start a single-node cluster (slurmctld, slurmd, munged) of their own
   slurm-wlm munge
+  # control auth (docs/security.md): HKDF-SHA256 and HMAC-SHA256 from OpenSSL's libcrypto
+  libssl-dev
   # libmujoco-dev's CMake target lists /usr/include/libqhull_r, which only this package makes.
   libqhull-dev
 )

@@ -104,7 +104,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   auto keys = std::make_shared<KeyRing>(ring());
   Verifier v(AuthConfig{mode, keys});
   std::map<std::pair<std::uint32_t, int>, WindowModel> model;  // (sender, transport)
-  std::map<std::string, std::uint64_t> base;                  // sender -> its counter base
+  std::map<std::string, std::uint64_t> base;                   // sender -> its counter base
   std::string_view rest(reinterpret_cast<const char*>(data) + 1, size - 1);
   while (!rest.empty()) {
     const std::size_t nl = rest.find('\n');
@@ -122,7 +122,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     if (record.size() < 3) continue;
     const std::uint64_t step = static_cast<std::uint8_t>(record[1]) |
-                               static_cast<std::uint64_t>(static_cast<std::uint8_t>(record[2])) << 8;
+                               static_cast<std::uint64_t>(static_cast<std::uint8_t>(record[2]))
+                                   << 8;
     const std::string_view message = record.substr(3);
     ParseResult r = parse_message(split_tag(message).message);
     if (!r.ok() || split_tag(message).tag || message.find('\0') != std::string_view::npos ||

@@ -139,8 +139,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       check(!(held_now && delivered), "held and delivered at once", bytes);
       const std::uint64_t fates = d(&EndpointStats::own) + d(&EndpointStats::rejected) +
                                   d(&EndpointStats::ignored) + d(&EndpointStats::dropped) +
-                                  d(&EndpointStats::auth_refused) +
-                                  d(&EndpointStats::delayed) + (delivered ? 1 : 0);
+                                  d(&EndpointStats::auth_refused) + d(&EndpointStats::delayed) +
+                                  (delivered ? 1 : 0);
       check(fates == 1, "not exactly one fate", bytes);
       if (d(&EndpointStats::duplicated) == 1) {
         check(held_now || delivered, "duplicated but neither held nor delivered", bytes);

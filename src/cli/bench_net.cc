@@ -30,8 +30,10 @@ std::vector<Sample> samples() {
   net::ControlTar tar;
   tar.targets = {{1, 1}, {1, 6}, {8, 1}, {8, 6}};
   net::QueryPref pref4, pref40;
-  for (int j = 0; j < 4; ++j) pref4.entries.push_back({0.25f * j + 1.37f, "t" + std::to_string(j), j});
-  for (int j = 0; j < 40; ++j) pref40.entries.push_back({0.1f * j + 2.41f, "t" + std::to_string(j), j});
+  for (int j = 0; j < 4; ++j)
+    pref4.entries.push_back({0.25f * j + 1.37f, "t" + std::to_string(j), j});
+  for (int j = 0; j < 40; ++j)
+    pref40.entries.push_back({0.1f * j + 2.41f, "t" + std::to_string(j), j});
   return {{"CONTROL.BEGIN", {"127.0.0.2", net::ControlBegin{}}},
           {"CONTROL.TAR (4)", {"127.0.0.2", tar}},
           {"Q.LOC", {"127.0.0.10", net::QueryLoc{{3, 4}, net::Dir::kN}}},
@@ -95,8 +97,9 @@ void run_bench_net(const BenchNetOptions& o) {
                 refused ? "  (REFUSED some: a bug)" : "");
     if (refused) throw CommandError(1, "bench net: the verifier refused its own team's messages");
   }
-  std::printf("the episode's cost with and without a key: build/arena bench episode "
-              "[--control-key FILE]\n");
+  std::printf(
+      "the episode's cost with and without a key: build/arena bench episode "
+      "[--control-key FILE]\n");
 }
 
 }  // namespace

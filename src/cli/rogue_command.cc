@@ -13,8 +13,8 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "cli/commands.h"
 #include "cli/agent_report.h"
+#include "cli/commands.h"
 #include "net/address.h"
 #include "net/address_range.h"
 #include "net/tcp_client.h"
@@ -24,7 +24,9 @@ namespace garcia::cli {
 namespace {
 
 volatile std::sig_atomic_t g_stop = 0;
-void on_stop(int) { g_stop = 1; }
+void on_stop(int) {
+  g_stop = 1;
+}
 
 struct RogueOptions {
   std::string team = "127.0.0.10-127.0.0.12";       // robot addresses it claims and attacks
@@ -65,8 +67,8 @@ void volley(const RogueOptions& o, const std::vector<std::uint32_t>& team, net::
       ++(r.sent ? c->tcp_delivered : c->tcp_failed);
     }
     for (int j = 0; j < o.targets; ++j) {
-      const std::string bid = "Q|" + me + "|BID|" + std::to_string(j) + "|" + std::to_string(j) +
-                              "|1e+300";
+      const std::string bid =
+          "Q|" + me + "|BID|" + std::to_string(j) + "|" + std::to_string(j) + "|1e+300";
       if (udp.send_to(bid, as, broadcast, static_cast<std::uint16_t>(o.udp_port)).empty()) {
         ++c->udp_sent;
       }

@@ -79,10 +79,10 @@ struct DecisionOut {
 
 // Control auth at the receivers (net/auth.h), in a keyed run only.
 struct AuthOut {
-  std::string mode;                                // sign or require (off: no auth block)
-  std::uint64_t refused = 0;                       // messages the verifiers refused
-  std::map<std::string, std::uint64_t> refused_by; // by code: untagged, bad_tag, replayed, ...
-  std::uint64_t untagged = 0;                      // accepted without a tag (sign)
+  std::string mode;                                 // sign or require (off: no auth block)
+  std::uint64_t refused = 0;                        // messages the verifiers refused
+  std::map<std::string, std::uint64_t> refused_by;  // by code: untagged, bad_tag, replayed, ...
+  std::uint64_t untagged = 0;                       // accepted without a tag (sign)
 };
 
 struct MessagesOut {

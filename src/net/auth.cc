@@ -117,8 +117,8 @@ SplitMessage split_tag(std::string_view bytes) {
   }
   TagView t;
   t.key_id = id;
-  for (char c : counter) t.counter = t.counter * 16 + static_cast<std::uint64_t>(
-                                                          c <= '9' ? c - '0' : c - 'a' + 10);
+  for (char c : counter)
+    t.counter = t.counter * 16 + static_cast<std::uint64_t>(c <= '9' ? c - '0' : c - 'a' + 10);
   t.mac_hex = mac;
   t.covered = bytes.substr(0, bytes.size() - kMacHex);
   s.message = bytes.substr(0, bar);
@@ -146,9 +146,9 @@ std::size_t Signer::overhead() const {
 
 std::string Signer::sign(std::string_view bytes, const AuthChannel& channel) {
   if (!active()) return std::string(bytes);
-  const std::pair<int, std::uint32_t> k{static_cast<int>(channel.transport),
-                                        channel.transport == Transport::kTcp ? channel.destination
-                                                                             : 0};
+  const std::pair<int, std::uint32_t> k{
+      static_cast<int>(channel.transport),
+      channel.transport == Transport::kTcp ? channel.destination : 0};
   auto it = next_.find(k);
   if (it == next_.end()) it = next_.emplace(k, wall_ns()).first;
   return sign_with_counter(bytes, channel, it->second++);
@@ -197,8 +197,8 @@ AuthCheck Verifier::check(const SplitMessage& split, const Message& m, std::uint
   const TagView& t = *split.tag;
   const TeamKey* key = config_.keys->find(t.key_id);
   if (!key) {
-    return refuse("unknown_key", "tag names key id '" + std::string(t.key_id) +
-                                     "', not in the team key file");
+    return refuse("unknown_key",
+                  "tag names key id '" + std::string(t.key_id) + "', not in the team key file");
   }
   const std::string mac = mac_of(key_for(m.sender, *key), channel, t.covered);
   if (!equal_constant_time(reinterpret_cast<const std::uint8_t*>(mac.data()),

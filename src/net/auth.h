@@ -31,16 +31,16 @@ enum class AuthMode {
   kSign,     // tags sent; tagged messages verified; untagged ones accepted and counted
   kRequire,  // tags sent; untagged, forged, replayed and wrong-key messages refused
 };
-const char* auth_mode_name(AuthMode m);                        // "off", "sign", "require"
+const char* auth_mode_name(AuthMode m);                          // "off", "sign", "require"
 std::optional<AuthMode> parse_auth_mode(std::string_view text);  // inverse of auth_mode_name
 
 // What an endpoint authenticates with; mode kOff needs no keys.
 struct AuthConfig {
-  AuthMode mode = AuthMode::kOff;        // off by default: the wire is the thesis's
-  std::shared_ptr<const KeyRing> keys;   // the team key file (required unless off)
+  AuthMode mode = AuthMode::kOff;       // off by default: the wire is the thesis's
+  std::shared_ptr<const KeyRing> keys;  // the team key file (required unless off)
 };
 
-inline constexpr std::size_t kTagMacBytes = 16;  // HMAC-SHA256 truncated to 128 bits
+inline constexpr std::size_t kTagMacBytes = 16;        // HMAC-SHA256 truncated to 128 bits
 inline constexpr std::string_view kTagPrefix = "A1:";  // tag format version 1
 
 // --control-auth MODE and --control-key FILE as endpoints take them: with a key the mode
@@ -63,13 +63,13 @@ std::string channel_text(const AuthChannel& c);  // "udp" or "tcp>10.77.0.11"
 // A received message split into the message proper and its trailing tag, if it has a
 // well-formed one (anything else stays in the message and the codec judges it).
 struct TagView {
-  std::string_view key_id;   // as on the wire
+  std::string_view key_id;    // as on the wire
   std::uint64_t counter = 0;  // parsed from 16 hex digits
-  std::string_view mac_hex;  // 32 lowercase hex digits
-  std::string_view covered;  // the bytes the HMAC covers (message up to the tag's last ':')
+  std::string_view mac_hex;   // 32 lowercase hex digits
+  std::string_view covered;   // the bytes the HMAC covers (message up to the tag's last ':')
 };
 struct SplitMessage {
-  std::string_view message;   // the bytes for the codec (up to the first NUL, tag removed)
+  std::string_view message;    // the bytes for the codec (up to the first NUL, tag removed)
   std::optional<TagView> tag;  // the tag, when present
 };
 SplitMessage split_tag(std::string_view bytes);
@@ -89,7 +89,7 @@ class Signer {
  private:
   AuthConfig config_;
   std::string own_;
-  Bytes key_;                                                  // own derived key, signing id
+  Bytes key_;                                                    // own derived key, signing id
   std::map<std::pair<int, std::uint32_t>, std::uint64_t> next_;  // channel -> next counter
 };
 

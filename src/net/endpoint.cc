@@ -162,8 +162,8 @@ void Endpoint::handle_bytes(std::string_view bytes, std::size_t size, bool trunc
   const std::string source_text = format_ipv4(source);
   if (t == Transport::kUdp && source == address_) {  // our own broadcast, back from the kernel
     ++stats_.own;
-    tap(Verdict::kOwn, t, source_text, config_.address, size, parse_message(split_tag(bytes).message, context_).type,
-        {}, now);
+    tap(Verdict::kOwn, t, source_text, config_.address, size,
+        parse_message(split_tag(bytes).message, context_).type, {}, now);
     uncount(counted);
     return;
   }
@@ -445,7 +445,8 @@ SendResult Endpoint::send_tcp_bytes(std::uint32_t to, std::uint16_t port, const 
 std::vector<std::string> Endpoint::pieces_of(const Body& body, const AuthChannel& channel) {
   const bool tagged = impl_->signer.active() && needs_tag(body);
   const std::size_t room = kMaxMessageBytes - (tagged ? impl_->signer.overhead() : 0);
-  std::vector<std::string> pieces = format_wire(Message{config_.address, body}, config_.format, room);
+  std::vector<std::string> pieces =
+      format_wire(Message{config_.address, body}, config_.format, room);
   if (tagged) {
     for (std::string& p : pieces) p = impl_->signer.sign(p, channel);
   }

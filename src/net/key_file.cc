@@ -54,7 +54,8 @@ std::string parse_line(std::string_view line, TeamKey* key) {
   key->id.assign(id);
   key->secret.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    key->secret[i] = static_cast<std::uint8_t>(hex_value(hex[2 * i]) * 16 + hex_value(hex[2 * i + 1]));
+    key->secret[i] =
+        static_cast<std::uint8_t>(hex_value(hex[2 * i]) * 16 + hex_value(hex[2 * i + 1]));
   }
   return {};
 }
@@ -91,8 +92,8 @@ KeyRing parse_key_file(std::string_view text, const std::string& origin) {
     std::string error = parse_line(line, &key);
     if (error.empty() && ring.find(key.id)) error = "key id " + key.id + " listed twice";
     if (!error.empty()) {
-      throw std::invalid_argument("key file " + origin + " line " + std::to_string(number) +
-                                  ": " + error);
+      throw std::invalid_argument("key file " + origin + " line " + std::to_string(number) + ": " +
+                                  error);
     }
     ring.keys.push_back(std::move(key));
   }

@@ -24,7 +24,7 @@ struct TeamKey {
 
 // The keys of one key file, signing key first.
 struct KeyRing {
-  std::vector<TeamKey> keys;                    // at least one, ids distinct
+  std::vector<TeamKey> keys;                               // at least one, ids distinct
   const TeamKey& signing() const { return keys.front(); }  // the first line's key
   const TeamKey* find(std::string_view id) const;          // nullptr when not listed
 };

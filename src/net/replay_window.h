@@ -18,9 +18,9 @@ class ReplayWindow {
     kReplayed,  // seen before
     kTooOld,    // below the window: cannot tell, refuse
   };
-  Verdict check(std::uint64_t counter) const;  // what accept() would say, without changing
-  Verdict accept(std::uint64_t counter);       // check, and remember it when fresh
-  bool empty() const { return !any_; }         // nothing accepted yet
+  Verdict check(std::uint64_t counter) const;         // what accept() would say, without changing
+  Verdict accept(std::uint64_t counter);              // check, and remember it when fresh
+  bool empty() const { return !any_; }                // nothing accepted yet
   std::uint64_t highest() const { return highest_; }  // highest counter accepted
 
  private:

@@ -101,7 +101,8 @@ void MessageTap::record(TapRecord r) {
     add(counters_.by_type[r.type]);
   }
   add(counters_.by_key[std::string(verdict) + "/" + transport_name(r.transport) + "/" + r.type]);
-  if (r.verdict == Verdict::kRefused) add(counters_.by_refusal[r.reason.substr(0, r.reason.find(':'))]);
+  if (r.verdict == Verdict::kRefused)
+    add(counters_.by_refusal[r.reason.substr(0, r.reason.find(':'))]);
   if (file_.is_open()) file_ << line << '\n';
   if (options_.keep_records) records_.push_back(std::move(r));
 }

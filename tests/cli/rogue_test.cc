@@ -28,17 +28,16 @@ json run_with_rogue(const TempDir& tmp, int port, const std::string& extra) {
       " --udp-port " + std::to_string(port) + " --tcp-port " + std::to_string(port + 1);
   std::string rogue_out;
   std::thread rogue([&] {
-    run_command("'" + kArena + "' rogue --team 127.0.0.10-127.0.0.12 --targets 4 --for 20" +
-                    ports + " --report '" + tmp.file("rogue.json") + "'",
+    run_command("'" + kArena + "' rogue --team 127.0.0.10-127.0.0.12 --targets 4 --for 20" + ports +
+                    " --report '" + tmp.file("rogue.json") + "'",
                 &rogue_out);
   });
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the rogue is at it first
   std::string out;
-  const int rc = run_command("'" + kArena + "' run '" +
-                                 (source_dir() / "scenarios/rogue-robot.json").string() + "'" +
-                                 ports + " --no-image --quiet --out '" + tmp.file("out") + "'" +
-                                 extra,
-                             &out);
+  const int rc = run_command(
+      "'" + kArena + "' run '" + (source_dir() / "scenarios/rogue-robot.json").string() + "'" +
+          ports + " --no-image --quiet --out '" + tmp.file("out") + "'" + extra,
+      &out);
   rogue.join();
   EXPECT_LT(rc, 8) << out;
   const json report = json::parse(read_file(tmp.file("rogue.json")));
@@ -81,19 +80,16 @@ TEST(RogueRobotTest, WithoutAKeyTheAssignmentIsHijackedWithRequireNothingChanges
 TEST(RogueRobotTest, KeyOptionErrorsNameTheFix) {
   TempDir tmp("rogue-errors");
   std::string out;
-  EXPECT_EQ(run_command("'" + kArena + "' run --control-auth require --out '" + tmp.str() + "'",
-                        &out),
-            1);
+  EXPECT_EQ(
+      run_command("'" + kArena + "' run --control-auth require --out '" + tmp.str() + "'", &out),
+      1);
   EXPECT_NE(out.find("--control-auth require needs a team key file: add --control-key FILE"),
             std::string::npos)
       << out;
-  EXPECT_EQ(run_command("'" + kArena + "' run --control-key '" + tmp.file("none.key") + "'",
-                        &out),
+  EXPECT_EQ(run_command("'" + kArena + "' run --control-key '" + tmp.file("none.key") + "'", &out),
             1);
   EXPECT_NE(out.find("cannot be read"), std::string::npos) << out;
-  {
-    std::ofstream(tmp.file("bad.key")) << "k1 0011\n";
-  }
+  { std::ofstream(tmp.file("bad.key")) << "k1 0011\n"; }
   EXPECT_EQ(run_command("'" + kArena + "' run --control-key '" + tmp.file("bad.key") + "'", &out),
             1);
   EXPECT_NE(out.find("line 1: key k1: secret of 2 bytes"), std::string::npos) << out;

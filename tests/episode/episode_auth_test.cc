@@ -10,6 +10,7 @@
 
 #include "episode/default_scenario.h"
 #include "episode/episode.h"
+#include "episode/scenario_json.h"
 #include "net/tcp_client.h"
 #include "net/udp_socket.h"
 #include "test_support.h"
@@ -69,10 +70,9 @@ TEST_F(EpisodeAuthTest, KeyedTeamCompletesWhileForgedCommandsArrive) {
     const std::uint32_t host = 0x7f000002;
     net::TcpClientOptions once;
     once.connect_attempts = 1;
-    const std::string forged[] = {"CONTROL|127.0.0.2|QUIT", "CONTROL|127.0.0.2|STOP",
-                                  "CONTROL|127.0.0.2|BEGIN",
-                                  "CONTROL|127.0.0.2|QUIT|A1:k1:0000000000000001:" +
-                                      std::string(32, 'c')};
+    const std::string forged[] = {
+        "CONTROL|127.0.0.2|QUIT", "CONTROL|127.0.0.2|STOP", "CONTROL|127.0.0.2|BEGIN",
+        "CONTROL|127.0.0.2|QUIT|A1:k1:0000000000000001:" + std::string(32, 'c')};
     while (!stop) {
       for (const std::string& f : forged) {
         udp.send_to(f, host, 0x7fffffff, 34404);
@@ -96,6 +96,25 @@ TEST_F(EpisodeAuthTest, KeyedTeamCompletesWhileForgedCommandsArrive) {
   EXPECT_GT(r.messages.auth->refused_by.count("untagged"), 0u);
   EXPECT_GT(r.messages.auth->refused_by.count("bad_tag"), 0u);
   for (const RobotOut& ro : r.robots) EXPECT_NE(ro.decision_outcome, "quit") << ro.index;
+}
+
+// The two scenario fields: a relative key file is the scenario file's neighbour; both are
+// written out only when set, so an unkeyed scenario reads as it always did.
+TEST(ScenarioAuthFieldsTest, RelativeKeyFileAndWrittenOnlyWhenSet) {
+  TempDir tmp("auth-fields");
+  std::filesystem::create_directories(tmp.file("sub"));
+  std::ofstream(tmp.file("sub/s.json"))
+      << R"({"robots": [{"row": 9, "col": 1}], "targets": [{"row": 1, "col": 2}],)"
+      << R"( "network": {"control_key_file": "keys/team.key", "control_auth": "sign"}})";
+  const Scenario s = load_scenario_file(tmp.file("sub/s.json"));
+  EXPECT_EQ(s.network.control_key_file, tmp.file("sub/keys/team.key"));
+  EXPECT_EQ(s.network.control_auth, "sign");
+  const nlohmann::json j = to_json(s);
+  EXPECT_EQ(j["network"]["control_key_file"], tmp.file("sub/keys/team.key"));
+  EXPECT_EQ(j["network"]["control_auth"], "sign");
+  const nlohmann::json plain = to_json(default_scenario());
+  EXPECT_FALSE(plain["network"].contains("control_key_file"));
+  EXPECT_FALSE(plain["network"].contains("control_auth"));
 }
 
 }  // namespace

@@ -1,11 +1,12 @@
 // net/auth.h, net/key_file.h, net/replay_window.h without sockets: the key file's format and
 // errors, HKDF through libcrypto against RFC 5869, the tag's syntax, and every verdict of the
 // verifier (verified, untagged, unknown key, bad tag, replayed, too old).
+#include "net/auth.h"
+
 #include <gtest/gtest.h>
 
 #include <stdexcept>
 
-#include "net/auth.h"
 #include "net/codec.h"
 
 namespace garcia::net {
@@ -28,7 +29,8 @@ std::string error_of(const std::string& text) {
 }
 
 TEST(KeyFileTest, ParsesIdsSecretsCommentsAndKeepsTheFirstAsSigning) {
-  KeyRing r = parse_key_file("# team keys\n\n" + kKeyB + "old 00112233445566778899aabbccddeeff  # retiring\n", "t");
+  KeyRing r = parse_key_file(
+      "# team keys\n\n" + kKeyB + "old 00112233445566778899aabbccddeeff  # retiring\n", "t");
   ASSERT_EQ(r.keys.size(), 2u);
   EXPECT_EQ(r.signing().id, "k1");
   EXPECT_EQ(r.signing().secret.size(), 32u);
@@ -69,7 +71,8 @@ TEST(AuthCryptoTest, HkdfMatchesRfc5869TestCase1) {
 }
 
 TEST(AuthCryptoTest, SenderKeysDifferPerSenderAndPerKeyId) {
-  KeyRing r = parse_key_file(kKeyA + "k2 000102030405060708090a0b0c0d0e0f101112131415161718191a1b1c1d1e1f\n", "t");
+  KeyRing r = parse_key_file(
+      kKeyA + "k2 000102030405060708090a0b0c0d0e0f101112131415161718191a1b1c1d1e1f\n", "t");
   EXPECT_NE(derive_sender_key(r.keys[0], "127.0.0.10"), derive_sender_key(r.keys[0], "127.0.0.11"));
   EXPECT_NE(derive_sender_key(r.keys[0], "127.0.0.10"), derive_sender_key(r.keys[1], "127.0.0.10"));
   EXPECT_EQ(derive_sender_key(r.keys[0], "127.0.0.10"), derive_sender_key(r.keys[0], "127.0.0.10"));
@@ -105,9 +108,10 @@ TEST(AuthTagTest, SplitFindsOnlyAWellFormedTrailingTag) {
   EXPECT_EQ(m.tag->key_id, "k1");
   EXPECT_EQ(m.tag->counter, 0x1234u);
   // Not tags: stay in the message for the codec to reject.
-  for (std::string bad : {std::string("CONTROL|127.0.0.2|BEGIN|A1:k1:12:ab"), tagged.substr(0, tagged.size() - 1),
-                          "CONTROL|127.0.0.2|BEGIN|A1:k:1:0000000000001234:" + std::string(32, 'a'),
-                          "CONTROL|127.0.0.2|BEGIN|A1:k1:0000000000001234:" + std::string(32, 'A')}) {
+  for (std::string bad :
+       {std::string("CONTROL|127.0.0.2|BEGIN|A1:k1:12:ab"), tagged.substr(0, tagged.size() - 1),
+        "CONTROL|127.0.0.2|BEGIN|A1:k:1:0000000000001234:" + std::string(32, 'a'),
+        "CONTROL|127.0.0.2|BEGIN|A1:k1:0000000000001234:" + std::string(32, 'A')}) {
     SplitMessage b = split_tag(bad);
     EXPECT_FALSE(b.tag) << bad;
     EXPECT_EQ(b.message, bad);

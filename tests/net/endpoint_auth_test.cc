@@ -41,8 +41,7 @@ EndpointConfig at(const std::string& address, std::uint16_t udp, std::uint16_t t
 
 // A program that binds the host's address: its own UDP socket and one-shot TCP client.
 struct Attacker {
-  explicit Attacker(std::uint16_t udp_port, std::uint16_t tcp)
-      : udp(udp_port), tcp_port(tcp) {}
+  explicit Attacker(std::uint16_t udp_port, std::uint16_t tcp) : udp(udp_port), tcp_port(tcp) {}
   void broadcast(const std::string& bytes) {
     ASSERT_EQ(udp.send_to(bytes, kHost, 0x7fffffff, udp.port()), "");
   }
@@ -66,7 +65,10 @@ struct Attacker {
 std::vector<Incoming> collect(Endpoint& robot, std::size_t n, std::uint64_t refused) {
   std::vector<Incoming> got;
   poll_until(
-      {&robot}, [&](int) { for (Incoming& m : robot.drain(0)) got.push_back(std::move(m)); },
+      {&robot},
+      [&](int) {
+        for (Incoming& m : robot.drain(0)) got.push_back(std::move(m));
+      },
       [&] { return got.size() >= n && robot.stats().auth_refused >= refused; });
   for (Incoming& m : robot.drain(0)) got.push_back(std::move(m));
   return got;
@@ -115,8 +117,8 @@ TEST(EndpointAuthTest, ForgedStopWrongKeyAndUnknownKeyAreRefused) {
   const AuthChannel to_robot{Transport::kTcp, kRobot};
   // A made-up tag, a tag under another team's key, a tag naming a key id nobody has.
   evil.tcp("CONTROL|127.0.0.2|STOP|A1:k1:0000000000000001:" + std::string(32, 'a'));
-  evil.tcp(Signer(auth(AuthMode::kRequire, kOtherKey), "127.0.0.2").sign("CONTROL|127.0.0.2|STOP",
-                                                                         to_robot));
+  evil.tcp(Signer(auth(AuthMode::kRequire, kOtherKey), "127.0.0.2")
+               .sign("CONTROL|127.0.0.2|STOP", to_robot));
   evil.tcp(Signer(auth(AuthMode::kRequire, "k7" + kKey.substr(2)), "127.0.0.2")
                .sign("CONTROL|127.0.0.2|STOP", to_robot));
   EXPECT_TRUE(collect(robot, 0, 3).empty());

@@ -94,3 +94,27 @@ def test_numpy_numbers_in_a_scenario_dict_are_taken_as_numbers():
     checked = ga.check_scenario(s)
     assert checked["seed"] == 9 and checked["reach_radius_m"] == 0.25
     assert checked["targets"][0] == {"row": 2, "col": 3}
+
+
+def test_run_takes_the_control_key_through_the_scenario(tmp_path):
+    """network.control_key_file in a scenario dict (relative: to the working directory) keys
+    the run: control auth require, nothing refused, the robots drive as unkeyed ones.
+    Ports 34500-34503 (the control-auth block)."""
+    key = tmp_path / "team.key"
+    key.write_text("k1 " + "5a" * 32 + "\n")
+    plain = ga.run(with_ports(ga.default_scenario(), 34500))
+    s = with_ports(ga.default_scenario(), 34502)
+    s["network"]["control_key_file"] = str(key)
+    keyed = ga.run(s)
+    assert keyed.outcome == "completed", keyed.summary
+    auth = keyed.result["messages"]["auth"]
+    assert auth == {"mode": "require", "refused": 0, "refused_by": {}, "untagged": 0}
+    assert "auth" not in plain.result["messages"]
+    assert keyed.result["scenario"]["network"]["control_key_file"] == str(key)
+    assert np.array_equal(keyed.trajectories, plain.trajectories)
+    s["network"]["control_key_file"] = str(tmp_path / "missing.key")
+    try:
+        ga.run(s)
+        assert False, "a missing key file must fail"
+    except ValueError as e:
+        assert "cannot be read" in str(e)

@@ -112,8 +112,8 @@ ListingRun parse_listing(const std::string& log) {
 // `arena run --host external` with one robot at `ip`, beside one AppServer; exit status. With
 // max_iterations > 0 the scenario names the allocator and its limit (--allocator would reset
 // the scenario's parameters); otherwise --allocator coupled-selection-thesis, as a user types it.
-int arena_run(const TempDir& tmp, int udp, const std::string& ip, int max_iterations,
-              std::string* out, const std::string& extra = "") {
+int arena_run(const TempDir &tmp, int udp, const std::string &ip, int max_iterations,
+              std::string *out, const std::string &extra = "") {
   std::string allocator = "--allocator coupled-selection-thesis";
   std::ofstream scenario(tmp.file("scenario.json"));
   scenario << R"({"robots": [{"row": 0, "col": 0}], "targets": [{"row": 2, "col": 1}])";
@@ -174,8 +174,8 @@ TEST(ThesisPeers, TwoAppServersLivelockOnTheOtherLayout) {
 // One AppServer on `theirs` and one robot of ours on `ours` (with `extra` arena options) on
 // the converging layout: both decide, on distinct targets, with the same assignment. Returns
 // our result.json.
-json mixed_team_decides(const TempDir& tmp, int udp, const std::string& ours,
-                        const std::string& theirs, const std::string& extra) {
+json mixed_team_decides(const TempDir &tmp, int udp, const std::string &ours,
+                        const std::string &theirs, const std::string &extra) {
   std::thread a = appserver(theirs, udp, tmp.file("a.log"), 80);
   std::string run_out;
   std::thread run([&] {
@@ -195,7 +195,7 @@ json mixed_team_decides(const TempDir& tmp, int udp, const std::string& ours,
   const json r = json::parse(read_file(tmp.file("out/result.json")));
   EXPECT_EQ(r["outcome"], "completed") << r.dump(2) << run_out;
   EXPECT_EQ(r["robots"].size(), 1u);
-  const json& ours_r = r["robots"][0];
+  const json &ours_r = r["robots"][0];
   EXPECT_TRUE(ours_r["target"].is_number()) << ours_r.dump(2);
   if (!ours_r["target"].is_number()) return r;
   const int our_target = ours_r["target"].get<int>();
@@ -225,7 +225,7 @@ TEST(ThesisPeers, MixedTeamUnderSignDecidesAndAgrees) {
   const json r = mixed_team_decides(tmp, 34100, "127.0.0.89", "127.0.0.90",
                                     " --control-key team.key --control-auth sign");
   ASSERT_TRUE(r.contains("messages")) << r.dump(2);
-  const json& auth = r["messages"]["auth"];
+  const json &auth = r["messages"]["auth"];
   EXPECT_EQ(auth["mode"], "sign") << auth.dump();
   EXPECT_EQ(auth["refused"], 0) << auth.dump();
   // The host's MAP/LOC/TAR/BEGIN and the AppServer's LOC/PREF came untagged and were taken.

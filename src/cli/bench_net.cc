@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "net/address.h"
 #include "net/auth.h"
 #include "net/chunking.h"
 #include "net/codec.h"

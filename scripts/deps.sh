@@ -25,6 +25,8 @@ PKGS=(
   # the view tests run the reference readers under node: puppeteer-core (driving chromium) and
   # @mcap/core, installed by npm ci from tests/view/package-lock.json into the build directory
   nodejs npm
+  # control auth (docs/security.md): HKDF-SHA256 and HMAC-SHA256 from OpenSSL's libcrypto
+  libssl-dev
   # libmujoco-dev's CMake target lists /usr/include/libqhull_r, which only this package makes.
   libqhull-dev
   # cpack's Debian package: dpkg-shlibdeps (dpkg-dev) computes Depends, `file` finds the ELF

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with clang-14 (ASan + UBSan) and runs each for FUZZ_SECONDS
-# (default 30 each, two fuzzers): net_parse_fuzzer (the wire parser) and
-# endpoint_receive_fuzzer (the endpoint's receive path). Fails on any crash, sanitizer report or
+# (default 30 each, three fuzzers): net_parse_fuzzer (the wire parser),
+# endpoint_receive_fuzzer (the endpoint's receive path) and auth_verify_fuzzer (the control-auth
+# verifier and its replay window). Fails on any crash, sanitizer report or
 # broken invariant. ctest replays the committed corpus with the normal build.
 #
 #   bash scripts/fuzz.sh               fuzz; new inputs go to $BUILD_DIR/fuzz/corpus/<fuzzer>/
@@ -33,9 +34,11 @@ FLAGS=(-std=c++20 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undef
   -fno-sanitize-recover=all -Isrc)
 NET=(src/net/codec_parse.cc src/net/codec_format.cc src/net/message.cc src/net/address.cc
   src/core/ipv4.cc)
+AUTH=(src/net/auth.cc src/net/auth_crypto.cc src/net/key_file.cc src/net/replay_window.cc
+  src/core/log.cc)
 ENDPOINT=(src/net/endpoint.cc src/net/chunking.cc src/net/directory.cc src/net/tap.cc src/net/fault.cc
   src/net/tcp_server.cc src/net/tcp_client.cc src/net/udp_socket.cc src/net/allow_list.cc
-  src/core/log.cc src/core/lockstep_gate.cc)
+  src/core/lockstep_gate.cc)
 
 # build <fuzzer> <sources...>: one object per source (cached), linked to $OUT/<fuzzer>.
 build() {
@@ -47,7 +50,7 @@ build() {
     $LAUNCHER "$CXX_FUZZ" "${FLAGS[@]}" -c "$src" -o "$obj"
     objs+=("$obj")
   done
-  "$CXX_FUZZ" "${FLAGS[@]}" "${objs[@]}" -o "$OUT/$name"
+  "$CXX_FUZZ" "${FLAGS[@]}" "${objs[@]}" -lcrypto -o "$OUT/$name"
 }
 
 # merge <fuzzer> <into> <from...>: adds to <into> the inputs of <from...> that add coverage.
@@ -107,11 +110,14 @@ grow() {
 }
 
 build net_parse_fuzzer fuzz/net_parse_fuzzer.cc "${NET[@]}"
-build endpoint_receive_fuzzer fuzz/endpoint_receive_fuzzer.cc "${NET[@]}" "${ENDPOINT[@]}"
+build endpoint_receive_fuzzer fuzz/endpoint_receive_fuzzer.cc "${NET[@]}" "${ENDPOINT[@]}" \
+  "${AUTH[@]}"
+build auth_verify_fuzzer fuzz/auth_verify_fuzzer.cc "${NET[@]}" "${AUTH[@]}"
+FUZZERS=(net_parse_fuzzer endpoint_receive_fuzzer auth_verify_fuzzer)
 if [ "$MODE" = grow-corpus ]; then
-  grow net_parse_fuzzer
-  grow endpoint_receive_fuzzer
+  for f in "${FUZZERS[@]}"; do grow "$f"; done
 else
   run net_parse_fuzzer fuzz/seeds
   run endpoint_receive_fuzzer
+  run auth_verify_fuzzer
 fi

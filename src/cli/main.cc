@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   garcia::cli::add_bench_physics_command(*bench);
   garcia::cli::add_allocate_command(app);
   garcia::cli::add_bench_alloc_command(*bench);
+  garcia::cli::add_bench_net_command(*bench);
   garcia::cli::add_bench_render_command(*bench);
   garcia::cli::add_agent_command(app);
   garcia::cli::add_run_command(app);
@@ -44,6 +45,7 @@ int main(int argc, char** argv) {
   garcia::cli::add_list_command(app);
   garcia::cli::add_bench_episode_command(*bench);
   garcia::cli::add_controller_command(app);
+  garcia::cli::add_rogue_command(app);
 
   try {
     app.parse(argc, argv);

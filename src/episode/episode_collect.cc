@@ -240,6 +240,14 @@ void collect_messages(const Rig& rig, EpisodeResult* res) {
   res->messages.bytes = count(tc.by_verdict, "sent").bytes;
   res->messages.dropped = count(tc.by_verdict, "dropped").messages;
   res->messages.rejected = count(tc.by_verdict, "rejected").messages;
+  if (rig.host_options.auth.mode != net::AuthMode::kOff) {  // keyed runs only
+    AuthOut a;
+    a.mode = net::auth_mode_name(rig.host_options.auth.mode);
+    a.refused = count(tc.by_verdict, "refused").messages;
+    a.untagged = count(tc.by_verdict, "untagged").messages;
+    for (const auto& [k, v] : tc.by_refusal) a.refused_by[k] = v.messages;
+    res->messages.auth = a;
+  }
   for (const auto& [k, v] : tc.by_type) res->messages.by_type[k] = v.messages;
   for (const auto& [k, v] : tc.by_transport) res->messages.by_transport[k] = v.messages;
 }

@@ -45,6 +45,8 @@ struct ScenarioOverrides {
   std::optional<std::string> broadcast;
   std::optional<std::string> host_address;
   std::optional<std::string> allow_hosts;
+  std::optional<std::string> control_key;   // --control-key FILE: network.control_key_file
+  std::optional<std::string> control_auth;  // --control-auth off|sign|require
   bool no_image = false;  // --no-image: outputs.image = false
 };
 
@@ -73,6 +75,9 @@ void field_options(O& o, V& v) {
   v("--broadcast", "network.broadcast", o.broadcast, "");
   v("--host-address", "network.host_address", o.host_address, "");
   v("--allow-hosts", "network.allow_hosts", o.allow_hosts, "");
+  v("--control-key", "network.control_key_file", o.control_key,
+    "a path from the current directory");
+  v("--control-auth", "network.control_auth", o.control_auth, "");
 }
 
 // `s` with the overrides applied, then checked (check_scenario, check_against `catalog`,

@@ -187,6 +187,13 @@ void fields(S& n, V& v) {
   v("expected_robots", n.expected_robots,
     "External host: team size each robot waits for before deciding (0: whoever is known at "
     "BEGIN)");
+  v("control_key_file", n.control_key_file,
+    "Team key file (docs/security.md), relative to the scenario; empty: no key (thesis wire)",
+    {.write = !n.control_key_file.empty()});
+  v("control_auth", n.control_auth,
+    "Control auth: off, sign (tags sent, untagged accepted and counted) or require (untagged, "
+    "forged and replayed refused); empty: require with a key, off without",
+    {.write = !n.control_auth.empty()});
 }
 
 template <Is<OutputSpec> S, class V>

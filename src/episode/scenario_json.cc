@@ -228,6 +228,11 @@ Scenario load_scenario_file(const std::string& path) {
       s.allocator.plugin =
           (std::filesystem::path(path).parent_path() / s.allocator.plugin).lexically_normal();
     }
+    // So is a relative control key file.
+    std::string& key = s.network.control_key_file;
+    if (!key.empty() && std::filesystem::path(key).is_relative()) {
+      key = (std::filesystem::path(path).parent_path() / key).lexically_normal();
+    }
     return s;
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string(e.what()) + " (in " + path + ")");

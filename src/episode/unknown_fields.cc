@@ -64,7 +64,7 @@ const Table& scenario_field_table() {
       {"physics", {"tiles", "threads"}},
       {"network",
        {"udp_port", "tcp_port", "host_address", "robot_base", "broadcast", "loss", "host", "bind",
-        "allow_hosts", "expected_robots"}},
+        "allow_hosts", "expected_robots", "control_key_file", "control_auth"}},
       {"outputs",
        {"dir", "trajectories", "messages", "image", "image_width", "image_height",
         "sample_period_s"}},

@@ -54,3 +54,10 @@ add_dependencies(cli_first_use_tests arena garcia_example_allocator
 target_compile_definitions(cli_first_use_tests PRIVATE
   GARCIA_EXAMPLE_PLUGIN="$<TARGET_FILE:garcia_example_allocator>"
   GARCIA_BAD_OUT_OF_RANGE_PLUGIN="$<TARGET_FILE:garcia_test_bad_out_of_range_plugin>")
+
+# The rogue robot beside the shipped scenario, without and with control auth (real time).
+garcia_add_test(cli_rogue_tests
+  SOURCES rogue_test.cc
+  LIBS garcia_core nlohmann_json::nlohmann_json mujoco::mujoco
+  TIMEOUT 300)
+add_dependencies(cli_rogue_tests arena)

@@ -58,3 +58,9 @@ garcia_add_test(episode_fields_tests
   SOURCES unknown_fields_test.cc docs_consistency_test.cc
   LIBS garcia_episode
   TIMEOUT 120)
+
+# Whole episodes under control auth (docs/security.md), ports 34400-34405.
+garcia_add_test(episode_auth_tests
+  SOURCES episode_auth_test.cc
+  LIBS garcia_episode
+  TIMEOUT 300)

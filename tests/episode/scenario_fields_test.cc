@@ -67,7 +67,7 @@ TEST(ScenarioFields, EveryFieldHasHelpAndEveryOptionAField) {
     ++options;
   };
   field_options(o, check);
-  EXPECT_EQ(options, 20);
+  EXPECT_EQ(options, 22);
   EXPECT_THROW(field_at(all, "network.udp_prot"), std::logic_error);
 }
 

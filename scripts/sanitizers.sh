@@ -28,7 +28,11 @@ configure() {
   local dir=$1 flags=$2
   shift 2
   if [ ! -f "$dir/CMakeCache.txt" ]; then
+    # -O1 with line tables only: a sanitizer's stack traces keep file and line, and the trees
+    # build in about half the time of -O2 -g (the CI budget holds three trees).
     cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
+      -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
       -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 "${LAUNCHER[@]}" \
       -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" \
       -DCMAKE_EXE_LINKER_FLAGS="$flags" -DCMAKE_SHARED_LINKER_FLAGS="$flags" \
@@ -49,12 +53,16 @@ timed() {
 tsan() {
   local dir=${TSAN_DIR:-build-tsan}
   mkdir -p "$dir"
-  configure "$dir" "-fsanitize=thread -fno-omit-frame-pointer -g" -DGARCIA_BUILD_PYTHON=OFF
-  # Only the threaded layers' test programs (and what they run: the arena binary, plugins).
-  timed "tsan build" cmake --build "$dir" -j "$JOBS" --target core_tests net_codec_tests \
-    net_endpoint_tests agents_core_tests agents_scale_tests agents_loopback_tests \
-    agents_motion_tests agents_team_assignment_tests agents_console_tests episode_tests \
-    mission_tests mission_autonomous_tests slurm_tests motion_scenario_tests
+  configure "$dir" "-fsanitize=thread -fno-omit-frame-pointer" -DGARCIA_BUILD_PYTHON=OFF
+  # Only the threaded layers' test programs (and what they run: the arena binary, plugins),
+  # every one garcia_add_test declares in tests/{core,net,agents,episode}: a test program added
+  # there is built here without editing this list.
+  local targets
+  targets=$(sed -n 's/^garcia_add_test(\([A-Za-z0-9_]*\).*/\1/p' \
+    tests/core/CMakeLists.txt tests/net/CMakeLists.txt tests/agents/CMakeLists.txt \
+    tests/episode/CMakeLists.txt)
+  # shellcheck disable=SC2086  # one word per target
+  timed "tsan build" cmake --build "$dir" -j "$JOBS" --target $targets
   # tsan.supp: OSMesa's llvmpipe threads (uninstrumented Mesa). handle_segv=0 and friends:
   # the crashing-plugin tests expect the plugin worker to die of its SIGSEGV / SIGFPE / SIGBUS
   # (the parent reports the signal); TSan's handler would turn each into a TSan report and
@@ -72,13 +80,14 @@ asan() {
   mkdir -p "$dir"
   runtime=$(clang-14 -print-file-name=libclang_rt.asan-x86_64.so)
   configure "$dir" "-fsanitize=address,undefined -fno-sanitize-recover=all \
--fno-omit-frame-pointer -g" -DGARCIA_PYTHON_TEST_PRELOAD="$runtime"
+-fno-omit-frame-pointer" -DGARCIA_PYTHON_TEST_PRELOAD="$runtime"
   timed "asan build" cmake --build "$dir" -j "$JOBS"
   # handle_segv=0 etc.: as under TSan, the crashing-plugin tests expect the worker's own signal.
   # detect_leaks stays on for the C++ tests (the Python tests turn it off, see
-  # tests/python/CMakeLists.txt).
+  # tests/python/CMakeLists.txt); lsan.supp: what Mesa keeps allocated per process.
   (cd "$dir" && export ASAN_OPTIONS="halt_on_error=1 handle_segv=0 handle_sigbus=0 \
-handle_sigfpe=0 handle_abort=0" UBSAN_OPTIONS="halt_on_error=1 print_stacktrace=1" &&
+handle_sigfpe=0 handle_abort=0" UBSAN_OPTIONS="halt_on_error=1 print_stacktrace=1" \
+    LSAN_OPTIONS="suppressions=$SRC/scripts/lsan.supp print_suppressions=0" &&
     timed "asan tests" ctest --output-on-failure -j "$JOBS" --timeout 900)
 }
 

@@ -9,6 +9,8 @@ add_library(garcia_net
   endpoint.cc
   fault.cc
   message.cc
+  radio.cc
+  radio_model.cc
   tap.cc
   tcp_client.cc
   tcp_server.cc

@@ -212,6 +212,16 @@ void Endpoint::handle_bytes(std::string_view bytes, std::size_t size, bool trunc
   a.in.sequence = seq;
   a.in.bytes = size;
   a.type = std::move(r.type);
+  if (t == Transport::kUdp && services_.radio && services_.radio->active()) {
+    const RadioLoss loss = services_.radio->link(sender, address_, t, seq, size);
+    if (loss != RadioLoss::kNone) {
+      ++stats_.lost;
+      tap(Verdict::kLost, t, r.message.sender, config_.address, size, r.type,
+          radio_loss_name(loss), now);
+      uncount(counted);
+      return;
+    }
+  }
   FaultDecision d = faults_.decide(sender, address_, t, seq, now);
   if (d.drop) {
     ++stats_.dropped;
@@ -362,6 +372,17 @@ std::optional<SimNanos> Endpoint::next_held_due() const {
   return due;
 }
 
+RadioLoss Endpoint::radio_send(std::uint32_t to, Transport t, std::size_t bytes, SimNanos now) {
+  const Radio* radio = services_.radio;
+  if (radio == nullptr || !radio->active() || !radio->simulated(address_)) return RadioLoss::kNone;
+  if (t == Transport::kTcp && !radio->simulated(to)) return RadioLoss::kNone;  // a real radio
+  if (!radio_window_.admit(now, bytes, radio->config().capacity_bps)) {
+    return RadioLoss::kOverCapacity;
+  }
+  if (t == Transport::kUdp) return RadioLoss::kNone;  // each receiver judges the rest
+  return radio->link(address_, to, t, radio_tcp_seq_[to]++, bytes);
+}
+
 SendResult Endpoint::send_udp_bytes(const std::string& bytes, const std::string& type) {
   SendResult r;
   r.bytes = bytes.size();
@@ -370,6 +391,14 @@ SendResult Endpoint::send_udp_bytes(const std::string& bytes, const std::string&
     r.error = "endpoint " + config_.address + " has no UDP socket (open_udp is false)";
   } else if (bytes.size() > kMaxMessageBytes) {
     r.error = too_long(bytes.size());
+  } else if (RadioLoss loss = radio_send(0, Transport::kUdp, bytes.size(), now);
+             loss != RadioLoss::kNone) {
+    // Lost on the air: the sender cannot tell (no error), nothing reaches a socket.
+    ++stats_.lost;
+    tap(Verdict::kLost, Transport::kUdp, config_.address, config_.broadcast_address, bytes.size(),
+        type, radio_loss_name(loss), now);
+    r.ok = true;
+    return r;
   } else {
     int k = gate_ ? services_.directory->udp_receivers(config_.udp_port) : 0;
     if (k > 0) gate_->message_sent(k);
@@ -390,6 +419,14 @@ SendResult Endpoint::send_tcp_bytes(std::uint32_t to, std::uint16_t port, const 
   const SimNanos now = send_time();
   if (bytes.size() > kMaxMessageBytes) {
     r.error = too_long(bytes.size());
+  } else if (RadioLoss loss = radio_send(to, Transport::kTcp, bytes.size(), now);
+             loss != RadioLoss::kNone) {
+    // The connection cannot be made: no SYN reaches the receiver.
+    ++stats_.lost;
+    r.error = "no connection to " + format_ipv4(to) + ": " + radio_loss_name(loss) + " (radio)";
+    tap(Verdict::kLost, Transport::kTcp, config_.address, format_ipv4(to), bytes.size(), type,
+        radio_loss_name(loss), now);
+    return r;
   } else {
     bool counted = gate_ && services_.directory->has_tcp(to, port);
     if (counted) gate_->message_sent(1);

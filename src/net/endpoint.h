@@ -11,6 +11,11 @@
 // ignored, dropped, and delayed ones when they are put on hold) are un-counted by drain().
 // A delayed message is delivered by a later drain(now) once now >= its due time, uncounted.
 //
+// Radio (services.radio, net/radio.h): a UDP datagram between simulated nodes is judged where
+// it arrives, before fault injection (lost: tapped "lost" with the reason, un-counted); a TCP
+// one-shot is judged before connecting, and a lost one fails as a connection that could not be
+// made; a node over its capacity loses what it sends.
+//
 // Deterministic order: drain() returns messages sorted by sender address, then transport
 // (UDP first), then per-sender arrival sequence. Not thread-safe: one owner thread.
 #pragma once
@@ -30,6 +35,7 @@
 #include "net/codec.h"
 #include "net/directory.h"
 #include "net/fault.h"
+#include "net/radio.h"
 #include "net/tap.h"
 #include "net/tcp_client.h"
 #include "net/transport.h"
@@ -56,6 +62,7 @@ struct EndpointServices {
   InProcessDirectory* directory = nullptr;  // in-process endpoints (and the gate); null = none
   MessageTap* tap = nullptr;                // message log and counters; null = none
   const SimClock* clock = nullptr;          // sim time stamped on sends; null = last drain's now
+  const Radio* radio = nullptr;             // the radio medium (net/radio.h); null = perfect
 };
 
 // A message delivered by drain().
@@ -86,6 +93,7 @@ struct EndpointStats {
   std::uint64_t rejected = 0, ignored = 0;   // malformed / unknown type
   std::uint64_t refused = 0;                 // CONTROL from outside allow_control (also ignored)
   std::uint64_t dropped = 0, delayed = 0, duplicated = 0;  // fault injection
+  std::uint64_t lost = 0;         // not delivered by the radio (UDP here, TCP and capacity: sent)
   std::uint64_t parts = 0;        // TARC / PREFC / XPREFC parts that reached reassembly
   std::uint64_t reassembled = 0;  // whole messages made from them (delivered: in received)
 };
@@ -152,6 +160,9 @@ class Endpoint {
   void tap(Verdict v, Transport t, const std::string& src, const std::string& dst,
            std::size_t bytes, const std::string& type, std::string reason, SimNanos now);
   SimNanos send_time() const;
+  // The radio's verdict on a message this endpoint sends now to `to` (TCP) or broadcasts
+  // (to = 0: capacity only); kNone when there is no active radio.
+  RadioLoss radio_send(std::uint32_t to, Transport t, std::size_t bytes, SimNanos now);
   void arm_timer();
 
   struct Impl;
@@ -167,6 +178,8 @@ class Endpoint {
   std::unique_ptr<Impl> impl_;                                  // sockets, epoll, timer
   std::vector<std::unique_ptr<Arrival>> held_;                  // delayed by fault injection
   std::map<std::pair<std::uint32_t, int>, std::uint64_t> seq_;  // (sender, transport) -> next
+  RadioWindow radio_window_;                                    // radio capacity: what we sent
+  std::map<std::uint32_t, std::uint64_t> radio_tcp_seq_;        // TCP destination -> next
 };
 
 }  // namespace garcia::net

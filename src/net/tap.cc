@@ -40,15 +40,19 @@ const char* verdict_name(Verdict v) {
       return "rejected";
     case Verdict::kIgnored:
       return "ignored";
+    case Verdict::kLost:
+      return "lost";
   }
   return "?";
 }
 
 nlohmann::json TapCounters::to_json() const {
-  return {{"by_verdict", count_map(by_verdict)},
-          {"sent_by_transport", count_map(by_transport)},
-          {"sent_by_type", count_map(by_type)},
-          {"by_key", count_map(by_key)}};
+  nlohmann::json j = {{"by_verdict", count_map(by_verdict)},
+                      {"sent_by_transport", count_map(by_transport)},
+                      {"sent_by_type", count_map(by_type)},
+                      {"by_key", count_map(by_key)}};
+  if (!lost_by_reason.empty()) j["lost_by_reason"] = count_map(lost_by_reason);  // a radio's
+  return j;
 }
 
 MessageTap::MessageTap(Options options)
@@ -94,6 +98,7 @@ void MessageTap::record(TapRecord r) {
     add(counters_.by_transport[transport_name(r.transport)]);
     add(counters_.by_type[r.type]);
   }
+  if (r.verdict == Verdict::kLost) add(counters_.lost_by_reason[r.reason]);
   add(counters_.by_key[std::string(verdict) + "/" + transport_name(r.transport) + "/" + r.type]);
   if (file_.is_open()) file_ << line << '\n';
   if (options_.keep_records) records_.push_back(std::move(r));

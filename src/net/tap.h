@@ -1,5 +1,6 @@
 // The message tap: one record for every message an endpoint sent, received, dropped, held,
-// duplicated, rejected or ignored, written as JSON Lines, with counters for the result file.
+// duplicated, rejected, ignored or lost by the radio, written as JSON Lines, with counters for
+// the result file.
 // Thread-safe: every endpoint of a run may share one tap.
 #pragma once
 
@@ -26,6 +27,7 @@ enum class Verdict {
   kDuplicated,  // an extra copy made by fault injection (its delivery is logged as kReceived)
   kRejected,    // malformed (the reason says why)
   kIgnored,     // unknown message type, ignored as the thesis ignores it
+  kLost,        // not delivered by the radio (net/radio.h; the reason says why)
 };
 const char* verdict_name(Verdict v);  // "sent", "send_failed", "received", "own", ...
 
@@ -52,6 +54,7 @@ struct TapCounters {
   std::map<std::string, TapCount> by_transport;  // sent messages by "udp" / "tcp"
   std::map<std::string, TapCount> by_type;       // sent messages by qualified type
   std::map<std::string, TapCount> by_key;        // every record by "verdict/transport/type"
+  std::map<std::string, TapCount> lost_by_reason;  // radio losses by "out of range", ...
   nlohmann::json to_json() const;                // for the episode result file
 };
 

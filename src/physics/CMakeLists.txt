@@ -20,6 +20,7 @@ add_library(garcia_physics
   ray_caster.cc
   generated_arena.cc
   scene_builder.cc
+  static_sight.cc
   step_pool.cc
   tile_layout.cc
   tile_set.cc

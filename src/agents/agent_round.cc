@@ -258,6 +258,8 @@ void AgentCore::decide(SimNanos now) {
     std::vector<double> row =
         r.rows[i] == config_.address ? r.own_row : *row_by_target(*peers_.at(r.rows[i]).pref(), m);
     if (r.rows[i] == config_.address) r.rec.self_row = static_cast<int>(i);
+    r.rec.heard_s.push_back(
+        to_seconds(r.rows[i] == config_.address ? now : peers_.at(r.rows[i]).last_heard));
     for (int j = 0; j < m; ++j) costs.at(static_cast<int>(i), j) = row[static_cast<size_t>(j)];
     r.rec.costs.push_back(row);
   }

@@ -85,6 +85,7 @@ void AgentCore::decide_thesis(SimNanos now) {
   r.own_row = r.dist->begin(static_cast<int>(r.rows.size()), r.rec.self_row, own_target_costs());
   for (const auto& addr : r.rows) {
     r.rec.costs.push_back(addr == config_.address ? r.own_row : *peer_row(peers_.at(addr), m));
+    r.rec.heard_s.push_back(to_seconds(addr == config_.address ? now : peers_.at(addr).last_heard));
   }
   r.current = 0;
   phase_ = AgentPhase::kRounds;

@@ -24,6 +24,9 @@ add_library(garcia_episode
   paths_image.cc
   planner_choice.cc
   progress_line.cc
+  radio_json.cc
+  radio_nodes.cc
+  radio_result.cc
   records_json.cc
   result_json.cc
   scenario_json.cc

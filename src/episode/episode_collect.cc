@@ -12,6 +12,7 @@
 #include "episode/mission_optimum.h"
 #include "episode/mission_result.h"
 #include "episode/motion_outcome.h"
+#include "episode/radio_result.h"
 #include "episode/records_json.h"
 
 namespace garcia::episode {
@@ -241,6 +242,7 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
   res.messages.rejected = count(tc.by_verdict, "rejected").messages;
   for (const auto& [k, v] : tc.by_type) res.messages.by_type[k] = v.messages;
   for (const auto& [k, v] : tc.by_transport) res.messages.by_transport[k] = v.messages;
+  res.radio = radio_out(s, results, addresses, tc);
 
   for (const CollisionEvent& c : world.collisions()) {
     res.collisions.push_back({to_seconds(c.time), c.robot_name, c.other});

@@ -74,7 +74,10 @@ Rig::Rig(const Scenario& s, const EpisodeOptions& options, const std::string& mo
     tap_options.jsonl_path = (fs::path(s.outputs.dir) / "messages.jsonl").string();
   }
   tap = std::make_unique<net::MessageTap>(tap_options);
-  net::EndpointServices services{&directory, tap.get(), &world->clock()};
+  radio = make_episode_radio(s, *world, addresses,
+                             host_options.external ? std::string() : s.network.host_address);
+  net::EndpointServices services{&directory, tap.get(), &world->clock(),
+                                 radio ? radio->radio.get() : nullptr};
 
   net::FaultConfig faults;
   faults.seed = hash_tuple({s.seed, kFaultTag});
@@ -174,6 +177,7 @@ RigRun run_rig(Rig& rig, const Scenario& s, const EpisodeOptions& options) {
   bool done = false;
   auto last_report = wall_start;
   world.set_tick_callback([&](const World& w) {
+    if (rig.radio) rig.radio->nodes->update(w);  // positions for what the agents send next
     // settled: idle after a decision (ends the run); decided: has a target (moving to it, or
     // its last decision gave one); arrived: its last decision ended "arrived". A failed
     // decision settles a robot but neither decides nor arrives it, on the progress line.

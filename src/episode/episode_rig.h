@@ -15,6 +15,7 @@
 #include "episode/episode.h"
 #include "episode/mission_driver.h"
 #include "episode/network_check.h"
+#include "episode/radio_nodes.h"
 #include "net/directory.h"
 #include "net/tap.h"
 #include "physics/world.h"
@@ -29,6 +30,7 @@ struct Rig {
   net::InProcessDirectory directory;                        // loopback endpoint lookup
   std::unique_ptr<net::MessageTap> tap;                     // counters, messages.jsonl
   alloc::AllocatorRegistry registry;                        // the robots' allocators
+  std::unique_ptr<EpisodeRadio> radio;                      // null: the perfect radio
   std::unique_ptr<agents::HostController> host;             // null with an external host
   std::vector<std::unique_ptr<agents::RobotAgent>> agents;  // one per scenario robot
   HostOptions host_options;                                 // from the scenario's network

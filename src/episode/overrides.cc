@@ -7,6 +7,7 @@
 #include "episode/mission_json.h"
 #include "episode/network_check.h"
 #include "episode/obstacle_check.h"
+#include "episode/radio_json.h"
 #include "episode/scenario_json.h"
 #include "net/address.h"
 #include "net/address_range.h"
@@ -100,6 +101,11 @@ Scenario apply_overrides(Scenario s, const ScenarioOverrides& o, const Catalog& 
   if (o.udp_port) s.network.udp_port = *o.udp_port;
   if (o.tcp_port) s.network.tcp_port = *o.tcp_port;
   if (o.no_image) s.outputs.image = false;
+  if (o.radio) set_radio_model(&s.radio, *o.radio, "--radio");  // a preset resets the fields
+  if (o.radio_range) s.radio.config.range_m = *o.radio_range;
+  if (o.radio_capacity) s.radio.config.capacity_bps = *o.radio_capacity;
+  if (o.radio_drop) s.radio.config.drop_prob = *o.radio_drop;
+  if (o.radio_walls) s.radio.config.walls = true;
   apply_clock_and_host(o, &s);
   if (o.robots || o.targets) {
     // Random free cells need the arena's grid; an unknown arena is reported by check_against.

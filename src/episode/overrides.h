@@ -42,6 +42,11 @@ struct ScenarioOverrides {
   std::optional<std::string> broadcast;         // --broadcast
   std::optional<std::string> host_address;      // --host-address
   std::optional<std::string> allow_hosts;       // --allow-hosts CIDR[,CIDR]
+  std::optional<std::string> radio;             // --radio: radio.model (a model or preset)
+  std::optional<double> radio_range;            // --radio-range: radio.range_m
+  std::optional<double> radio_capacity;         // --radio-capacity: radio.capacity_bps
+  std::optional<double> radio_drop;             // --radio-drop: radio.drop_prob
+  bool radio_walls = false;                     // --radio-walls: radio.walls = true
   bool no_image = false;                        // --no-image: outputs.image = false
 };
 

@@ -167,6 +167,27 @@ struct PhysicsOut {
   int regrown = 0;              // tiles recompiled larger for robots driving in
 };
 
+// One robot under a radio that is not perfect: what it knew when it decided.
+struct RadioRobotOut {
+  int index = 0;                           // robot index
+  std::vector<std::string> team;           // robots of its last decision (its view of the team)
+  int decisions = 0;                       // decisions the staleness figures are over
+  std::optional<double> staleness_mean_s;  // age of the newest message from each teammate at
+  std::optional<double> staleness_max_s;   //   each decision: mean and max (null: no teammate)
+};
+
+// The radio's effect on the run (written only when the radio is not perfect, docs/radio.md).
+struct RadioOut {
+  std::string model;                          // radio.model as written
+  std::map<std::string, std::uint64_t> lost;  // out_of_range, blocked_by_wall, faded,
+                                              // over_capacity: messages the radio lost
+  std::uint64_t lost_total = 0;               // their sum
+  int full_views = 0;                         // robots whose last decision had every robot
+  std::vector<RadioRobotOut> robots;          // per robot
+  std::optional<double> staleness_mean_s;     // over every robot's decisions and teammates
+  std::optional<double> staleness_max_s;      // the oldest of them
+};
+
 struct EpisodeResult {
   Scenario scenario;                   // as run (after command-line overrides)
   Outcome outcome = Outcome::kFailed;  // how it ended
@@ -190,6 +211,7 @@ struct EpisodeResult {
   std::uint64_t watchdog_fires = 0;            // lockstep ticks forced by the gate watchdog
   MissionOut mission;                          // tasks over time (docs/missions.md)
   PhysicsOut physics;                          // tiles (written to result.json when tiled)
+  std::optional<RadioOut> radio;               // a radio that is not perfect (else not written)
 };
 
 }  // namespace garcia::episode

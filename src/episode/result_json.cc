@@ -4,6 +4,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "episode/radio_result.h"
 #include "episode/records_json.h"
 #include "episode/scenario_json.h"
 
@@ -188,6 +189,7 @@ json to_json(const EpisodeResult& r) {
                       {"handovers", r.physics.handovers},
                       {"regrown", r.physics.regrown}};
   }
+  if (r.radio) out["radio"] = to_json(*r.radio);  // a perfect radio's result reads as before
   return out;
 }
 

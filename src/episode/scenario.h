@@ -6,11 +6,13 @@
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/clock_mode.h"
 #include "maps/grid.h"
+#include "net/radio_model.h"
 
 namespace garcia::episode {
 
@@ -62,6 +64,16 @@ struct NetworkSpec {
   std::string allow_hosts;                    // CONTROL only from "CIDR[,CIDR]" ("" = everyone)
   int expected_robots = 0;                    // external host: team size each robot waits for
                                               // (0: whoever is known at BEGIN)
+};
+
+// The radio between the episode's simulated endpoints (docs/radio.md, net/radio_model.h).
+struct RadioSpec {
+  std::string model = "perfect";  // perfect, disc, log-distance, or a preset (wifi,
+                                  // range-and-bearing), as written
+  net::RadioConfig config;        // resolved: the model's or preset's values, then the block's
+                                  // fields (config.seed is derived from the run's seed)
+  std::optional<Cell> host_cell;  // the built-in host's radio at this cell's centre (default:
+                                  // the middle of the map's south edge)
 };
 
 // What files the episode writes and how.
@@ -120,6 +132,7 @@ struct Scenario {
   ClockSpec clock;                        // lockstep or realtime
   PhysicsSpec physics;                    // one model or tiles
   NetworkSpec network;                    // ports, addresses, loss
+  RadioSpec radio;                        // range, walls, capacity (default: perfect)
   double time_limit_s = 300;              // simulated seconds before the episode is cut off
   double reach_radius_m = 0.10;           // a robot reached its target when its ground-truth
                                           // centre ends this close to the target cell's centre

@@ -13,6 +13,7 @@
 #include "agents/pref_costs.h"
 #include "episode/json_fields.h"
 #include "episode/mission_json.h"
+#include "episode/radio_json.h"
 #include "episode/obstacle_check.h"
 #include "episode/planner_choice.h"
 #include "episode/records_json.h"
@@ -201,6 +202,7 @@ void check_scenario(const Scenario& s) {
     bad("outputs.sample_period_s", "must be in [0.002, 10] seconds");
   }
   check_mission(s);
+  check_radio(s);
 }
 
 Scenario parse_scenario(const json& j) {
@@ -307,6 +309,7 @@ Scenario parse_scenario(const json& j) {
     o.reject_unknown();
   }
   read_mission(r, &s);
+  read_radio(r, &s);
   r.reject_unknown();
   check_scenario(s);
   return s;
@@ -374,6 +377,7 @@ void check_against(const Scenario& s, const Catalog& catalog) {
   for (std::size_t j = 0; j < s.targets.size(); ++j) {
     check_cell_in(s.targets[j], g, s.arena, index_path("targets", j));
   }
+  if (s.radio.host_cell) check_cell_in(*s.radio.host_cell, g, s.arena, "radio.host_cell");
   if (!catalog.models_dir.empty()) check_obstacles(s, catalog.models_dir);
 }
 
@@ -424,6 +428,7 @@ json to_json(const Scenario& s) {
     out["physics"] = {{"tiles", s.physics.tiles}, {"threads", s.physics.threads}};
   }
   mission_to_json(s, &out);
+  radio_to_json(s, &out);
   return out;
 }
 

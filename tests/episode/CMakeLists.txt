@@ -12,6 +12,12 @@ garcia_add_test(episode_tests
           event_effects_test.cc episode_tiles_test.cc
   LIBS garcia_episode
   TIMEOUT 600)
+# The radio: the scenario block, and whole episodes (range, walls, the split team; ports
+# 36100-36199).
+garcia_add_test(radio_episode_tests
+  SOURCES radio_json_test.cc radio_episode_test.cc
+  LIBS garcia_episode
+  TIMEOUT 600)
 # Missions with real physics and sockets (ports 22400-22549, 27100-27149 events, 27400-27499
 # on-change).
 garcia_add_test(mission_tests

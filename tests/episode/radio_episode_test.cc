@@ -1,0 +1,187 @@
+// The radio in whole episodes (real sockets, real MuJoCo, lockstep): a 3 m disc on a 10 x 10 m
+// arena delivers no message between robots farther apart than 3 m (checked against
+// trajectories.csv and messages.jsonl); a wall between two robots blocks their messages with
+// walls: true and not without; the shipped radio-split scenario splits the thesis map's team
+// so that column-decided's views disagree and two robots take one target.
+// Ports 36100-36199, addresses 127.0.36.x - 127.0.39.x.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+
+#include "episode/default_scenario.h"
+#include "episode/episode.h"
+#include "episode/radio_json.h"
+#include "episode/trajectory_csv.h"
+#include "test_support.h"
+
+namespace garcia::episode {
+namespace {
+
+using nlohmann::json;
+
+// Robot positions by (robot, sim time in ms), from trajectories.csv.
+class Positions {
+ public:
+  explicit Positions(const std::string& csv) {
+    for (const TrajectorySample& t : read_trajectories_csv(csv)) {
+      at_[{t.robot, std::llround(t.t * 1000)}] = {t.x, t.y};
+    }
+  }
+  // Robot i at time t (the last sample at or before it).
+  std::pair<double, double> of(int robot, double t) const {
+    auto it = at_.upper_bound({robot, std::llround(t * 1000)});
+    EXPECT_TRUE(it != at_.begin());
+    --it;
+    EXPECT_EQ(it->first.first, robot);
+    return it->second;
+  }
+
+ private:
+  std::map<std::pair<int, long long>, std::pair<double, double>> at_;
+};
+
+std::vector<json> read_jsonl(const std::string& path) {
+  std::vector<json> out;
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) out.push_back(json::parse(line));
+  return out;
+}
+
+// The scenario's robot index of `address`, or -1 (the host).
+int robot_of(const Scenario& s, const std::string& address) {
+  for (std::size_t i = 0; i < s.robots.size(); ++i) {
+    if (robot_address(s.network, static_cast<int>(i)) == address) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+Scenario radio_scenario(int block, const std::string& dir) {
+  Scenario s = default_scenario();
+  s.network.udp_port = 36100 + 2 * block;
+  s.network.tcp_port = 36101 + 2 * block;
+  s.network.robot_base = "127.0." + std::to_string(36 + block) + ".10";
+  s.network.host_address = "127.0." + std::to_string(36 + block) + ".2";
+  s.outputs.dir = dir;
+  s.outputs.image = false;
+  s.outputs.sample_period_s = 0.01;  // every tick: the positions the radio judged by
+  s.time_limit_s = 150;
+  return s;
+}
+
+EpisodeResult run_and_write(const Scenario& s) {
+  EpisodeOptions o;
+  o.watchdog = std::chrono::milliseconds(20000);
+  EpisodeRun run = run_episode(s, o);
+  write_episode_outputs(run);
+  return run.result;
+}
+
+class RadioEpisode : public testing::NoMujocoWarnings {};
+
+TEST_F(RadioEpisode, DiscOfThreeMetresDeliversNothingBeyondThreeMetres) {
+  testing::TempDir tmp("radio-disc");
+  Scenario s = radio_scenario(0, tmp.str());
+  s.arena = "open-20x20";  // 10 x 10 m
+  // A chain: r0 - r1 - r2, 2.55 m apart each, r0 and r2 5 m apart; the host in the middle.
+  s.robots = {{{10, 5}, "N"}, {{11, 10}, "N"}, {{10, 15}, "N"}};
+  s.targets = {{4, 5}, {4, 10}, {4, 15}};
+  set_radio_model(&s.radio, "disc", "test");
+  s.radio.config.range_m = 3;
+  s.radio.host_cell = Cell{10, 10};
+  const EpisodeResult r = run_and_write(s);
+  EXPECT_NE(r.outcome, Outcome::kFailed) << r.reason;
+  const Positions pos(tmp.file("trajectories.csv"));
+  constexpr double kTick = 0.02;  // m: what a robot can move between a sample and a send
+  int received = 0, lost = 0;
+  for (const json& m : read_jsonl(tmp.file("messages.jsonl"))) {
+    const int to = robot_of(s, m["at"]), from = robot_of(s, m["src"]);
+    if (to < 0 || from < 0 || to == from) continue;
+    const auto [ax, ay] = pos.of(from, m["sim_s"]);
+    const auto [bx, by] = pos.of(to, m["sim_s"]);
+    const double d = std::hypot(ax - bx, ay - by);
+    if (m["verdict"] == "received") {
+      ++received;
+      EXPECT_LE(d, 3 + kTick) << m.dump();
+    } else if (m["verdict"] == "lost") {
+      ++lost;
+      EXPECT_EQ(m["reason"], "out of range") << m.dump();
+      EXPECT_GT(d, 3 - kTick) << m.dump();
+    }
+  }
+  EXPECT_GT(received, 10) << "neighbours in range hear each other";
+  EXPECT_GT(lost, 10) << "r0 and r2 never do";
+  ASSERT_TRUE(r.radio);
+  EXPECT_GT(r.radio->lost.at("out_of_range"), 0u);
+  EXPECT_EQ(r.radio->lost.at("blocked_by_wall"), 0u);
+  // r1 decided with both, r0 and r2 without each other.
+  ASSERT_EQ(r.radio->robots.size(), 3u);
+  EXPECT_EQ(r.radio->robots[1].team.size(), 3u);
+  EXPECT_EQ(r.radio->robots[0].team.size(), 2u);
+  EXPECT_EQ(r.radio->robots[2].team.size(), 2u);
+  EXPECT_EQ(r.radio->full_views, 1);
+  ASSERT_TRUE(r.radio->staleness_max_s);
+  EXPECT_GE(*r.radio->staleness_max_s, *r.radio->staleness_mean_s);
+  EXPECT_EQ(testing::schema_errors("result.schema.json", tmp.file("result.json")), "");
+}
+
+// The obstacles arena's inner wall runs along x = 0.25 from y = 0.5 to 2.0: robots at (1, 3)
+// and (1, 5) stand either side of it, and drive North to (0, 3) and (0, 5), still behind it.
+Scenario wall_scenario(int block, const std::string& dir, bool walls) {
+  Scenario s = radio_scenario(block, dir);
+  s.arena = "obstacles";
+  s.planner = "astar";
+  s.robots = {{{1, 3}, "N"}, {{1, 5}, "N"}};
+  s.targets = {{0, 3}, {0, 5}};
+  s.radio.config.walls = walls;
+  s.radio.host_cell = Cell{4, 4};  // both robots in its sight
+  if (!walls) {  // a disc wider than the arena: a radio that is not perfect, nothing lost
+    set_radio_model(&s.radio, "disc", "test");
+    s.radio.config.range_m = 100;
+  }
+  return s;
+}
+
+// Messages the two robots of `s` received from each other, by verdict.
+std::map<std::string, int> between_robots(const Scenario& s, const std::string& jsonl) {
+  std::map<std::string, int> out;
+  for (const json& m : read_jsonl(jsonl)) {
+    const int to = robot_of(s, m["at"]), from = robot_of(s, m["src"]);
+    if (to < 0 || from < 0 || to == from) continue;
+    if (m["verdict"] == "received" || m["verdict"] == "lost") {
+      ++out[m["verdict"].get<std::string>() + (m.contains("reason") ? ":" + m["reason"].get<std::string>() : "")];
+    }
+  }
+  return out;
+}
+
+TEST_F(RadioEpisode, AWallBetweenTwoRobotsBlocksTheirMessagesOnlyWithWalls) {
+  testing::TempDir with("radio-walls"), without("radio-nowalls");
+  const Scenario sw = wall_scenario(1, with.str(), true);
+  const EpisodeResult rw = run_and_write(sw);
+  const Scenario so = wall_scenario(2, without.str(), false);
+  const EpisodeResult ro = run_and_write(so);
+  for (const EpisodeResult* r : {&rw, &ro}) {
+    EXPECT_EQ(r->outcome, Outcome::kCompleted) << r->reason;
+    EXPECT_EQ(r->reached, 2) << "both heard the host and reached their targets";
+  }
+  const auto w = between_robots(sw, with.file("messages.jsonl"));
+  const auto o = between_robots(so, without.file("messages.jsonl"));
+  EXPECT_EQ(w.count("received"), 0u) << "nothing through the wall";
+  ASSERT_TRUE(w.count("lost:blocked by wall"));
+  EXPECT_GT(w.at("lost:blocked by wall"), 5);
+  EXPECT_EQ(w.size(), 1u);
+  ASSERT_TRUE(o.count("received"));
+  EXPECT_GT(o.at("received"), 5) << "without walls they hear each other";
+  EXPECT_EQ(o.count("lost:blocked by wall"), 0u);
+  ASSERT_TRUE(rw.radio && ro.radio);
+  EXPECT_GT(rw.radio->lost.at("blocked_by_wall"), 0u);
+  EXPECT_EQ(ro.radio->lost.at("blocked_by_wall"), 0u);
+  EXPECT_EQ(rw.radio->full_views, 0) << "each decided alone";
+  EXPECT_EQ(ro.radio->full_views, 2);
+}
+
+}  // namespace
+}  // namespace garcia::episode

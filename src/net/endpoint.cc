@@ -216,7 +216,7 @@ void Endpoint::handle_bytes(std::string_view bytes, std::size_t size, bool trunc
     const RadioLoss loss = services_.radio->link(sender, address_, t, seq, size);
     if (loss != RadioLoss::kNone) {
       ++stats_.lost;
-      tap(Verdict::kLost, t, r.message.sender, config_.address, size, r.type,
+      tap(Verdict::kLost, t, a.in.message.sender, config_.address, size, a.type,
           radio_loss_name(loss), now);
       uncount(counted);
       return;

@@ -312,6 +312,8 @@ TEST(RadioEndpoint, BroadcastReachesOnlyReceiversInRangeAndTcpOutOfRangeFails) {
     if (r.verdict != Verdict::kLost) continue;
     ++lost_records;
     EXPECT_EQ(r.reason, "out of range");
+    EXPECT_TRUE(r.src == "127.0.0.10" || r.src == "127.0.0.12") << r.src;
+    EXPECT_TRUE(r.type == "BEACON" || r.type == "Q.WHERE") << r.type;
     EXPECT_EQ(MessageTap::to_json(r)["verdict"], "lost");
   }
   EXPECT_EQ(lost_records, 4);

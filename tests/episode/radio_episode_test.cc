@@ -96,7 +96,10 @@ TEST_F(RadioEpisode, DiscOfThreeMetresDeliversNothingBeyondThreeMetres) {
   const Positions pos(tmp.file("trajectories.csv"));
   constexpr double kTick = 0.02;  // m: what a robot can move between a sample and a send
   int received = 0, lost = 0;
+  std::map<std::string, int> seen;  // every record by verdict, for the failure messages
   for (const json& m : read_jsonl(tmp.file("messages.jsonl"))) {
+    ++seen[m["verdict"].get<std::string>() + " " + m["at"].get<std::string>() + "<-" +
+           m["src"].get<std::string>()];
     const int to = robot_of(s, m["at"]), from = robot_of(s, m["src"]);
     if (to < 0 || from < 0 || to == from) continue;
     const auto [ax, ay] = pos.of(from, m["sim_s"]);
@@ -113,6 +116,9 @@ TEST_F(RadioEpisode, DiscOfThreeMetresDeliversNothingBeyondThreeMetres) {
   }
   EXPECT_GT(received, 10) << "neighbours in range hear each other";
   EXPECT_GT(lost, 10) << "r0 and r2 never do";
+  if (lost <= 10) {
+    for (const auto& [k, n] : seen) std::printf("%s: %d\n", k.c_str(), n);
+  }
   ASSERT_TRUE(r.radio);
   EXPECT_GT(r.radio->lost.at("out_of_range"), 0u);
   EXPECT_EQ(r.radio->lost.at("blocked_by_wall"), 0u);
@@ -163,8 +169,11 @@ TEST_F(RadioEpisode, AWallBetweenTwoRobotsBlocksTheirMessagesOnlyWithWalls) {
   const EpisodeResult rw = run_and_write(sw);
   const Scenario so = wall_scenario(2, without.str(), false);
   const EpisodeResult ro = run_and_write(so);
+  // Behind the wall each decides alone (its view has only itself): no agreement, but valid.
+  EXPECT_EQ(rw.outcome, Outcome::kNoAgreement) << rw.reason;
+  EXPECT_TRUE(rw.valid);
+  EXPECT_EQ(ro.outcome, Outcome::kCompleted) << ro.reason;
   for (const EpisodeResult* r : {&rw, &ro}) {
-    EXPECT_EQ(r->outcome, Outcome::kCompleted) << r->reason;
     EXPECT_EQ(r->reached, 2) << "both heard the host and reached their targets";
   }
   const auto w = between_robots(sw, with.file("messages.jsonl"));
@@ -181,6 +190,38 @@ TEST_F(RadioEpisode, AWallBetweenTwoRobotsBlocksTheirMessagesOnlyWithWalls) {
   EXPECT_EQ(ro.radio->lost.at("blocked_by_wall"), 0u);
   EXPECT_EQ(rw.radio->full_views, 0) << "each decided alone";
   EXPECT_EQ(ro.radio->full_views, 2);
+}
+
+// scenarios/radio-split.json: the thesis map's team (Figure 24's cells) under a 1.3 m disc.
+// Robot 0 is 1.5 m from robot 1 and 2.5 m from robot 2, which are 1 m apart: robot 0 decides
+// alone, robots 1 and 2 together; the host (the middle of the south edge) reaches all three.
+TEST_F(RadioEpisode, ShippedRadioSplitDisagreesAndPutsTwoRobotsOnOneTarget) {
+  testing::TempDir tmp("radio-split"), whole("radio-split-perfect");
+  Scenario s = testing::shipped_scenario("radio-split.json", 36110, tmp.str());
+  s.network.robot_base = "127.0.39.10";
+  s.network.host_address = "127.0.39.2";
+  const EpisodeResult r = run_and_write(s);
+  EXPECT_EQ(r.outcome, Outcome::kNoAgreement) << r.reason;
+  EXPECT_FALSE(r.agreement) << "column-decided's views disagree";
+  EXPECT_NE(r.robots[0].view, r.robots[1].view);
+  EXPECT_EQ(r.robots[1].view, r.robots[2].view) << "the pair decided on one matrix";
+  EXPECT_FALSE(r.valid) << "two robots on one target";
+  ASSERT_TRUE(r.robots[0].target && r.robots[1].target && r.robots[2].target);
+  ASSERT_TRUE(r.radio);
+  EXPECT_EQ(r.radio->robots[0].team, std::vector<std::string>{"127.0.39.10"}) << "alone";
+  EXPECT_EQ(r.radio->robots[1].team, (std::vector<std::string>{"127.0.39.11", "127.0.39.12"}));
+  EXPECT_EQ(r.radio->full_views, 0);
+  EXPECT_GT(r.radio->lost.at("out_of_range"), 0u);
+  EXPECT_EQ(testing::schema_errors("result.schema.json", tmp.file("result.json")), "");
+  // The same instance over the perfect radio agrees on a valid assignment.
+  s.radio = RadioSpec{};
+  s.network.udp_port = 36112;
+  s.network.tcp_port = 36113;
+  s.outputs.dir = whole.str();
+  const EpisodeResult p = run_and_write(s);
+  EXPECT_EQ(p.outcome, Outcome::kCompleted) << p.reason;
+  EXPECT_TRUE(p.agreement && p.valid);
+  EXPECT_FALSE(p.radio);
 }
 
 }  // namespace

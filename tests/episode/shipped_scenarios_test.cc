@@ -91,7 +91,9 @@ TEST_F(ShippedTest, EveryShippedScenarioHasItsTest) {
                                          "lossy-network.json", "realtime.json",
                                          "wall-path-costs.json",
                                          // missions: mission_driver_test.cc runs them
-                                         "mission-12-tasks.json", "robot-failure.json"};
+                                         "mission-12-tasks.json", "robot-failure.json",
+                                         // the radio: radio_episode_test.cc runs it
+                                         "radio-split.json"};
   int episodes = 0;
   for (const fs::path& p : shipped_json()) {
     if (is_sweep_spec(p)) continue;

@@ -174,7 +174,7 @@ TEST(Radio, LogDistanceLossWithoutShadowingIsThePacketErrorRate) {
   FixedPositions pos;
   pos.place("127.0.0.10", 0, 0);
   const Radio radio(c, &pos, nullptr);
-  for (double d : {1.5, 2.0, 2.5}) {
+  for (double d : {1.4, 1.6, 1.8}) {
     pos.place("127.0.0.11", d, 0);
     const double per = packet_error_rate(c, mean_received_dbm(c, d), 40);
     int lost = 0;

@@ -115,7 +115,7 @@ TEST_F(RadioEpisode, DiscOfThreeMetresDeliversNothingBeyondThreeMetres) {
     }
   }
   EXPECT_GT(received, 10) << "neighbours in range hear each other";
-  EXPECT_GT(lost, 10) << "r0 and r2 never do";
+  EXPECT_GE(lost, 10) << "r0 and r2 never hear each other (5 beacons each)";
   if (lost <= 10) {
     for (const auto& [k, n] : seen) std::printf("%s: %d\n", k.c_str(), n);
   }

@@ -13,6 +13,7 @@
 #include "episode/mission_optimum.h"
 #include "episode/mission_result.h"
 #include "episode/motion_outcome.h"
+#include "episode/radio_result.h"
 #include "episode/records_json.h"
 
 namespace garcia::episode {
@@ -437,6 +438,7 @@ EpisodeRun collect_result(const Scenario& s, Rig& rig, const RigRun& ran) {
                                  : 0;
   res.cost = assignment_cost(res.scenario, grid, res.assignment, rig.occupancy.get());
   collect_messages(rig, &res);
+  res.radio = radio_out(s, results, rig.addresses, rig.tap->counters());  // null: perfect
   collect_ground_truth(world, &run);
   collect_mission(s, rig, results, &run);
   // Every robot quit or failed for good before the run completed: the run ended then, and says

@@ -10,6 +10,7 @@
 #include "episode/mission_json.h"
 #include "episode/network_check.h"
 #include "episode/obstacle_check.h"
+#include "episode/radio_json.h"
 #include "episode/scenario_fields.h"
 #include "episode/scenario_json.h"
 #include "net/address.h"
@@ -129,6 +130,11 @@ CheckedScenario apply_checked(Scenario s, const ScenarioOverrides& o, const Cata
   }
   apply_field_options(o, &s);
   apply_option_rules(o, &s);
+  if (o.radio) set_radio_model(&s.radio, *o.radio, "--radio");  // a preset resets the fields
+  if (o.radio_range) s.radio.config.range_m = *o.radio_range;
+  if (o.radio_capacity) s.radio.config.capacity_bps = *o.radio_capacity;
+  if (o.radio_drop) s.radio.config.drop_prob = *o.radio_drop;
+  if (o.radio_walls) s.radio.config.walls = true;
   if (o.robots || o.targets) {
     // Random free cells need the arena's grid; an unknown arena is reported by check_against.
     std::optional<ArenaInfo> arena;

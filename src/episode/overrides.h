@@ -47,6 +47,11 @@ struct ScenarioOverrides {
   std::optional<std::string> allow_hosts;
   std::optional<std::string> control_key;   // --control-key FILE: network.control_key_file
   std::optional<std::string> control_auth;  // --control-auth off|sign|require
+  std::optional<std::string> radio;       // --radio: radio.model (a model or preset)
+  std::optional<double> radio_range;      // --radio-range: radio.range_m
+  std::optional<double> radio_capacity;   // --radio-capacity: radio.capacity_bps
+  std::optional<double> radio_drop;       // --radio-drop: radio.drop_prob
+  bool radio_walls = false;               // --radio-walls: radio.walls = true
   bool no_image = false;  // --no-image: outputs.image = false
 };
 

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "episode/radio_result.h"
 #include "episode/records_json.h"
 #include "episode/scenario_json.h"
 
@@ -195,6 +196,7 @@ json to_json(const EpisodeResult& r) {
                                {"refused_by", a.refused_by},
                                {"untagged", a.untagged}};
   }
+  if (r.radio) out["radio"] = to_json(*r.radio);  // a perfect radio's result reads as before
   return out;
 }
 

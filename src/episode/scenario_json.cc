@@ -18,6 +18,7 @@
 #include "episode/network_check.h"
 #include "episode/obstacle_check.h"
 #include "episode/planner_choice.h"
+#include "episode/radio_json.h"
 #include "episode/records_json.h"
 #include "episode/unknown_fields.h"
 #include "net/address.h"
@@ -183,6 +184,7 @@ void check_scenario(const Scenario& s) {
     bad("outputs.sample_period_s", "must be in [0.002, 10] seconds");
   }
   check_mission(s);
+  check_radio(s);
 }
 
 // Every field as scenario_fields.h declares it, then the two defaults that depend on another
@@ -195,6 +197,7 @@ Scenario parse_scenario(const json& j) {
   std::set<std::string> given;
   FieldReader reader(r, &given);
   fields(s, reader);
+  read_radio(r, &s);
   r.reject_unknown();
   if (s.network.host == HostKind::kExternal && given.count("clock.mode") == 0) {
     s.clock.mode = ClockMode::kRealtime;
@@ -277,6 +280,7 @@ void check_against(const Scenario& s, const Catalog& catalog) {
   for (std::size_t j = 0; j < s.targets.size(); ++j) {
     check_cell_in(s.targets[j], g, s.arena, index_path("targets", j));
   }
+  if (s.radio.host_cell) check_cell_in(*s.radio.host_cell, g, s.arena, "radio.host_cell");
   if (!catalog.models_dir.empty()) check_obstacles(s, catalog.models_dir);
 }
 
@@ -295,6 +299,7 @@ json to_json(const Scenario& s) {
   json out = json::object();
   FieldWriter writer(&out);
   fields(s, writer);
+  radio_to_json(s, &out);
   return out;
 }
 

@@ -56,7 +56,7 @@ const Table& scenario_field_table() {
   static const Table table = {
       {"",
        {"name", "arena", "robots", "targets", "allocator", "planner", "seed", "clock", "physics",
-        "network", "time_limit_s", "reach_radius_m", "outputs", "mission", "events"}},
+        "network", "time_limit_s", "reach_radius_m", "outputs", "mission", "events", "radio"}},
       {"robots[]", {"row", "col", "facing"}},
       {"targets[]", {"row", "col", "appear_s", "service_s"}},
       {"allocator", {"name", "plugin", "costs", "params"}},

@@ -12,6 +12,8 @@ add_library(garcia_net
   fault.cc
   key_file.cc
   message.cc
+  radio.cc
+  radio_model.cc
   replay_window.cc
   tap.cc
   tcp_client.cc

@@ -1,5 +1,6 @@
 // The message tap: one record for every message an endpoint sent, received, dropped, held,
-// duplicated, rejected or ignored, written as JSON Lines, with counters for the result file.
+// duplicated, rejected, ignored, refused or untagged (control auth) or lost by the radio,
+// written as JSON Lines, with counters for the result file.
 // Thread-safe: every endpoint of a run may share one tap.
 #pragma once
 
@@ -28,6 +29,7 @@ enum class Verdict {
   kIgnored,     // unknown message type, ignored as the thesis ignores it
   kRefused,     // failed authentication (net/auth.h); the reason starts with its code
   kUntagged,    // accepted without a tag under control auth sign (its delivery: kReceived)
+  kLost,        // not delivered by the radio (net/radio.h; the reason says why)
 };
 const char* verdict_name(Verdict v);  // "sent", "send_failed", "received", "own", ...
 
@@ -55,6 +57,7 @@ struct TapCounters {
   std::map<std::string, TapCount> by_type;       // sent messages by qualified type
   std::map<std::string, TapCount> by_key;        // every record by "verdict/transport/type"
   std::map<std::string, TapCount> by_refusal;    // refused records by code (reason to ':')
+  std::map<std::string, TapCount> lost_by_reason;  // radio losses by "out of range", ...
   nlohmann::json to_json() const;                // for the episode result file
 };
 

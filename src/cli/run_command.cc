@@ -19,6 +19,7 @@
 #include "episode/catalog.h"
 #include "episode/default_scenario.h"
 #include "episode/episode.h"
+#include "episode/field_catalog.h"
 #include "episode/overrides.h"
 #include "episode/progress_line.h"
 #include "episode/result_json.h"
@@ -117,26 +118,12 @@ void add_layout_options(CLI::App* cmd, RunArgs* a) {
   cmd->add_option("--targets", a->overrides.targets,
                   "Place this many targets at random free cells (from the seed)")
       ->check(CLI::Range(1, 10000));
-  cmd->add_option("--radio", a->overrides.radio,
-                  "Radio between the simulated endpoints (radio.model, docs/radio.md): perfect, "
-                  "disc (delivered within --radio-range, never beyond), log-distance (path loss, "
-                  "shadowing, packet error), or a preset: wifi (gz-sim RFComms' defaults), "
-                  "range-and-bearing (ARGoS foot-bot's: 3 m, walls); default: the scenario's, "
-                  "perfect");
-  cmd->add_option("--radio-range", a->overrides.radio_range,
-                  "Radio range in metres (radio.range_m: the disc's radius, log-distance's "
-                  "maximum range)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_flag("--radio-walls", a->overrides.radio_walls,
-                "A link whose straight line crosses a wall or obstacle is blocked (radio.walls)");
-  cmd->add_option("--radio-capacity", a->overrides.radio_capacity,
-                  "Each node's transmit capacity in bits per 1 s window; beyond it messages are "
-                  "lost (radio.capacity_bps; default: unlimited)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--radio-drop", a->overrides.radio_drop,
-                  "Probability an in-range message is lost anyway (radio.drop_prob, ARGoS's "
-                  "packet_drop_prob)")
-      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option(
+      "--radio", a->overrides.radio,
+      episode::field_at(episode::list_fields(episode::default_scenario()), "radio.model").help +
+          " (radio.model, docs/radio.md); a preset sets every radio field, "
+          "--radio-range, --radio-walls, --radio-capacity and --radio-drop apply "
+          "over it; default: the scenario's, perfect");
   cmd->add_flag("--no-image", a->overrides.no_image, "Do not render paths.png");
 }
 

@@ -1,5 +1,6 @@
 #include "cli/scenario_options.h"
 
+#include <cstdint>
 #include <exception>
 
 #include <algorithm>
@@ -36,7 +37,10 @@ void add_field_options(CLI::App* cmd, episode::ScenarioOverrides* o,
     help += "; default: the scenario's, " + (value.empty() ? std::string("none") : value);
     using T = typename std::decay_t<decltype(member)>::value_type;
     CLI::Option* opt = nullptr;
-    if constexpr (episode::NamedEnum<T>) {
+    if constexpr (std::is_same_v<T, bool>) {  // a flag: given, it sets the field true
+      opt = cmd->add_flag_function(
+          option, [&member](std::int64_t n) { member = n > 0; }, help);
+    } else if constexpr (episode::NamedEnum<T>) {
       opt = cmd->add_option_function<std::string>(
           option, [&member](const std::string& name) { member = episode::enum_from_name<T>(name); },
           help);
@@ -44,7 +48,9 @@ void add_field_options(CLI::App* cmd, episode::ScenarioOverrides* o,
       opt = cmd->add_option(option, member, help);
     }
     if (!f.choices.empty()) opt->check(CLI::IsMember(f.choices));
-    if constexpr (std::is_unsigned_v<T>) opt->check(CLI::NonNegativeNumber);
+    if constexpr (std::is_unsigned_v<T> && !std::is_same_v<T, bool>) {
+      opt->check(CLI::NonNegativeNumber);
+    }
   };
   episode::field_options(*o, add);
 }

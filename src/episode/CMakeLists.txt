@@ -26,7 +26,7 @@ add_library(garcia_episode
   planner_choice.cc
   probe_scene.cc
   progress_line.cc
-  radio_json.cc
+  radio_spec.cc
   radio_nodes.cc
   radio_result.cc
   records_json.cc

@@ -46,7 +46,12 @@ class FieldLister {
   void object(const char* key, const T& block, const char* help, const Field& = {}) {
     out_->push_back({path(key), help, "object", {}, nlohmann::json::object()});
     FieldLister inner(out_, path(key));
-    fields(block, inner);
+    if constexpr (OptionalBlock<T>) {
+      const typename T::value_type entry{};  // listed from a default block
+      fields(entry, inner);
+    } else {
+      fields(block, inner);
+    }
   }
 
   template <class T>

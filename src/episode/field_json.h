@@ -49,19 +49,24 @@ class FieldReader {
   }
 
   template <class T>
-  void object(const char* key, T& block, const char* /*help*/, const Field& f = {}) {
+  void object(const char* key, T& block, const char* help, const Field& f = {}) {
     if (!r_.has(key)) return;
-    given_->insert(r_.field(key));
-    const nlohmann::json& j = r_.raw(key);
-    if (f.or_name && j.is_string()) {  // "allocator": "optimal"
-      FirstText name{j.get<std::string>()};
-      fields(block, name);
-      return;
+    if constexpr (OptionalBlock<T>) {
+      block.emplace();  // given: present
+      object(key, *block, help, f);
+    } else {
+      given_->insert(r_.field(key));
+      const nlohmann::json& j = r_.raw(key);
+      if (f.or_name && j.is_string()) {  // "allocator": "optimal"
+        FirstText name{j.get<std::string>()};
+        fields(block, name);
+        return;
+      }
+      ObjectReader sub(j, r_.what(), r_.field(key));
+      FieldReader v(sub, given_);
+      fields(block, v);
+      sub.reject_unknown();
     }
-    ObjectReader sub(j, r_.what(), r_.field(key));
-    FieldReader v(sub, given_);
-    fields(block, v);
-    sub.reject_unknown();
   }
 
   template <class T>
@@ -143,12 +148,16 @@ class FieldWriter {
   }
 
   template <class T>
-  void object(const char* key, const T& block, const char* /*help*/, const Field& f = {}) {
+  void object(const char* key, const T& block, const char* help, const Field& f = {}) {
     if (!f.write) return;
-    nlohmann::json j = nlohmann::json::object();
-    FieldWriter w(&j);
-    fields(block, w);
-    (*out_)[key] = j;
+    if constexpr (OptionalBlock<T>) {
+      if (block) object(key, *block, help, f);  // unset: left out
+    } else {
+      nlohmann::json j = nlohmann::json::object();
+      FieldWriter w(&j);
+      fields(block, w);
+      (*out_)[key] = j;
+    }
   }
 
   template <class T>

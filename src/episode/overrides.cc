@@ -10,7 +10,7 @@
 #include "episode/mission_json.h"
 #include "episode/network_check.h"
 #include "episode/obstacle_check.h"
-#include "episode/radio_json.h"
+#include "episode/radio_spec.h"
 #include "episode/scenario_fields.h"
 #include "episode/scenario_json.h"
 #include "net/address.h"
@@ -46,11 +46,13 @@ class FieldSetter {
   }
   template <class B>
   void object(const char* key, B& block, const char*, const Field& = {}) {
-    const std::string at = join_path(prefix_, key);
-    if (path_.compare(0, at.size() + 1, at + ".") != 0) return;
-    FieldSetter inner(path_, value_, option_, at);
-    fields(block, inner);
-    found_ = found_ || inner.found_;
+    if constexpr (!OptionalBlock<B>) {  // no option sets a block that may be absent
+      const std::string at = join_path(prefix_, key);
+      if (path_.compare(0, at.size() + 1, at + ".") != 0) return;
+      FieldSetter inner(path_, value_, option_, at);
+      fields(block, inner);
+      found_ = found_ || inner.found_;
+    }
   }
   template <class E>
   void list(const char*, std::vector<E>&, const char*, const Field& = {}) {}  // no option sets
@@ -128,13 +130,9 @@ CheckedScenario apply_checked(Scenario s, const ScenarioOverrides& o, const Cata
     }
     s.allocator.plugin = *o.allocator_plugin;
   }
+  if (o.radio) set_radio_model(&s.radio, *o.radio, "--radio");  // --radio-* apply over it
   apply_field_options(o, &s);
   apply_option_rules(o, &s);
-  if (o.radio) set_radio_model(&s.radio, *o.radio, "--radio");  // a preset resets the fields
-  if (o.radio_range) s.radio.config.range_m = *o.radio_range;
-  if (o.radio_capacity) s.radio.config.capacity_bps = *o.radio_capacity;
-  if (o.radio_drop) s.radio.config.drop_prob = *o.radio_drop;
-  if (o.radio_walls) s.radio.config.walls = true;
   if (o.robots || o.targets) {
     // Random free cells need the arena's grid; an unknown arena is reported by check_against.
     std::optional<ArenaInfo> arena;

@@ -19,7 +19,7 @@ namespace garcia::episode {
 
 // Each set member replaces the scenario's; the names are the `arena run` options. Most set one
 // field each (field_options below: the option, the field and its note); the others say more
-// than one field: allocator, allocator_plugin, robots, targets, no_image.
+// than one field: allocator, allocator_plugin, robots, targets, radio, no_image.
 struct ScenarioOverrides {
   std::optional<std::string> allocator;         // --allocator: name, params dropped
   std::optional<std::string> allocator_plugin;  // --allocator-plugin: its name unless --allocator
@@ -47,11 +47,11 @@ struct ScenarioOverrides {
   std::optional<std::string> allow_hosts;
   std::optional<std::string> control_key;   // --control-key FILE: network.control_key_file
   std::optional<std::string> control_auth;  // --control-auth off|sign|require
-  std::optional<std::string> radio;       // --radio: radio.model (a model or preset)
-  std::optional<double> radio_range;      // --radio-range: radio.range_m
-  std::optional<double> radio_capacity;   // --radio-capacity: radio.capacity_bps
-  std::optional<double> radio_drop;       // --radio-drop: radio.drop_prob
-  bool radio_walls = false;               // --radio-walls: radio.walls = true
+  std::optional<std::string> radio;         // --radio: radio.model (a preset: every field)
+  std::optional<double> radio_range;
+  std::optional<bool> radio_walls;
+  std::optional<double> radio_capacity;
+  std::optional<double> radio_drop;
   bool no_image = false;  // --no-image: outputs.image = false
 };
 
@@ -83,6 +83,10 @@ void field_options(O& o, V& v) {
   v("--control-key", "network.control_key_file", o.control_key,
     "a path from the current directory");
   v("--control-auth", "network.control_auth", o.control_auth, "");
+  v("--radio-range", "radio.range_m", o.radio_range, "over --radio's preset");
+  v("--radio-walls", "radio.walls", o.radio_walls, "over --radio's preset");
+  v("--radio-capacity", "radio.capacity_bps", o.radio_capacity, "over --radio's preset");
+  v("--radio-drop", "radio.drop_prob", o.radio_drop, "over --radio's preset");
 }
 
 // `s` with the overrides applied, then checked (check_scenario, check_against `catalog`,

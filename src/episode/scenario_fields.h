@@ -6,7 +6,8 @@
 // that schemas/scenario.schema.json lists exactly these fields. S is T or const T (a writer).
 //   v(name, member, help, field)               a value: string, int, uint64, double, bool,
 //                                              an enum (EnumNames below) or a JSON object
-//   v.object(name, block, help, field)         a nested block, visited by its own fields()
+//   v.object(name, block, help, field)         a nested block, visited by its own fields(); a
+//                                              std::optional block is present when given
 //   v.list(name, vector, help, field)          an array of blocks
 //   v.targets(name, cells, timing, help, field)  "targets": cells and their timing, which the
 //                                              Scenario keeps in two vectors (TargetEntry)
@@ -75,6 +76,14 @@ struct EnumNames<EventKind> {
 template <class E>
 concept NamedEnum = requires { EnumNames<E>::kValues; };
 
+// A block that may be absent (std::optional<T>): read when given, written when set.
+template <class T>
+struct OptionalOf : std::false_type {};
+template <class T>
+struct OptionalOf<std::optional<T>> : std::true_type {};
+template <class T>
+concept OptionalBlock = OptionalOf<std::remove_const_t<T>>::value;
+
 template <NamedEnum E>
 const char* enum_name(E e) {  // its name; the first one for a value not in the table
   for (const auto& [value, name] : EnumNames<E>::kValues) {
@@ -123,6 +132,12 @@ void fields(S& r, V& v) {
     {.required = true});
   v("facing", r.facing, "Start heading: N NE E SE S SW W NW (the thesis's robots face North)",
     {.heading = true});
+}
+
+template <Is<Cell> S, class V>
+void fields(S& c, V& v) {
+  v("row", c.row, "Row of the cell (inside the arena's grid)", {.required = true});
+  v("col", c.col, "Column of the cell (inside the arena's grid)", {.required = true});
 }
 
 template <Is<TargetEntry> S, class V>
@@ -196,6 +211,38 @@ void fields(S& n, V& v) {
     {.write = !n.control_auth.empty()});
 }
 
+// The radio's fields (docs/radio.md). A preset in `model` sets every other field; the fields
+// given beside it override the preset's (radio_spec.h resolves that after reading).
+template <Is<RadioSpec> S, class V>
+void fields(S& r, V& v) {
+  auto& c = r.config;
+  v("model", r.model,
+    "Radio between the simulated endpoints: perfect (everything delivered), disc (delivered "
+    "within range_m, never beyond), log-distance (path loss, shadowing, packet error), or a "
+    "preset: wifi (gz-sim RFComms' defaults), range-and-bearing (ARGoS foot-bot's: 3 m, walls)");
+  v("range_m", c.range_m,
+    "Radio range in metres: the disc's radius, log-distance's maximum (0: none)");
+  v("drop_prob", c.drop_prob,
+    "Probability an in-range message is lost anyway (ARGoS's packet_drop_prob), counted as faded");
+  v("antenna_height_m", c.antenna_height_m, "Height of the radio's sight lines above the map");
+  v("capacity_bps", c.capacity_bps,
+    "Each node's transmit capacity in bits per 1 s window; beyond it messages are lost (0: "
+    "unlimited)");
+  v("tx_power_dbm", c.tx_power_dbm, "log-distance: transmit power (dBm)");
+  v("l0_db", c.l0_db, "log-distance: path loss at d0_m (dB)");
+  v("d0_m", c.d0_m, "log-distance: reference distance; closer links count as d0 (metres)");
+  v("exponent", c.exponent, "log-distance: path-loss exponent n");
+  v("sigma_db", c.sigma_db, "log-distance: shadowing standard deviation (dB)");
+  v("noise_floor_dbm", c.noise_floor_dbm, "log-distance: receiver noise floor (dBm)");
+  v("walls", c.walls, "A link whose straight line crosses a wall or obstacle is blocked");
+  v("per_byte", c.per_byte,
+    "log-distance: packet error counts the bit error rate per byte (as RFComms), else per bit");
+  v.object("host_cell", r.host_cell,
+           "The built-in host's radio at this cell's centre (default: the middle of the map's "
+           "south edge)",
+           {.write = r.host_cell.has_value()});
+}
+
 template <Is<OutputSpec> S, class V>
 void fields(S& o, V& v) {
   v("dir", o.dir, "Output directory (created)");
@@ -255,6 +302,9 @@ void fields(S& s, V& v) {
            {.write = s.physics.tiles != PhysicsSpec{}.tiles ||
                      s.physics.threads != PhysicsSpec{}.threads});
   v.object("network", s.network, "Ports, addresses, loss, who hosts");
+  v.object("radio", s.radio, "Range, walls, capacity (written when not the perfect default)",
+           {.write = s.radio.model != "perfect" || s.radio.config != net::RadioConfig{} ||
+                     s.radio.host_cell.has_value()});
   v("time_limit_s", s.time_limit_s, "Simulated seconds before the episode is cut off");
   v("reach_radius_m", s.reach_radius_m,
     "A robot reached its target when its ground-truth centre ends this close (metres) to the "

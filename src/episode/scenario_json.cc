@@ -18,7 +18,7 @@
 #include "episode/network_check.h"
 #include "episode/obstacle_check.h"
 #include "episode/planner_choice.h"
-#include "episode/radio_json.h"
+#include "episode/radio_spec.h"
 #include "episode/records_json.h"
 #include "episode/unknown_fields.h"
 #include "net/address.h"
@@ -187,9 +187,9 @@ void check_scenario(const Scenario& s) {
   check_radio(s);
 }
 
-// Every field as scenario_fields.h declares it, then the two defaults that depend on another
-// field: an external host without clock.mode runs realtime; a bind range without robot_base
-// puts robot 0 on its first address.
+// Every field as scenario_fields.h declares it, then what depends on another field: a radio
+// preset under the radio fields given beside it; an external host without clock.mode runs
+// realtime; a bind range without robot_base puts robot 0 on its first address.
 Scenario parse_scenario(const json& j) {
   reject_unknown_scenario_fields(j);  // before any read: a typo is named, not "missing field"
   Scenario s;
@@ -197,8 +197,8 @@ Scenario parse_scenario(const json& j) {
   std::set<std::string> given;
   FieldReader reader(r, &given);
   fields(s, reader);
-  read_radio(r, &s);
   r.reject_unknown();
+  if (given.count("radio")) resolve_radio(j.at("radio"), &s.radio);
   if (s.network.host == HostKind::kExternal && given.count("clock.mode") == 0) {
     s.clock.mode = ClockMode::kRealtime;
   }
@@ -299,7 +299,6 @@ json to_json(const Scenario& s) {
   json out = json::object();
   FieldWriter writer(&out);
   fields(s, writer);
-  radio_to_json(s, &out);
   return out;
 }
 

@@ -69,6 +69,10 @@ const Table& scenario_field_table() {
        {"dir", "trajectories", "messages", "image", "image_width", "image_height",
         "sample_period_s"}},
       {"mission", {"replan", "serve_radius_m", "silence_timeout_s"}},
+      {"radio",
+       {"model", "range_m", "drop_prob", "antenna_height_m", "capacity_bps", "tx_power_dbm",
+        "l0_db", "d0_m", "exponent", "sigma_db", "noise_floor_dbm", "walls", "per_byte",
+        "host_cell"}},
       // Which of these an event may hold depends on its kind: the event reader says that.
       {"events[]", {"at_s", "kind", "robot", "target", "for_s", "p"}},
   };
@@ -114,7 +118,8 @@ void reject_unknown_scenario_fields(const json& j) {
   reject_unknown_keys(j, "scenario", "", keys_of(""));
   for (const char* key : {"robots", "targets", "events"}) check_member(j, key, true);
   // An allocator given as a name only is a string: nothing to check.
-  for (const char* key : {"allocator", "clock", "physics", "network", "outputs", "mission"}) {
+  for (const char* key :
+       {"allocator", "clock", "physics", "network", "outputs", "mission", "radio"}) {
     check_member(j, key, false);
   }
 }

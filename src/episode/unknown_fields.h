@@ -20,7 +20,7 @@ void reject_unknown_keys(const nlohmann::json& j, const std::string& what, const
                          const std::vector<std::string>& known);
 
 // Checks every object of a scenario (the top level, robots[i], targets[i], allocator, clock,
-// physics, network, outputs, mission, events[i]) against the fields a scenario may hold
+// physics, network, outputs, mission, radio, events[i]) against the fields a scenario may hold
 // (schemas/scenario.schema.json). allocator.params is the allocator's own and is not checked.
 void reject_unknown_scenario_fields(const nlohmann::json& j);
 

@@ -38,6 +38,7 @@ struct RadioConfig {
   double noise_floor_dbm = -90;  // receiver noise floor
   bool per_byte = true;          // packet error counts BER per byte (gz) instead of per bit
   std::uint64_t seed = 1;        // the run's radio seed (every draw derives from it)
+  friend bool operator==(const RadioConfig&, const RadioConfig&) = default;  // every field
 };
 
 // The preset's configuration ("wifi", "range-and-bearing"), or nullopt for an unknown name.

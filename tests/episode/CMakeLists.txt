@@ -16,7 +16,7 @@ garcia_add_test(episode_tests
 # The radio: the scenario block, and whole episodes (range, walls, the split team; ports
 # 36100-36199).
 garcia_add_test(radio_episode_tests
-  SOURCES radio_json_test.cc radio_episode_test.cc
+  SOURCES radio_spec_test.cc radio_episode_test.cc
   LIBS garcia_episode
   TIMEOUT 600)
 # Missions with real physics and sockets (ports 22400-22549, 27100-27149 events, 27400-27499

@@ -13,7 +13,7 @@
 
 #include "episode/default_scenario.h"
 #include "episode/episode.h"
-#include "episode/radio_json.h"
+#include "episode/radio_spec.h"
 #include "episode/trajectory_csv.h"
 #include "test_support.h"
 

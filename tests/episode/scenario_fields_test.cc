@@ -67,7 +67,7 @@ TEST(ScenarioFields, EveryFieldHasHelpAndEveryOptionAField) {
     ++options;
   };
   field_options(o, check);
-  EXPECT_EQ(options, 22);
+  EXPECT_EQ(options, 26);
   EXPECT_THROW(field_at(all, "network.udp_prot"), std::logic_error);
 }
 
@@ -101,6 +101,10 @@ TEST(ScenarioFields, EveryFieldRoundTrips) {
   s.reach_radius_m = 0.2;
   s.outputs = {"o", false, false, false, 640, 480, 0.1};
   s.mission = {Replan::kOnIdle, 0.3, 12};
+  s.radio.model = "log-distance";
+  s.radio.config = {
+      net::RadioModel::kLogDistance, 9, 0.2, true, 0.3, 1e5, 10, 30, 2, 3, 4, -80, false};
+  s.radio.host_cell = Cell{2, 3};
   s.events = {{1, EventKind::kFail, 0, -1, 0, 0},  {2, EventKind::kRecover, 0, -1, 0, 0},
               {3, EventKind::kStall, 1, -1, 2, 0}, {4, EventKind::kCancel, -1, 2, 0, 0},
               {5, EventKind::kLoss, -1, -1, 1, 0.5}};
@@ -108,6 +112,8 @@ TEST(ScenarioFields, EveryFieldRoundTrips) {
   EXPECT_EQ(j["events"][3], (json{{"at_s", 4.0}, {"kind", "cancel"}, {"target", 2}}));
   EXPECT_EQ(j["targets"][0], (json{{"row", 1}, {"col", 2}, {"service_s", 1.5}}));
   EXPECT_EQ(j["physics"], (json{{"tiles", "2x2"}, {"threads", 3}}));
+  EXPECT_EQ(j["radio"]["host_cell"], (json{{"row", 2}, {"col", 3}}));
+  EXPECT_EQ(j["radio"]["per_byte"], false);
   const Scenario back = parse_scenario(j);
   EXPECT_EQ(to_json(back).dump(), j.dump());
   // At their defaults, the optional blocks are left out, as before.
@@ -115,6 +121,7 @@ TEST(ScenarioFields, EveryFieldRoundTrips) {
   EXPECT_FALSE(d.contains("physics"));
   EXPECT_FALSE(d.contains("mission"));
   EXPECT_FALSE(d.contains("events"));
+  EXPECT_FALSE(d.contains("radio"));
   EXPECT_FALSE(d["targets"][0].contains("appear_s"));
 }
 

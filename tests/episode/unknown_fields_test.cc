@@ -71,6 +71,7 @@ TEST(UnknownFields, TheTableIsTheSchemas) {
       {"network", keys(p["network"]["properties"])},
       {"outputs", keys(p["outputs"]["properties"])},
       {"mission", keys(p["mission"]["properties"])},
+      {"radio", keys(p["radio"]["properties"])},
       {"events[]", keys(p["events"]["items"]["properties"])},
   };
   for (const json& alt : p["allocator"]["oneOf"]) {
@@ -89,7 +90,7 @@ TEST(UnknownFields, EveryScenarioTheProjectWritesPasses) {
   Scenario s = default_scenario();
   EXPECT_EQ(error_of(to_json(s)), "");
   for (const char* name : {"robot-failure.json", "mission-12-tasks.json", "wall-path-costs.json",
-                           "lossy-network.json", "realtime.json"}) {
+                           "lossy-network.json", "realtime.json", "radio-split.json"}) {
     const std::string file = (testing::source_dir() / "scenarios" / name).string();
     EXPECT_EQ(error_of(json::parse(testing::read_file(file))), "") << name;
     EXPECT_EQ(error_of(to_json(load_scenario_file(file))), "") << name;

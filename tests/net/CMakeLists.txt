@@ -1,5 +1,6 @@
-# Tests of the net layer. Network tests use loopback 127.0.0.x and ports 20000-20999 (radio:
-# 36000-36099) only, a distinct block per TEST (ctest runs the TEST cases of a program in parallel).
+# Tests of the net layer. Network tests use loopback 127.0.0.x and their file's ports only
+# (tests/port_blocks.cmake), a distinct block per TEST (ctest runs the TEST cases of a program in
+# parallel).
 garcia_add_test(net_codec_tests
   SOURCES codec_test.cc chunking_test.cc address_test.cc
   LIBS garcia_net)

@@ -1,7 +1,8 @@
-// Tests of src/episode/radio_json.* and the radio options of overrides.*: the scenario's radio
-// block (models, presets with fields over them, the host's cell), its errors naming the field,
-// and a perfect radio that leaves the written scenario as it was.
-#include "episode/radio_json.h"
+// Tests of src/episode/radio_spec.*, the radio's declared fields (scenario_fields.h) and the
+// radio options of overrides.*: the scenario's radio block (models, presets with fields over
+// them, the host's cell), its errors naming the field, and a perfect radio that leaves the
+// written scenario as it was.
+#include "episode/radio_spec.h"
 
 #include <gtest/gtest.h>
 
@@ -33,7 +34,7 @@ std::string error_of(const json& j) {
   return "";
 }
 
-TEST(RadioJson, PerfectIsTheDefaultAndIsNotWritten) {
+TEST(RadioSpec, PerfectIsTheDefaultAndIsNotWritten) {
   const Scenario s = default_scenario();
   EXPECT_EQ(s.radio.model, "perfect");
   EXPECT_FALSE(net::radio_active(s.radio.config));
@@ -41,7 +42,7 @@ TEST(RadioJson, PerfectIsTheDefaultAndIsNotWritten) {
   EXPECT_FALSE(to_json(parse_scenario(with_radio({{"model", "perfect"}}))).contains("radio"));
 }
 
-TEST(RadioJson, DiscWithRangeWallsAndHostCell) {
+TEST(RadioSpec, DiscWithRangeWallsAndHostCell) {
   const Scenario s = parse_scenario(with_radio(
       {{"model", "disc"}, {"range_m", 1.3}, {"walls", true}, {"host_cell", {{"row", 4}, {"col", 3}}}}));
   EXPECT_EQ(s.radio.config.model, net::RadioModel::kDisc);
@@ -57,7 +58,7 @@ TEST(RadioJson, DiscWithRangeWallsAndHostCell) {
   EXPECT_EQ(to_json(back), out);
 }
 
-TEST(RadioJson, APresetSetsEveryFieldAndFieldsBesideItOverride) {
+TEST(RadioSpec, APresetSetsEveryFieldAndFieldsBesideItOverride) {
   const Scenario s = parse_scenario(with_radio({{"model", "wifi"}, {"range_m", 20}}));
   EXPECT_EQ(s.radio.model, "wifi");
   EXPECT_EQ(s.radio.config.model, net::RadioModel::kLogDistance);
@@ -69,7 +70,7 @@ TEST(RadioJson, APresetSetsEveryFieldAndFieldsBesideItOverride) {
   EXPECT_TRUE(r.radio.config.walls);
 }
 
-TEST(RadioJson, ErrorsNameTheField) {
+TEST(RadioSpec, ErrorsNameTheField) {
   EXPECT_NE(error_of(with_radio({{"model", "smoke-signals"}})).find("radio.model"),
             std::string::npos);
   EXPECT_NE(error_of(with_radio({{"model", "disc"}})).find("range_m"), std::string::npos)
@@ -86,7 +87,7 @@ TEST(RadioJson, ErrorsNameTheField) {
       << "outside the 10 x 8 map";
 }
 
-TEST(RadioJson, CommandLineOptionsSetTheBlock) {
+TEST(RadioSpec, CommandLineOptionsSetTheBlock) {
   ScenarioOverrides o;
   o.radio = "disc";
   o.radio_range = 2.5;

@@ -23,10 +23,11 @@ if command -v ccache > /dev/null; then
   LAUNCHER=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 fi
 
-# configure <dir> <flags> <extra cmake args...>: a clang-14 tree with `flags` everywhere.
+# configure <dir> <flags> <link flags> <extra cmake args...>: a clang-14 tree compiled and linked
+# with `flags`, linked with `link flags` besides.
 configure() {
-  local dir=$1 flags=$2
-  shift 2
+  local dir=$1 flags=$2 link="$2 $3"
+  shift 3
   if [ ! -f "$dir/CMakeCache.txt" ]; then
     # -O1 with line tables only: a sanitizer's stack traces keep file and line, and the trees
     # build in about half the time of -O2 -g (the CI budget holds three trees).
@@ -35,8 +36,8 @@ configure() {
       -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
       -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 "${LAUNCHER[@]}" \
       -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" \
-      -DCMAKE_EXE_LINKER_FLAGS="$flags" -DCMAKE_SHARED_LINKER_FLAGS="$flags" \
-      -DCMAKE_MODULE_LINKER_FLAGS="$flags" -DGARCIA_BUILD_BENCH=OFF "$@" > "$dir/configure.log"
+      -DCMAKE_EXE_LINKER_FLAGS="$link" -DCMAKE_SHARED_LINKER_FLAGS="$link" \
+      -DCMAKE_MODULE_LINKER_FLAGS="$link" -DGARCIA_BUILD_BENCH=OFF "$@" > "$dir/configure.log"
   fi
 }
 
@@ -53,7 +54,7 @@ timed() {
 tsan() {
   local dir=${TSAN_DIR:-build-tsan}
   mkdir -p "$dir"
-  configure "$dir" "-fsanitize=thread -fno-omit-frame-pointer" -DGARCIA_BUILD_PYTHON=OFF
+  configure "$dir" "-fsanitize=thread -fno-omit-frame-pointer" "" -DGARCIA_BUILD_PYTHON=OFF
   # Only the threaded layers' test programs (and what they run: the arena binary, plugins),
   # every one garcia_add_test declares in tests/{core,net,agents,episode}: a test program added
   # there is built here without editing this list.
@@ -79,8 +80,13 @@ asan() {
   local runtime
   mkdir -p "$dir"
   runtime=$(clang-14 -print-file-name=libclang_rt.asan-x86_64.so)
+  # One ASan runtime for every process: the shared one (-shared-libasan, found through an rpath),
+  # which the Python tests also preload into their uninstrumented interpreter. With the static
+  # runtime in each executable, a binary the Python tests start (arena, the plugin worker)
+  # inherited the preload and refused to run ("incompatible ASan runtimes").
   configure "$dir" "-fsanitize=address,undefined -fno-sanitize-recover=all \
--fno-omit-frame-pointer" -DGARCIA_PYTHON_TEST_PRELOAD="$runtime"
+-fno-omit-frame-pointer" "-shared-libasan -Wl,-rpath,$(dirname "$runtime")" \
+    -DGARCIA_PYTHON_TEST_PRELOAD="$runtime"
   timed "asan build" cmake --build "$dir" -j "$JOBS"
   # handle_segv=0 etc.: as under TSan, the crashing-plugin tests expect the worker's own signal.
   # detect_leaks stays on for the C++ tests (the Python tests turn it off, see

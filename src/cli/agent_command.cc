@@ -274,7 +274,9 @@ CLI::App* add_agent_command(CLI::App& app) {
   cmd->add_option("--plugin", o->plugins, "allocator plugin shared library to load (repeat)");
   cmd->add_option("--planner", o->planner,
                   registry_help("planner: one of {planners}, or auto: astar on an arena whose "
-                                "occupancy map blocks a cell, else thesis-grid"))
+                                "occupancy map blocks a cell, else thesis-grid (a standalone "
+                                "robot does not know its team's size: give a team of 10 or "
+                                "more prioritized)"))
       ->capture_default_str();
   cmd->add_option("--costs", o->costs,
                   "PREF values: euclidean (cell distance, the thesis) or path (the planner's "

@@ -133,7 +133,7 @@ CLI::App* add_bench_episode_command(CLI::App& bench_parent) {
   cmd->add_option("--robots", a->overrides.robots,
                   "Robots at random free cells (from the seed); also sets --targets to the same "
                   "number, and --arena open-40x40 and --allocator hungarian unless given")
-      ->check(CLI::Range(1, 200));
+      ->check(CLI::Range(1, 1000));
   cmd->add_option("--targets", a->overrides.targets, "Targets at random free cells")
       ->check(CLI::Range(1, 10000));
   cmd->add_option("--allocator", a->overrides.allocator,

@@ -85,7 +85,7 @@ void run(const RunArgs& a) {
   const int code = episode::exit_code(result.result.outcome);
   if (code != 0)
     throw CommandError(code, "episode " + std::string(to_string(result.result.outcome)) + ": " +
-                                 result.result.reason);
+                                 episode::short_reason(result.result.reason));
 }
 
 constexpr const char* kRunHelp =

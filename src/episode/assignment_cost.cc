@@ -28,7 +28,8 @@ std::vector<std::vector<double>> path_matrix_m(const Scenario& s, const maps::Gr
                                                const maps::OccupancyMap* occupancy) {
   const maps::OccupancyMap none;
   const auto planner =
-      plan::make_planner(choose_planner(s.planner, occupancy != nullptr ? *occupancy : none));
+      plan::make_planner(choose_planner(s.planner, occupancy != nullptr ? *occupancy : none,
+                                        static_cast<int>(s.robots.size())));
   // As each robot computes its own PREF (agents/pref_costs.h): the map grid, its cell and facing.
   const maps::GridSpec map{grid.rows, grid.cols, grid.square};
   std::vector<std::vector<double>> m;

@@ -2,11 +2,13 @@
 #include "episode/episode.h"
 
 #include <algorithm>
+#include <vector>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 
 #include "plan/planner.h"
+#include "core/log.h"
 #include "episode/arena_occupancy.h"
 #include "episode/catalog.h"
 #include "episode/episode_collect.h"
@@ -37,7 +39,14 @@ EpisodeRun run_episode(const CheckedScenario& checked, const EpisodeOptions& opt
   ensure_fd_limit(static_cast<int>(scenario.robots.size()));
   // The planner "auto" stands for is the one that runs and that result.json records.
   Scenario s = scenario;
-  s.planner = choose_planner(s.planner, *arena_occupancy(s.arena, models));
+  {
+    const auto occupancy = arena_occupancy(s.arena, models);
+    const int team = static_cast<int>(s.robots.size());
+    if (const std::string why = planner_choice_reason(s.planner, *occupancy, team); !why.empty()) {
+      s.planner = choose_planner(s.planner, *occupancy, team);
+      GARCIA_LOG(kInfo, "episode") << "planner auto: " << s.planner << ", for " << why;
+    }
+  }
   const std::vector<std::string> built_in = plan::planner_names();
   if (std::find(built_in.begin(), built_in.end(), s.planner) == built_in.end()) {
     throw std::invalid_argument("scenario: planner: " + scenario.planner + " chose '" + s.planner +
@@ -85,7 +94,7 @@ std::string one_line_summary(const EpisodeResult& r) {
                   r.wall_time_s, r.rtf, static_cast<unsigned long long>(r.messages.total),
                   r.collisions.size(), r.falls.size());
     std::string out = buf;
-    if (!r.reason.empty()) out += " -- " + r.reason;
+    if (!r.reason.empty()) out += " -- " + short_reason(r.reason);
     return out;
   }
   // Without a decision there is no chosen assignment, so no cost to set beside the optimum.
@@ -110,8 +119,30 @@ std::string one_line_summary(const EpisodeResult& r) {
       cost, r.cost.optimal_m, r.sim_time_s, r.wall_time_s, r.rtf,
       static_cast<unsigned long long>(r.messages.total), r.collisions.size(), r.falls.size());
   std::string out = buf;
-  if (!r.reason.empty()) out += " -- " + r.reason;
+  if (!r.reason.empty()) out += " -- " + short_reason(r.reason);
   return out;
+}
+
+std::string short_reason(const std::string& reason, std::size_t max_chars) {
+  if (reason.size() <= max_chars) return reason;
+  std::vector<std::string> clauses;
+  for (std::size_t at = 0; at <= reason.size();) {
+    const std::size_t end = std::min(reason.find("; ", at), reason.size());
+    clauses.push_back(reason.substr(at, end - at));
+    at = end + 2;
+  }
+  std::string out;
+  std::size_t kept = 0;
+  while (kept < clauses.size() &&
+         (kept == 0 || out.size() + 2 + clauses[kept].size() <= max_chars)) {
+    out += (kept == 0 ? "" : "; ") + clauses[kept];
+    ++kept;
+  }
+  if (out.size() > max_chars) out = out.substr(0, max_chars) + "...";  // one long clause
+  if (kept < clauses.size()) {
+    out += "; ... and " + std::to_string(clauses.size() - kept) + " more";
+  }
+  return out + " (the full reason is in result.json)";
 }
 
 }  // namespace garcia::episode

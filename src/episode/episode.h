@@ -86,5 +86,8 @@ void write_episode_outputs(const EpisodeRun& run, const PathsImageOptions& image
 // the line printed at the end of a run; agreement, valid and cost say "n/a" when not every
 // robot decided.
 std::string one_line_summary(const EpisodeResult& r);
+// `reason` for a terminal: whole when it is at most `max_chars`, else its first "; "-separated
+// clauses within that and "... and N more (the full reason is in result.json)".
+std::string short_reason(const std::string& reason, std::size_t max_chars = 400);
 
 }  // namespace garcia::episode

@@ -41,7 +41,9 @@ render::PathScene make_path_scene(const Scenario& s, const maps::GridSpec& grid,
   }
   // What ran: name, allocator, planner ("auto" as the map resolves it), team x targets, seed.
   const std::string planner =
-      occupancy != nullptr ? choose_planner(s.planner, *occupancy) : s.planner;
+      occupancy != nullptr
+          ? choose_planner(s.planner, *occupancy, static_cast<int>(s.robots.size()))
+          : s.planner;
   scene.title = s.name + " - " + s.allocator.name + ", " + planner + ", " +
                 std::to_string(s.robots.size()) + " robots x " + std::to_string(s.targets.size()) +
                 " targets, seed " + std::to_string(s.seed);

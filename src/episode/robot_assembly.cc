@@ -14,7 +14,7 @@ std::unique_ptr<agents::RobotAgent> build_robot(RobotRecipe recipe, net::Endpoin
   agents::AgentConfig& config = recipe.config;
   // The onboard map of the arena (computed once per process and arena, shared by the team).
   config.occupancy = arena_occupancy(recipe.arena, recipe.models_dir);
-  config.planner = choose_planner(config.planner, *config.occupancy);
+  config.planner = choose_planner(config.planner, *config.occupancy, 0);  // the team: unknown
   return std::make_unique<agents::RobotAgent>(config, std::move(endpoint), services, registry,
                                               body, clock, gate,
                                               agents::agent_rng(recipe.seed, recipe.index));

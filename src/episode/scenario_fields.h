@@ -247,8 +247,8 @@ void fields(S& s, V& v) {
   v.object("allocator", s.allocator, "Who decides: an allocator name, or {name, params, ...}",
            {.or_name = true});
   v("planner", s.planner,
-    "How robots drive: one of {planners}; or auto: astar on an arena whose occupancy map blocks "
-    "a cell, else thesis-grid");
+    "How robots drive: one of {planners}; or auto: prioritized for 10 robots or more, else "
+    "astar on an arena whose occupancy map blocks a cell, else thesis-grid");
   v("seed", s.seed, "Seed of every random draw of the run");
   v.object("clock", s.clock, "Lockstep or realtime");
   v.object("physics", s.physics, "One MuJoCo model or tiles (written when not the default)",

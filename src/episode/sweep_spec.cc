@@ -143,7 +143,8 @@ SweepEpisode make_point(const SweepSpec& spec, const Catalog& catalog,
   // "auto" as the episode will resolve it, so rows and groups name the planner that runs.
   e.planner = e.scenario.planner;
   if (e.planner == kAutoPlanner && !catalog.models_dir.empty()) {
-    e.planner = choose_planner(e.planner, *arena_occupancy(e.scenario.arena, catalog.models_dir));
+    e.planner = choose_planner(e.planner, *arena_occupancy(e.scenario.arena, catalog.models_dir),
+                               static_cast<int>(e.scenario.robots.size()));
   }
   return e;
 }

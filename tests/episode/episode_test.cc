@@ -96,6 +96,22 @@ TEST_F(EpisodeTest, DefaultEpisodeEndToEnd) {
 // Two robots facing away from their nearest targets (see tests/episode/assignment_cost_test.cc):
 // on straight-line costs each takes its nearest, on path costs (turns included) they swap, and
 // result.json's cost is taken on the costs the robots used.
+TEST(ShortReason, KeepsAShortReasonAndCutsALongOneAtAClause) {
+  EXPECT_EQ(short_reason("robot 1 (127.0.0.11): never decided"),
+            "robot 1 (127.0.0.11): never decided");
+  std::string reason;
+  for (int i = 0; i < 100; ++i) {
+    reason += (i ? "; " : "") + ("robot " + std::to_string(i) + " is 1.20 m short of its target");
+  }
+  const std::string s = short_reason(reason, 200);
+  EXPECT_LT(s.size(), 300u) << s;
+  EXPECT_EQ(s.rfind("robot 0 is 1.20 m short of its target; robot 1 ", 0), 0u) << s;
+  EXPECT_NE(s.find("; ... and 95 more (the full reason is in result.json)"), std::string::npos) << s;
+  EXPECT_EQ(s.find("robot 5 "), std::string::npos) << s;  // cut at a clause, not inside one
+  const std::string one(500, 'x');  // one clause longer than the limit
+  EXPECT_EQ(short_reason(one, 100), std::string(100, 'x') + "... (the full reason is in result.json)");
+}
+
 TEST_F(EpisodeTest, PathCostsChangeTheAssignment) {
   Scenario s;
   s.robots = {{{2, 0}, "S"}, {{2, 3}, "N"}};

@@ -25,32 +25,45 @@ maps::OccupancyMap open_map(int rows, int cols) {
 
 TEST_F(PlannerChoiceTest, AutoPicksByWhetherTheMapBlocksACell) {
   maps::OccupancyMap m = open_map(3, 4);
-  EXPECT_EQ(choose_planner("auto", m), "thesis-grid");
-  EXPECT_EQ(choose_planner("", m), "thesis-grid");
-  EXPECT_EQ(choose_planner("auto", maps::OccupancyMap{}), "thesis-grid");  // no map at all
+  EXPECT_EQ(choose_planner("auto", m, 3), "thesis-grid");
+  EXPECT_EQ(choose_planner("", m, 3), "thesis-grid");
+  EXPECT_EQ(choose_planner("auto", maps::OccupancyMap{}, 3), "thesis-grid");  // no map at all
   // A blocked move alone (a thin wall) is not a blocked cell: the thesis's paths still fit.
   m.moves[0] = 1;
-  EXPECT_EQ(choose_planner("auto", m), "thesis-grid");
+  EXPECT_EQ(choose_planner("auto", m, 3), "thesis-grid");
   m.cells[5] = 1;
-  EXPECT_EQ(choose_planner("auto", m), "astar");
-  EXPECT_EQ(choose_planner("", m), "astar");
+  EXPECT_EQ(choose_planner("auto", m, 3), "astar");
+  EXPECT_EQ(choose_planner("", m, 3), "astar");
+}
+
+TEST_F(PlannerChoiceTest, AutoReservesPathsForABigTeamOnAnyMap) {
+  maps::OccupancyMap m = open_map(40, 40);
+  EXPECT_EQ(choose_planner("auto", m, kCrowdRobots - 1), "thesis-grid");
+  EXPECT_EQ(choose_planner("auto", m, kCrowdRobots), "prioritized");
+  EXPECT_EQ(choose_planner("", m, 100), "prioritized");
+  m.cells[5] = 1;
+  EXPECT_EQ(choose_planner("auto", m, 100), "prioritized");
+  EXPECT_EQ(choose_planner("auto", m, 0), "astar");  // a standalone robot: the map decides
+  EXPECT_EQ(choose_planner("astar", m, 100), "astar");
+  EXPECT_NE(planner_choice_reason("auto", m, 100).find("100 robots"), std::string::npos);
+  EXPECT_EQ(planner_choice_reason("thesis-grid", m, 100), "");
 }
 
 TEST_F(PlannerChoiceTest, ANamedPlannerIsKept) {
   maps::OccupancyMap m = open_map(2, 2);
   m.cells[0] = 1;
-  EXPECT_EQ(choose_planner("thesis-grid", m), "thesis-grid");
-  EXPECT_EQ(choose_planner("direct", m), "direct");
-  EXPECT_EQ(choose_planner("direct", open_map(2, 2)), "direct");
+  EXPECT_EQ(choose_planner("thesis-grid", m, 3), "thesis-grid");
+  EXPECT_EQ(choose_planner("direct", m, 3), "direct");
+  EXPECT_EQ(choose_planner("direct", open_map(2, 2), 3), "direct");
 }
 
 TEST_F(PlannerChoiceTest, OnTheShippedArenas) {
   const std::string models = default_models_dir();
-  EXPECT_EQ(choose_planner("auto", *arena_occupancy("thesis-10x8", models)), "thesis-grid");
-  EXPECT_EQ(choose_planner("auto", *arena_occupancy("tabletop", models)), "thesis-grid");
-  EXPECT_EQ(choose_planner("auto", *arena_occupancy("open-40x40", models)), "thesis-grid");
-  EXPECT_EQ(choose_planner("auto", *arena_occupancy("open-7x9", models)), "thesis-grid");
-  EXPECT_EQ(choose_planner("auto", *arena_occupancy("obstacles", models)), "astar");
+  EXPECT_EQ(choose_planner("auto", *arena_occupancy("thesis-10x8", models), 3), "thesis-grid");
+  EXPECT_EQ(choose_planner("auto", *arena_occupancy("tabletop", models), 3), "thesis-grid");
+  EXPECT_EQ(choose_planner("auto", *arena_occupancy("open-40x40", models), 3), "thesis-grid");
+  EXPECT_EQ(choose_planner("auto", *arena_occupancy("open-7x9", models), 3), "thesis-grid");
+  EXPECT_EQ(choose_planner("auto", *arena_occupancy("obstacles", models), 3), "astar");
 }
 
 }  // namespace

@@ -19,6 +19,7 @@
 #include "episode/catalog.h"
 #include "episode/default_scenario.h"
 #include "episode/episode.h"
+#include "episode/field_catalog.h"
 #include "episode/overrides.h"
 #include "episode/progress_line.h"
 #include "episode/result_json.h"
@@ -117,6 +118,12 @@ void add_layout_options(CLI::App* cmd, RunArgs* a) {
   cmd->add_option("--targets", a->overrides.targets,
                   "Place this many targets at random free cells (from the seed)")
       ->check(CLI::Range(1, 10000));
+  cmd->add_option(
+      "--radio", a->overrides.radio,
+      episode::field_at(episode::list_fields(episode::default_scenario()), "radio.model").help +
+          " (radio.model, docs/radio.md); a preset sets every radio field, "
+          "--radio-range, --radio-walls, --radio-capacity and --radio-drop apply "
+          "over it; default: the scenario's, perfect");
   cmd->add_flag("--no-image", a->overrides.no_image, "Do not render paths.png");
 }
 

@@ -18,6 +18,7 @@
 #include "episode/network_check.h"
 #include "episode/obstacle_check.h"
 #include "episode/planner_choice.h"
+#include "episode/radio_spec.h"
 #include "episode/records_json.h"
 #include "episode/unknown_fields.h"
 #include "net/address.h"
@@ -183,11 +184,12 @@ void check_scenario(const Scenario& s) {
     bad("outputs.sample_period_s", "must be in [0.002, 10] seconds");
   }
   check_mission(s);
+  check_radio(s);
 }
 
-// Every field as scenario_fields.h declares it, then the two defaults that depend on another
-// field: an external host without clock.mode runs realtime; a bind range without robot_base
-// puts robot 0 on its first address.
+// Every field as scenario_fields.h declares it, then what depends on another field: a radio
+// preset under the radio fields given beside it; an external host without clock.mode runs
+// realtime; a bind range without robot_base puts robot 0 on its first address.
 Scenario parse_scenario(const json& j) {
   reject_unknown_scenario_fields(j);  // before any read: a typo is named, not "missing field"
   Scenario s;
@@ -196,6 +198,7 @@ Scenario parse_scenario(const json& j) {
   FieldReader reader(r, &given);
   fields(s, reader);
   r.reject_unknown();
+  if (given.count("radio")) resolve_radio(j.at("radio"), &s.radio);
   if (s.network.host == HostKind::kExternal && given.count("clock.mode") == 0) {
     s.clock.mode = ClockMode::kRealtime;
   }
@@ -277,6 +280,7 @@ void check_against(const Scenario& s, const Catalog& catalog) {
   for (std::size_t j = 0; j < s.targets.size(); ++j) {
     check_cell_in(s.targets[j], g, s.arena, index_path("targets", j));
   }
+  if (s.radio.host_cell) check_cell_in(*s.radio.host_cell, g, s.arena, "radio.host_cell");
   if (!catalog.models_dir.empty()) check_obstacles(s, catalog.models_dir);
 }
 

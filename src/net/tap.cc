@@ -44,6 +44,8 @@ const char* verdict_name(Verdict v) {
       return "untagged";
     case Verdict::kIgnored:
       return "ignored";
+    case Verdict::kLost:
+      return "lost";
   }
   return "?";
 }
@@ -54,6 +56,7 @@ nlohmann::json TapCounters::to_json() const {
                       {"sent_by_type", count_map(by_type)},
                       {"by_key", count_map(by_key)}};
   if (!by_refusal.empty()) j["by_refusal"] = count_map(by_refusal);
+  if (!lost_by_reason.empty()) j["lost_by_reason"] = count_map(lost_by_reason);  // a radio's
   return j;
 }
 
@@ -100,6 +103,7 @@ void MessageTap::record(TapRecord r) {
     add(counters_.by_transport[transport_name(r.transport)]);
     add(counters_.by_type[r.type]);
   }
+  if (r.verdict == Verdict::kLost) add(counters_.lost_by_reason[r.reason]);
   add(counters_.by_key[std::string(verdict) + "/" + transport_name(r.transport) + "/" + r.type]);
   if (r.verdict == Verdict::kRefused)
     add(counters_.by_refusal[r.reason.substr(0, r.reason.find(':'))]);

@@ -15,6 +15,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <concepts>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -73,6 +74,11 @@ struct SplitMessage {
   std::optional<TagView> tag;  // the tag, when present
 };
 SplitMessage split_tag(std::string_view bytes);
+// Not from a temporary string: the views would dangle once it is gone (a test did just that;
+// ThreadSanitizer saw the use after free).
+template <class S>
+  requires std::same_as<S, std::string>  // an rvalue std::string only
+SplitMessage split_tag(S&& bytes) = delete;
 
 // The sender side: appends tags to outgoing messages of its own address.
 class Signer {

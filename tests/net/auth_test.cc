@@ -118,7 +118,8 @@ TEST(AuthTagTest, SplitFindsOnlyAWellFormedTrailingTag) {
     EXPECT_FALSE(parse_message(b.message).ok()) << bad;
   }
   // Thesis endpoints ignore the field; so do we, after a NUL.
-  EXPECT_TRUE(split_tag(tagged + std::string(1, '\0') + "junk").tag);
+  const std::string after_nul = tagged + std::string(1, '\0') + "junk";
+  EXPECT_TRUE(split_tag(after_nul).tag);
 }
 
 TEST(AuthVerifierTest, EveryVerdict) {
@@ -159,7 +160,8 @@ TEST(AuthVerifierTest, EveryVerdict) {
   SplitMessage s = split_tag("CONTROL|127.0.0.2|QUIT");
   EXPECT_EQ(sign.check(s, parse_message(s.message).message, sender, tcp).outcome, O::kUntagged);
   Verifier off(AuthConfig{});
-  s = split_tag(other.sign("CONTROL|127.0.0.2|QUIT", tcp));
+  const std::string tagged_quit = other.sign("CONTROL|127.0.0.2|QUIT", tcp);  // outlives `s`
+  s = split_tag(tagged_quit);
   EXPECT_EQ(off.check(s, parse_message(s.message).message, sender, tcp).outcome, O::kNotNeeded);
   EXPECT_THROW(Verifier(AuthConfig{AuthMode::kSign, nullptr}), std::invalid_argument);
 }

@@ -44,12 +44,18 @@ std::optional<net::RadioPoint> RadioNodes::position(std::uint32_t address) const
   return robots_[static_cast<std::size_t>(it->second)];
 }
 
+namespace {
+constexpr double kHostEdgeInset_m = 0.05;  // the default host point's distance inside the edge
+}  // namespace
+
 net::RadioPoint host_radio_point(const Scenario& s, const maps::GridSpec& g) {
   if (s.radio.host_cell) {
     const maps::Point2 c = g.cell_center(s.radio.host_cell->row, s.radio.host_cell->col);
     return {c.x, c.y};
   }
-  return {g.origin_x + g.width() / 2, g.origin_y - g.height()};
+  // On the south edge, 5 cm inside it: exactly on the edge, the sight line of every host link
+  // grazed the south wall's inner face, and with walls on no robot heard the host.
+  return {g.origin_x + g.width() / 2, g.origin_y - g.height() + kHostEdgeInset_m};
 }
 
 std::unique_ptr<EpisodeRadio> make_episode_radio(const Scenario& s, const World& world,

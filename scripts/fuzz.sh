@@ -38,6 +38,7 @@ AUTH=(src/net/auth.cc src/net/auth_crypto.cc src/net/key_file.cc src/net/replay_
   src/core/log.cc)
 ENDPOINT=(src/net/endpoint.cc src/net/chunking.cc src/net/directory.cc src/net/tap.cc src/net/fault.cc
   src/net/tcp_server.cc src/net/tcp_client.cc src/net/udp_socket.cc src/net/allow_list.cc
+  src/net/radio.cc src/net/radio_model.cc
   src/core/lockstep_gate.cc)
 
 # build <fuzzer> <sources...>: one object per source (cached), linked to $OUT/<fuzzer>.

@@ -140,7 +140,7 @@ CLI::App* add_bench_episode_command(CLI::App& bench_parent) {
                   registry_help("Allocator: one of {allocators}"));
   add_field_options(cmd, &a->overrides,
                     {"--arena", "--planner", "--tiles", "--physics-threads", "--seed",
-                     "--time-limit"});
+                     "--time-limit", "--control-key"});
   cmd->add_option("--repeat", a->repeat, "Runs")->capture_default_str()->check(CLI::Range(1, 1000));
   cmd->add_option("--udp-port", a->udp_port, "UDP port")
       ->capture_default_str()

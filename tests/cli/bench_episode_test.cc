@@ -1,7 +1,7 @@
 // `arena bench episode` (src/cli/bench_episode.cc) prints the scale figures of a run, and
 // `arena run` handles the open-file limit itself (src/episode/fd_budget.h): raises a low soft
 // limit, refuses a hard limit too low for the team naming the N it allows. The limits are set
-// by the shell (`ulimit`) for the child only. Ports 27310-27319.
+// by the shell (`ulimit`) for the child only. Ports 27310-27329.
 #include <gtest/gtest.h>
 
 #include <regex>
@@ -44,6 +44,24 @@ TEST(BenchEpisode, PrintsDecisionEpisodeMessagesThreadsFdsAndMemory) {
   EXPECT_GE(std::stoi(m[9]), 5 * 6) << "each participant holds 6 descriptors";
   EXPECT_GT(std::stoi(m[10]), 10);
   EXPECT_NE(out.find("median: decision"), std::string::npos) << out;
+}
+
+// A keyed run's cost is measured the same way: the team completes under control auth.
+TEST(BenchEpisode, TakesTheControlKey) {
+  TempDir tmp("cli-bench-episode-key");
+  const std::string key = tmp.file("team.key");
+  ASSERT_EQ(testing::run_command("printf 'k1 %s\\n' " + std::string(64, 'a') + " > '" + key +
+                                     "' && chmod 600 '" + key + "'",
+                                 nullptr),
+            0);
+  std::string out;
+  const int rc = testing::run_command("cd '" + tmp.str() + "' && '" + arena() +
+                                          "' --log-level warn bench episode --repeat 1 "
+                                          "--control-key '" + key +
+                                          "' --udp-port 27320 --tcp-port 27321",
+                                      &out);
+  ASSERT_EQ(rc, 0) << out;
+  EXPECT_NE(out.find("run 1: completed;"), std::string::npos) << out;
 }
 
 TEST(BenchEpisode, ARunCutOffBeforeTheDecisionSaysSoInsteadOfATimeOfZero) {

@@ -3,7 +3,7 @@
 #   build-tsan   ThreadSanitizer over the threaded layers' tests (labels layer.core, layer.net,
 #                layer.agents, layer.episode);
 #   build-asan   AddressSanitizer + UndefinedBehaviorSanitizer (and LeakSanitizer) over every
-#                test, the Python package's included.
+#                test, the Python package's included, but the two install tests (see asan()).
 # Any sanitizer report fails the test it came from (halt_on_error / exitcode), so the script
 # fails. Prints the build and test wall time of each tree.
 #
@@ -91,10 +91,13 @@ asan() {
   # handle_segv=0 etc.: as under TSan, the crashing-plugin tests expect the worker's own signal.
   # detect_leaks stays on for the C++ tests (the Python tests turn it off, see
   # tests/python/CMakeLists.txt); lsan.supp: what Mesa keeps allocated per process.
+  # Every test but the two install tests (label install): they hide the source and build trees
+  # and install the package system-wide, where an ASan binary finds neither its suppressions
+  # nor, for the Python module, a preloaded runtime; what they install is the normal tree's.
   (cd "$dir" && export ASAN_OPTIONS="halt_on_error=1 handle_segv=0 handle_sigbus=0 \
 handle_sigfpe=0 handle_abort=0" UBSAN_OPTIONS="halt_on_error=1 print_stacktrace=1" \
     LSAN_OPTIONS="suppressions=$SRC/scripts/lsan.supp print_suppressions=0" &&
-    timed "asan tests" ctest --output-on-failure -j "$JOBS" --timeout 900)
+    timed "asan tests" ctest --output-on-failure -j "$JOBS" --timeout 900 -LE '^install$')
 }
 
 case "$WHICH" in

@@ -72,9 +72,9 @@ def test_load_scenario_gives_the_full_form_and_check_scenario_keeps_it():
     s = ga.load_scenario(scenario_path("thesis-figure-24.json"))
     schema = json.load(open(os.path.join(os.environ["GARCIA_SOURCE_DIR"], "schemas",
                                          "scenario.schema.json")))
-    # every field written out, but the mission block, events and physics tiles: written only
+    # every field written out, but the mission block, events, physics tiles and the radio: written only
     # when a scenario sets them (a one-shot, one-model scenario keeps its form)
-    assert set(s) == set(schema["properties"]) - {"mission", "events", "physics"}
+    assert set(s) == set(schema["properties"]) - {"mission", "events", "physics", "radio"}
     tiled = dict(s, physics={"tiles": "2x2", "threads": 2})
     assert ga.check_scenario(tiled)["physics"] == {"tiles": "2x2", "threads": 2}
     m = ga.load_scenario(scenario_path("mission-12-tasks.json"))

@@ -59,6 +59,54 @@ LockstepGate::Options gate_options(const Scenario& s, const EpisodeOptions& opti
   return o;
 }
 
+// Robot i's configuration: its address and name, the run's allocator, planner and costs, and
+// what the scenario's mission asks of it.
+agents::AgentConfig agent_config(const Scenario& s, int i, const std::vector<std::string>& addresses,
+                                 const maps::GridSpec& grid, const HostOptions& host) {
+  const int n = static_cast<int>(s.robots.size());
+  const bool replans = s.mission.replan != Replan::kNone;
+  agents::AgentConfig ac;
+  ac.address = addresses[static_cast<std::size_t>(i)];
+  ac.name = "r" + std::to_string(i);
+  ac.grid = grid;
+  ac.allocator = s.allocator.name;
+  ac.allocator_params = to_params(s.allocator.params);
+  ac.planner = s.planner;
+  ac.costs = s.allocator.costs;
+  ac.expected_robots = host.external ? host.expected_robots : n;
+  if (is_mission(s)) {
+    ac.answer_timeout_s = s.mission.silence_timeout_s;
+    ac.drop_silent_s = s.mission.silence_timeout_s;  // a failed robot leaves the team
+  }
+  // Rounds of a mission may repeat a TAR (nothing was served): every BEGIN decides again.
+  if (replans) ac.repeat_begin_window_s = 0;
+  // A mission that replans drives routes (several tasks per robot), each task held for its
+  // service; an autonomous one also starts its rounds itself (DONE / IDLE, no BEGIN).
+  ac.mission = s.mission.replan == Replan::kAutonomous ? agents::MissionPolicy::kAutonomous
+               : replans                               ? agents::MissionPolicy::kRoutes
+                                                       : agents::MissionPolicy::kSingle;
+  for (std::size_t j = 0; replans && j < s.targets.size(); ++j) {
+    ac.task_service.push_back(agents::TaskService{net::Cell{s.targets[j].row, s.targets[j].col},
+                                                  timing_of(s, j).service_s});
+  }
+  return ac;
+}
+
+// The endpoint of `address`: the scenario's ports and broadcast, its loss, CONTROL allow-list
+// and control auth.
+net::EndpointConfig endpoint_config(const Scenario& s, const HostOptions& host,
+                                    const net::FaultConfig& faults, const std::string& address) {
+  net::EndpointConfig e;
+  e.address = address;
+  e.broadcast_address = s.network.broadcast;
+  e.udp_port = static_cast<std::uint16_t>(s.network.udp_port);
+  e.tcp_port = static_cast<std::uint16_t>(s.network.tcp_port);
+  e.faults = faults;
+  e.allow_control = host.allow_control;
+  e.auth = host.auth;
+  return e;
+}
+
 }  // namespace
 
 Rig::Rig(const Scenario& s, const EpisodeOptions& options, const std::string& models_dir)
@@ -83,7 +131,6 @@ Rig::Rig(const Scenario& s, const EpisodeOptions& options, const std::string& mo
   const maps::GridSpec grid = world->grid();
   occupancy = arena_occupancy(s.arena, models_dir);
   mission = std::make_unique<MissionDriver>(s, grid);
-  const bool replans = s.mission.replan != Replan::kNone;
 
   net::MessageTap::Options tap_options;
   if (s.outputs.messages) {
@@ -102,15 +149,7 @@ Rig::Rig(const Scenario& s, const EpisodeOptions& options, const std::string& mo
   faults.all.tcp_drop = s.network.loss;
   faults.bursts = loss_bursts(s);  // the scenario's loss events, on top of network.loss
   auto endpoint = [&](const std::string& address) {
-    net::EndpointConfig e;
-    e.address = address;
-    e.broadcast_address = s.network.broadcast;
-    e.udp_port = static_cast<std::uint16_t>(s.network.udp_port);
-    e.tcp_port = static_cast<std::uint16_t>(s.network.tcp_port);
-    e.faults = faults;
-    e.allow_control = host_options.allow_control;
-    e.auth = host_options.auth;
-    return e;
+    return endpoint_config(s, host_options, faults, address);
   };
 
   const bool external = host_options.external;
@@ -121,30 +160,7 @@ Rig::Rig(const Scenario& s, const EpisodeOptions& options, const std::string& mo
     });
   }
   for (int i = 0; i < n; ++i) {
-    agents::AgentConfig ac;
-    ac.address = addresses[static_cast<std::size_t>(i)];
-    ac.name = "r" + std::to_string(i);
-    ac.grid = grid;
-    ac.allocator = s.allocator.name;
-    ac.allocator_params = to_params(s.allocator.params);
-    ac.planner = s.planner;
-    ac.costs = s.allocator.costs;
-    ac.expected_robots = external ? host_options.expected_robots : n;
-    if (is_mission(s)) {
-      ac.answer_timeout_s = s.mission.silence_timeout_s;
-      ac.drop_silent_s = s.mission.silence_timeout_s;  // a failed robot leaves the team
-    }
-    // Rounds of a mission may repeat a TAR (nothing was served): every BEGIN decides again.
-    if (replans) ac.repeat_begin_window_s = 0;
-    // A mission that replans drives routes (several tasks per robot), each task held for its
-    // service; an autonomous one also starts its rounds itself (DONE / IDLE, no BEGIN).
-    ac.mission = s.mission.replan == Replan::kAutonomous ? agents::MissionPolicy::kAutonomous
-                 : replans                               ? agents::MissionPolicy::kRoutes
-                                                         : agents::MissionPolicy::kSingle;
-    for (std::size_t j = 0; replans && j < s.targets.size(); ++j) {
-      ac.task_service.push_back(agents::TaskService{net::Cell{s.targets[j].row, s.targets[j].col},
-                                                    timing_of(s, j).service_s});
-    }
+    agents::AgentConfig ac = agent_config(s, i, addresses, grid, host_options);
     RobotRecipe recipe{std::move(ac), s.arena, models_dir, s.seed, i};
     const std::string address = recipe.config.address;
     const std::string who = "robot " + recipe.config.name + " (" + address + ")";
@@ -174,6 +190,65 @@ Rig::~Rig() {
   if (host) host->stop();
 }
 
+namespace {
+
+// What the tick callback counts of the team. settled: idle after a decision (ends the run);
+// decided: has a target (moving to it, or its last decision gave one); arrived: its last
+// decision ended "arrived". A failed decision settles a robot but neither decides nor arrives
+// it, on the progress line. ended: robots that can do nothing more (quit, failed for good, or
+// settled when `settled_ends`: a one-shot robot of the built-in host, whom no round follows).
+struct TeamTally {
+  int settled = 0, decided = 0, arrived = 0, quit = 0, ended = 0;
+  std::vector<RobotTick> ticks;             // per robot, for the mission driver
+  std::vector<agents::AgentPhase> phases;   // per robot
+};
+
+TeamTally tally_team(Rig& rig, const World& w, bool settled_ends) {
+  TeamTally t;
+  const int n = static_cast<int>(rig.agents.size());
+  for (int i = 0; i < n; ++i) {
+    auto& a = rig.agents[static_cast<std::size_t>(i)];
+    const bool gone = a->finished() || rig.mission->failed_for_good(i);
+    t.quit += a->finished() ? 1 : 0;
+    const agents::RobotAgent::Progress p = a->progress();
+    const Pose2 truth = w.true_pose(i);
+    RobotTick rt;
+    rt.truth = {truth.x, truth.y};
+    rt.moving = p.phase == agents::AgentPhase::kMoving || p.phase == agents::AgentPhase::kStopping;
+    rt.decisions = p.decisions;
+    if (p.last_target_cell != kUnsetLocation) rt.last_target = p.last_target_cell;
+    rt.last_motion_end_s = p.last_motion_end_s;
+    t.ticks.push_back(rt);
+    t.phases.push_back(p.phase);
+    const bool settled_now = p.phase == agents::AgentPhase::kIdle && p.decisions > 0;
+    if (rt.moving) {
+      ++t.decided;
+    } else if (settled_now) {
+      ++t.settled;
+      t.decided += p.last_target >= 0 ? 1 : 0;
+      t.arrived += p.last_arrived ? 1 : 0;
+    }
+    t.ended += gone || (settled_now && settled_ends) ? 1 : 0;
+  }
+  return t;
+}
+
+// The built-in host's feeds from the mission (rounds, STOPs, TARs, by the replan policy), then
+// its setup script.
+void feed_host(Rig& rig, Replan replan, MissionDriver& mission) {
+  rig.host->with_core([&](agents::HostCore& h, SimNanos now) {
+    if (replan == Replan::kOnIdle || replan == Replan::kOnChange)
+      h.set_round_feed([&mission](SimNanos) { return mission.take_round(); });
+    if (replan == Replan::kOnChange)
+      h.set_stop_feed([&mission](SimNanos) { return mission.take_stop(); });
+    if (replan == Replan::kAutonomous)
+      h.set_tar_feed([&mission](SimNanos) { return mission.take_tar(); });
+    h.run_script(rig.script, now);
+  });
+}
+
+}  // namespace
+
 RigRun run_rig(Rig& rig, const Scenario& s, const EpisodeOptions& options) {
   World& world = *rig.world;
   const int n = static_cast<int>(rig.agents.size());
@@ -184,17 +259,7 @@ RigRun run_rig(Rig& rig, const Scenario& s, const EpisodeOptions& options) {
   const Replan replan = s.mission.replan;
   MissionDriver& mission = *rig.mission;
   const StallWindows stalls(s);  // the scenario's stall events: jammed wheels
-  if (rig.host) {
-    rig.host->with_core([&](agents::HostCore& h, SimNanos now) {
-      if (replan == Replan::kOnIdle || replan == Replan::kOnChange)
-        h.set_round_feed([&mission](SimNanos) { return mission.take_round(); });
-      if (replan == Replan::kOnChange)
-        h.set_stop_feed([&mission](SimNanos) { return mission.take_stop(); });
-      if (replan == Replan::kAutonomous)
-        h.set_tar_feed([&mission](SimNanos) { return mission.take_tar(); });
-      h.run_script(rig.script, now);
-    });
-  }
+  if (rig.host) feed_host(rig, replan, mission);
 
   // Done = every robot idle after a decision (external host: every robot quit; a mission: every
   // target served or cancelled), or every robot finished and nothing else can happen: each
@@ -206,40 +271,8 @@ RigRun run_rig(Rig& rig, const Scenario& s, const EpisodeOptions& options) {
   auto last_report = wall_start;
   world.set_tick_callback([&](const World& w) {
     if (rig.radio) rig.radio->nodes->update(w);  // positions for what the agents send next
-    // settled: idle after a decision (ends the run); decided: has a target (moving to it, or
-    // its last decision gave one); arrived: its last decision ended "arrived". A failed
-    // decision settles a robot but neither decides nor arrives it, on the progress line.
-    int settled = 0, decided = 0, arrived = 0, quit = 0;
-    int ended = 0;  // robots that can do nothing more: quit, failed for good, settled (one-shot)
-    std::vector<RobotTick> ticks;
-    std::vector<agents::AgentPhase> phases;
-    for (int i = 0; i < n; ++i) {
-      auto& a = rig.agents[static_cast<std::size_t>(i)];
-      const bool gone = a->finished() || mission.failed_for_good(i);
-      quit += a->finished() ? 1 : 0;
-      const agents::RobotAgent::Progress p = a->progress();
-      const Pose2 truth = w.true_pose(i);
-      RobotTick t;
-      t.truth = {truth.x, truth.y};
-      t.moving = p.phase == agents::AgentPhase::kMoving || p.phase == agents::AgentPhase::kStopping;
-      t.decisions = p.decisions;
-      if (p.last_target_cell != kUnsetLocation) t.last_target = p.last_target_cell;
-      t.last_motion_end_s = p.last_motion_end_s;
-      ticks.push_back(t);
-      phases.push_back(p.phase);
-      if (p.phase == agents::AgentPhase::kMoving || p.phase == agents::AgentPhase::kStopping) {
-        ++decided;
-      } else if (p.phase == agents::AgentPhase::kIdle && p.decisions > 0) {
-        ++settled;
-        decided += p.last_target >= 0 ? 1 : 0;
-        arrived += p.last_arrived ? 1 : 0;
-      }
-      // Settled ends a one-shot robot of the built-in host (no round follows); an external
-      // host may still send one.
-      const bool settled_now = p.phase == agents::AgentPhase::kIdle && p.decisions > 0;
-      ended += gone || (settled_now && replan == Replan::kNone && !external) ? 1 : 0;
-    }
-    for (const EventSpec& e : mission.on_tick(w.clock().now_s(), ticks, phases)) {
+    const TeamTally t = tally_team(rig, w, replan == Replan::kNone && !external);
+    for (const EventSpec& e : mission.on_tick(w.clock().now_s(), t.ticks, t.phases)) {
       // Every agent is parked here (lockstep): the switch takes effect at the next tick.
       rig.agents[static_cast<std::size_t>(e.robot)]->set_powered(e.kind == EventKind::kRecover);
     }
@@ -249,22 +282,22 @@ RigRun run_rig(Rig& rig, const Scenario& s, const EpisodeOptions& options) {
       world.body(i).set_wheels_blocked(stalls.blocked(i, w.clock().now()));
     }
     if (external) {
-      done = quit == n;
+      done = t.quit == n;
     } else if (replan == Replan::kNone) {
-      done = settled == n && !mission.service_pending();
+      done = t.settled == n && !mission.service_pending();
     } else {
       done = mission.finished();
     }
     // Nothing else can happen: end now, with the reason, instead of at the time limit.
-    all_finished = !done && ended == n && !mission.service_pending();
+    all_finished = !done && t.ended == n && !mission.service_pending();
     done = done || all_finished;
     if (options.on_progress) {
       const auto now = std::chrono::steady_clock::now();
       if (done || now - last_report >= options.progress_every) {
         last_report = now;
         options.on_progress({w.clock().now_s(),
-                             std::chrono::duration<double>(now - wall_start).count(), n, decided,
-                             arrived});
+                             std::chrono::duration<double>(now - wall_start).count(), n,
+                             t.decided, t.arrived});
       }
     }
   });

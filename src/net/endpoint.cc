@@ -231,7 +231,15 @@ void Endpoint::handle_bytes(std::string_view bytes, std::size_t size, bool trunc
       return;
     }
   }
-  FaultDecision d = faults_.decide(sender, address_, t, seq, now);
+  apply_faults(std::move(a), counted, now, out);
+}
+
+// Fault injection on a received, accepted message: dropped (tapped, gone), duplicated, delayed
+// (held until due, not in flight meanwhile), else into `out`.
+void Endpoint::apply_faults(Arrival a, bool counted, SimNanos now, std::vector<Arrival>* out) {
+  const Transport t = a.in.transport;
+  const std::size_t size = a.in.bytes;
+  FaultDecision d = faults_.decide(a.in.sender, address_, t, a.in.sequence, now);
   if (d.drop) {
     ++stats_.dropped;
     tap(Verdict::kDropped, t, a.in.message.sender, config_.address, size, a.type, {}, now);

@@ -156,9 +156,10 @@ class Endpoint {
   void handle_bytes(std::string_view bytes, std::size_t size, bool truncated, Transport t,
                     std::uint32_t source, bool counted, const std::string& cut, SimNanos now,
                     std::vector<Arrival>* out);
+  // Fault injection on an accepted arrival: dropped, duplicated, held for a delay, or into `out`.
+  void apply_faults(Arrival a, bool counted, SimNanos now, std::vector<Arrival>* out);
   // Release held messages due at `now`, sort, count and tap: the delivering half of drain().
   std::vector<Incoming> deliver(std::vector<Arrival>& arrivals, SimNanos now);
-  void release(Arrival a, bool counted, SimNanos now, std::vector<Arrival>* out);
   // The verifier's verdict on a parsed message (tapped and counted); false: refused.
   bool authenticate(const SplitMessage& split, const ParseResult& r, std::uint32_t sender,
                     Transport t, std::size_t size, SimNanos now);

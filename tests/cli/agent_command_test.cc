@@ -11,13 +11,11 @@
 namespace garcia::episode {
 namespace {
 
-std::string arena() {
-  return std::string(GARCIA_BINARY_DIR) + "/arena";
-}
+using testing::arena_binary;
 
 // `arena agent <args>` under a 20 s timeout; returns the exit status, fills *out.
 int agent(const std::string& args, std::string* out) {
-  return testing::run_command("timeout 20 '" + arena() + "' --log-level warn agent " + args, out);
+  return testing::run_command("timeout 20 '" + arena_binary() + "' --log-level warn agent " + args, out);
 }
 
 // Options that are fine on their own (an unprivileged loopback address and ports).
@@ -88,7 +86,7 @@ TEST(AgentCommand, UnknownBodyIsRefused) {
 TEST(AgentCommand, BadParamIsRefused) {
   std::string out;
   for (const char* p : {"novalue", "=3"}) {
-    const int rc = testing::run_command("timeout 20 '" + arena() + "' --log-level warn agent " +
+    const int rc = testing::run_command("timeout 20 '" + arena_binary() + "' --log-level warn agent " +
                                             kGood + " --start 1 1 --param '" + p + "'",
                                         &out);
     EXPECT_EQ(rc, 1) << p << ": " << out;
@@ -101,7 +99,7 @@ TEST(AgentCommand, BadParamIsRefused) {
 TEST(AgentCommand, UnknownAllocatorParameterIsRefusedAtStartup) {
   std::string out;
   const int rc =
-      testing::run_command("timeout 20 '" + arena() + "' --log-level warn agent " + kGood +
+      testing::run_command("timeout 20 '" + arena_binary() + "' --log-level warn agent " + kGood +
                                " --start 1 1 --allocator hungarian --param colour=red",
                            &out);
   EXPECT_NE(rc, 0) << out;
@@ -111,7 +109,7 @@ TEST(AgentCommand, UnknownAllocatorParameterIsRefusedAtStartup) {
 
 TEST(AgentCommand, UnknownAllocatorIsRefusedAtStartup) {
   std::string out;
-  const int rc = testing::run_command("timeout 20 '" + arena() + "' --log-level warn agent " +
+  const int rc = testing::run_command("timeout 20 '" + arena_binary() + "' --log-level warn agent " +
                                           kGood + " --start 1 1 --allocator telepathy",
                                       &out);
   EXPECT_NE(rc, 0) << out;
@@ -124,7 +122,7 @@ TEST(AgentCommand, UnknownAllocatorIsRefusedAtStartup) {
 TEST(AgentCommand, GoodOptionsRunToTheTimeLimit) {
   std::string out;
   const int rc = testing::run_command(
-      "timeout 20 '" + arena() + "' --log-level warn agent " + kGood + " --start 1 1", &out);
+      "timeout 20 '" + arena_binary() + "' --log-level warn agent " + kGood + " --start 1 1", &out);
   EXPECT_EQ(rc, 0) << out;
 }
 

@@ -14,13 +14,11 @@ namespace {
 
 using testing::TempDir;
 
-std::string arena() {
-  return std::string(GARCIA_BINARY_DIR) + "/arena";
-}
+using testing::arena_binary;
 
 // Runs `arena allocate <args>`; returns the exit status, fills *out with stdout+stderr.
 int allocate(const std::string& args, std::string* out) {
-  return testing::run_command("timeout 60 '" + arena() + "' allocate " + args, out);
+  return testing::run_command("timeout 60 '" + arena_binary() + "' allocate " + args, out);
 }
 
 bool has(const std::string& s, const std::string& part) {

@@ -14,14 +14,12 @@ namespace {
 
 using testing::TempDir;
 
-std::string arena() {
-  return std::string(GARCIA_BINARY_DIR) + "/arena";
-}
+using testing::arena_binary;
 
 TEST(BenchEpisode, PrintsDecisionEpisodeMessagesThreadsFdsAndMemory) {
   TempDir tmp("cli-bench-episode");
   std::string out;
-  const int rc = testing::run_command("cd '" + tmp.str() + "' && '" + arena() +
+  const int rc = testing::run_command("cd '" + tmp.str() + "' && '" + arena_binary() +
                                           "' --log-level warn bench episode --robots 4 "
                                           "--repeat 1 --udp-port 27310 --tcp-port 27311",
                                       &out);
@@ -55,7 +53,7 @@ TEST(BenchEpisode, TakesTheControlKey) {
                                  nullptr),
             0);
   std::string out;
-  const int rc = testing::run_command("cd '" + tmp.str() + "' && '" + arena() +
+  const int rc = testing::run_command("cd '" + tmp.str() + "' && '" + arena_binary() +
                                           "' --log-level warn bench episode --repeat 1 "
                                           "--control-key '" + key +
                                           "' --udp-port 27320 --tcp-port 27321",
@@ -67,7 +65,7 @@ TEST(BenchEpisode, TakesTheControlKey) {
 TEST(BenchEpisode, ARunCutOffBeforeTheDecisionSaysSoInsteadOfATimeOfZero) {
   TempDir tmp("cli-bench-episode-cut");
   std::string out;
-  const int rc = testing::run_command("cd '" + tmp.str() + "' && '" + arena() +
+  const int rc = testing::run_command("cd '" + tmp.str() + "' && '" + arena_binary() +
                                           "' --log-level error bench episode --robots 4 "
                                           "--repeat 1 --time-limit 0.02 --udp-port 27316 "
                                           "--tcp-port 27317",
@@ -84,7 +82,7 @@ TEST(RunFdLimit, AHardLimitTooLowForTheTeamExitsOneNamingWhatFits) {
   TempDir tmp("cli-fd-refuse");
   std::string out;
   const int rc = testing::run_command(
-      "cd '" + tmp.str() + "' && ulimit -n 300 && '" + arena() +
+      "cd '" + tmp.str() + "' && ulimit -n 300 && '" + arena_binary() +
           "' run --arena open-40x40 --robots 50 --targets 50 --quiet --no-image "
           "--udp-port 27312 --tcp-port 27313",
       &out);
@@ -100,7 +98,7 @@ TEST(RunFdLimit, ALowSoftLimitIsRaisedAndTheRunGoesOn) {
   TempDir tmp("cli-fd-raise");
   std::string out;
   const int rc = testing::run_command(
-      "cd '" + tmp.str() + "' && ulimit -S -n 150 && '" + arena() +
+      "cd '" + tmp.str() + "' && ulimit -S -n 150 && '" + arena_binary() +
           "' --log-level warn run --arena open-10x10 --robots 30 --targets 30 --time-limit 2 "
           "--quiet --no-image --udp-port 27314 --tcp-port 27315",
       &out);

@@ -18,9 +18,7 @@ namespace {
 using nlohmann::json;
 using testing::TempDir;
 
-std::string arena() {
-  return std::string(GARCIA_BINARY_DIR) + "/arena";
-}
+using testing::arena_binary;
 
 bool is_png(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -42,12 +40,12 @@ json small_base() {
 std::string sweep_and_report(TempDir& tmp, const json& spec) {
   std::ofstream(tmp.file("spec.json")) << spec.dump(2);
   std::string out;
-  if (testing::run_command("'" + arena() + "' sweep '" + tmp.file("spec.json") + "' --quiet -j 2",
+  if (testing::run_command("'" + arena_binary() + "' sweep '" + tmp.file("spec.json") + "' --quiet -j 2",
                            &out) != 0) {
     ADD_FAILURE() << "arena sweep failed: " << out;
     return "";
   }
-  if (testing::run_command("'" + arena() + "' report '" + tmp.file("sw") + "'", &out) != 0) {
+  if (testing::run_command("'" + arena_binary() + "' report '" + tmp.file("sw") + "'", &out) != 0) {
     ADD_FAILURE() << "arena report failed: " << out;
     return "";
   }
@@ -116,12 +114,12 @@ TEST(ReportCommand, AxesThatVaryTogetherArePlottedOnce) {
 TEST(ReportCommand, EpisodeReportAndBadDirectories) {
   TempDir tmp("cli-report-episode");
   std::string out;
-  ASSERT_EQ(testing::run_command("cd '" + tmp.str() + "' && '" + arena() +
+  ASSERT_EQ(testing::run_command("cd '" + tmp.str() + "' && '" + arena_binary() +
                                      "' run --quiet --out ep --udp-port 22666 --tcp-port 22667",
                                  &out),
             0)
       << out;
-  ASSERT_EQ(testing::run_command("'" + arena() + "' report '" + tmp.file("ep") + "'", &out), 0)
+  ASSERT_EQ(testing::run_command("'" + arena_binary() + "' report '" + tmp.file("ep") + "'", &out), 0)
       << out;
   const json data = json::parse(testing::read_file(tmp.file("ep/report-data.json")));
   EXPECT_EQ(data["kind"], "episode");
@@ -130,16 +128,16 @@ TEST(ReportCommand, EpisodeReportAndBadDirectories) {
   EXPECT_NE(html.find("alt='paths.png' src='data:image/png;base64,"), std::string::npos);
   // Neither a sweep nor an episode; not a directory; a CSV that is not a sweep summary.
   std::filesystem::create_directories(tmp.file("empty"));
-  EXPECT_EQ(testing::run_command("'" + arena() + "' report '" + tmp.file("empty") + "'", &out), 1);
+  EXPECT_EQ(testing::run_command("'" + arena_binary() + "' report '" + tmp.file("empty") + "'", &out), 1);
   EXPECT_NE(out.find("neither summary.csv"), std::string::npos) << out;
-  EXPECT_EQ(testing::run_command("'" + arena() + "' report '" + tmp.file("nope") + "'", &out), 1);
+  EXPECT_EQ(testing::run_command("'" + arena_binary() + "' report '" + tmp.file("nope") + "'", &out), 1);
   EXPECT_NE(out.find("is not a directory"), std::string::npos) << out;
   std::filesystem::create_directories(tmp.file("bad"));
   std::ofstream(tmp.file("bad/summary.csv")) << "a,b\n1,2\n";
-  EXPECT_EQ(testing::run_command("'" + arena() + "' report '" + tmp.file("bad") + "'", &out), 1);
+  EXPECT_EQ(testing::run_command("'" + arena_binary() + "' report '" + tmp.file("bad") + "'", &out), 1);
   EXPECT_NE(out.find("is not a sweep summary"), std::string::npos) << out;
   EXPECT_EQ(testing::run_command(
-                "'" + arena() + "' report '" + tmp.file("ep") + "' --python /bin/false", &out),
+                "'" + arena_binary() + "' report '" + tmp.file("ep") + "' --python /bin/false", &out),
             1);
   EXPECT_NE(out.find("apt-get install python3-matplotlib"), std::string::npos) << out;
 }

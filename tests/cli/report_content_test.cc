@@ -21,15 +21,13 @@ namespace {
 using nlohmann::json;
 using testing::TempDir;
 
-std::string arena() {
-  return std::string(GARCIA_BINARY_DIR) + "/arena";
-}
+using testing::arena_binary;
 
 // `arena run [args]` into tmp/<out> then `arena report` on it; false after recording why.
 bool run_and_report(const TempDir& tmp, const std::string& args, const std::string& out_dir,
                     int expect_run) {
   std::string out;
-  const int rc = testing::run_command("cd '" + tmp.str() + "' && '" + arena() +
+  const int rc = testing::run_command("cd '" + tmp.str() + "' && '" + arena_binary() +
                                           "' --log-level warn run --quiet --out " + out_dir +
                                           " " + args,
                                       &out);
@@ -37,7 +35,7 @@ bool run_and_report(const TempDir& tmp, const std::string& args, const std::stri
     ADD_FAILURE() << "arena run exited " << rc << ": " << out;
     return false;
   }
-  if (testing::run_command("'" + arena() + "' report '" + tmp.file(out_dir) + "'", &out) != 0) {
+  if (testing::run_command("'" + arena_binary() + "' report '" + tmp.file(out_dir) + "'", &out) != 0) {
     ADD_FAILURE() << "arena report failed: " << out;
     return false;
   }
@@ -134,7 +132,7 @@ TEST(ReportContent, SweepIntervalsStayWithinTheirMetricsBounds) {
   std::ofstream(tmp.file("spec.json")) << spec.dump(2);
   std::string out;
   // Every episode ran to an outcome (no_decision is one): exit 0.
-  ASSERT_EQ(testing::run_command("'" + arena() + "' --log-level error sweep '" +
+  ASSERT_EQ(testing::run_command("'" + arena_binary() + "' --log-level error sweep '" +
                                      tmp.file("spec.json") + "' --quiet -j 2",
                                  &out),
             0)
@@ -143,7 +141,7 @@ TEST(ReportContent, SweepIntervalsStayWithinTheirMetricsBounds) {
   // A no_decision row: agreement and valid n/a, then no chosen cost, the optimum, no gap.
   EXPECT_TRUE(std::regex_search(summary, std::regex(",no_decision,6,[^\n]*,n/a,n/a,,[0-9.]+,,,")))
       << summary;
-  ASSERT_EQ(testing::run_command("'" + arena() + "' report '" + tmp.file("sw") + "'", &out), 0)
+  ASSERT_EQ(testing::run_command("'" + arena_binary() + "' report '" + tmp.file("sw") + "'", &out), 0)
       << out;
   const json data = json::parse(testing::read_file(tmp.file("sw/report-data.json")));
   int gap_plots = 0, reached_plots = 0;

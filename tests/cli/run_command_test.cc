@@ -16,15 +16,13 @@ namespace {
 using nlohmann::json;
 using testing::TempDir;
 
-std::string arena() {
-  return std::string(GARCIA_BINARY_DIR) + "/arena";
-}
+using testing::arena_binary;
 
 // Writes `j` as a scenario file and runs `arena run` on it; returns the exit status.
 int run_scenario(const TempDir& tmp, const json& j, std::string* out, int port) {
   const std::string file = tmp.file("scenario.json");
   std::ofstream(file) << j.dump(2);
-  return testing::run_command("cd '" + tmp.str() + "' && '" + arena() + "' --log-level warn run '" +
+  return testing::run_command("cd '" + tmp.str() + "' && '" + arena_binary() + "' --log-level warn run '" +
                                   file + "' --quiet --no-image --udp-port " + std::to_string(port) +
                                   " --tcp-port " + std::to_string(port + 1),
                               out);
@@ -78,7 +76,7 @@ TEST(RunCommand, BrokenScenariosFailNamingTheField) {
   EXPECT_NE(out.find("clock.rtf"), std::string::npos) << out;
 
   std::ofstream(tmp.file("scenario.json")) << "{ not json";
-  EXPECT_EQ(testing::run_command("'" + arena() + "' run '" + tmp.file("scenario.json") + "'", &out),
+  EXPECT_EQ(testing::run_command("'" + arena_binary() + "' run '" + tmp.file("scenario.json") + "'", &out),
             1);
   EXPECT_NE(out.find("is not valid JSON"), std::string::npos) << out;
   EXPECT_FALSE(std::filesystem::exists(tmp.file("out/result.json")));
@@ -95,7 +93,7 @@ TEST(RunCommand, OverridesAndTimeLimitExitStatus) {
   EXPECT_EQ(r["outcome"], "time_limit");
   // --robots/--targets place at random free cells; --allocator and --seed override.
   const int rc = testing::run_command(
-      "cd '" + tmp.str() + "' && '" + arena() + "' --log-level warn run --quiet --no-image " +
+      "cd '" + tmp.str() + "' && '" + arena_binary() + "' --log-level warn run --quiet --no-image " +
           "--robots 2 --targets 3 --seed 5 --allocator hungarian --out o2 --udp-port 22212 " +
           "--tcp-port 22213",
       &out);
@@ -146,7 +144,7 @@ TEST(RunCommand, DefaultRunWritesTheOutputsAndRenderRedraws) {
   TempDir tmp("cli-default");
   std::string out;
   const int rc =
-      testing::run_command("cd '" + tmp.str() + "' && '" + arena() +
+      testing::run_command("cd '" + tmp.str() + "' && '" + arena_binary() +
                                "' --log-level warn run --udp-port 22220 --tcp-port 22221",
                            &out);
   ASSERT_EQ(rc, 0) << out;
@@ -168,20 +166,20 @@ TEST(RunCommand, DefaultRunWritesTheOutputsAndRenderRedraws) {
   EXPECT_GT(lines, 20);
   // render: redraw at another size, and a short frame sequence.
   std::filesystem::remove(tmp.file("out/paths.png"));
-  EXPECT_EQ(testing::run_command("'" + arena() + "' render '" + tmp.file("out") +
+  EXPECT_EQ(testing::run_command("'" + arena_binary() + "' render '" + tmp.file("out") +
                                      "' --size 640x480 --frames --fps 0.5",
                                  &out),
             0)
       << out;
   EXPECT_TRUE(std::filesystem::exists(tmp.file("out/paths.png")));
   EXPECT_TRUE(std::filesystem::exists(tmp.file("out/frames/frame_00000.png"))) << out;
-  EXPECT_EQ(testing::run_command("'" + arena() + "' render '" + tmp.str() + "'", &out), 1);
+  EXPECT_EQ(testing::run_command("'" + arena_binary() + "' render '" + tmp.str() + "'", &out), 1);
   EXPECT_NE(out.find("result.json"), std::string::npos) << out;
   // The mission section's verdicts are drawn; a malformed one is refused naming the field.
   json result = json::parse(testing::read_file(tmp.file("out/result.json")));
   result["mission"]["targets"][0]["served_by"] = "r0";
   std::ofstream(tmp.file("out/result.json")) << result.dump();
-  EXPECT_EQ(testing::run_command("'" + arena() + "' render '" + tmp.file("out") + "'", &out), 1);
+  EXPECT_EQ(testing::run_command("'" + arena_binary() + "' render '" + tmp.file("out") + "'", &out), 1);
   EXPECT_NE(out.find("mission.targets[0].served_by must be a number or null, not a string"),
             std::string::npos)
       << out;
@@ -197,7 +195,7 @@ TEST(SweepCommand, WritesSummaryAndAggregate) {
   std::ofstream(tmp.file("spec.json")) << spec.dump(2);
   std::string out;
   const int rc = testing::run_command(
-      "'" + arena() + "' sweep '" + tmp.file("spec.json") + "' --quiet -j 2", &out);
+      "'" + arena_binary() + "' sweep '" + tmp.file("spec.json") + "' --quiet -j 2", &out);
   ASSERT_EQ(rc, 0) << out;
   EXPECT_NE(out.find("sweep: 4 episodes, 4 completed cleanly"), std::string::npos) << out;
   EXPECT_NE(out.find("greedy"), std::string::npos) << out;
@@ -217,7 +215,7 @@ TEST(SweepCommand, AnEpisodeWithoutAnOutcomeFailsTheSweep) {
   std::ofstream(tmp.file("spec.json")) << spec.dump(2);
   std::string out;
   const int rc = testing::run_command(
-      "'" + arena() + "' sweep '" + tmp.file("spec.json") + "' --quiet --episode-wall-limit 0.001",
+      "'" + arena_binary() + "' sweep '" + tmp.file("spec.json") + "' --quiet --episode-wall-limit 0.001",
       &out);
   EXPECT_EQ(rc, 5) << out;
   EXPECT_NE(out.find("1 without an outcome"), std::string::npos) << out;
@@ -228,11 +226,11 @@ TEST(SweepCommand, AnEpisodeWithoutAnOutcomeFailsTheSweep) {
 
 TEST(ListCommand, ListsArenasAllocatorsAndPlanners) {
   std::string out;
-  ASSERT_EQ(testing::run_command("'" + arena() + "' list", &out), 0) << out;
+  ASSERT_EQ(testing::run_command("'" + arena_binary() + "' list", &out), 0) << out;
   for (const char* s : {"thesis-10x8", "column-decided", "hungarian", "thesis-grid", "direct"}) {
     EXPECT_NE(out.find(s), std::string::npos) << s;
   }
-  ASSERT_EQ(testing::run_command("'" + arena() + "' run --help", &out), 0);
+  ASSERT_EQ(testing::run_command("'" + arena_binary() + "' run --help", &out), 0);
   for (const char* s : {"--allocator", "--planner", "--seed", "--robots", "--targets", "--clock",
                         "--rtf", "--out", "--quiet", "--time-limit", "column-decided"}) {
     EXPECT_NE(out.find(s), std::string::npos) << s;

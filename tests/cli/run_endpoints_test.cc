@@ -19,13 +19,11 @@ namespace {
 using nlohmann::json;
 using testing::TempDir;
 
-std::string arena() {
-  return std::string(GARCIA_BINARY_DIR) + "/arena";
-}
+using testing::arena_binary;
 
 // `arena run ARGS` in `tmp` (quiet, no image, ports 23500/23501); returns the exit status.
 int run_with(const TempDir& tmp, const std::string& args, std::string* out) {
-  return testing::run_command("cd '" + tmp.str() + "' && '" + arena() +
+  return testing::run_command("cd '" + tmp.str() + "' && '" + arena_binary() +
                                   "' --log-level warn run --quiet --no-image --time-limit 5 "
                                   "--udp-port 23500 --tcp-port 23501 " +
                                   args,
@@ -107,7 +105,7 @@ TEST(RunEndpoints, ExternalHostDrivesALoopbackRunToQuit) {
   std::string run_out;
   std::thread run([&] {
     const int rc = testing::run_command(
-        "cd '" + tmp.str() + "' && '" + arena() + "' --log-level warn run '" + scenario +
+        "cd '" + tmp.str() + "' && '" + arena_binary() + "' --log-level warn run '" + scenario +
             "' --quiet --host external --seed 5 --rtf 3 "
             "--time-limit 400 --udp-port 23510 --tcp-port 23511 --expected-robots 3 "
             "--bind 127.0.0.60-127.0.0.62 --allow-hosts 127.0.0.3/32",
@@ -151,7 +149,7 @@ TEST(RunEndpoints, QuitBeforeAnyDecisionIsNoDecision) {
   std::string run_out;
   std::thread run([&] {
     const int rc = testing::run_command(
-        "cd '" + tmp.str() + "' && '" + arena() +
+        "cd '" + tmp.str() + "' && '" + arena_binary() +
             "' --log-level warn run --quiet --no-image --host external --robots 1 --targets 1 "
             "--time-limit 60 --udp-port 23530 --tcp-port 23531 --expected-robots 1 "
             "--bind 127.0.0.64-127.0.0.64",

@@ -18,9 +18,7 @@ namespace {
 
 using testing::TempDir;
 
-std::string arena() {
-  return std::string(GARCIA_BINARY_DIR) + "/arena";
-}
+using testing::arena_binary;
 
 // A socket of `type` bound to 0.0.0.0:port without SO_REUSEADDR (and listening, for TCP), as
 // another program holding the port would be; closed by the destructor.
@@ -48,7 +46,7 @@ class HeldPort {
 
 // `arena run` of the default scenario on udp/tcp in `tmp`; returns the exit status.
 int run_default(const TempDir& tmp, int udp, int tcp, std::string* out) {
-  return testing::run_command("cd '" + tmp.str() + "' && '" + arena() +
+  return testing::run_command("cd '" + tmp.str() + "' && '" + arena_binary() +
                                   "' --log-level warn run --quiet --no-image --udp-port " +
                                   std::to_string(udp) + " --tcp-port " + std::to_string(tcp),
                               out);
@@ -89,7 +87,7 @@ TEST(RunFailures, TheSameRunOnFreePortsCompletes) {
 
 TEST(RunFailures, HelpDocumentsExitFive) {
   std::string out;
-  ASSERT_EQ(testing::run_command("'" + arena() + "' run --help", &out), 0) << out;
+  ASSERT_EQ(testing::run_command("'" + arena_binary() + "' run --help", &out), 0) << out;
   EXPECT_NE(out.find("5 failed: could not run (a UDP or TCP port held by another program"),
             std::string::npos)
       << out;

@@ -15,9 +15,7 @@
 namespace garcia::episode {
 namespace {
 
-std::string arena() {
-  return std::string(GARCIA_BINARY_DIR) + "/arena";
-}
+using testing::arena_binary;
 
 bool has(const std::string& s, const std::string& part) {
   return s.find(part) != std::string::npos;
@@ -25,14 +23,14 @@ bool has(const std::string& s, const std::string& part) {
 
 TEST(RunOptions, OptionErrorsExitOneAndNameTheOption) {
   std::string out;
-  EXPECT_EQ(testing::run_command("'" + arena() + "' run --seed -1", &out), 1) << out;
+  EXPECT_EQ(testing::run_command("'" + arena_binary() + "' run --seed -1", &out), 1) << out;
   EXPECT_TRUE(has(out, "--seed")) << out;
-  EXPECT_EQ(testing::run_command("'" + arena() + "' run --robots abc", &out), 1) << out;
+  EXPECT_EQ(testing::run_command("'" + arena_binary() + "' run --robots abc", &out), 1) << out;
   EXPECT_TRUE(has(out, "--robots")) << out;
   EXPECT_TRUE(has(out, "abc")) << out;
-  EXPECT_EQ(testing::run_command("'" + arena() + "' run --no-such-option 3", &out), 1) << out;
+  EXPECT_EQ(testing::run_command("'" + arena_binary() + "' run --no-such-option 3", &out), 1) << out;
   EXPECT_TRUE(has(out, "--no-such-option")) << out;
-  EXPECT_EQ(testing::run_command("'" + arena() + "' run --help", &out), 0) << out;
+  EXPECT_EQ(testing::run_command("'" + arena_binary() + "' run --help", &out), 0) << out;
   EXPECT_TRUE(has(out, "--arena")) << out;
 }
 
@@ -40,7 +38,7 @@ TEST(RunOptions, ArenaRobotsAndTargetsNeedNoScenarioFileAndQuietIsQuiet) {
   testing::TempDir tmp("run-options-arena");
   std::string out;
   const int rc = testing::run_command(
-      "'" + arena() +
+      "'" + arena_binary() +
           "' run --arena open-40x40 --robots 4 --targets 5 --seed 3 --time-limit 900 --quiet "
           "--no-image --udp-port 22380 --tcp-port 22381 --out '" +
           tmp.str() + "'",
@@ -58,7 +56,7 @@ TEST(RunOptions, ArenaRobotsAndTargetsNeedNoScenarioFileAndQuietIsQuiet) {
 TEST(RunOptions, ProgressShowsWhenStderrIsNotATerminal) {
   testing::TempDir tmp("run-options-progress");
   std::string out;  // stdout and stderr go to a pipe: not a terminal
-  const int rc = testing::run_command("'" + arena() +
+  const int rc = testing::run_command("'" + arena_binary() +
                                           "' --log-level warn run --no-image --udp-port 22382 "
                                           "--tcp-port 22383 --out '" +
                                           tmp.str() + "'",
@@ -75,7 +73,7 @@ TEST(RunOptions, AnUnknownScenarioFieldListsEveryAllowedField) {
     f << R"({"robots": [{"row": 9, "col": 1}], "targets": [{"row": 1, "col": 2}], "colour": 1})";
   }
   std::string out;
-  EXPECT_EQ(testing::run_command("'" + arena() + "' run '" + tmp.file("s.json") + "'", &out), 1);
+  EXPECT_EQ(testing::run_command("'" + arena_binary() + "' run '" + tmp.file("s.json") + "'", &out), 1);
   EXPECT_TRUE(has(out, "colour")) << out;
   for (const char* field : {"allocator", "clock", "network", "outputs", "planner", "seed"}) {
     EXPECT_TRUE(has(out, field)) << field << " is not listed: " << out;
@@ -86,7 +84,7 @@ TEST(RunOptions, AGeneratedArenaRunsFromItsNameAndABadSizeSaysTheLimit) {
   testing::TempDir tmp("run-options-generated");
   std::string out;
   const int rc = testing::run_command(
-      "'" + arena() +
+      "'" + arena_binary() +
           "' run --arena open-7x12 --robots 3 --targets 3 --seed 5 --quiet --no-image "
           "--udp-port 22384 --tcp-port 22385 --out '" +
           tmp.str() + "'",
@@ -102,12 +100,12 @@ TEST(RunOptions, AGeneratedArenaRunsFromItsNameAndABadSizeSaysTheLimit) {
   }
   EXPECT_EQ(j["outcome"], "completed");
   EXPECT_EQ(
-      testing::run_command("'" + arena() + "' run --arena open-101x3 --robots 1 --targets 1", &out),
+      testing::run_command("'" + arena_binary() + "' run --arena open-101x3 --robots 1 --targets 1", &out),
       1)
       << out;
   EXPECT_TRUE(has(out, "open-101x3")) << out;
   EXPECT_TRUE(has(out, "1..100")) << out;
-  EXPECT_EQ(testing::run_command("'" + arena() + "' list arenas", &out), 0) << out;
+  EXPECT_EQ(testing::run_command("'" + arena_binary() + "' list arenas", &out), 0) << out;
   EXPECT_TRUE(has(out, "open-RxC")) << out;
 }
 

@@ -21,9 +21,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using testing::TempDir;
 
-std::string arena() {
-  return std::string(GARCIA_BINARY_DIR) + "/arena";
-}
+using testing::arena_binary;
 
 json good() {
   return json::parse(R"({"robots": [{"row": 9, "col": 1}, {"row": 9, "col": 4}],
@@ -33,7 +31,7 @@ json good() {
 
 // `arena run FILE` with its output; returns the exit status.
 int run_file(const std::string& file, std::string* out, const std::string& prefix = "") {
-  return testing::run_command(prefix + "'" + arena() + "' run '" + file + "' --quiet", out);
+  return testing::run_command(prefix + "'" + arena_binary() + "' run '" + file + "' --quiet", out);
 }
 
 TEST(ScenarioErrors, AnUnreadableFileSaysWhy) {
@@ -65,7 +63,7 @@ TEST(ScenarioErrors, ADirectorySaysItIsOne) {
       << out;
   EXPECT_EQ(out.find("basic_filebuf"), std::string::npos) << out;
   // The same for a sweep spec.
-  EXPECT_EQ(testing::run_command("'" + arena() + "' sweep '" + tmp.str() + "'", &out), 1) << out;
+  EXPECT_EQ(testing::run_command("'" + arena_binary() + "' sweep '" + tmp.str() + "'", &out), 1) << out;
   EXPECT_NE(out.find("sweep spec: '" + tmp.str() + "' is a directory"), std::string::npos) << out;
 }
 
@@ -112,7 +110,7 @@ TEST(ScenarioErrors, ANoDecisionSummaryPrintsNoCost) {
   TempDir tmp("scenario-no-decision");
   std::string out;
   const int rc = testing::run_command(
-      "cd '" + tmp.str() + "' && '" + arena() + "' --log-level warn run --quiet --no-image " +
+      "cd '" + tmp.str() + "' && '" + arena_binary() + "' --log-level warn run --quiet --no-image " +
           "--allocator-plugin '" + GARCIA_BAD_OUT_OF_RANGE_PLUGIN +
           "' --udp-port 33250 --tcp-port 33251 --time-limit 60",
       &out);

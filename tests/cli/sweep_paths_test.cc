@@ -26,9 +26,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using testing::TempDir;
 
-std::string arena() {
-  return std::string(GARCIA_BINARY_DIR) + "/arena";
-}
+using testing::arena_binary;
 
 // Two robots and two targets on the thesis map, no image: a quick base.
 json quick_base() {
@@ -98,7 +96,7 @@ TEST(SweepPaths, PluginsBaseAndOutAreTakenFromTheSpecsDirectory) {
   fs::create_directories(tmp.file("elsewhere"));
   std::string out;
   // From a directory that is neither the spec's nor its parent, the spec named relatively.
-  ASSERT_EQ(testing::run_command("cd '" + tmp.file("elsewhere") + "' && '" + arena() +
+  ASSERT_EQ(testing::run_command("cd '" + tmp.file("elsewhere") + "' && '" + arena_binary() +
                                      "' sweep ../specs/spec.json --quiet -j 2",
                                  &out),
             0)
@@ -124,7 +122,7 @@ TEST(SweepPaths, PluginsBaseAndOutAreTakenFromTheSpecsDirectory) {
   // No allocators axis: the base's own plugin runs; --out is relative to the current directory.
   const json spec2 = {{"base", "bases/base.json"}, {"seeds", {3}}, {"base_port", 33020}};
   std::ofstream((specs / "spec2.json").string()) << spec2.dump(2);
-  ASSERT_EQ(testing::run_command("cd '" + tmp.file("elsewhere") + "' && '" + arena() +
+  ASSERT_EQ(testing::run_command("cd '" + tmp.file("elsewhere") + "' && '" + arena_binary() +
                                      "' sweep ../specs/spec2.json --quiet --out here",
                                  &out),
             0)
@@ -171,7 +169,7 @@ TEST(SweepPaths, AnEpisodeThatExitsWithoutAResultIsFailedEverywhere) {
   ASSERT_TRUE(hold.ok());
   std::string out;
   EXPECT_EQ(testing::run_command(
-                "'" + arena() + "' sweep '" + tmp.file("spec.json") + "' --quiet -j 1", &out),
+                "'" + arena_binary() + "' sweep '" + tmp.file("spec.json") + "' --quiet -j 1", &out),
             5)
       << out;
   const std::string summary = tmp.file("sw/summary.csv");
@@ -209,7 +207,7 @@ TEST(SweepPaths, AnEpisodeThatExitsWithoutAResultIsFailedEverywhere) {
 // `sweep --help` names every field of the spec's schema that is an axis, and the paths rule.
 TEST(SweepPaths, HelpNamesEveryAxisAndThePathRule) {
   std::string out;
-  ASSERT_EQ(testing::run_command("'" + arena() + "' sweep --help", &out), 0) << out;
+  ASSERT_EQ(testing::run_command("'" + arena_binary() + "' sweep --help", &out), 0) << out;
   const json schema = json::parse(
       testing::read_file((testing::source_dir() / "schemas/sweep.schema.json").string()));
   int axes = 0;

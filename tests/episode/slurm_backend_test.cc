@@ -65,9 +65,7 @@ class SlurmCluster {
     ASSERT_TRUE(on_path(b)) << b << " is not installed (scripts/deps.sh installs it)";      \
   }
 
-std::string arena() {
-  return std::string(GARCIA_BINARY_DIR) + "/arena";
-}
+using testing::arena_binary;
 
 // 2 allocators x 2 seeds on the default scenario, no image; lockstep (about 0.3 s an episode)
 // or `paced` (realtime at 4x: about 5 s, long enough to cancel a task in the middle of one).
@@ -111,7 +109,7 @@ std::string comparable_summary(const std::string& sweep_dir) {
 }
 
 int run(const std::string& args, std::string* out) {
-  return testing::run_command("'" + arena() + "' " + args, out);
+  return testing::run_command("'" + arena_binary() + "' " + args, out);
 }
 
 TEST(SlurmSweep, GivesTheSameSummaryAsTheLocalSweep) {

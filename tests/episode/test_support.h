@@ -93,6 +93,11 @@ inline int run_command(const std::string& command, std::string* output) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+#ifdef GARCIA_BINARY_DIR
+// The arena binary of this build (the tests that run it define GARCIA_BINARY_DIR).
+inline std::string arena_binary() { return std::string(GARCIA_BINARY_DIR) + "/arena"; }
+#endif
+
 // Validates a JSON file against schemas/<schema> with python3-jsonschema; "" when valid, else
 // the validator's output.
 inline std::string schema_errors(const std::string& schema, const std::string& document) {

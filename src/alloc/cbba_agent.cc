@@ -152,6 +152,16 @@ bool CbbaAgent::release_after_outbid() {
   return true;
 }
 
+void CbbaAgent::add_agent(int at) {
+  if (at < 0 || at > agents())
+    throw std::invalid_argument("cbba: agent index " + std::to_string(at) + " is outside 0.." +
+                                std::to_string(agents()));
+  if (self_ >= at) ++self_;
+  for (int& z : winners_)
+    if (z >= at) ++z;
+  timestamps_.insert(timestamps_.begin() + at, 0.0);
+}
+
 bool CbbaAgent::converged(double now, double quiet) const {
   return built_ && now - last_change_ >= quiet;
 }

@@ -31,6 +31,11 @@ class CbbaAgent {
   // as it was) for a sender out of range or itself, vectors of the wrong length, winners
   // outside -1..n-1, negative or non-finite bids, non-finite timestamps or a bad time.
   bool receive(int from, const CbbaMessage& message, double time);
+  // A new agent joins the index space at `at` (0..n): agents from `at` on, this one too, move
+  // up by one, in every winner and timestamp, so agents that order indices the same way (by
+  // address, over the wire) keep breaking ties alike. Throws std::invalid_argument if `at` is
+  // outside 0..n.
+  void add_agent(int at);
   // True once nothing has changed for `quiet` time units (e.g. diameter x round period).
   bool converged(double now, double quiet) const;
 

@@ -79,6 +79,39 @@ void put_part_header(std::string& out, std::uint32_t id, int part, int parts, in
   }
 }
 
+// A dotted IPv4 address field; anything else is a caller bug.
+void put_address(std::string& out, const std::string& a) {
+  if (a.empty() || a.find_first_not_of("0123456789.") != std::string::npos) {
+    throw std::invalid_argument("'" + a + "' is not a dotted IPv4 address");
+  }
+  out += a;
+}
+
+// |CBBA|iter|k|a|s...|m|y|w... (message.h QueryCbba).
+void put_cbba(std::string& out, const QueryCbba& b) {
+  if (b.times.size() != b.agents.size() || b.winners.size() != b.bids.size()) {
+    throw std::invalid_argument("CBBA: agents and times, bids and winners differ in length");
+  }
+  out += "|CBBA|";
+  put_int(out, b.iteration);
+  out += '|';
+  put_int(out, static_cast<long long>(b.agents.size()));
+  for (std::size_t k = 0; k < b.agents.size(); ++k) {
+    out += '|';
+    put_address(out, b.agents[k]);
+    out += '|';
+    put_double(out, b.times[k]);
+  }
+  out += '|';
+  put_int(out, static_cast<long long>(b.bids.size()));
+  for (std::size_t j = 0; j < b.bids.size(); ++j) {
+    out += '|';
+    put_double(out, b.bids[j]);
+    out += '|';
+    put_int(out, b.winners[j]);
+  }
+}
+
 }  // namespace
 
 std::string format_message(const Message& m, const FormatOptions& options) {
@@ -158,6 +191,16 @@ std::string format_message(const Message& m, const FormatOptions& options) {
         } else if constexpr (std::is_same_v<T, QueryIdle>) {
           out += "|IDLE|";
           put_int(out, b.rounds);
+        } else if constexpr (std::is_same_v<T, QueryCbba>) {
+          put_cbba(out, b);
+        } else if constexpr (std::is_same_v<T, QueryVfc>) {
+          out += "|VFC|";
+          put_address(out, b.vfc);
+        } else if constexpr (std::is_same_v<T, QueryRelay>) {
+          out += "|RELAY|";
+          put_int(out, b.hops);
+          out += '|';
+          out += b.inner;
         }
       },
       m.body);

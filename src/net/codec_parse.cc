@@ -219,6 +219,78 @@ class Parser {
     return entries(at + 3, what, &m->entries, m->total);
   }
 
+  bool address(std::size_t i, const char* what, std::string* out) {
+    if (!parse_ipv4(f_[i])) {
+      return reject(std::string(what) + " (field " + std::to_string(i) + ") " + quoted(f_[i]) +
+                    " is not a dotted IPv4 address");
+    }
+    out->assign(f_[i]);
+    return true;
+  }
+
+  // A real at field i that is finite and >= 0.
+  bool non_negative(std::size_t i, const char* what, double* v) {
+    if (!real(i, what, v)) return false;
+    if (*v < 0) return reject(std::string(what) + " (field " + std::to_string(i) + ") is negative");
+    return true;
+  }
+
+  // Q|ip|CBBA|iter|k|a|s...|m|y|w... (message.h QueryCbba).
+  bool cbba(QueryCbba* m) {
+    if (f_.n < 6) return reject("CBBA needs an iteration and an agent count (fields 3, 4)");
+    int k = 0;
+    if (!integer(3, "iteration", 0, 1'000'000'000, &m->iteration) ||
+        !integer(4, "agent count", 0, static_cast<int>(kMaxFields), &k)) {
+      return false;
+    }
+    const std::size_t at_m = 5 + 2 * static_cast<std::size_t>(k);  // the target count
+    if (f_.n <= at_m) return reject("CBBA announces " + std::to_string(k) + " agents, got fewer");
+    for (int a = 0; a < k; ++a) {
+      const std::size_t i = 5 + 2 * static_cast<std::size_t>(a);
+      m->agents.emplace_back();
+      m->times.emplace_back();
+      if (!address(i, "agent", &m->agents.back()) ||
+          !non_negative(i + 1, "timestamp", &m->times.back())) {
+        return false;
+      }
+    }
+    int tasks = 0;
+    if (!integer(at_m, "target count", 1, static_cast<int>(kMaxFields), &tasks)) return false;
+    const std::size_t want = at_m + 1 + 2 * static_cast<std::size_t>(tasks);
+    if (f_.n != want) {
+      return reject("CBBA announces " + std::to_string(tasks) + " targets (" +
+                    std::to_string(want) + " fields), got " + std::to_string(f_.n) + " fields");
+    }
+    for (int j = 0; j < tasks; ++j) {
+      const std::size_t i = at_m + 1 + 2 * static_cast<std::size_t>(j);
+      m->bids.emplace_back();
+      m->winners.emplace_back();
+      if (!non_negative(i, "bid", &m->bids.back()) ||
+          !integer(i + 1, "winner", -1, k - 1, &m->winners.back())) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // Q|ip|RELAY|hops|<message>: the inner message must parse and be a robot's vector or beacon.
+  bool relay(QueryRelay* m) {
+    if (f_.n < 6) return reject("RELAY needs a hop count and a message (fields 3, 4..)");
+    if (!integer(3, "hops", 2, 1'000'000, &m->hops)) return false;
+    const std::string_view last = f_[f_.n - 1];
+    const std::string_view inner(f_[4].data(),
+                                 static_cast<std::size_t>(last.data() + last.size() - f_[4].data()));
+    const ParseResult r = parse_message(inner, ctx_);
+    if (r.status != ParseStatus::kOk) return reject("RELAY's message: " + r.reason);
+    const Body& b = r.message.body;
+    if (!is_relayable(b)) {
+      return reject(std::string("RELAY carries ") + qualified_type_name(b) +
+                    ", not a BEACON, PREF, PREFC, XPREF, XPREFC or BID");
+    }
+    m->inner.assign(inner);
+    return true;
+  }
+
   bool control() {
     if (f_.n < 3) return reject("CONTROL message without a command (field 2)");
     std::string_view cmd = f_[2];
@@ -296,7 +368,8 @@ class Parser {
     std::string_view q = f_[2];
     Body& body = out_->message.body;
     if (q == "WHERE" || q == "WHAT" || q == "LOC" || q == "PREF" || q == "XPREF" || q == "BID" ||
-        q == "PREFC" || q == "XPREFC" || q == "DONE" || q == "IDLE") {
+        q == "PREFC" || q == "XPREFC" || q == "DONE" || q == "IDLE" || q == "CBBA" || q == "VFC" ||
+        q == "RELAY") {
       out_->type = "Q." + std::string(q);  // for counters, even when rejected
     }
     if (q == "WHERE") {
@@ -344,6 +417,18 @@ class Parser {
       QueryIdle m;
       if (!count(4, "IDLE") || !integer(3, "rounds", 0, 1'000'000'000, &m.rounds)) return false;
       body = m;
+    } else if (q == "CBBA") {
+      QueryCbba m;
+      if (!cbba(&m)) return false;
+      body = std::move(m);
+    } else if (q == "VFC") {
+      QueryVfc m;
+      if (!count(4, "VFC") || !address(3, "fusion centre", &m.vfc)) return false;
+      body = std::move(m);
+    } else if (q == "RELAY") {
+      QueryRelay m;
+      if (!relay(&m)) return false;
+      body = std::move(m);
     } else {
       out_->type = "Q.?";
       return ignore("unknown query " + quoted(q));

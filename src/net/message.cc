@@ -25,6 +25,9 @@ const char* type_name(const Body& body) {
         if constexpr (std::is_same_v<T, QueryPrefPart>) return b.iteration < 0 ? "PREFC" : "XPREFC";
         if constexpr (std::is_same_v<T, QueryDone>) return "DONE";
         if constexpr (std::is_same_v<T, QueryIdle>) return "IDLE";
+        if constexpr (std::is_same_v<T, QueryCbba>) return "CBBA";
+        if constexpr (std::is_same_v<T, QueryVfc>) return "VFC";
+        if constexpr (std::is_same_v<T, QueryRelay>) return "RELAY";
       },
       body);
 }
@@ -52,6 +55,9 @@ const char* qualified_type_name(const Body& body) {
         }
         if constexpr (std::is_same_v<T, QueryDone>) return "Q.DONE";
         if constexpr (std::is_same_v<T, QueryIdle>) return "Q.IDLE";
+        if constexpr (std::is_same_v<T, QueryCbba>) return "Q.CBBA";
+        if constexpr (std::is_same_v<T, QueryVfc>) return "Q.VFC";
+        if constexpr (std::is_same_v<T, QueryRelay>) return "Q.RELAY";
       },
       body);
 }
@@ -61,6 +67,12 @@ bool is_control(const Body& body) {
          std::holds_alternative<ControlTar>(body) || std::holds_alternative<ControlBegin>(body) ||
          std::holds_alternative<ControlStop>(body) || std::holds_alternative<ControlQuit>(body) ||
          std::holds_alternative<ControlTarPart>(body);
+}
+
+bool is_relayable(const Body& body) {
+  return std::holds_alternative<Beacon>(body) || std::holds_alternative<QueryPref>(body) ||
+         std::holds_alternative<QueryPrefPart>(body) ||
+         std::holds_alternative<QueryIterPref>(body) || std::holds_alternative<QueryBid>(body);
 }
 
 bool is_part(const Body& body) {

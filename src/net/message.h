@@ -110,6 +110,33 @@ struct QueryIdle {
   bool operator==(const QueryIdle&) const = default;
 };
 
+// Q|ip|CBBA|<iter>|<k>|a_0|s_0|...|a_k-1|s_k-1|<m>|y_0|w_0|...|y_m-1|w_m-1: one robot's
+// consensus-based bundle algorithm broadcast (docs/protocol.md, "CBBA"): the k robots it has
+// news of with their timestamps (sim seconds), then per target its winning bid y and winner w
+// (an index into the k robots, -1: none).
+struct QueryCbba {
+  int iteration = 0;                // the sender's broadcast count (for the tap; not used)
+  std::vector<std::string> agents;  // dotted IPv4 of the robots the vectors name
+  std::vector<double> times;        // s: per agent, when the sender last had news of it (>= 0)
+  std::vector<double> bids;         // y: per target, the highest bid it knows (>= 0)
+  std::vector<int> winners;         // z: per target, an index into agents, or -1
+  bool operator==(const QueryCbba&) const = default;
+};
+// Q|ip|VFC|<address>: the sender's virtual fusion centre is <address> (itself when it is one);
+// broadcast with each beacon when the team relays (docs/radio.md, "Fusion centres").
+struct QueryVfc {
+  std::string vfc;  // dotted IPv4
+  bool operator==(const QueryVfc&) const = default;
+};
+// Q|ip|RELAY|<hops>|<message>: a robot's message forwarded by a fusion centre or a robot between
+// groups; <message> is the original, whole (BEACON, PREF, PREFC, XPREF, XPREFC or BID, never a
+// RELAY), and <hops> the radio hops it has travelled when this copy is received.
+struct QueryRelay {
+  int hops = 2;       // 1 would be the original heard directly
+  std::string inner;  // the original message's wire text (without any tag)
+  bool operator==(const QueryRelay&) const = default;
+};
+
 // --- chunked extension (net/chunking.h): a TAR, PREF or XPREF too long for 512 bytes travels
 // as numbered parts; a receiver reassembles them (any order, repeats dropped). ---
 inline constexpr int kMaxChunkedEntries = kMaxRowsCols * kMaxRowsCols;  // targets t0..t9999
@@ -138,7 +165,8 @@ struct QueryPrefPart {
 using Body =
     std::variant<ControlMap, ControlLoc, ControlTar, ControlBegin, ControlStop, ControlQuit, Beacon,
                  QueryWhere, QueryWhat, QueryLoc, QueryPref, QueryIterPref, QueryBid,
-                 ControlTarPart, QueryPrefPart, QueryDone, QueryIdle>;
+                 ControlTarPart, QueryPrefPart, QueryDone, QueryIdle, QueryCbba, QueryVfc,
+                 QueryRelay>;
 
 struct Message {
   std::string sender;  // field 1: dotted IPv4 of the sender
@@ -149,6 +177,7 @@ struct Message {
 const char* type_name(const Body& body);  // "MAP", "LOC", "TAR", "BEGIN", ..., "BEACON", "PREF"
 bool is_control(const Body& body);        // a CONTROL|... message (from the host)
 bool is_part(const Body& body);           // a TARC / PREFC / XPREFC part (net/chunking.h)
+bool is_relayable(const Body& body);      // what a RELAY may carry: BEACON, PREF(C), XPREF(C), BID
 // Unambiguous name for counters and the tap: "CONTROL.MAP", "BEACON", "BEACON.LOC", "Q.PREF"...
 const char* qualified_type_name(const Body& body);
 const char* dir_name(Dir d);                       // "N", "NE", ..., "NW", "u"

@@ -158,6 +158,28 @@ TEST(CbbaAgent, TimestampsTakeTheSenderNowAndTheNewerOfTheRest) {
   EXPECT_EQ(a.timestamps(), (std::vector<double>{5, 5, 4}));
 }
 
+TEST(CbbaAgent, AnAgentJoiningBelowShiftsWinnersTimestampsAndSelf) {
+  CbbaAgent a = line_agent(1, 3, 1);  // agent 1 of 3
+  a.build_bundle(1);                  // wins task 0
+  CbbaMessage m{{0, 0, 7}, {kNone, kNone, 2}, {0, 0, 4}};
+  a.receive(2, m, 3);  // agent 2 holds task 2
+  a.add_agent(0);      // a new agent 0: self becomes 2, agent 2 becomes 3
+  EXPECT_EQ(a.self(), 2);
+  EXPECT_EQ(a.agents(), 4);
+  EXPECT_EQ(a.winners(), (std::vector<int>{2, kNone, 3}));
+  EXPECT_EQ(a.timestamps(), (std::vector<double>{0, 0, 3, 3}));  // self and sender at 3
+  a.add_agent(4);  // at the end: nothing moves
+  EXPECT_EQ(a.winners(), (std::vector<int>{2, kNone, 3}));
+  EXPECT_EQ(a.agents(), 5);
+  // The newcomer outbids it on task 0 (10.5 > 10): the task goes, and with it the bundle.
+  CbbaMessage from_new{{10.5, 0, 7}, {0, kNone, 3}, {5, 0, 0, 4, 0}};
+  EXPECT_TRUE(a.receive(0, from_new, 6));
+  EXPECT_EQ(a.winners()[0], 0);
+  EXPECT_TRUE(a.bundle().empty());
+  EXPECT_THROW(a.add_agent(6), std::invalid_argument);
+  EXPECT_THROW(a.add_agent(-1), std::invalid_argument);
+}
+
 TEST(CbbaAgent, RefusesBadMessagesAndKeepsItsState) {
   CbbaAgent a = line_agent(1, 3);
   a.build_bundle(1);

@@ -169,6 +169,11 @@ TEST(CodecRoundTrip, EveryMessageType) {
       msg(kRobot, QueryDone{{0, 99}}),
       msg(kRobot, QueryIdle{0}),
       msg(kRobot, QueryIdle{1'000'000'000}),
+      msg(kRobot, QueryCbba{7, {"127.0.0.10", "127.0.0.11"}, {1.5, 0}, {3012, 0, 17}, {1, -1, 0}}),
+      msg(kRobot, QueryCbba{0, {}, {}, {0}, {-1}}),
+      msg(kRobot, QueryVfc{"127.0.0.10"}),
+      msg(kRobot, QueryRelay{2, "Q|127.0.0.12|PREF|2|0.5|t0|1.25|t1"}),
+      msg(kRobot, QueryRelay{5, "BEACON|127.0.0.12|LOC|3|4|N"}),
   };
   for (Dir d : {Dir::kN, Dir::kNE, Dir::kE, Dir::kSE, Dir::kS, Dir::kSW, Dir::kW, Dir::kNW}) {
     all.push_back(msg(kRobot, QueryLoc{{1, 1}, d}));
@@ -217,6 +222,44 @@ TEST(CodecExtensions, WireFormats) {
   EXPECT_STREQ(qualified_type_name(QueryIdle{}), "Q.IDLE");
   EXPECT_STREQ(type_name(QueryIdle{}), "IDLE");
   EXPECT_FALSE(is_control(QueryDone{}));
+}
+
+TEST(CodecExtensions, ConsensusAndRelayWireFormats) {
+  EXPECT_EQ(format_message(msg(kRobot, QueryCbba{3, {"127.0.0.10"}, {2.25}, {4000, 0}, {0, -1}})),
+            "Q|192.168.3.17|CBBA|3|1|127.0.0.10|2.25|2|4000|0|0|-1");
+  EXPECT_EQ(format_message(msg(kRobot, QueryVfc{"10.0.0.1"})), "Q|192.168.3.17|VFC|10.0.0.1");
+  EXPECT_EQ(format_message(msg(kRobot, QueryRelay{3, "Q|10.0.0.2|BID|0|1|2.5"})),
+            "Q|192.168.3.17|RELAY|3|Q|10.0.0.2|BID|0|1|2.5");
+  EXPECT_TRUE(is_relayable(QueryPref{}));
+  EXPECT_TRUE(is_relayable(Beacon{}));
+  EXPECT_FALSE(is_relayable(QueryRelay{}));
+  EXPECT_FALSE(is_relayable(QueryWhat{}));
+  EXPECT_FALSE(is_relayable(ControlBegin{}));
+}
+
+TEST(CodecParse, MalformedConsensusAndRelaysAreRejectedWithAReason) {
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"Q|1.2.3.4|CBBA|0|1|1.2.3.5|1|1|5|1", "winner"},                 // index beyond k
+      {"Q|1.2.3.4|CBBA|0|1|1.2.3.5|-1|1|5|0", "negative"},              // a timestamp below 0
+      {"Q|1.2.3.4|CBBA|0|1|1.2.3.5|1|1|-5|0", "negative"},              // a bid below 0
+      {"Q|1.2.3.4|CBBA|0|1|nope|1|1|5|0", "IPv4"},                      // an agent not an address
+      {"Q|1.2.3.4|CBBA|0|2|1.2.3.5|1|1|5|0", "IPv4"},                   // fewer agents than k
+      {"Q|1.2.3.4|CBBA|0|0|2|5|-1", "fields"},                          // fewer targets than m
+      {"Q|1.2.3.4|CBBA|0|0|1|nan|-1", "finite"},                        // a bid that is not a number
+      {"Q|1.2.3.4|VFC|x", "IPv4"},                                      // a centre not an address
+      {"Q|1.2.3.4|VFC", "fields"},                                      // no centre
+      {"Q|1.2.3.4|RELAY|1|Q|1.2.3.5|PREF|1|0.5|t0", "hops"},            // 1 hop is not relayed
+      {"Q|1.2.3.4|RELAY|2|Q|1.2.3.5|WHAT|x", "RELAY's message"},        // inner malformed
+      {"Q|1.2.3.4|RELAY|2|CONTROL|1.2.3.5|BEGIN|x", "RELAY's message"},  // inner malformed
+      {"Q|1.2.3.4|RELAY|2|CONTROL|1.2.3.5|BEGIN", "not a BEACON"},      // a command relayed
+      {"Q|1.2.3.4|RELAY|2|Q|1.2.3.5|RELAY|2|BEACON|1.2.3.6", "not a BEACON"},  // nested
+      {"Q|1.2.3.4|RELAY|2|Q|1.2.3.5|WHERE", "not a BEACON"},            // a query relayed
+  };
+  for (const auto& [text, why] : bad) {
+    const ParseResult r = parse_message(text);
+    EXPECT_EQ(r.status, ParseStatus::kRejected) << text;
+    EXPECT_NE(r.reason.find(why), std::string::npos) << text << ": " << r.reason;
+  }
 }
 
 TEST(CodecExtensions, PartWireFormats) {

@@ -108,28 +108,55 @@ bool LockstepGate::quiescent_locked() const {
   return in_flight_ <= 0 && busy_ == 0;
 }
 
+std::string LockstepGate::busy_names_locked() const {
+  std::ostringstream who;
+  for (const auto& p : participants_) {
+    if (p.active && !p.parked) who << " '" << p.name << "'";
+  }
+  return who.str();
+}
+
 bool LockstepGate::await_quiescence() {
   if (options_.mode == ClockMode::kRealtime) return true;
   std::unique_lock<std::mutex> lock(mutex_);
-  // The watchdog is for a tick that is stuck (a lost datagram, a participant that hangs), not
-  // one that is slow: while messages are still being handled or participants still park, the
-  // count moves, and the World keeps waiting. Only a whole period without a change fires it.
+  // The watchdog is for a message lost in transit, not for a tick that is slow: while messages
+  // are still being handled or participants still park, the count moves, and the World keeps
+  // waiting. A busy participant is computing (or hung): it is waited for, never forced past,
+  // for a forced tick would change what it does; only stuck_after without any progress ends
+  // the run. With nobody busy, a whole period without a change forces the tick.
+  auto still = std::chrono::milliseconds(0);  // time without progress while someone is busy
+  auto next_note = std::chrono::milliseconds(10000);
   for (;;) {
     const std::int64_t in_flight = in_flight_;
     const int busy = busy_;
     if (cv_.wait_for(lock, options_.watchdog, [&] { return shutdown_ || quiescent_locked(); })) {
       return true;
     }
-    if (in_flight_ == in_flight && busy_ == busy) break;  // nothing moved for a whole period
-  }
-  std::ostringstream who;
-  for (const auto& p : participants_) {
-    if (p.active && !p.parked) who << " '" << p.name << "'";
+    if (in_flight_ != in_flight || busy_ != busy) {  // progress: start counting afresh
+      still = std::chrono::milliseconds(0);
+      next_note = std::chrono::milliseconds(10000);
+      continue;
+    }
+    if (busy_ == 0) break;  // nobody busy, a counted message never came: lost in transit
+    still += options_.watchdog;
+    if (options_.stuck_after.count() > 0 && still >= options_.stuck_after) {
+      stuck_ = busy_names_locked();
+      GARCIA_LOG(kError, "clock") << "lockstep: busy without progress for " << still.count()
+                                  << " ms:" << stuck_ << "; ending the run";
+      shutdown_locked();
+      return false;
+    }
+    if (still >= next_note) {
+      GARCIA_LOG(kWarn, "clock") << "lockstep: still waiting after " << still.count()
+                                 << " ms for" << busy_names_locked() << " (it is busy; the run "
+                                 << "ends if it makes no progress for " << options_.stuck_after.count()
+                                 << " ms)";
+      next_note += std::chrono::milliseconds(10000);
+    }
   }
   GARCIA_LOG(kWarn, "clock") << "lockstep watchdog: no progress towards quiescence for "
                              << options_.watchdog.count() << " ms (in flight " << in_flight_
-                             << ", busy:" << (who.str().empty() ? " none" : who.str())
-                             << "); forcing the tick and forgetting in-flight messages";
+                             << ", nobody busy); forcing the tick and forgetting in-flight messages";
   in_flight_ = 0;
   ++stats_.watchdog_fires;
   return false;
@@ -178,6 +205,15 @@ void LockstepGate::release_tick(SimNanos now) {
 
 void LockstepGate::shutdown() {
   std::lock_guard<std::mutex> lock(mutex_);
+  shutdown_locked();
+}
+
+std::string LockstepGate::stuck() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return stuck_;
+}
+
+void LockstepGate::shutdown_locked() {
   shutdown_ = true;
   const std::uint64_t one = 1;
   for (auto& p : participants_) {
@@ -196,6 +232,7 @@ LockstepGate::Stats LockstepGate::stats() const {
   std::lock_guard<std::mutex> lock(mutex_);
   Stats s = stats_;
   s.in_flight = in_flight_;
+  s.busy = busy_;
   return s;
 }
 

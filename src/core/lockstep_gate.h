@@ -4,7 +4,10 @@
 // lockstep: the World may advance one control tick only when every participant is parked
 // (nothing left to do at the current simulated time) and no message between in-process
 // endpoints is in flight. A wall-clock watchdog (logged) stops a lost datagram from freezing
-// the run. realtime: the World is paced at rtf times the wall clock; parking is not waited for.
+// the run: when nobody is busy and a counted message has not arrived for a whole period, the
+// tick is forced. A participant that is busy is never forced past, however long it computes
+// (a forced tick would change the run's result); one busy with no progress for stuck_after
+// ends the run: the gate shuts down and stuck() names it. realtime: the World is paced at rtf times the wall clock; parking is not waited for.
 //
 // Protocol for a participant (an agent thread):
 //   id = gate.join("robot 0");           // starts busy
@@ -43,13 +46,17 @@ class LockstepGate {
   struct Options {
     ClockMode mode = ClockMode::kLockstep;     // lockstep (default) or realtime
     double rtf = 1.0;                          // realtime: sim seconds per wall second
-    std::chrono::milliseconds watchdog{2000};  // lockstep: longest wait before forcing a tick
+    std::chrono::milliseconds watchdog{2000};  // lockstep: a message lost in transit: the
+                                               // longest wait before forcing a tick
+    std::chrono::milliseconds stuck_after{120000};  // lockstep: a busy participant without
+                                                    // progress this long ends the run
   };
 
   struct Stats {
     std::uint64_t ticks = 0;           // ticks released
     std::uint64_t watchdog_fires = 0;  // ticks forced by the watchdog
     std::int64_t in_flight = 0;        // messages counted and not yet handled
+    int busy = 0;                      // active participants not parked, now
     double lag_s = 0;                  // realtime: how far the World fell behind (wall s)
   };
 
@@ -86,7 +93,10 @@ class LockstepGate {
   // parked. realtime: first sleep until the wall clock reaches now / rtf.
   void release_tick(SimNanos now);
   void shutdown();            // stop waiting for anyone, wake everyone
-  bool is_shut_down() const;  // shutdown() was called
+  bool is_shut_down() const;  // shutdown() was called (or a participant was stuck)
+  // The participants that were busy without progress for stuck_after ("'robot 3'"), after
+  // which the gate shut down; empty while nobody was.
+  std::string stuck() const;
 
   Stats stats() const;  // counters, for the result file and logs
 
@@ -102,6 +112,8 @@ class LockstepGate {
     std::function<bool()> waker;  // set_waker
   };
   bool quiescent_locked() const;  // all active parked and nothing in flight
+  std::string busy_names_locked() const;  // " 'a' 'b'" of the active participants not parked
+  void shutdown_locked();                 // shutdown() with the lock held
 
   Options options_;
   mutable std::mutex mutex_;
@@ -110,6 +122,7 @@ class LockstepGate {
   std::int64_t in_flight_ = 0;
   int busy_ = 0;  // active participants not parked
   bool shutdown_ = false;
+  std::string stuck_;  // stuck(): who was busy without progress for stuck_after
   Stats stats_;
   std::chrono::steady_clock::time_point wall_start_;
   bool wall_started_ = false;

@@ -64,6 +64,12 @@ EpisodeRun run_episode(const CheckedScenario& checked, const EpisodeOptions& opt
   } catch (const std::runtime_error& e) {  // e.g. a thread that could not start
     throw EpisodeFailed(std::string("could not run: ") + e.what());
   }
+  if (const std::string stuck = rig.gate.stuck(); !stuck.empty()) {
+    throw EpisodeFailed("stuck: busy without progress for " +
+                        std::to_string(options.stuck_after.count() / 1000) + " s of wall time:" +
+                        stuck + " (lockstep waits for every robot; a run is never forced past "
+                        "one, so that its result does not depend on the machine's load)");
+  }
   return collect_result(s, rig, ran);
 }
 

@@ -46,6 +46,9 @@ struct EpisodeOptions {
   std::function<void(const EpisodeProgress&)> on_progress;
   std::chrono::milliseconds progress_every{250};  // wall time between progress reports
   std::chrono::milliseconds watchdog{2000};       // lockstep gate watchdog (wall time)
+  // Lockstep: a robot or host busy without progress this long ends the run "failed" (exit 5),
+  // naming it; it is never forced past (that would change the result). 0: wait for ever.
+  std::chrono::milliseconds stuck_after{120000};
   std::vector<InProcessAllocator> allocators;     // known to the checks and every robot
 };
 

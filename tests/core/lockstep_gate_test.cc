@@ -62,13 +62,48 @@ TEST(LockstepGate, InFlightMessagesHoldTheWorld) {
   EXPECT_EQ(gate.stats().in_flight, 0);
 }
 
+// A message lost in transit (counted, never handled) with nobody busy: the tick is forced.
 TEST(LockstepGate, WatchdogForcesTickAndCounts) {
   LockstepGate gate({ClockMode::kLockstep, 1.0, 100ms});
-  gate.join("stuck");
+  auto a = gate.join("a");
+  gate.message_sent(1);
+  gate.park(a);
   auto t0 = std::chrono::steady_clock::now();
   EXPECT_FALSE(gate.await_quiescence());
   EXPECT_GE(std::chrono::steady_clock::now() - t0, 100ms);
   EXPECT_EQ(gate.stats().watchdog_fires, 1u);
+  EXPECT_EQ(gate.stuck(), "");
+  EXPECT_FALSE(gate.is_shut_down());
+}
+
+// A busy participant is never forced past, however long it takes (a forced tick would change
+// what it does): one that computes for six watchdog periods is waited for...
+TEST(LockstepGate, ABusyParticipantIsWaitedForNotForced) {
+  LockstepGate gate({ClockMode::kLockstep, 1.0, 50ms, 5000ms});
+  auto a = gate.join("slow");
+  std::thread work([&] {
+    std::this_thread::sleep_for(300ms);
+    gate.park(a);
+  });
+  EXPECT_TRUE(gate.await_quiescence());
+  work.join();
+  EXPECT_EQ(gate.stats().watchdog_fires, 0u);
+  EXPECT_EQ(gate.stuck(), "");
+}
+
+// ... and one busy without any progress for stuck_after ends the run: the gate shuts down and
+// names it, with no tick forced.
+TEST(LockstepGate, AParticipantStuckForStuckAfterEndsTheRunNamingIt) {
+  LockstepGate gate({ClockMode::kLockstep, 1.0, 50ms, 300ms});
+  gate.join("robot 7");
+  auto b = gate.join("robot 8");
+  gate.park(b);
+  auto t0 = std::chrono::steady_clock::now();
+  EXPECT_FALSE(gate.await_quiescence());
+  EXPECT_GE(std::chrono::steady_clock::now() - t0, 300ms);
+  EXPECT_EQ(gate.stuck(), " 'robot 7'");
+  EXPECT_TRUE(gate.is_shut_down());
+  EXPECT_EQ(gate.stats().watchdog_fires, 0u);
 }
 
 // A slow tick is not a stuck one: messages handled one by one, each within the watchdog period
@@ -105,31 +140,36 @@ TEST(LockstepGate, LeftParticipantIsNotWaitedFor) {
 // (join, park twice, unpark, a tick, leave while busy or parked) must keep the count right.
 TEST(LockstepGate, BusyCountFollowsParkUnparkTickAndLeave) {
   LockstepGate gate({ClockMode::kLockstep, 1.0, 30ms});
+  auto busy = [&] { return gate.stats().busy; };
   auto a = gate.join("a");
   auto b = gate.join("b");
-  EXPECT_FALSE(gate.await_quiescence());  // both start busy
+  EXPECT_EQ(busy(), 2);  // both start busy
   gate.park(a);
   gate.park(a);  // a second park changes nothing
-  EXPECT_FALSE(gate.await_quiescence());
+  EXPECT_EQ(busy(), 1);
   gate.park(b);
+  EXPECT_EQ(busy(), 0);
   EXPECT_TRUE(gate.await_quiescence());
   gate.unpark(a);
   gate.unpark(a);
-  EXPECT_FALSE(gate.await_quiescence());
+  EXPECT_EQ(busy(), 1);
   gate.leave(a);  // busy when it left: no longer waited for
+  EXPECT_EQ(busy(), 0);
   EXPECT_TRUE(gate.await_quiescence());
   gate.release_tick(10'000'000);  // b is busy again
-  EXPECT_FALSE(gate.await_quiescence());
+  EXPECT_EQ(busy(), 1);
   gate.park(b);
   EXPECT_TRUE(gate.await_quiescence());
   gate.leave(b);  // parked when it left
   gate.park(b);   // a late park of a participant that left counts for nothing
   gate.unpark(b);
+  EXPECT_EQ(busy(), 0);
   EXPECT_TRUE(gate.await_quiescence());
   auto c = gate.join("c");
-  EXPECT_FALSE(gate.await_quiescence());
+  EXPECT_EQ(busy(), 1);
   gate.park(c);
   EXPECT_TRUE(gate.await_quiescence());
+  EXPECT_EQ(gate.stats().watchdog_fires, 0u);
 }
 
 TEST(LockstepGate, AgentsSeeEveryTickInOrder) {

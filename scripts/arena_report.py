@@ -3,8 +3,9 @@
 are embedded, it opens from disk), one PNG per plot beside it, and report-data.json with the
 numbers every plot was drawn from. Run by `arena report DIR`; needs python3-matplotlib.
 
-Sweep (DIR/summary.csv): each metric (and, for missions, makespan, latency, wasted travel) against each varied axis (replan, planner, arena, robots, targets,
-loss), one line per allocator (or per planner when only one allocator was swept), mean over
+Sweep (DIR/summary.csv): each metric (robots on their target, valid assignments and agreement
+as shares of the episodes, and the rest; for missions, makespan, latency, wasted travel too)
+against each varied axis (replan, planner, arena, robots, targets, loss, radio range), one line per allocator (or per planner when only one allocator was swept), mean over
 the episodes of each point with its 95% confidence interval (Student t over seeds and the
 other axes; an axis that varies with another, as targets set to "robots", is plotted once); with no varied axis, one bar per series. Means cover every episode that ran to an
 outcome, failed ones included; a table per condition counts failures by outcome.
@@ -28,6 +29,8 @@ T975 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2
 # Metrics of summary.csv: column, label, unit.
 METRICS = [
     ("reached_pct", "robots on their target", "%"),
+    ("valid_pct", "valid assignments (no target twice)", "%"),
+    ("agreement_pct", "agreement (every robot's view the same)", "%"),
     ("cost_gap_m", "cost gap to the optimum", "m"),
     ("decision_sim_s", "decision time (simulated)", "s"),
     ("messages", "messages per episode", ""),
@@ -43,10 +46,12 @@ MISSION_METRICS = [
 ]
 # Every metric is a count, a length, a time or a share: none is below 0, and a share is at
 # most 100%. A mean's symmetric interval can cross those bounds; the plots clip it there.
-BOUNDS = {"reached_pct": (0.0, 100.0)}
+BOUNDS = {"reached_pct": (0.0, 100.0), "valid_pct": (0.0, 100.0), "agreement_pct": (0.0, 100.0)}
 DEFAULT_BOUNDS = (0.0, None)
-NUMERIC_AXES = {"robots", "targets", "loss"}
-AXES = ["replan", "planner", "arena", "robots", "targets", "loss"]
+NUMERIC_AXES = {"robots", "targets", "loss", "radio_range"}
+AXES = ["replan", "planner", "arena", "robots", "targets", "loss", "radio_range"]
+# summary.csv's flag columns: "true", "false", or "n/a" (no decision: counted as neither).
+FLAG_METRICS = {"valid_pct": "valid", "agreement_pct": "agreement"}
 
 
 def stat(values):
@@ -75,8 +80,11 @@ def episode_metrics(row):
     out = {}
     reached, of = number(row.get("reached")), number(row.get("with_target"))
     out["reached_pct"] = 100.0 * reached / of if reached is not None and of else None
+    for metric, col in FLAG_METRICS.items():
+        v = row.get(col, "")
+        out[metric] = 100.0 if v == "true" else 0.0 if v in ("false", "n/a") else None
     for col, _, _ in METRICS + MISSION_METRICS:
-        if col != "reached_pct":
+        if col != "reached_pct" and col not in FLAG_METRICS:
             out[col] = number(row.get(col))
     return out
 

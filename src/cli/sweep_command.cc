@@ -1,5 +1,5 @@
 // `arena sweep SPEC.json`: the cartesian product allocators (and allocator_plugins) x replans x
-// planners x arenas x robots x targets x seeds x loss (docs/sweeps.md), each episode an `arena run` child process with its own ports and loopback block, up to the
+// planners x arenas x robots x targets x seeds x loss x radio ranges (docs/sweeps.md), each episode an `arena run` child process with its own ports and loopback block, up to the
 // number of cores at a time. Writes summary.csv (one row per episode, failures with their
 // reason) and aggregate.csv (per group of varied axis values) and prints the aggregate table. Exit
 // 0 when every episode ran to an outcome (whatever it was), 5 when one crashed, was killed or wrote
@@ -106,14 +106,17 @@ CLI::App* add_sweep_command(CLI::App& app) {
       "sweep",
       "Run the cartesian product of a sweep spec (schemas/sweep.schema.json, docs/sweeps.md) "
       "as parallel `arena run` processes. Axes (a left-out one keeps the base scenario's "
-      "value): allocators (built-in names) and allocator_plugins (shared libraries: each "
-      "plugin's allocator joins the allocators axis), replans (mission.replan: none, on-idle, "
-      "autonomous, on-change), planners, arenas, robots (counts), targets (counts, or "
-      "\"robots\"), seeds (a list, or {\"from\", \"count\"}), loss (rates). Paths in the spec "
+      "value): allocators (built-in names; NAME+vfc with relays through fusion centres) and "
+      "allocator_plugins (shared libraries: each plugin's allocator joins the allocators "
+      "axis), replans (mission.replan: none, on-idle, autonomous, on-change), planners, "
+      "arenas, robots (counts), targets (counts, or \"robots\"), seeds (a list, or "
+      "{\"from\", \"count\"}), loss (rates), radio_ranges (radio.range_m in metres; a "
+      "perfect base radio becomes a disc). Paths in the spec "
       "(base, allocator_plugins, out) are relative to the spec file's directory; --out is "
       "relative to the current directory. Writes into out: "
       "summary.csv (one row per episode, a failed one with its reason) and aggregate.csv "
       "(one row per combination of the varied axes, seeds as replicates: counts, reached %, "
+      "agreement % and valid %, "
       "and mean, sd and 95% CI of cost gap, decision time, messages, collisions, path length "
       "and time to reach over every episode with an outcome). Exit "
       "status: 0 every episode ran to an outcome (completed or not: see summary.csv), 5 an "

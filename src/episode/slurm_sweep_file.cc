@@ -20,7 +20,8 @@ json episode_json(const SweepEpisode& e) {
               {"allocator", e.allocator}, {"robots", e.robots},
               {"targets", e.targets},     {"seed", e.seed},
               {"loss", e.loss},           {"dir", e.scenario.outputs.dir},
-              {"planner", e.planner},     {"arena", e.arena}};
+              {"planner", e.planner},     {"arena", e.arena},
+              {"radio_range", e.radio_range}};
 }
 
 json submission_json(const SlurmSubmission& s) {
@@ -84,6 +85,7 @@ SlurmSweep read_slurm_sweep(const std::string& dir) {
       // Absent in files written before the planner and arena axes: the scenario's values.
       ep.planner = e.value("planner", ep.scenario.planner);
       ep.arena = e.value("arena", ep.scenario.arena);
+      ep.radio_range = e.value("radio_range", 0.0);  // absent before the radio_ranges axis
       ep.scenario.outputs.dir = e.at("dir").get<std::string>();
       if (ep.index != static_cast<int>(s.episodes.size()) || ep.id.empty() ||
           ep.id.find('/') != std::string::npos) {

@@ -151,6 +151,14 @@ double GroupAggregate::reached_pct() const {
   return robots_with_target > 0 ? 100.0 * robots_reached / robots_with_target : 0;
 }
 
+double GroupAggregate::agreement_pct() const {
+  return with_result > 0 ? 100.0 * agreed / with_result : 0;
+}
+
+double GroupAggregate::valid_pct() const {
+  return with_result > 0 ? 100.0 * valid / with_result : 0;
+}
+
 std::vector<GroupAggregate> aggregate(const std::vector<SweepRow>& rows) {
   std::vector<GroupAggregate> agg;
   std::vector<Samples> samples;
@@ -159,7 +167,8 @@ std::vector<GroupAggregate> aggregate(const std::vector<SweepRow>& rows) {
     auto it = std::find_if(agg.begin(), agg.end(), [&](const GroupAggregate& a) {
       return a.allocator == e.allocator && a.replan == e.replan && a.planner == e.planner &&
              a.arena == e.arena &&
-             a.robots == e.robots && a.targets == e.targets && a.loss == e.loss;
+             a.robots == e.robots && a.targets == e.targets && a.loss == e.loss &&
+             a.radio_range == e.radio_range;
     });
     if (it == agg.end()) {
       GroupAggregate g;
@@ -170,6 +179,7 @@ std::vector<GroupAggregate> aggregate(const std::vector<SweepRow>& rows) {
       g.robots = e.robots;
       g.targets = e.targets;
       g.loss = e.loss;
+      g.radio_range = e.radio_range;
       agg.push_back(g);
       samples.emplace_back();
       it = agg.end() - 1;
@@ -188,10 +198,14 @@ std::vector<GroupAggregate> aggregate(const std::vector<SweepRow>& rows) {
     }
     if (!have) continue;
     if (outcome == "not_reached") ++it->not_reached;
-    if (r.result.contains("valid") && r.result["valid"].is_boolean() &&
-        !r.result["valid"].get<bool>()) {
-      ++it->invalid;
-    }
+    const auto flag = [&](const char* k) -> std::optional<bool> {
+      if (!r.result.contains(k) || !r.result[k].is_boolean()) return std::nullopt;
+      return r.result[k].get<bool>();
+    };
+    if (flag("valid") == false) ++it->invalid;
+    ++it->with_result;
+    if (flag("agreement") == true) ++it->agreed;
+    if (flag("valid") == true) ++it->valid;
     it->robots_reached += reached_count(r.result, "robots");
     it->robots_with_target += reached_count(r.result, "of");
     if (ran_to_outcome(r)) add_episode(r.result, &s);
@@ -225,7 +239,7 @@ void write_aggregate_csv(const std::vector<GroupAggregate>& agg, const std::stri
          "failed,crashed,invalid,robots_reached,robots_with_target,reached_pct";
   for (const char* s : kStats)
     out << ',' << s << "_n," << s << "_mean," << s << "_sd," << s << "_ci95";
-  out << ",failure_outcomes,replan\n";
+  out << ",failure_outcomes,replan,radio_range,agreement_pct,valid_pct\n";
   for (const GroupAggregate& a : agg) {
     out << csv_field(a.allocator) << ',' << csv_field(a.planner) << ',' << csv_field(a.arena) << ','
         << a.robots << ',' << a.targets << ',' << fmt(a.loss) << ',' << a.episodes << ','
@@ -237,7 +251,9 @@ void write_aggregate_csv(const std::vector<GroupAggregate>& agg, const std::stri
                           &a.makespan_s, &a.latency_mean_s, &a.wasted_m}) {
       out << ',' << s->n << ',' << fmt(s->mean) << ',' << fmt(s->sd) << ',' << fmt(s->ci95);
     }
-    out << ',' << csv_field(a.failures_text()) << ',' << csv_field(a.replan) << '\n';
+    out << ',' << csv_field(a.failures_text()) << ',' << csv_field(a.replan) << ','
+        << (a.radio_range > 0 ? fmt(a.radio_range) : "") << ',' << fmt(a.agreement_pct()) << ','
+        << fmt(a.valid_pct()) << '\n';
   }
   if (!out) throw std::runtime_error("error writing " + path);
 }
@@ -256,6 +272,7 @@ std::string format_aggregate_table(const std::vector<GroupAggregate>& agg) {
   const bool v_robots = !agg.empty() && varies([](const auto& a) { return a.robots; });
   const bool v_targets = !agg.empty() && varies([](const auto& a) { return a.targets; });
   const bool v_loss = !agg.empty() && varies([](const auto& a) { return a.loss; });
+  const bool v_range = !agg.empty() && varies([](const auto& a) { return a.radio_range; });
   std::vector<std::string> names;
   std::size_t width = 5;
   for (const GroupAggregate& a : agg) {
@@ -266,6 +283,7 @@ std::string format_aggregate_table(const std::vector<GroupAggregate>& agg) {
     if (v_robots) n += " r" + std::to_string(a.robots);
     if (v_targets) n += " t" + std::to_string(a.targets);
     if (v_loss) n += " l" + fmt(a.loss);
+    if (v_range) n += " " + fmt(a.radio_range) + "m";
     width = std::max(width, n.size());
     names.push_back(n);
   }
@@ -283,9 +301,10 @@ std::string format_aggregate_table(const std::vector<GroupAggregate>& agg) {
                   "ci95", "latency_s", "ci95", "wasted_m", "ci95");
   } else {
     std::snprintf(line, sizeof line,
-                  "%-*s %8s %9s %8s %11s %6s %8s %8s %10s %9s %8s %9s %10s %8s\n", w, "group",
-                  "episodes", "completed", "reached%", "not_reached", "failed", "crashed",
-                  "invalid", "gap_m", "gap_ci95", "path_m", "reach_s", "collisions", "robot-robot");
+                  "%-*s %8s %9s %8s %7s %7s %11s %6s %8s %8s %10s %9s %8s %9s %10s %8s\n", w,
+                  "group", "episodes", "completed", "reached%", "agree%", "valid%", "not_reached",
+                  "failed", "crashed", "invalid", "gap_m", "gap_ci95", "path_m", "reach_s",
+                  "collisions", "robot-robot");
   }
   out += line;
   for (std::size_t i = 0; i < agg.size(); ++i) {
@@ -297,11 +316,12 @@ std::string format_aggregate_table(const std::vector<GroupAggregate>& agg) {
                     a.makespan_s.mean, a.makespan_s.ci95, a.latency_mean_s.mean,
                     a.latency_mean_s.ci95, a.wasted_m.mean, a.wasted_m.ci95);
     } else {
-      std::snprintf(line, sizeof line,
-                    "%-*s %8d %9d %8.1f %11d %6d %8d %8d %10.3f %9.3f %8.2f %9.1f %10.2f %8.2f\n",
-                    w, names[i].c_str(), a.episodes, a.completed, a.reached_pct(), a.not_reached,
-                    a.failed, a.crashed, a.invalid, a.gap_m.mean, a.gap_m.ci95, a.path_m.mean,
-                    a.reach_s.mean, a.collisions.mean, a.robot_collisions.mean);
+      std::snprintf(
+          line, sizeof line,
+          "%-*s %8d %9d %8.1f %7.1f %7.1f %11d %6d %8d %8d %10.3f %9.3f %8.2f %9.1f %10.2f %8.2f\n",
+          w, names[i].c_str(), a.episodes, a.completed, a.reached_pct(), a.agreement_pct(),
+          a.valid_pct(), a.not_reached, a.failed, a.crashed, a.invalid, a.gap_m.mean, a.gap_m.ci95,
+          a.path_m.mean, a.reach_s.mean, a.collisions.mean, a.robot_collisions.mean);
     }
     out += line;
   }

@@ -28,6 +28,7 @@ struct GroupAggregate {
   std::string replan;  // mission.replan of its rows
   int robots = 0, targets = 0;
   double loss = 0;
+  double radio_range = 0;  // radio.range_m of its rows (0: no radio_ranges axis)
   // Counts over every row of the group.
   int episodes = 0;            // rows
   int completed = 0;           // outcome completed (exit 0)
@@ -36,6 +37,11 @@ struct GroupAggregate {
   int failed = 0;              // exited without a result (could not run; row_outcome "failed")
   int crashed = 0;             // did not exit: signal, wall-clock kill, lost array task
   int invalid = 0;             // rows whose result says valid false
+  int with_result = 0;         // rows with a result.json
+  int agreed = 0;              // of those, agreement true (every robot decided, views equal)
+  int valid = 0;               // of those, valid true (every robot decided, no target twice)
+  double agreement_pct() const;  // 100 * agreed / with_result (0 if none)
+  double valid_pct() const;      // 100 * valid / with_result (0 if none)
   int robots_reached = 0;      // robots that reached their target (rows with a result)
   int robots_with_target = 0;  // robots that had a target (same rows)
   double reached_pct() const;  // 100 * robots_reached / robots_with_target (0 if none)

@@ -82,7 +82,20 @@ struct PointAxes {
   int robots = 0, targets = 0;
   std::uint64_t seed = 0;
   double loss = 0;
+  double radio_range = 0;  // 0: the base's
 };
+
+// An allocators-axis entry: the allocator's name, and "+vfc" after it for radio.vfc on (the
+// only option parse_sweep_spec lets through).
+struct AllocatorEntry {
+  std::string name;
+  bool vfc = false;
+};
+AllocatorEntry parse_allocator_entry(const std::string& entry) {
+  const std::size_t plus = entry.find('+');
+  if (plus == std::string::npos) return {entry, false};
+  return {entry.substr(0, plus), true};  // the spec's reader allowed only "+vfc"
+}
 
 // Point `k` of the sweep with its own ports and loopback block 127.<a>.<b>.x, the axis values
 // applied as `arena run` applies its options.
@@ -97,6 +110,8 @@ SweepEpisode make_point(const SweepSpec& spec, const Catalog& catalog,
   e.targets = p.targets > 0 ? p.targets : static_cast<int>(b.targets.size());
   e.seed = p.seed;
   e.loss = p.loss;
+  e.radio_range = p.radio_range;
+  const AllocatorEntry entry = parse_allocator_entry(p.allocator);
   char id[64];
   std::snprintf(id, sizeof id, "%04d", k);
   std::string axes = "-" + p.allocator;
@@ -105,6 +120,7 @@ SweepEpisode make_point(const SweepSpec& spec, const Catalog& catalog,
   if (!spec.arenas.empty()) axes += "-" + p.arena;
   e.id = std::string(id) + axes + "-r" + std::to_string(e.robots) + "-t" +
          std::to_string(e.targets) + "-s" + std::to_string(p.seed) + "-l" + format_loss(p.loss);
+  if (!spec.radio_ranges.empty()) e.id += "-rr" + format_loss(p.radio_range);
   const int udp = spec.base_port + 2 * k;
   if (udp + 1 > 65535) {
     throw std::invalid_argument("sweep spec: base_port: " + std::to_string(k + 1) +
@@ -117,10 +133,15 @@ SweepEpisode make_point(const SweepSpec& spec, const Catalog& catalog,
       "127." + std::to_string(1 + k / 256) + "." + std::to_string(k % 256) + ".";
   point.network.robot_base = block + "10";
   ScenarioOverrides o;
-  if (p.allocator != b.allocator.name) o.allocator = p.allocator;
-  if (const auto it = plugin_of.find(p.allocator); it != plugin_of.end()) {
-    o.allocator = p.allocator;
+  if (entry.name != b.allocator.name) o.allocator = entry.name;
+  if (const auto it = plugin_of.find(entry.name); it != plugin_of.end()) {
+    o.allocator = entry.name;
     o.allocator_plugin = it->second;
+  }
+  if (entry.vfc) o.vfc = true;
+  if (p.radio_range > 0) {
+    o.radio_range = p.radio_range;
+    if (b.radio.model == "perfect") o.radio = "disc";  // a range needs a model that has one
   }
   if (p.planner != b.planner) o.planner = p.planner;
   o.replan = p.replan;
@@ -176,6 +197,10 @@ SweepSpec parse_sweep_spec(const json& j, const std::string& spec_dir) {
   }
   s.allocators = read_list<std::string>(r, "allocators", [](const std::string& a, auto& f) {
     if (a.empty()) bad(f, "must not be empty");
+    const std::size_t plus = a.find('+');
+    if (plus != std::string::npos && a.substr(plus + 1) != "vfc") {
+      bad(f, "'" + a + "': after '+' only vfc (relays through fusion centres) may follow");
+    }
   });
   s.allocator_plugins =
       read_list<std::string>(r, "allocator_plugins", [](const std::string& a, auto& f) {
@@ -219,6 +244,10 @@ SweepSpec parse_sweep_spec(const json& j, const std::string& spec_dir) {
   s.loss = read_list<double>(r, "loss", [](double l, auto& f) {
     if (!(l >= 0 && l < 1)) bad(f, "a loss rate is a probability in [0, 1)");
   });
+  s.radio_ranges = read_list<double>(r, "radio_ranges", [](double m, auto& f) {
+    if (!(m > 0 && m < 1e6)) bad(f, "a radio range is a distance in metres, > 0");
+  });
+
   r.get("out", &s.out);
   if (s.out.empty()) r.fail("out", "must not be empty");
   s.out = spec_path(spec_dir, s.out);  // like base: relative to the spec, given or default
@@ -266,23 +295,26 @@ std::vector<SweepEpisode> expand_sweep(const SweepSpec& spec, const Catalog& cat
       spec.seeds.empty() ? std::vector<std::uint64_t>{b.seed} : spec.seeds;
   const std::vector<double> losses =
       spec.loss.empty() ? std::vector<double>{b.network.loss} : spec.loss;
+  const std::vector<double> ranges =
+      spec.radio_ranges.empty() ? std::vector<double>{0} : spec.radio_ranges;  // 0: the base's
 
   // The product, last axis fastest: an odometer over the axis sizes.
   const std::size_t sizes[] = {allocators.size(), replans.size(), planners.size(),
                                arenas.size(),     robots.size(),  targets.size(),
-                               seeds.size(),      losses.size()};
+                               seeds.size(),      losses.size(), ranges.size()};
   std::size_t total = 1;
   for (std::size_t n : sizes) total *= n;
   std::vector<SweepEpisode> out;
   for (std::size_t k = 0; k < total; ++k) {
-    std::size_t idx[8];
+    std::size_t idx[9];
     std::size_t rest = k;
-    for (int a = 7; a >= 0; --a) {
+    for (int a = 8; a >= 0; --a) {
       idx[a] = rest % sizes[a];
       rest /= sizes[a];
     }
     PointAxes p{allocators[idx[0]], replans[idx[1]], planners[idx[2]], arenas[idx[3]],
-                robots[idx[4]],     targets[idx[5]], seeds[idx[6]],    losses[idx[7]]};
+                robots[idx[4]],     targets[idx[5]], seeds[idx[6]],    losses[idx[7]],
+                ranges[idx[8]]};
     if (spec.targets_as_robots) {
       p.targets = p.robots > 0 ? p.robots : static_cast<int>(b.robots.size());
     }

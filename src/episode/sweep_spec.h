@@ -1,5 +1,5 @@
 // A sweep: the cartesian product allocators x replan policies x planners x arenas x robot counts
-// x target counts x seeds x loss rates over a base scenario (schemas/sweep.schema.json). Each point becomes one
+// x target counts x seeds x loss rates x radio ranges over a base scenario (schemas/sweep.schema.json). Each point becomes one
 // episode scenario with its own UDP/TCP ports and its own loopback address block, so parallel
 // episodes never hear each other (UDP broadcast on loopback reaches every socket bound to the
 // port).
@@ -30,6 +30,7 @@ struct SweepSpec {
   bool targets_as_robots = false;    // "targets": "robots": as many targets as robots
   std::vector<std::uint64_t> seeds;  // empty: the base's seed only
   std::vector<double> loss;          // loss rates; empty: the base's loss only
+  std::vector<double> radio_ranges;  // radio.range_m values (m); empty: the base's radio only
   std::string out = "sweep-out";     // output directory, one sub-directory per episode
                                      // (once parsed: relative to the spec's directory)
   int jobs = 0;                      // parallel processes; 0 = number of cores
@@ -42,7 +43,7 @@ struct SweepEpisode {
   int index = 0;          // 0-based, in product order
   std::string id;         // directory name: "0003-column-decided-r3-t4-s1-l0.1", with
                           // "-astar-obstacles" after the allocator when those axes are given
-  std::string allocator;  // axis values of this point
+  std::string allocator;  // axis values of this point ("name+vfc": with radio.vfc on)
   std::string replan;     // mission.replan as a name ("none", "on-idle", ...)
   std::string planner;    // the planner the scenario names ("auto" resolves per arena)
   std::string arena;
@@ -50,6 +51,7 @@ struct SweepEpisode {
   int targets = 0;
   std::uint64_t seed = 0;
   double loss = 0;
+  double radio_range = 0;  // radio.range_m (0: the spec has no radio_ranges axis)
   Scenario scenario;  // the full scenario (outputs.dir = <out>/<id>)
 };
 
@@ -61,7 +63,7 @@ SweepSpec parse_sweep_spec(const nlohmann::json& j, const std::string& spec_dir)
 SweepSpec load_sweep_spec_file(const std::string& path);  // read and parse a file
 
 // Expand into episodes (product order: allocator, replan, planner, arena, robots, targets, seed,
-// loss; the last varies fastest; the id names replan, planner and arena only when the spec lists
+// loss, radio range; the last varies fastest; the id names replan, planner and arena only when the spec lists
 // them); every
 // point is checked against `catalog`. Throws if a point cannot be built (an unknown allocator, too
 // many robots for the map, ports run out).

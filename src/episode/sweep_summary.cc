@@ -99,7 +99,7 @@ void write_summary_csv(const std::vector<SweepRow>& rows, const std::string& pat
          "max_distance_to_target_m,sim_time_s,wall_time_s,rtf,dir,reached,with_target,planner,"
          "arena,robot_collisions,path_m,reach_s,makespan_s,latency_mean_s,latency_max_s,wait_mean_"
          "s,"
-         "wasted_m,rounds,interruptions,messages_per_served,replan\n";
+         "wasted_m,rounds,interruptions,messages_per_served,replan,radio_range\n";
   for (const SweepRow& r : rows) {
     const SweepEpisode& e = r.episode;
     const json& j = r.result;
@@ -148,7 +148,8 @@ void write_summary_csv(const std::vector<SweepRow>& rows, const std::string& pat
     } else {
       out << ",,,,,,,,,,";
     }
-    out << ',' << csv_field(e.replan) << '\n';
+    out << ',' << csv_field(e.replan) << ',' << (e.radio_range > 0 ? fmt(e.radio_range) : "")
+        << '\n';
   }
   if (!out) throw std::runtime_error("error writing " + path);
 }

@@ -65,7 +65,7 @@ TEST(ReportCommand, SweepReportHasOnePlotPerMetricWithASeriesPerAllocator) {
   EXPECT_EQ(data["episodes"], 8);
   EXPECT_EQ(data["series_axis"], "allocator");
   EXPECT_EQ(data["varied_axes"], json::array({"robots"}));
-  ASSERT_EQ(data["plots"].size(), 7u);  // every metric against the one varied axis
+  ASSERT_EQ(data["plots"].size(), 9u);  // every metric against the one varied axis
   std::set<std::string> metrics;
   const std::string html = testing::read_file(tmp.file("sw/report.html"));
   for (const json& p : data["plots"]) {
@@ -86,10 +86,14 @@ TEST(ReportCommand, SweepReportHasOnePlotPerMetricWithASeriesPerAllocator) {
   }
   EXPECT_EQ(metrics.count("reached_pct"), 1u);
   EXPECT_EQ(metrics.count("cost_gap_m"), 1u);
-  // Every robot of this easy layout reaches its target: 100% at both sizes.
+  EXPECT_EQ(metrics.count("valid_pct"), 1u);
+  EXPECT_EQ(metrics.count("agreement_pct"), 1u);
+  // Every robot of this easy layout reaches its target, and every run agrees on a valid
+  // assignment: 100% at both sizes.
   for (const json& p : data["plots"]) {
-    if (p["metric"] != "reached_pct") continue;
-    for (const json& s : p["series"]) EXPECT_EQ(s["mean"], json::array({100.0, 100.0}));
+    const std::string m = p["metric"];
+    if (m != "reached_pct" && m != "valid_pct" && m != "agreement_pct") continue;
+    for (const json& s : p["series"]) EXPECT_EQ(s["mean"], json::array({100.0, 100.0})) << m;
   }
   EXPECT_NE(html.find("<h2>Conditions</h2>"), std::string::npos);
 }

@@ -94,8 +94,8 @@ TEST_F(ShippedTest, EveryShippedScenarioHasItsTest) {
                                          "wall-path-costs.json", "rogue-robot.json",
                                          // missions: mission_driver_test.cc runs them
                                          "mission-12-tasks.json", "robot-failure.json",
-                                         // the radio: radio_episode_test.cc runs it
-                                         "radio-split.json"};
+                                         // the radio: radio_episode_test.cc runs them
+                                         "radio-split.json", "radio-range-base.json"};
   int episodes = 0;
   for (const fs::path& p : shipped_json()) {
     if (is_sweep_spec(p)) continue;
@@ -197,7 +197,8 @@ TEST_F(ShippedTest, TheSweepSpecLoadsAndExpands) {
                           std::max<std::size_t>(1, spec.robots.size()) *
                           std::max<std::size_t>(1, spec.targets.size()) *
                           std::max<std::size_t>(1, spec.seeds.size()) *
-                          std::max<std::size_t>(1, spec.loss.size());
+                          std::max<std::size_t>(1, spec.loss.size()) *
+                          std::max<std::size_t>(1, spec.radio_ranges.size());
     EXPECT_EQ(episodes.size(), product);
     std::set<int> ports;
     std::set<std::string> ids;

@@ -160,8 +160,10 @@ TEST(SweepAggregate, ReplanPoliciesGroupApartAndTheTableShowsMissionTotals) {
   testing::TempDir tmp("aggregate-replan");
   write_aggregate_csv(agg, tmp.file("aggregate.csv"));
   const std::string csv = testing::read_file(tmp.file("aggregate.csv"));
-  EXPECT_NE(csv.find(",failure_outcomes,replan\n"), std::string::npos) << csv;
-  EXPECT_NE(csv.find(",on-change\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",failure_outcomes,replan,radio_range,agreement_pct,valid_pct\n"),
+            std::string::npos)
+      << csv;
+  EXPECT_NE(csv.find(",on-change,,"), std::string::npos) << csv;
 }
 
 }  // namespace

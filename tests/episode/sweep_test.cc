@@ -145,6 +145,36 @@ TEST(SweepSpec, ReplanAxisSetsTheMissionPolicyAndNamesTheEpisodes) {
   }
 }
 
+TEST(SweepSpec, RadioRangesAndVfcAllocatorsSetTheRadio) {
+  json j = spec_2x2x2("sw");
+  j["allocators"] = {"column-decided", "column-decided+vfc"};
+  j["robots"] = {3};
+  j["seeds"] = {1};
+  j["radio_ranges"] = {1.5, 4};
+  const auto eps =
+      expand_sweep(parse_sweep_spec(j, "."), builtin_catalog(default_models_dir()));
+  ASSERT_EQ(eps.size(), 4u);  // allocator slowest, the range fastest
+  EXPECT_EQ(eps[0].allocator, "column-decided");
+  EXPECT_EQ(eps[3].allocator, "column-decided+vfc");
+  EXPECT_EQ(eps[3].scenario.allocator.name, "column-decided") << "+vfc is not part of the name";
+  EXPECT_FALSE(eps[0].scenario.radio.vfc);
+  EXPECT_TRUE(eps[3].scenario.radio.vfc);
+  EXPECT_EQ(eps[0].radio_range, 1.5);
+  EXPECT_EQ(eps[1].radio_range, 4);
+  // The base's radio is perfect: a range makes it a disc of that range.
+  EXPECT_EQ(eps[1].scenario.radio.model, "disc");
+  EXPECT_EQ(eps[1].scenario.radio.config.range_m, 4);
+  EXPECT_EQ(eps[1].scenario.radio.config.model, net::RadioModel::kDisc);
+  EXPECT_NE(eps[0].id.find("-rr1.5"), std::string::npos) << eps[0].id;
+  EXPECT_NE(eps[2].id.find("column-decided+vfc"), std::string::npos) << eps[2].id;
+  // Without the axis the base's radio stays and the id says nothing of it.
+  const auto plain =
+      expand_sweep(parse_sweep_spec(spec_2x2x2("sw"), "."), builtin_catalog(default_models_dir()));
+  EXPECT_EQ(plain[0].radio_range, 0);
+  EXPECT_EQ(plain[0].scenario.radio.model, "perfect");
+  EXPECT_EQ(plain[0].id.find("-rr"), std::string::npos);
+}
+
 TEST(SweepSpec, BadSpecsNameTheField) {
   auto error_of = [](const json& j) -> std::string {
     try {
@@ -173,6 +203,12 @@ TEST(SweepSpec, BadSpecsNameTheField) {
   j = spec_2x2x2("x");
   j["arenas"] = json::array();
   EXPECT_NE(error_of(j).find("arenas: must not be empty"), std::string::npos) << error_of(j);
+  j = spec_2x2x2("x");
+  j["allocators"] = {"column-decided+relay"};
+  EXPECT_NE(error_of(j).find("only vfc"), std::string::npos) << error_of(j);
+  j = spec_2x2x2("x");
+  j["radio_ranges"] = {3, 0};
+  EXPECT_NE(error_of(j).find("radio_ranges[1]"), std::string::npos) << error_of(j);
   j = spec_2x2x2("x");
   j["seeds"] = {{"from", 3}};
   EXPECT_NE(error_of(j).find("seeds.count: missing field"), std::string::npos);
@@ -317,10 +353,11 @@ TEST(SweepSummary, CsvCarriesReachedCountsAndNaForUnknownAgreement) {
   EXPECT_NE(lines[2].find(",1,3,thesis-grid,t8,0,,"), std::string::npos) << lines[2];
   EXPECT_NE(lines[3].find(",n/a,n/a,"), std::string::npos) << lines[3];
   // ... then the mission totals (makespan_s .. messages_per_served), empty without a result.
-  // ... and last the replan policy (empty: the hand-made rows name none).
-  EXPECT_EQ(lines[4].substr(lines[4].size() - 29), ",,,thesis-grid,t8,,,,,,,,,,,,") << lines[4];
+  // ... then the replan policy (empty: the hand-made rows name none), and last the radio range
+  // (empty: no radio_ranges axis).
+  EXPECT_EQ(lines[4].substr(lines[4].size() - 30), ",,,thesis-grid,t8,,,,,,,,,,,,,") << lines[4];
   EXPECT_NE(lines[0].find(",reach_s,makespan_s,latency_mean_s,latency_max_s,wait_mean_s,"
-                          "wasted_m,rounds,interruptions,messages_per_served,replan"),
+                          "wasted_m,rounds,interruptions,messages_per_served,replan,radio_range"),
             std::string::npos)
       << lines[0];
   write_aggregate_csv(aggregate(rows), tmp.file("aggregate.csv"));
@@ -334,8 +371,15 @@ TEST(SweepSummary, CsvCarriesReachedCountsAndNaForUnknownAgreement) {
   // 1 not_reached, 0 failed, 1 crashed, 1 invalid, 4 of 6 robots reached (66.7%).
   EXPECT_NE(agg.find("greedy,thesis-grid,t8,0,0,0,4,1,3,1,0,1,1,4,6,66.6667,"), std::string::npos)
       << agg;
-  EXPECT_NE(agg.find(",failure_outcomes,replan\n"), std::string::npos) << agg;
-  EXPECT_NE(agg.find(",crashed 1; no_decision 1; not_reached 1,\n"), std::string::npos) << agg;
+  EXPECT_NE(agg.find(",failure_outcomes,replan,radio_range,agreement_pct,valid_pct\n"),
+            std::string::npos)
+      << agg;
+  // Then the radio range (none), agreement % and valid % over the 3 rows with a result: the
+  // completed and the not_reached one agreed (2 of 3), only the completed one was valid (1 of
+  // 3); the undecided one (null) is neither.
+  EXPECT_NE(agg.find(",crashed 1; no_decision 1; not_reached 1,,,66.6667,33.3333\n"),
+            std::string::npos)
+      << agg;
 }
 
 }  // namespace

@@ -5,8 +5,11 @@ add_library(garcia_agents
   agent_autonomous.cc
   agent_core.cc
   agent_motion.cc
+  agent_relay.cc
   agent_round.cc
   decision_strategy.cc
+  strategy_cbba.cc
+  vfc_relay.cc
   strategy_centralized.cc
   strategy_registry.cc
   strategy_rounds.cc

@@ -83,6 +83,7 @@ struct AgentConfig {
   net::FormatOptions format;  // how its messages are written (the endpoint uses the same)
   MissionPolicy mission = MissionPolicy::kSingle;  // how rounds follow each other
   std::vector<TaskService> task_service;            // hold times of the tasks (none listed: 0 s)
+  bool vfc = false;  // relay beacons and vectors through fusion centres (agents/vfc_relay.h)
 
   // A centralized allocator gives each robot a route (replanning missions).
   bool routes() const { return mission != MissionPolicy::kSingle; }

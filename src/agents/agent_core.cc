@@ -74,6 +74,8 @@ AgentCore::AgentCore(AgentConfig config, const alloc::AllocatorRegistry& registr
   motion_ = std::make_unique<MotionController>(config_, body_, *planner_, reaction_rng_);
   result_.address = config_.address;
   result_.name = config_.name;
+  // A neighbour stays one for two of its longest beacon intervals: a beacon may be lost.
+  if (config_.vfc) relay_ = std::make_unique<VfcRelay>(config_.address, 2 * config_.beacon_max_s + 1);
 }
 
 AgentCore::~AgentCore() = default;
@@ -114,6 +116,7 @@ void AgentCore::beacon(SimNanos now) {
   if (loc_) b.loc = *loc_;
   send_udp(b);
   ++result_.beacons_sent;
+  if (relay_) announce_vfc(now, true);
   if (config_.autonomous()) autonomous_beacon();
   next_beacon_ =
       now + from_seconds(beacon_rng_.uniform(config_.beacon_min_s, config_.beacon_max_s));
@@ -140,9 +143,17 @@ void AgentCore::on_message(const net::Message& m, net::Transport via, SimNanos n
   ++result_.messages_handled;
   if (net::is_control(m.body)) {
     handle_control(m, now);
+  } else if (const auto* relay = std::get_if<net::QueryRelay>(&m.body)) {
+    handle_relay(m, *relay, now);
   } else {
     learn(m.sender, now);
+    if (relay_) {
+      relay_->heard(m.sender, now);
+      if (const auto* v = std::get_if<net::QueryVfc>(&m.body)) relay_->announced(m.sender, v->vfc);
+      announce_vfc(now, false);
+    }
     handle_robot(m, now);
+    if (relay_) pass_on(m, 1, m.sender, now);
   }
   (void)via;
   advance(now);
@@ -198,14 +209,14 @@ bool AgentCore::is_repeated_begin(SimNanos now) const {
          now - last_begin_ <= from_seconds(config_.repeat_begin_window_s);
 }
 
-void AgentCore::begin_round(SimNanos now, bool pulled_in) {
+void AgentCore::begin_round(SimNanos now, bool pulled_in, const char* trigger) {
   round_ = std::make_unique<Round>();
   round_->rec.index = decisions_++;
   round_->rec.allocator = config_.allocator;
   round_->rec.distributed = strategy_->distributed();
   round_->rec.begin_s = to_seconds(now);
   round_->rec.pulled_in = pulled_in;
-  round_->rec.trigger = pulled_in ? "pulled-in" : "begin";
+  round_->rec.trigger = trigger ? trigger : pulled_in ? "pulled-in" : "begin";
   round_->wall_begin = std::chrono::steady_clock::now();
   round_->rec.begin_wall_s =
       std::chrono::duration<double>(round_->wall_begin.time_since_epoch()).count();
@@ -257,6 +268,7 @@ void AgentCore::handle_robot(const net::Message& m, SimNanos now) {
                             phase_ == AgentPhase::kWaitPrefs || phase_ == AgentPhase::kRounds;
     if (collecting) {
       peer.set_pref(p->entries);
+      peer.pref_hops = inbound_hops_;
     } else {
       GARCIA_LOG(kDebug, "agent") << config_.address << ": PREF from " << m.sender
                                   << " ignored while " << phase_name(phase_);
@@ -281,6 +293,7 @@ void AgentCore::apply_host_location(const net::ControlLoc& loc) {
 
 void AgentCore::stop(SimNanos now) {
   body_.flush();
+  redirect_.reset();  // the host's STOP wins over a consensus redirect
   if (!round_) return;
   if (phase_ == AgentPhase::kMoving) {
     phase_ = AgentPhase::kStopping;
@@ -318,11 +331,13 @@ void AgentCore::on_failure(const std::string& what, SimNanos now) noexcept {
 TickNeed AgentCore::tick_need() const {
   // Mirrors on_tick(): what it would do at a tick, given no message comes before it.
   if (finished() || !powered_) return TickNeed{kNoTickNeeded, false};  // power_on wakes it
-  if (!round_) return TickNeed{next_beacon_, false};  // advance() has nothing to do
+  // The strategy's own timer (consensus broadcasts) or the next beacon, whichever is first.
+  const SimNanos timer = std::min(next_beacon_, strategy_->wake_at());
+  if (!round_) return TickNeed{timer, false};  // advance() has nothing to do
   const bool open_loop = (phase_ == AgentPhase::kMoving || phase_ == AgentPhase::kStopping) &&
                          motion_->waiting_on_body();
   // finish_motion() only takes the body's results and waits for the queued ones.
-  if (open_loop) return TickNeed{next_beacon_, true};
+  if (open_loop) return TickNeed{timer, true};
   return TickNeed{};
 }
 
@@ -330,6 +345,7 @@ void AgentCore::on_tick(SimNanos now) {
   if (finished() || !powered_) return;
   if (now >= next_beacon_) beacon(now);
   if (config_.autonomous()) autonomous_tick(now);
+  strategy_->tick(*this, now);
   advance(now);
 }
 

@@ -32,6 +32,7 @@
 #include "agents/motion_controller.h"
 #include "agents/participant.h"
 #include "agents/round_state.h"
+#include "agents/vfc_relay.h"
 #include "alloc/registry.h"
 #include "core/rng.h"
 #include "core/sim_time.h"
@@ -90,6 +91,7 @@ class AgentCore final : public Participant, private RobotContext {
   Round& round() override { return *round_; }
   void set_phase(AgentPhase p) override { phase_ = p; }
   void send(const std::string& to, net::Body body) override { send_tcp(to, std::move(body)); }
+  void broadcast(net::Body body) override { send_udp(std::move(body)); }
   void set_own_pref(net::QueryPref pref) override { own_pref_ = std::move(pref); }
   // A peer's PREF as a row of m values by the strategy's rule, null if it has none that
   // fits; computed once per PREF (Peer caches it).
@@ -102,13 +104,24 @@ class AgentCore final : public Participant, private RobotContext {
   void end_round(const std::string& outcome, const std::string& detail, SimNanos now) override;
   void record_leg(const DecisionRecord& rec) override { result_.decisions.push_back(rec); }
   void reset_motion() override;
+  void redirect(int target, SimNanos now) override;  // agent_motion.cc
+  void rejoin(SimNanos now) override { begin_round(now, true, "consensus"); }
+  DecisionRecord* last_decision() override {
+    return result_.decisions.empty() ? nullptr : &result_.decisions.back();
+  }
   void task_served(net::Cell cell) override;  // autonomous: DONE to every robot
 
   void learn(const std::string& address, SimNanos now);
   void handle_control(const net::Message& m, SimNanos now);
-  void begin_round(SimNanos now, bool pulled_in);  // BEGIN, or a peer's round reached us first
+  // BEGIN, or a peer's round reached us first (pulled in), or the strategy's own (`trigger`).
+  void begin_round(SimNanos now, bool pulled_in, const char* trigger = nullptr);
   bool is_repeated_begin(SimNanos now) const;      // a re-sent BEGIN of the round just run
   void handle_robot(const net::Message& m, SimNanos now);
+  // Fusion centres (agent_relay.cc): a RELAY's original, taken in as if heard from its sender;
+  // what a direct or relayed message passes on; the VFC announcement when due.
+  void handle_relay(const net::Message& m, const net::QueryRelay& relay, SimNanos now);
+  void pass_on(const net::Message& m, int hops, const std::string& via, SimNanos now);
+  void announce_vfc(SimNanos now, bool always);
   void send_tcp(const std::string& to, net::Body body);
   void send_udp(net::Body body);
   void beacon(SimNanos now);
@@ -166,6 +179,9 @@ class AgentCore final : public Participant, private RobotContext {
   std::optional<net::QueryPref> last_pref_;  // the last round's: answers a late WHAT when idle
   SimNanos next_beacon_ = 0;
   std::unique_ptr<Round> round_;       // the current decision, if any
+  std::optional<int> redirect_;        // redirect(): the target to drive to once stopped
+  std::unique_ptr<VfcRelay> relay_;    // fusion-centre relays (config.vfc), else null
+  int inbound_hops_ = 1;               // radio hops of the message being handled (1: direct)
   Rng beacon_rng_;                     // beacon intervals
   Rng tiebreak_rng_;                   // tie-break amounts
   Rng reaction_rng_;                   // backoff waits after a sensor stop

@@ -48,6 +48,21 @@ void AgentCore::conclude(SimNanos now) {
       motion_->stepwise() ||
       std::all_of(r.rec.behaviours.begin(), r.rec.behaviours.end(),
                   [](const BehaviorResult& b) { return b.status == BehaviorStatus::kNormal; });
+  if (redirect_) {  // stopped for a consensus redirect: on to the new target, or no target
+    const int next = *redirect_;
+    redirect_.reset();
+    if (next < 0) {
+      end_round("no-target", "outbid while driving; no target left to win", now);
+      return;
+    }
+    if (loc_) {
+      r.own = *loc_;
+      r.rec.behaviours.clear();  // the flushed ones are not this drive's
+      motion_->reset();
+      start_motion(next, now);
+      return;
+    }
+  }
   const net::Cell want = r.targets.at(static_cast<size_t>(r.target));
   if (stopped) {
     end_round("stopped", "STOP while moving", now);
@@ -60,6 +75,24 @@ void AgentCore::conclude(SimNanos now) {
   } else if (!strategy_->on_arrival(*this, now)) {  // a route's next task, if any, after holding it
     end_round("arrived", "", now);
   }
+}
+
+void AgentCore::redirect(int target, SimNanos now) {
+  if (!round_) return;
+  if (phase_ == AgentPhase::kStopping && !redirect_) return;  // the host's STOP: it wins
+  if (phase_ == AgentPhase::kMoving || phase_ == AgentPhase::kStopping) {
+    body_.flush();  // conclude() takes it from there once the body is idle
+    phase_ = AgentPhase::kStopping;
+    redirect_ = target;
+    return;
+  }
+  if (target < 0) {
+    end_round("no-target", "outbid; no target left to win", now);
+    return;
+  }
+  if (loc_) round_->own = *loc_;
+  motion_->reset();
+  start_motion(target, now);
 }
 
 }  // namespace garcia::agents

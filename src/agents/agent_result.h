@@ -33,6 +33,8 @@ struct DecisionRecord {
   std::vector<std::vector<double>> costs;  // the matrix used: PREF values as on the wire
   std::vector<double> heard_s;             // per row: sim time of the newest message from that
                                            // robot when the matrix was built (own row: then)
+  std::vector<int> hops;                   // fusion-centre relays on: per row, the radio hops its
+                                           // PREF travelled (0 own, 1 heard directly); else empty
   std::vector<Exclusion> excluded;         // known robots left out (answer timeout)
   int expected_missing = 0;                // expected_robots not heard of when deciding
   alloc::Assignment assignment;            // per row: target index or -1 (this robot's view)

@@ -76,7 +76,8 @@ void AgentCore::advance_locations(SimNanos now) {
   // Dropping silent robots: every robot heard of counts toward the team size (a failed
   // one has been heard; waiting for it would hold every round for the answer timeout).
   if (config_.drop_silent_s > 0) team = 1 + static_cast<int>(peers_.size());
-  bool team_ok = team >= config_.expected_robots || now >= r.phase_started + timeout;
+  bool team_ok = team >= config_.expected_robots || now >= r.phase_started + timeout ||
+                 !strategy_->waits_for_team();
   if (missing.empty() && team_ok) {
     r.rec.expected_missing = std::max(0, config_.expected_robots - team);
     strategy_->send_prefs(*this, now);

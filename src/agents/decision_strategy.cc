@@ -94,6 +94,9 @@ alloc::CostMatrix canonical_matrix(RobotContext& r, SimNanos now) {
     if (round.rows[i] == self) round.rec.self_row = static_cast<int>(i);
     round.rec.heard_s.push_back(
         to_seconds(round.rows[i] == self ? now : r.peers().at(round.rows[i]).last_heard));
+    if (r.config().vfc) {
+      round.rec.hops.push_back(round.rows[i] == self ? 0 : r.peers().at(round.rows[i]).pref_hops);
+    }
     for (int j = 0; j < m; ++j) costs.at(static_cast<int>(i), j) = row[static_cast<size_t>(j)];
     round.rec.costs.push_back(row);
   }

@@ -6,6 +6,7 @@
 // XPREF/BID rounds, and the thesis's Appendix C PREF iterations. Each keeps its own state.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -31,6 +32,7 @@ class RobotContext {
   virtual AgentPhase phase() const = 0;                          // where the round is
   virtual void set_phase(AgentPhase p) = 0;                      // e.g. kRounds, kServing
   virtual void send(const std::string& to, net::Body body) = 0;  // one message by TCP
+  virtual void broadcast(net::Body body) = 0;                    // one UDP broadcast
   virtual void set_own_pref(net::QueryPref pref) = 0;  // what WHAT is answered with now
   // The peer's last PREF as a row of m values by the strategy's pref_row (cached), or null.
   virtual const std::vector<double>* peer_row(const Peer& peer, int m) const = 0;
@@ -46,6 +48,13 @@ class RobotContext {
   // Routes: one task of the round is done; its record is kept and the round goes on.
   virtual void record_leg(const DecisionRecord& rec) = 0;
   virtual void reset_motion() = 0;                // routes: a new leg's motion starts afresh
+  // Consensus: drive to `target` instead, from where the robot is (moving: its behaviours are
+  // flushed first; -1: stop and end the round "no-target"). Phase kMoving, kStopping or kServing.
+  virtual void redirect(int target, SimNanos now) = 0;
+  // Consensus, between rounds: begin a new round now (trigger "consensus"), as a BEGIN would.
+  virtual void rejoin(SimNanos now) = 0;
+  // The record of the last round that ended (null: none yet), for a view that goes on changing.
+  virtual DecisionRecord* last_decision() = 0;
   virtual void task_served(net::Cell cell) = 0;  // routes: a task held (autonomous: DONE)
 
  protected:
@@ -57,6 +66,9 @@ class DecisionStrategy {
   virtual ~DecisionStrategy() = default;
   // Runs synchronous rounds of robot-to-robot exchange (DecisionRecord::distributed).
   virtual bool distributed() const { return false; }
+  // Waits, before its first message, until the whole team is known (expected_robots, or the
+  // answer timeout). False: starts with the robots it knows (a consensus that copes).
+  virtual bool waits_for_team() const { return true; }
   // A round begins (BEGIN, pulled in, or autonomous); the previous one has ended.
   virtual void round_began(RobotContext& r) { (void)r; }
   // Own LOC, map and targets are known and every location is in: send own PREF to every robot
@@ -86,6 +98,10 @@ class DecisionStrategy {
   virtual void serve(RobotContext& r, SimNanos now) { (void)r, (void)now; }
   // The round has ended (its record is kept); the strategy may keep what late queries need.
   virtual void round_ended(RobotContext& r) { (void)r; }
+  // Every tick the robot is woken for, in and out of rounds, before the round advances.
+  virtual void tick(RobotContext& r, SimNanos now) { (void)r, (void)now; }
+  // The first sim time tick() has work (kNoTickNeeded: none): the robot is woken then.
+  virtual SimNanos wake_at() const { return INT64_MAX; }
 };
 
 // The thesis's PREF (DetermineOwnInitialPrefs): own costs plus a tie-break below 0.01, sorted

@@ -48,6 +48,7 @@ struct Peer {
   std::optional<net::ControlLoc> loc;                // from BEACON|..|LOC or Q|..|LOC
   bool idle = false;     // autonomous: said IDLE since our last round began, no round traffic since
   int idle_rounds = -1;  // autonomous: the round count of its last IDLE (older ones are dropped)
+  int pref_hops = 1;          // radio hops its last PREF travelled (1: heard directly; relays)
   SimNanos last_common = -1;  // autonomous: its last message sent to every robot (beacon, IDLE,
                               // DONE): every robot has heard it then, so they agree on silence
   // The last PREF, as parsed off the wire; set and cleared only through set_pref().

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "agents/strategy_cbba.h"
 #include "agents/strategy_centralized.h"
 #include "agents/strategy_rounds.h"
 #include "agents/strategy_routes.h"
@@ -22,6 +23,10 @@ StrategyFactory factory() {
 std::vector<StrategyEntry> builtin_strategies() {
   using Info = alloc::AllocatorInfo;
   return {
+      {"cbba", "the consensus-based bundle algorithm over the radio (one target per robot)",
+       false,
+       [](const AgentConfig& c, const Info&) { return c.allocator == "cbba" && !c.routes(); },
+       factory<CbbaStrategy>()},
       {"thesis-pref", "Appendix C's PREF iterations (a distributed allocator on the thesis wire)",
        false,
        [](const AgentConfig&, const Info& i) {

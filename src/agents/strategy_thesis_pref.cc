@@ -79,6 +79,7 @@ void ThesisPrefStrategy::decide(RobotContext& r, SimNanos now) {
   for (const auto& addr : round.rows) {
     round.rec.costs.push_back(addr == self ? round.own_row : *r.peer_row(r.peers().at(addr), m));
     round.rec.heard_s.push_back(to_seconds(addr == self ? now : r.peers().at(addr).last_heard));
+    if (r.config().vfc) round.rec.hops.push_back(addr == self ? 0 : r.peers().at(addr).pref_hops);
   }
   current_ = 0;
   r.set_phase(AgentPhase::kRounds);

@@ -56,6 +56,7 @@ LockstepGate::Options gate_options(const Scenario& s, const EpisodeOptions& opti
   o.mode = s.clock.mode;
   o.rtf = s.clock.rtf;
   o.watchdog = options.watchdog;
+  o.stuck_after = options.stuck_after;
   return o;
 }
 
@@ -74,6 +75,7 @@ agents::AgentConfig agent_config(const Scenario& s, int i, const std::vector<std
   ac.planner = s.planner;
   ac.costs = s.allocator.costs;
   ac.expected_robots = host.external ? host.expected_robots : n;
+  ac.vfc = s.radio.vfc;
   if (is_mission(s)) {
     ac.answer_timeout_s = s.mission.silence_timeout_s;
     ac.drop_silent_s = s.mission.silence_timeout_s;  // a failed robot leaves the team

@@ -52,6 +52,8 @@ struct ScenarioOverrides {
   std::optional<bool> radio_walls;
   std::optional<double> radio_capacity;
   std::optional<double> radio_drop;
+  std::optional<double> radio_host_range;
+  std::optional<bool> vfc;
   bool no_image = false;  // --no-image: outputs.image = false
 };
 
@@ -87,6 +89,8 @@ void field_options(O& o, V& v) {
   v("--radio-walls", "radio.walls", o.radio_walls, "over --radio's preset");
   v("--radio-capacity", "radio.capacity_bps", o.radio_capacity, "over --radio's preset");
   v("--radio-drop", "radio.drop_prob", o.radio_drop, "over --radio's preset");
+  v("--radio-host-range", "radio.host_range_m", o.radio_host_range, "over --radio's preset");
+  v("--vfc", "radio.vfc", o.vfc, "");
 }
 
 // `s` with the overrides applied, then checked (check_scenario, check_against `catalog`,

@@ -63,6 +63,7 @@ std::unique_ptr<EpisodeRadio> make_episode_radio(const Scenario& s, const World&
                                                  const std::string& host_address) {
   net::RadioConfig config = s.radio.config;
   config.seed = hash_tuple({s.seed, kRadioTag});
+  if (const auto host = net::parse_ipv4(host_address)) config.host = *host;
   auto out = std::make_unique<EpisodeRadio>();
   out->nodes = std::make_unique<RadioNodes>(robot_addresses, host_address,
                                             host_radio_point(s, world.grid()));

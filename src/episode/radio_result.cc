@@ -31,6 +31,7 @@ RadioRobotOut robot_out(int index, const agents::AgentResult& ar, double* sum, i
     if (d.heard_s.empty()) continue;  // a round that never built its matrix
     ++out.decisions;
     out.team = d.robots;
+    if (!d.hops.empty()) out.hops.push_back(d.hops);
     for (std::size_t row = 0; row < d.heard_s.size(); ++row) {
       if (static_cast<int>(row) == d.self_row) continue;
       const double at = d.self_row >= 0 ? d.heard_s[static_cast<std::size_t>(d.self_row)] : 0;
@@ -55,6 +56,7 @@ std::optional<RadioOut> radio_out(const Scenario& s, const std::vector<agents::A
   if (!net::radio_active(s.radio.config)) return std::nullopt;
   RadioOut out;
   out.model = s.radio.model;
+  out.vfc = s.radio.vfc;
   for (net::RadioLoss l : {net::RadioLoss::kOutOfRange, net::RadioLoss::kBlocked,
                            net::RadioLoss::kFaded, net::RadioLoss::kOverCapacity}) {
     const auto it = tap.lost_by_reason.find(net::radio_loss_name(l));
@@ -68,6 +70,9 @@ std::optional<RadioOut> radio_out(const Scenario& s, const std::vector<agents::A
     RadioRobotOut r = robot_out(static_cast<int>(i), results[i], &sum, &count,
                                 &out.staleness_max_s);
     if (r.team.size() == addresses.size()) ++out.full_views;
+    for (const auto& h : r.hops) {
+      for (int x : h) out.hops_max = std::max(out.hops_max, x);
+    }
     out.robots.push_back(std::move(r));
   }
   if (count > 0) out.staleness_mean_s = sum / count;
@@ -77,19 +82,26 @@ std::optional<RadioOut> radio_out(const Scenario& s, const std::vector<agents::A
 json to_json(const RadioOut& r) {
   json robots = json::array();
   for (const RadioRobotOut& ro : r.robots) {
-    robots.push_back({{"index", ro.index},
-                      {"team", ro.team},
-                      {"decisions", ro.decisions},
-                      {"staleness_mean_s", optional_json(ro.staleness_mean_s)},
-                      {"staleness_max_s", optional_json(ro.staleness_max_s)}});
+    json one = {{"index", ro.index},
+                {"team", ro.team},
+                {"decisions", ro.decisions},
+                {"staleness_mean_s", optional_json(ro.staleness_mean_s)},
+                {"staleness_max_s", optional_json(ro.staleness_max_s)}};
+    if (r.vfc) one["hops"] = ro.hops;  // per decision, per row of its team
+    robots.push_back(std::move(one));
   }
-  return {{"model", r.model},
-          {"lost", r.lost},
-          {"lost_total", r.lost_total},
-          {"full_views", r.full_views},
-          {"robots", robots},
-          {"staleness_mean_s", optional_json(r.staleness_mean_s)},
-          {"staleness_max_s", optional_json(r.staleness_max_s)}};
+  json out = {{"model", r.model},
+              {"lost", r.lost},
+              {"lost_total", r.lost_total},
+              {"full_views", r.full_views},
+              {"robots", robots},
+              {"staleness_mean_s", optional_json(r.staleness_mean_s)},
+              {"staleness_max_s", optional_json(r.staleness_max_s)}};
+  if (r.vfc) {
+    out["vfc"] = true;
+    out["hops_max"] = r.hops_max;
+  }
+  return out;
 }
 
 }  // namespace garcia::episode

@@ -69,6 +69,7 @@ json to_json(const agents::DecisionRecord& d) {
   j["targets"] = json::array();
   for (const net::Cell& c : d.targets) j["targets"].push_back(wire_cell_json(c));
   j["costs"] = d.costs;
+  if (!d.hops.empty()) j["hops"] = d.hops;  // fusion-centre relays: per row, radio hops
   j["excluded"] = json::array();
   for (const agents::Exclusion& e : d.excluded) {
     j["excluded"].push_back({{"address", e.address}, {"reason", e.reason}});

@@ -183,6 +183,8 @@ struct RadioRobotOut {
   int decisions = 0;                       // decisions the staleness figures are over
   std::optional<double> staleness_mean_s;  // age of the newest message from each teammate at
   std::optional<double> staleness_max_s;   //   each decision: mean and max (null: no teammate)
+  std::vector<std::vector<int>> hops;      // relays on: per decision, per row of its team, the
+                                           //   radio hops that robot's PREF travelled (0: own)
 };
 
 // The radio's effect on the run (written only when the radio is not perfect, docs/radio.md).
@@ -195,6 +197,8 @@ struct RadioOut {
   std::vector<RadioRobotOut> robots;          // per robot
   std::optional<double> staleness_mean_s;     // over every robot's decisions and teammates
   std::optional<double> staleness_max_s;      // the oldest of them
+  bool vfc = false;                           // robots relayed through fusion centres
+  int hops_max = 0;                           // relays on: the most hops any PREF travelled
 };
 
 struct EpisodeResult {

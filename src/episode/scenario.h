@@ -76,6 +76,7 @@ struct RadioSpec {
                                   // fields (config.seed is derived from the run's seed)
   std::optional<Cell> host_cell;  // the built-in host's radio at this cell's centre (default:
                                   // the middle of the map's south edge)
+  bool vfc = false;               // robots relay through virtual fusion centres (docs/radio.md)
 };
 
 // What files the episode writes and how.

@@ -222,6 +222,8 @@ void fields(S& r, V& v) {
     "preset: wifi (gz-sim RFComms' defaults), range-and-bearing (ARGoS foot-bot's: 3 m, walls)");
   v("range_m", c.range_m,
     "Radio range in metres: the disc's radius, log-distance's maximum (0: none)");
+  v("host_range_m", c.host_range_m,
+    "The built-in host's links reach this far (0: range_m), as a base station with a taller mast");
   v("drop_prob", c.drop_prob,
     "Probability an in-range message is lost anyway (ARGoS's packet_drop_prob), counted as faded");
   v("antenna_height_m", c.antenna_height_m, "Height of the radio's sight lines above the map");
@@ -241,6 +243,11 @@ void fields(S& r, V& v) {
            "The built-in host's radio at this cell's centre (default: the middle of the map's "
            "south edge)",
            {.write = r.host_cell.has_value()});
+  v("vfc", r.vfc,
+    "Robots relay beacons and preference vectors through virtual fusion centres (the lowest "
+    "address of each radio neighbourhood), so a team out of one another's range still hears "
+    "every robot",
+    {.write = r.vfc});
 }
 
 template <Is<OutputSpec> S, class V>
@@ -304,7 +311,7 @@ void fields(S& s, V& v) {
   v.object("network", s.network, "Ports, addresses, loss, who hosts");
   v.object("radio", s.radio, "Range, walls, capacity (written when not the perfect default)",
            {.write = s.radio.model != "perfect" || s.radio.config != net::RadioConfig{} ||
-                     s.radio.host_cell.has_value()});
+                     s.radio.host_cell.has_value() || s.radio.vfc});
   v("time_limit_s", s.time_limit_s, "Simulated seconds before the episode is cut off");
   v("reach_radius_m", s.reach_radius_m,
     "A robot reached its target when its ground-truth centre ends this close (metres) to the "

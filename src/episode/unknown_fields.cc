@@ -72,7 +72,7 @@ const Table& scenario_field_table() {
       {"radio",
        {"model", "range_m", "drop_prob", "antenna_height_m", "capacity_bps", "tx_power_dbm",
         "l0_db", "d0_m", "exponent", "sigma_db", "noise_floor_dbm", "walls", "per_byte",
-        "host_cell"}},
+        "host_cell", "host_range_m", "vfc"}},
       // Which of these an event may hold depends on its kind: the event reader says that.
       {"events[]", {"at_s", "kind", "robot", "target", "for_s", "p"}},
   };

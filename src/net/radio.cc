@@ -53,8 +53,11 @@ RadioLoss Radio::link(std::uint32_t from, std::uint32_t to, Transport t, std::ui
   const std::optional<RadioPoint> b = positions_->position(to);
   if (!a || !b) return RadioLoss::kNone;  // a real radio outside the process
   const double d = std::hypot(b->x - a->x, b->y - a->y);
-  const bool ranged = config_.model != RadioModel::kPerfect && config_.range_m > 0;
-  if (ranged && d > config_.range_m) return RadioLoss::kOutOfRange;
+  const bool host_link = config_.host != 0 && (from == config_.host || to == config_.host);
+  const double range =
+      host_link && config_.host_range_m > 0 ? config_.host_range_m : config_.range_m;
+  const bool ranged = config_.model != RadioModel::kPerfect && range > 0;
+  if (ranged && d > range) return RadioLoss::kOutOfRange;
   if (config_.walls && sight_->blocked(*a, *b)) return RadioLoss::kBlocked;
   const std::uint64_t tr = t == Transport::kUdp ? 0 : 1;
   auto draw = [&](Purpose p) { return hash_draw({config_.seed, p, from, to, tr, seq}); };

@@ -75,6 +75,7 @@ const char* radio_preset_names() {
 
 void check_radio_config(const RadioConfig& c) {
   check_non_negative(c.range_m, "range_m");
+  check_non_negative(c.host_range_m, "host_range_m");
   if (!(c.drop_prob >= 0 && c.drop_prob <= 1)) {
     throw std::invalid_argument("radio: drop_prob must be a probability in [0, 1]");
   }

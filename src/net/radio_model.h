@@ -37,6 +37,9 @@ struct RadioConfig {
   double sigma_db = 3.1623;      // shadowing standard deviation (gz's sigma 10 is a variance)
   double noise_floor_dbm = -90;  // receiver noise floor
   bool per_byte = true;          // packet error counts BER per byte (gz) instead of per bit
+  double host_range_m = 0;       // links to and from the host reach this far (0: range_m), e.g.
+                                 // a base station's mast over the robots' small radios
+  std::uint32_t host = 0;        // the host's address (host order; set by the episode, 0: none)
   std::uint64_t seed = 1;        // the run's radio seed (every draw derives from it)
   friend bool operator==(const RadioConfig&, const RadioConfig&) = default;  // every field
 };

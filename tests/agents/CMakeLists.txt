@@ -2,7 +2,7 @@
 # Network tests use ports 21000-21999 and loopback addresses 127.0.<block>.x only.
 garcia_add_test(agents_core_tests
   SOURCES agent_core_test.cc agent_autonomous_test.cc map_drawing_test.cc host_core_test.cc
-          pref_costs_test.cc
+          pref_costs_test.cc vfc_relay_test.cc strategy_cbba_test.cc
   LIBS garcia_agents)
 # Teams whose TAR / PREF / XPREF travel in parts (10 x 45 up to 200 x 200), without sockets.
 garcia_add_test(agents_scale_tests

@@ -2,8 +2,9 @@
 // arena delivers no message between robots farther apart than 3 m (checked against
 // trajectories.csv and messages.jsonl); a wall between two robots blocks their messages with
 // walls: true and not without; the shipped radio-split scenario splits the thesis map's team
-// so that column-decided's views disagree and two robots take one target.
-// Ports 36100-36199, addresses 127.0.36.x - 127.0.39.x.
+// so that column-decided's views disagree and two robots take one target, and with fusion
+// centres (radio.vfc) the same team agrees.
+// Ports 36100-36199, addresses 127.0.36.x - 127.0.42.x.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -192,9 +193,10 @@ TEST_F(RadioEpisode, AWallBetweenTwoRobotsBlocksTheirMessagesOnlyWithWalls) {
   EXPECT_EQ(ro.radio->full_views, 2);
 }
 
-// scenarios/radio-split.json: the thesis map's team (Figure 24's cells) under a 1.3 m disc.
-// Robot 0 is 1.5 m from robot 1 and 2.5 m from robot 2, which are 1 m apart: robot 0 decides
-// alone, robots 1 and 2 together; the host (the middle of the south edge) reaches all three.
+// scenarios/radio-split.json: the thesis map's team (Figure 24's cells) under a 2 m disc.
+// Robot 0 is 1.5 m from robot 1 and 2.5 m from robot 2, which are 1 m apart: a chain, so robot
+// 1 hears both and the ends hear only robot 1; the host (the middle of the south edge) reaches
+// all three. Each end decides on a matrix without the other end.
 TEST_F(RadioEpisode, ShippedRadioSplitDisagreesAndPutsTwoRobotsOnOneTarget) {
   testing::TempDir tmp("radio-split"), whole("radio-split-perfect");
   Scenario s = testing::shipped_scenario("radio-split.json", 36110, tmp.str());
@@ -204,14 +206,15 @@ TEST_F(RadioEpisode, ShippedRadioSplitDisagreesAndPutsTwoRobotsOnOneTarget) {
   EXPECT_EQ(r.outcome, Outcome::kNoAgreement) << r.reason;
   EXPECT_FALSE(r.agreement) << "column-decided's views disagree";
   EXPECT_NE(r.robots[0].view, r.robots[1].view);
-  EXPECT_EQ(r.robots[1].view, r.robots[2].view) << "the pair decided on one matrix";
+  EXPECT_NE(r.robots[1].view, r.robots[2].view);
   EXPECT_FALSE(r.valid) << "two robots on one target";
   ASSERT_TRUE(r.robots[0].target && r.robots[1].target && r.robots[2].target);
   ASSERT_TRUE(r.radio);
-  EXPECT_EQ(r.radio->robots[0].team, std::vector<std::string>{"127.0.39.10"}) << "alone";
-  EXPECT_EQ(r.radio->robots[1].team, (std::vector<std::string>{"127.0.39.11", "127.0.39.12"}));
-  EXPECT_EQ(r.radio->full_views, 0);
+  EXPECT_EQ(r.radio->robots[0].team, (std::vector<std::string>{"127.0.39.10", "127.0.39.11"}));
+  EXPECT_EQ(r.radio->robots[2].team, (std::vector<std::string>{"127.0.39.11", "127.0.39.12"}));
+  EXPECT_EQ(r.radio->full_views, 1) << "only the middle robot hears the whole team";
   EXPECT_GT(r.radio->lost.at("out_of_range"), 0u);
+  EXPECT_FALSE(r.radio->vfc);
   EXPECT_EQ(testing::schema_errors("result.schema.json", tmp.file("result.json")), "");
   // The same instance over the perfect radio agrees on a valid assignment.
   s.radio = RadioSpec{};
@@ -222,6 +225,116 @@ TEST_F(RadioEpisode, ShippedRadioSplitDisagreesAndPutsTwoRobotsOnOneTarget) {
   EXPECT_EQ(p.outcome, Outcome::kCompleted) << p.reason;
   EXPECT_TRUE(p.agreement && p.valid);
   EXPECT_FALSE(p.radio);
+}
+
+// The same split team with fusion centres: robot 10 is the VFC of itself and robot 11, robot
+// 11 of robot 12; the middle robot's relays carry each end's beacon and PREF to the other end,
+// two hops, so every robot decides on the whole matrix and they agree, as over the perfect
+// radio, though the ends never hear each other.
+TEST_F(RadioEpisode, ShippedRadioSplitAgreesThroughFusionCentres) {
+  testing::TempDir tmp("radio-split-vfc"), whole("radio-split-vfc-perfect");
+  Scenario s = testing::shipped_scenario("radio-split.json", 36114, tmp.str());
+  s.network.robot_base = "127.0.40.10";
+  s.network.host_address = "127.0.40.2";
+  s.radio.vfc = true;
+  const EpisodeResult r = run_and_write(s);
+  EXPECT_EQ(r.outcome, Outcome::kCompleted) << r.reason;
+  EXPECT_TRUE(r.agreement);
+  EXPECT_TRUE(r.valid);
+  EXPECT_EQ(r.reached, 3);
+  ASSERT_TRUE(r.radio);
+  EXPECT_TRUE(r.radio->vfc);
+  EXPECT_EQ(r.radio->full_views, 3);
+  EXPECT_EQ(r.radio->hops_max, 2);
+  ASSERT_EQ(r.radio->robots[0].hops.size(), 1u);
+  EXPECT_EQ(r.radio->robots[0].hops[0], (std::vector<int>{0, 1, 2})) << "robot 12's PREF relayed";
+  EXPECT_EQ(r.radio->robots[2].hops[0], (std::vector<int>{2, 1, 0}));
+  // The ends never heard each other: every message between them that arrived was a relay.
+  int relayed = 0;
+  for (const json& m : read_jsonl(tmp.file("messages.jsonl"))) {
+    const bool ends = (m["at"] == "127.0.40.10" && m["src"] == "127.0.40.12") ||
+                      (m["at"] == "127.0.40.12" && m["src"] == "127.0.40.10");
+    if (ends) {
+      EXPECT_NE(m["verdict"], "received") << m.dump();
+    }
+    if (m["verdict"] == "received" && m["type"] == "Q.RELAY") ++relayed;
+  }
+  EXPECT_GE(relayed, 4) << "each end's beacon and PREF reached the other end";
+  EXPECT_EQ(testing::schema_errors("result.schema.json", tmp.file("result.json")), "");
+  // The perfect radio's assignment, robot by robot.
+  s.radio = RadioSpec{};
+  s.network.udp_port = 36116;
+  s.network.tcp_port = 36117;
+  s.outputs.dir = whole.str();
+  const EpisodeResult p = run_and_write(s);
+  EXPECT_EQ(p.assignment, r.assignment);
+}
+
+// CBBA over a 3 m disc on a 10 x 10 m arena: two robots 8.5 m apart, out of each other's
+// range, both closest to the middle target; each bids alone, wins it and drives. Once they come
+// within 3 m they hear each other's bids; robot 1, nearer, keeps the middle; robot 0 is outbid,
+// turns and drives to the north target. The host's mast reaches both (host_range_m).
+TEST_F(RadioEpisode, CbbaDrivesADisconnectedTeamAndAgreesOnceInRange) {
+  testing::TempDir tmp("radio-cbba");
+  Scenario s = radio_scenario(5, tmp.str());  // 127.0.41.x
+  s.network.udp_port = 36118;
+  s.network.tcp_port = 36119;
+  s.arena = "open-20x20";
+  s.robots = {{{10, 1}, "E"}, {{10, 18}, "W"}};
+  s.targets = {{10, 10}, {1, 10}};
+  s.allocator.name = "cbba";
+  set_radio_model(&s.radio, "disc", "test");
+  s.radio.config.range_m = 3;
+  s.radio.config.host_range_m = 20;
+  s.outputs.sample_period_s = 0.1;
+  const EpisodeResult r = run_and_write(s);
+  EXPECT_EQ(r.outcome, Outcome::kCompleted) << r.reason;
+  EXPECT_TRUE(r.agreement && r.valid);
+  EXPECT_EQ(r.reached, 2);
+  ASSERT_TRUE(r.robots[0].target && r.robots[1].target);
+  EXPECT_EQ(*r.robots[0].target, 1) << "robot 0 was outbid on the middle";
+  EXPECT_EQ(*r.robots[1].target, 0);
+  // Robot 0 first drove toward the middle target: it got well past its start.
+  const Positions pos(tmp.file("trajectories.csv"));
+  double east = 0;
+  for (double t = 0; t < r.sim_time_s; t += 0.1) east = std::max(east, pos.of(0, t).first);
+  const double start_x = pos.of(0, 0).first;
+  EXPECT_GT(east - start_x, 1.0) << "it drove east before it heard robot 1";
+  // Their bids were lost out of range first and heard later.
+  double first_heard = -1, last_lost = -1;
+  for (const json& m : read_jsonl(tmp.file("messages.jsonl"))) {
+    if (m["type"] != "Q.CBBA" || m["at"] != "127.0.41.10" || m["src"] != "127.0.41.11") continue;
+    if (m["verdict"] == "received" && first_heard < 0) first_heard = m["sim_s"];
+    if (m["verdict"] == "lost") last_lost = m["sim_s"];
+  }
+  EXPECT_GT(last_lost, 0) << "robot 1's bids were out of range at first";
+  EXPECT_GT(first_heard, 2.0) << "robot 0 decided before it could hear robot 1";
+  ASSERT_TRUE(r.radio);
+  EXPECT_EQ(r.radio->robots[0].team.size(), 2u) << "its view has both robots in the end";
+}
+
+// scenarios/radio-range-base.json, the radio-range sweep's base: ten robots under a 3 m disc
+// fall into three groups (six, three and one robot) that never hear each other. Column-decided
+// decides in each group apart: views disagree and targets are taken twice. CBBA's robots
+// resolve their conflicts as they drive into range and end agreed, on a valid assignment.
+TEST_F(RadioEpisode, ShippedRadioRangeBaseSplitsColumnDecidedButNotCbba) {
+  testing::TempDir tmp("radio-range"), cbba("radio-range-cbba");
+  Scenario s = testing::shipped_scenario("radio-range-base.json", 36120, tmp.str());
+  s.network.robot_base = "127.0.42.10";
+  s.network.host_address = "127.0.42.2";
+  const EpisodeResult r = run_and_write(s);
+  EXPECT_EQ(r.outcome, Outcome::kNoAgreement) << r.reason;
+  EXPECT_FALSE(r.valid);
+  ASSERT_TRUE(r.radio);
+  EXPECT_EQ(r.radio->full_views, 0) << "no robot hears the whole team";
+  s.allocator.name = "cbba";
+  s.network.udp_port = 36122;
+  s.network.tcp_port = 36123;
+  s.outputs.dir = cbba.str();
+  const EpisodeResult c = run_and_write(s);
+  EXPECT_EQ(c.outcome, Outcome::kCompleted) << c.reason;
+  EXPECT_TRUE(c.agreement && c.valid);
+  EXPECT_EQ(c.reached, 10);
 }
 
 }  // namespace

@@ -67,7 +67,7 @@ TEST(ScenarioFields, EveryFieldHasHelpAndEveryOptionAField) {
     ++options;
   };
   field_options(o, check);
-  EXPECT_EQ(options, 26);
+  EXPECT_EQ(options, 28);
   EXPECT_THROW(field_at(all, "network.udp_prot"), std::logic_error);
 }
 

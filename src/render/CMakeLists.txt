@@ -8,10 +8,13 @@ add_library(garcia_render
   mj_text.cc
   overlay_painter.cc
   hatching.cc
+  label_placer.cc
+  legend.cc
   path_overlay.cc
   path_scene.cc
   png_io.cc
   render_size.cc
+  robot_colours.cc
   target_marks.cc
   top_down_renderer.cc
   view_layout.cc

@@ -4,18 +4,21 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 
 #include "render/hatching.h"
+#include "render/label_placer.h"
+#include "render/legend.h"
+#include "render/robot_colours.h"
 #include "render/target_marks.h"
 
 namespace garcia::render {
 namespace {
 
 constexpr Rgb8 kOutline{30, 30, 30};  // dark rim around markers
-constexpr Rgb8 kKey{120, 120, 120};   // legend key symbols (start, end, target)
-const char* const kLegendTitle = "Robots";
 
 struct Marks {
   double w;        // path width
@@ -30,68 +33,6 @@ Marks marks_for(const RenderOptions& opts) {
 // The name of target i.
 std::string target_label(const PathScene& s, std::size_t i) {
   return s.targets[i].label.empty() ? std::to_string(i) : s.targets[i].label;
-}
-
-// A label box in pixels (left, top, right, bottom), padding included.
-struct Box {
-  double u0, v0, u1, v1;
-  bool overlaps(const Box& o) const { return u0 < o.u1 && o.u0 < u1 && v0 < o.v1 && o.v0 < v1; }
-};
-
-// Top-left corner of the text box (width x th, `pad` around it) of a label beside a ring at c:
-// upper right, upper left, lower right, lower left at `off` from the centre, the first inside
-// [0, right] x [0, bottom] that overlaps no box in `placed` (else the first inside, else upper
-// right).
-PixelPoint place_label(PixelPoint c, double off, double width, double th, double pad, double right,
-                       double bottom, const std::vector<Box>& placed) {
-  const std::array<PixelPoint, 4> at = {{{c.u + off, c.v - off - th},
-                                         {c.u - off - width, c.v - off - th},
-                                         {c.u + off, c.v + off},
-                                         {c.u - off - width, c.v + off}}};
-  auto box = [&](PixelPoint q) {
-    return Box{q.u - pad, q.v - pad, q.u + width + pad, q.v + th + pad};
-  };
-  auto inside = [&](const Box& b) {
-    return b.u0 >= 0 && b.v0 >= 0 && b.u1 <= right && b.v1 <= bottom;
-  };
-  for (const PixelPoint& q : at) {
-    const Box b = box(q);
-    if (inside(b) &&
-        std::none_of(placed.begin(), placed.end(), [&](const Box& o) { return o.overlaps(b); })) {
-      return q;
-    }
-  }
-  for (const PixelPoint& q : at) {
-    if (inside(box(q))) return q;
-  }
-  return at[0];
-}
-
-// The legend's key rows: what each symbol means, only those the scene uses beyond the first
-// three (a scene without a mission's verdicts keeps start, end, target[, blocked]).
-enum class Key { kStart, kEnd, kTarget, kServed, kOpen, kCancelled, kFailed, kBlocked };
-
-std::vector<Key> legend_keys(const PathScene& s) {
-  bool plain = s.targets.empty(), judged = false, cancelled = false, failed = false;
-  for (const TargetMark& t : s.targets) {
-    plain |= !t.judged;
-    judged |= t.judged;
-    cancelled |= t.judged && t.cancelled_s.has_value() && !t.served_s;
-  }
-  for (const RobotTrack& r : s.robots) failed |= !r.failures.empty();
-  std::vector<Key> keys = {Key::kStart, Key::kEnd};
-  if (plain) keys.push_back(Key::kTarget);
-  if (judged) keys.insert(keys.end(), {Key::kServed, Key::kOpen});
-  if (cancelled) keys.push_back(Key::kCancelled);
-  if (failed) keys.push_back(Key::kFailed);
-  if (!s.blocked.empty()) keys.push_back(Key::kBlocked);
-  return keys;
-}
-
-const char* key_text(Key k) {
-  static const char* const kText[] = {"start", "end",       "target", "served",
-                                      "open",  "cancelled", "failed", "blocked"};
-  return kText[static_cast<int>(k)];
 }
 
 // Pixel points of a track up to `until`, dropping points closer than half a pixel to the
@@ -145,12 +86,8 @@ double path_width_px(const RenderOptions& opts) {
 }
 
 int legend_width_px(const PathScene& scene, const MjText& text, const RenderOptions& opts) {
-  if (!opts.legend) return 0;
-  const int h = text.height();
-  int widest = text.width(kLegendTitle);
-  for (const RobotTrack& r : scene.robots) widest = std::max(widest, text.width(r.name));
-  for (Key k : legend_keys(scene)) widest = std::max(widest, text.width(key_text(k)));
-  return h + h + h / 2 + widest + h;  // pad, swatch, gap, text, pad
+  return plan_legend(scene, text, opts, title_height_px(scene, text), grid_margin_px(text, opts))
+      .width;
 }
 
 int title_height_px(const PathScene& scene, const MjText& text) {
@@ -163,8 +100,10 @@ double grid_margin_px(const MjText& text, const RenderOptions& opts) {
 }
 
 ViewLayout overlay_layout(const PathScene& scene, const MjText& text, const RenderOptions& opts) {
-  return compute_layout(opts.size, scene.grid, legend_width_px(scene, text, opts),
-                        title_height_px(scene, text), grid_margin_px(text, opts));
+  const int title_h = title_height_px(scene, text);
+  const double margin = grid_margin_px(text, opts);
+  const LegendPlan plan = plan_legend(scene, text, opts, title_h, margin);
+  return compute_layout(opts.size, scene.grid, plan.width, title_h, margin, plan.height);
 }
 
 namespace {
@@ -189,13 +128,13 @@ struct Frame {
   const PixelPoint se = v.world_to_pixel(g.origin_x + g.width(), g.origin_y - g.height());
   const double lw = std::max(1.0, std::round(m.w / 3.0));  // grid line width
   const double cell_px = g.square * ppm;
-  const int th = text.height();  // text height
+  const int th = text.height();                            // text height
+  const std::vector<Rgb8> colours = robot_colours(scene);  // robot_colours.h
 
   // Robot i's colour; a target's colour for no robot (-1 or out of range).
   Rgb8 robot_colour(int i) const {
     const bool known = i >= 0 && static_cast<std::size_t>(i) < scene.robots.size();
-    return known ? scene.robots[static_cast<std::size_t>(i)].color.value_or(palette_color(i))
-                 : opts.target;
+    return known ? colours[static_cast<std::size_t>(i)] : opts.target;
   }
 };
 
@@ -241,13 +180,13 @@ void draw_paths(const Frame& f) {
   for (std::size_t i = 0; i < f.scene.robots.size(); ++i) {
     const RobotTrack& r = f.scene.robots[i];
     shown[i] = track_until(r, f.until);
-    p.color(r.color.value_or(palette_color(static_cast<int>(i))));
+    p.color(f.colours[i]);
     p.polyline(pixel_path(shown[i], f.v), f.m.w);
   }
   for (std::size_t i = 0; i < f.scene.robots.size(); ++i) {
     if (shown[i].empty()) continue;
     const RobotTrack& r = f.scene.robots[i];
-    const Rgb8 col = r.color.value_or(palette_color(static_cast<int>(i)));
+    const Rgb8 col = f.colours[i];
     const PoseSample& a = shown[i].front();
     const PoseSample& b = shown[i].back();
     start_marker(p, f.v.world_to_pixel(a.x, a.y), col, f.m);
@@ -269,33 +208,99 @@ struct Labels {
   std::vector<std::string> text;
 };
 
-// Target label boxes (upper right of each ring, or the next corner where that runs past the
-// map's panel or into a label placed before); a served one starts with a square of the
-// server's colour. Fills each target's label and swatch rectangles.
+// Label geometry: text height, padding, ring radius, and the map's panel (the picture less
+// the title strip and the legend).
+LabelGeometry label_geometry(const Frame& f, double ring_out) {
+  const PixelRect& L = f.layout.legend;
+  const bool bottom = L.width > 0 && L.height > 0 && L.x == 0 && L.y > 0;
+  const double right = L.width > 0 && !bottom ? L.x : f.opts.size.width;
+  const double lower = bottom ? L.y : f.opts.size.height;
+  LabelGeometry geo{static_cast<double>(f.th),
+                    std::max(1.0, f.th / 8.0),
+                    ring_out,
+                    Box{0.0, static_cast<double>(f.layout.title.height), right, lower},
+                    {}};
+  if (f.opts.grid_numbers) {  // the bands the row and column numbers take
+    const double m = f.layout.margin_px, top = f.nw.v - f.lw, left = f.nw.u - f.lw;
+    geo.keep_out.push_back({left - m, top - m, f.se.u + f.lw, top});
+    geo.keep_out.push_back({left - m, top - m, left, f.se.v + f.lw});
+  }
+  return geo;
+}
+
+// Each shown target's label text as of `until`: its name and verdict ("t3 12.3 s", "t3 open"),
+// or (`full` false) its number alone.
+std::vector<std::string> label_texts(const Frame& f, double until, bool full) {
+  std::vector<std::string> out(f.scene.targets.size());
+  for (std::size_t i = 0; i < f.scene.targets.size(); ++i) {
+    const TargetMark& t = f.scene.targets[i];
+    const TargetLook look = target_look(t, until);
+    if (look == TargetLook::kHidden) continue;
+    out[i] = full ? target_text(t, target_label(f.scene, i), look) : std::to_string(i);
+  }
+  return out;
+}
+
+// Where the labels of `texts` go (empty texts: none); a served target's full label starts
+// with a square of its server's colour, sq + th / 4 wide.
+std::vector<std::optional<PixelPoint>> layout_labels(const Frame& f, const LabelGeometry& geo,
+                                                     const std::vector<std::string>& texts,
+                                                     double until, bool full) {
+  const double sq = std::round(0.6 * f.th);
+  std::vector<LabelRequest> req;
+  std::vector<std::size_t> index;
+  for (std::size_t i = 0; i < texts.size(); ++i) {
+    if (texts[i].empty()) continue;
+    const TargetMark& t = f.scene.targets[i];
+    const bool served = full && target_look(t, until) == TargetLook::kServed;
+    req.push_back({f.v.world_to_pixel(f.g.cell_center_x(t.col), f.g.cell_center_y(t.row)),
+                   (served ? sq + f.th / 4.0 : 0.0) + f.text.width(texts[i])});
+    index.push_back(i);
+  }
+  const std::vector<std::optional<PixelPoint>> at = place_labels(req, geo);
+  std::vector<std::optional<PixelPoint>> out(texts.size());
+  for (std::size_t k = 0; k < at.size(); ++k) out[index[k]] = at[k];
+  return out;
+}
+
+// Full labels ("t3 12.3 s") when those of the final picture all find a free place, else the
+// targets' numbers alone (the rings show served, open and cancelled): the same choice for every
+// frame of a sequence. A label without a free place is left out rather than drawn over another.
+bool full_labels(const Frame& f, const LabelGeometry& geo) {
+  const double end = std::numeric_limits<double>::infinity();
+  const std::vector<std::string> texts = label_texts(f, end, true);
+  const auto at = layout_labels(f, geo, texts, end, true);
+  for (std::size_t i = 0; i < texts.size(); ++i) {
+    if (!texts[i].empty() && !at[i]) return false;
+  }
+  return true;
+}
+
+// Target label boxes; a served one's full label starts with a square of the server's colour.
+// Fills each target's label and swatch rectangles.
 Labels draw_label_boxes(const Frame& f, double ring_out, OverlayPlaces* places) {
   const OverlayPainter& p = f.p;
   const int th = f.th;
-  const double pad = std::max(1.0, th / 8.0);
-  const double right_edge = f.layout.legend.width > 0 ? f.layout.legend.x : f.opts.size.width;
+  const LabelGeometry geo = label_geometry(f, ring_out);
+  const double pad = geo.pad;
   const double sq = std::round(0.6 * th);  // the served square's side
-  Labels labels{std::vector<PixelPoint>(f.scene.targets.size()),
-                std::vector<std::string>(f.scene.targets.size())};
-  std::vector<Box> placed;
+  const bool full = full_labels(f, geo);
+  places->full_labels = full;
+  Labels labels{std::vector<PixelPoint>(f.scene.targets.size()), label_texts(f, f.until, full)};
+  const auto at = layout_labels(f, geo, labels.text, f.until, full);
   for (std::size_t i = 0; i < f.scene.targets.size(); ++i) {
     TargetPlace& tp = places->targets[i];
-    if (tp.look == TargetLook::kHidden) continue;
-    labels.text[i] = target_text(f.scene.targets[i], target_label(f.scene, i), tp.look);
-    const PixelPoint c = tp.centre;
-    const double sw = tp.look == TargetLook::kServed ? sq + th / 4.0 : 0.0;
+    if (!at[i]) {
+      labels.text[i].clear();  // hidden, or no free place
+      continue;
+    }
+    const double sw = full && tp.look == TargetLook::kServed ? sq + th / 4.0 : 0.0;
     const double width = sw + f.text.width(labels.text[i]);
-    const PixelPoint at =
-        place_label(c, 0.72 * ring_out, width, th, pad, right_edge, f.opts.size.height, placed);
-    const double u0 = at.u, v0 = at.v, u1 = u0 + width;
-    placed.push_back({u0 - pad, v0 - pad, u1 + pad, v0 + th + pad});
+    const double u0 = at[i]->u, v0 = at[i]->v, u1 = u0 + width;
     labels.at[i] = {u0 + sw, v0};
-    tp.label = {static_cast<int>(std::lround(u0 - pad)), static_cast<int>(std::lround(v0 - pad)),
-                static_cast<int>(std::lround(u1 - u0 + 2 * pad)),
-                static_cast<int>(std::lround(th + 2 * pad))};
+    const Box b = label_box(*at[i], width, geo);  // whole pixels, as the placer kept it free
+    tp.label = {static_cast<int>(b.u0), static_cast<int>(b.v0), static_cast<int>(b.u1 - b.u0),
+                static_cast<int>(b.v1 - b.v0)};
     p.color(f.opts.panel);
     p.fill_rect(u0 - pad, v0 - pad, u1 + pad, v0 + th + pad);
     if (sw > 0) {
@@ -310,116 +315,6 @@ Labels draw_label_boxes(const Frame& f, double ring_out, OverlayPlaces* places) 
     }
   }
   return labels;
-}
-
-// The legend's rows: the swatch and text columns, which robots are listed, where the keys go.
-struct LegendRows {
-  double row_h = 0;  // row pitch
-  double lx = 0;     // swatch column
-  double tx = 0;     // text column
-  double ly0 = 0;    // title row top
-  std::size_t n_robots = 0;
-  std::vector<Key> keys;
-  bool overflow = false;    // a row "and N more"
-  std::size_t listed = 0;   // robots with a row
-  std::size_t key_row = 0;  // first key's row
-  double top(std::size_t k) const { return ly0 + (k + 1) * row_h; }  // row k's top
-};
-
-// Rows that fit under the legend title; a team too large for them shows its first robots and
-// a row "and N more" (the paths are all drawn; only their legend entries are left out).
-LegendRows legend_rows(const Frame& f) {
-  const PixelRect& L = f.layout.legend;
-  const int th = f.th;
-  LegendRows r;
-  r.row_h = 1.5 * th;
-  r.lx = L.x + th;
-  r.tx = r.lx + th + th / 2.0;
-  r.ly0 = L.y + th;
-  const std::size_t slots = L.height > 0
-                                ? static_cast<std::size_t>(std::max(
-                                      0.0, std::floor((L.y + L.height - 1.5 * th - r.ly0) /
-                                                      r.row_h)))
-                                : 0;
-  r.n_robots = f.scene.robots.size();
-  r.keys = legend_keys(f.scene);
-  const std::size_t n_keys = r.keys.size();
-  r.overflow = r.n_robots + n_keys + 1 > slots && slots >= n_keys + 2;
-  r.listed = r.overflow ? slots - n_keys - 2 : r.n_robots;
-  r.key_row = r.listed + (r.overflow ? 1 : 0) + 1;
-  return r;
-}
-
-// One key symbol of the legend, in the row whose top is `kv`.
-void draw_key(const Frame& f, Key key, double lx, double kv) {
-  const OverlayPainter& p = f.p;
-  const int th = f.th;
-  RenderOptions key_opts = f.opts;  // the target symbols in the key colour
-  key_opts.target = kKey;
-  const double k_out = th / 2.0, k_in = k_out - std::max(1.5, th / 8.0);
-  const PixelPoint kc{lx + th / 2.0, kv + th / 2.0};
-  p.color(kKey);
-  switch (key) {
-    case Key::kStart:
-      p.fill_disc(kc, th / 3.0);
-      break;
-    case Key::kEnd: {
-      const auto head = arrow(kc, 0.0, 0.8 * th, 1.0);
-      p.fill_convex(head);
-      break;
-    }
-    case Key::kTarget:
-      draw_target_ring(p, kc, k_in, k_out, TargetLook::kPlain, kKey, key_opts);
-      break;
-    case Key::kServed:
-      draw_target_ring(p, kc, k_in, k_out, TargetLook::kServed, kKey, key_opts);
-      break;
-    case Key::kOpen:
-      draw_target_ring(p, kc, k_in, k_out, TargetLook::kOpen, kKey, key_opts);
-      break;
-    case Key::kCancelled:
-      draw_target_ring(p, kc, k_in, k_out, TargetLook::kCancelled, kKey, key_opts);
-      break;
-    case Key::kFailed:
-      draw_cross(p, kc, th / 3.0, std::max(1.5, th / 6.0), 0.0, kKey, kKey);
-      break;
-    case Key::kBlocked:  // a hatched square, with the cells' own line spacing where it fits
-      p.color(kOutline);
-      p.fill_rect(lx - 1, kv - 1, lx + th + 1, kv + th + 1);
-      p.color(f.opts.panel);
-      p.fill_rect(lx, kv, lx + th, kv + th);
-      p.color(f.opts.hatch);
-      hatch_rect(p, lx, kv, lx + th, kv + th, std::min(hatch_spacing_px(f.cell_px), th / 3.0),
-                 hatch_width_px(f.cell_px));
-      break;
-  }
-}
-
-// Legend panel, robot swatches and key symbols; returns the swatches (a rectangle per robot,
-// empty for those without a row).
-std::vector<PixelRect> draw_legend_shapes(const Frame& f, const LegendRows& rows) {
-  const OverlayPainter& p = f.p;
-  const PixelRect& L = f.layout.legend;
-  const int th = f.th;
-  std::vector<PixelRect> swatches(f.scene.robots.size());
-  if (L.width <= 0) return swatches;
-  p.color(f.opts.panel);
-  p.fill_rect(L.x, L.y, L.x + L.width, L.y + L.height);
-  p.color(f.opts.grid_line);
-  p.fill_rect(L.x, L.y, L.x + f.lw, L.y + L.height);
-  for (std::size_t i = 0; i < rows.listed; ++i) {
-    const PixelRect sw{static_cast<int>(std::lround(rows.lx)),
-                       static_cast<int>(std::lround(rows.top(i))), th, th};
-    swatches[i] = sw;
-    p.color(kOutline);
-    p.fill_rect(sw.x - 1, sw.y - 1, sw.x + sw.width + 1, sw.y + sw.height + 1);
-    p.color(f.scene.robots[i].color.value_or(palette_color(static_cast<int>(i))));
-    p.fill_rect(sw.x, sw.y, sw.x + sw.width, sw.y + sw.height);
-  }
-  for (std::size_t k = 0; k < rows.keys.size(); ++k) {
-    draw_key(f, rows.keys[k], rows.lx, rows.top(rows.key_row + k));
-  }
-  return swatches;
 }
 
 // Row and column numbers: every step-th when the labels would overlap (a 40-column map at
@@ -458,24 +353,6 @@ void draw_title(const Frame& f) {
   }
 }
 
-// The legend's text: its title, the listed robots' names, "and N more", the keys' names.
-void draw_legend_text(const Frame& f, const LegendRows& rows) {
-  const PixelRect& L = f.layout.legend;
-  if (L.width <= 0) return;
-  const int tw = static_cast<int>(L.x + L.width - rows.tx) - f.th / 2;
-  f.text.draw(kLegendTitle, rows.lx, rows.ly0, f.opts.text);
-  for (std::size_t i = 0; i < rows.listed; ++i) {
-    f.text.draw(f.text.fit(f.scene.robots[i].name, tw), rows.tx, rows.top(i), f.opts.text);
-  }
-  if (rows.overflow) {
-    f.text.draw(f.text.fit("and " + std::to_string(rows.n_robots - rows.listed) + " more", tw),
-                rows.lx, rows.top(rows.listed), f.opts.text);
-  }
-  for (std::size_t k = 0; k < rows.keys.size(); ++k) {
-    f.text.draw(key_text(rows.keys[k]), rows.tx, rows.top(rows.key_row + k), f.opts.text);
-  }
-}
-
 }  // namespace
 
 OverlayPlaces draw_overlays(const PathScene& scene, double until, const ViewLayout& layout,
@@ -490,16 +367,19 @@ OverlayPlaces draw_overlays(const PathScene& scene, double until, const ViewLayo
   draw_target_rings(f, ring_in, ring_out, &places);
   draw_paths(f);
   const Labels labels = draw_label_boxes(f, ring_out, &places);
-  const LegendRows rows = legend_rows(f);
-  places.legend_swatches = draw_legend_shapes(f, rows);
+  const LegendPlan plan =
+      plan_legend(scene, text, opts, title_height_px(scene, text), grid_margin_px(text, opts));
+  const LegendCanvas legend{scene, f.colours, opts, p, text, layout.legend, f.cell_px, f.lw};
+  places.legend_swatches = draw_legend_shapes(legend, plan);
+  places.robot_colours = f.colours;
   // Text last: MuJoCo's text call changes the GL state the shapes above rely on.
   for (std::size_t i = 0; i < scene.targets.size(); ++i) {
-    if (places.targets[i].look == TargetLook::kHidden) continue;
+    if (labels.text[i].empty()) continue;
     text.draw(labels.text[i], labels.at[i].u, labels.at[i].v, opts.text);
   }
   if (opts.grid_numbers) draw_grid_numbers(f);
   draw_title(f);
-  draw_legend_text(f, rows);
+  draw_legend_text(legend, plan);
   return places;
 }
 

@@ -15,6 +15,7 @@
 namespace garcia::render {
 
 double path_width_px(const RenderOptions& opts);  // line width robots' paths get
+// Width of the legend panel at the right (0: none, or a strip under the map: legend.h).
 int legend_width_px(const PathScene& scene, const MjText& text, const RenderOptions& opts);
 int title_height_px(const PathScene& scene, const MjText& text);       // 0 without a title
 double grid_margin_px(const MjText& text, const RenderOptions& opts);  // band for numbers
@@ -26,6 +27,8 @@ ViewLayout overlay_layout(const PathScene& scene, const MjText& text, const Rend
 struct OverlayPlaces {
   std::vector<PixelRect> legend_swatches;  // robots[i]'s (empty: no legend, or past its rows)
   std::vector<TargetPlace> targets;        // targets[j]'s look, ring centre, label and swatch
+  std::vector<Rgb8> robot_colours;         // robots[i]'s colour as drawn (robot_colours.h)
+  bool full_labels = true;                 // labels with verdicts (false: target names only)
 };
 
 // Draws everything on the current framebuffer as at time `until`: paths up to it, targets as

@@ -29,6 +29,15 @@ int font_scale_for(ImageSize size) {
   return mjFONTSCALE_300;
 }
 
+// A crowded scene (more than 24 robots or targets) gets the next smaller font, down to
+// MuJoCo's 100%: its many labels and legend entries are short numbers.
+int font_scale_for(ImageSize size, const PathScene& scene) {
+  constexpr std::size_t kCrowd = 24;
+  const int base = font_scale_for(size);
+  const bool crowded = scene.robots.size() > kCrowd || scene.targets.size() > kCrowd;
+  return crowded ? std::max<int>(mjFONTSCALE_100, base - 50) : base;
+}
+
 // An empty model, for overlay-only renderers: mjr_makeContext needs one for its fonts.
 mjModel* empty_model() {
   static const char kXml[] = "<mujoco model=\"empty\"/>";
@@ -121,6 +130,7 @@ struct TopDownRenderer::Impl {
   mjvScene scn;                    // abstract scene
   mjvOption vopt;                  // what is visualised
   bool has_scene = false;          // draw_model and a model given
+  int font_scale = 0;              // the fonts con holds (font_scale_for)
   std::vector<std::uint8_t> rgba;  // read-back buffer, reused between frames
 
   ~Impl() {
@@ -155,7 +165,8 @@ TopDownRenderer::TopDownRenderer(const mjModel* model, const RenderOptions& opts
   s.data = mj_makeData(s.model);
 
   mjr_defaultContext(&s.con);
-  mjr_makeContext(s.model, &s.con, font_scale_for(opts.size));
+  s.font_scale = font_scale_for(opts.size);
+  mjr_makeContext(s.model, &s.con, s.font_scale);
   if (!s.con.glInitialized || s.con.offFBO == 0) {
     throw std::runtime_error("render: MuJoCo could not set up its off-screen buffer on OSMesa");
   }
@@ -180,14 +191,25 @@ const RenderOptions& TopDownRenderer::options() const {
   return impl_->opts;
 }
 
+void TopDownRenderer::use_fonts_for(const PathScene& scene) const {
+  Impl& s = *impl_;
+  const int scale = font_scale_for(s.opts.size, scene);
+  if (scale == s.font_scale) return;
+  s.gl.make_current();
+  mjr_changeFont(scale, &s.con);
+  s.font_scale = scale;
+}
+
 ViewLayout TopDownRenderer::layout_for(const PathScene& scene) const {
   validate_scene(scene);
+  use_fonts_for(scene);
   return overlay_layout(scene, MjText(&impl_->con, impl_->opts.size), impl_->opts);
 }
 
 RenderedFrame TopDownRenderer::render(const PathScene& scene, const mjData* data, double until) {
   Impl& s = *impl_;
   validate_scene(scene);
+  use_fonts_for(scene);
   s.gl.make_current();
   mjr_setBuffer(mjFB_OFFSCREEN, &s.con);
   const ImageSize size = s.opts.size;
@@ -261,6 +283,8 @@ RenderedFrame TopDownRenderer::render(const PathScene& scene, const mjData* data
   OverlayPlaces places = draw_overlays(scene, until, out.layout, s.opts, paint, text);
   out.legend_swatches = std::move(places.legend_swatches);
   out.targets = std::move(places.targets);
+  out.robot_colours = std::move(places.robot_colours);
+  out.full_labels = places.full_labels;
   out.image = read_back(s.con, size, s.opts.page, s.rgba);
   return out;
 }

@@ -29,6 +29,8 @@ struct RenderedFrame {
   ViewLayout layout;                       // world <-> pixel mapping and panel rectangles
   std::vector<PixelRect> legend_swatches;  // swatch of robots[i] (empty: past what the legend fits)
   std::vector<TargetPlace> targets;        // how targets[j] was drawn and where (target_marks.h)
+  std::vector<Rgb8> robot_colours;         // robots[i]'s colour as drawn (robot_colours.h)
+  bool full_labels = true;                 // labels with verdicts (false: target names only)
 };
 
 class TopDownRenderer {
@@ -43,7 +45,8 @@ class TopDownRenderer {
 
   // Draws the scene. data (nullable, same model) gives the bodies' poses; tracks with a
   // `body` move that body to their pose at time `until`. Paths are drawn up to `until`
-  // (interpolated there), so a frame sequence is render() at increasing times.
+  // (interpolated there), so a frame sequence is render() at increasing times. Text uses
+  // MuJoCo's font for the picture height, one step smaller for more than 24 robots or targets.
   RenderedFrame render(const PathScene& scene, const mjData* data = nullptr,
                        double until = std::numeric_limits<double>::infinity());
 
@@ -51,8 +54,9 @@ class TopDownRenderer {
   const RenderOptions& options() const;                 // as given (size validated)
 
  private:
-  struct Impl;                  // GL context, model copy, MuJoCo render state
-  std::unique_ptr<Impl> impl_;  // never null
+  void use_fonts_for(const PathScene& scene) const;  // the scene's font scale in the context
+  struct Impl;                                       // GL context, model copy, MuJoCo render state
+  std::unique_ptr<Impl> impl_;                       // never null
 };
 
 }  // namespace garcia::render

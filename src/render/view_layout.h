@@ -40,14 +40,16 @@ struct ViewLayout {
   ImageSize size;        // the whole picture
   ViewMapping view;      // world -> pixel
   PixelRect grid;        // the grid's cells (rounded outward to whole pixels)
-  PixelRect legend;      // legend panel (width 0 when there is no legend)
+  PixelRect legend;      // legend panel at the right or strip at the bottom (empty: none)
   PixelRect title;       // title strip (height 0 when there is no title)
   double margin_px = 0;  // free band around the grid for the row and column numbers
 };
 
 // Fits the grid (plus margin_px on every side) into what the legend and title leave free,
-// centred, at the largest uniform scale. legend_width_px and title_height_px may be 0.
+// centred, at the largest uniform scale. legend_width_px and title_height_px may be 0. With
+// legend_bottom_px > 0 the legend is instead a strip that tall across the bottom (at most
+// half of what the title leaves) and legend_width_px is ignored.
 ViewLayout compute_layout(ImageSize size, const maps::GridSpec& grid, int legend_width_px,
-                          int title_height_px, double margin_px);
+                          int title_height_px, double margin_px, int legend_bottom_px = 0);
 
 }  // namespace garcia::render

@@ -2,9 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <numbers>
+#include <random>
 
 namespace garcia::render::testing {
 namespace {
@@ -69,8 +71,8 @@ maps::GridSpec test_grid() {
   return maps::GridSpec{8, 10, 0.5, -2.5, 2.0};
 }
 
-std::vector<PoseSample> drive(const maps::GridSpec& g, const std::vector<std::pair<int, int>>& cells,
-                              double t0) {
+std::vector<PoseSample> drive(const maps::GridSpec& g,
+                              const std::vector<std::pair<int, int>>& cells, double t0) {
   std::vector<PoseSample> out;
   const double dt = 0.1, speed = 0.2, turn = 1.0;
   double t = t0;
@@ -120,6 +122,36 @@ PathScene test_scene(bool bodies) {
     r.samples = drive(s.grid, test_route(i));
     if (bodies) r.body = "r" + std::to_string(i);
     s.robots.push_back(r);
+  }
+  return s;
+}
+
+PathScene crowd_scene(int n, int rows, int cols, unsigned seed) {
+  PathScene s;
+  s.grid = maps::GridSpec{rows, cols, 0.3, 0.0, 0.0};
+  s.title = "crowd: " + std::to_string(n) + " robots x " + std::to_string(n) + " targets";
+  std::vector<int> cells(static_cast<std::size_t>(rows * cols));
+  for (std::size_t k = 0; k < cells.size(); ++k) cells[k] = static_cast<int>(k);
+  std::mt19937 rng(seed);  // raw draws: the same cells with every standard library
+  for (std::size_t k = cells.size() - 1; k > 0; --k) {
+    std::swap(cells[k], cells[rng() % (k + 1)]);
+  }
+  for (int i = 0; i < n; ++i) {
+    const int start = cells[static_cast<std::size_t>(i)];
+    const int goal = cells[static_cast<std::size_t>(n + i)];
+    const std::pair<int, int> a{start / cols, start % cols}, b{goal / cols, goal % cols};
+    std::vector<std::pair<int, int>> route = {a};
+    if (a.second != b.second) route.push_back({a.first, b.second});
+    if (a.first != b.first) route.push_back(b);
+    RobotTrack r;
+    r.name = "r" + std::to_string(i) + " 127.0.0." + std::to_string(10 + i);
+    r.samples = drive(s.grid, route);
+    TargetMark t{b.first, b.second, "t" + std::to_string(i)};
+    t.judged = true;
+    t.served_s = r.samples.back().t;
+    t.served_by = i;
+    s.targets.push_back(t);
+    s.robots.push_back(std::move(r));
   }
   return s;
 }

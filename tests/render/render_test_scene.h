@@ -58,13 +58,19 @@ maps::GridSpec test_grid();  // 8 rows x 10 cols, 0.5 m, NW corner (-2.5, 2.0)
 
 // Poses every 0.1 s along the cell-centre waypoints at 0.2 m/s, pivoting in place at 1 rad/s
 // at each corner, facing along each leg.
-std::vector<PoseSample> drive(const maps::GridSpec& g, const std::vector<std::pair<int, int>>& cells,
-                              double t0 = 0.0);
+std::vector<PoseSample> drive(const maps::GridSpec& g,
+                              const std::vector<std::pair<int, int>>& cells, double t0 = 0.0);
 
 // Three robots (bodies r0, r1, r2 unless bodies == false), four targets, a title.
 PathScene test_scene(bool bodies = true);
 
 // The waypoints (row, col) of robot i in test_scene().
 std::vector<std::pair<int, int>> test_route(int i);
+
+// A crowd on an open rows x cols grid of 0.3 m cells (no model bodies): n robots and n targets
+// at distinct cells drawn from `seed`, robot i driving an L (along its row, then its column)
+// to target i, which it serves on arrival (judged targets, as a mission's). Robot names
+// "r<i> 127.0.0.<10+i>", target labels "t<i>", as an episode names them.
+PathScene crowd_scene(int n, int rows, int cols, unsigned seed);
 
 }  // namespace garcia::render::testing

@@ -134,41 +134,6 @@ TEST_F(TopDownRendererTest, BackgroundFarFromPathsHasNoPathColour) {
   EXPECT_EQ(f.image.at(1, f.image.height - 2), r.options().page);
 }
 
-TEST_F(TopDownRendererTest, ALegendTooSmallForTheTeamShowsTheFirstRobotsAndSaysHowManyMore) {
-  TopDownRenderer r(model_, opts(640, 480));
-  PathScene scene = testing::test_scene(false);
-  while (scene.robots.size() < 60) {  // a team of 60: more rows than 480 px hold
-    RobotTrack t = scene.robots[scene.robots.size() % 3];
-    t.name = "r" + std::to_string(scene.robots.size()) + " 127.0.0.1";
-    t.body.clear();
-    t.color.reset();
-    scene.robots.push_back(t);
-  }
-  const RenderedFrame f = r.render(scene, data_);
-  ASSERT_EQ(f.legend_swatches.size(), scene.robots.size());
-  std::size_t shown = 0;
-  for (const PixelRect& sw : f.legend_swatches) shown += sw.width > 0 ? 1 : 0;
-  EXPECT_GT(shown, 5u);
-  EXPECT_LT(shown, scene.robots.size());
-  for (std::size_t i = 0; i < shown; ++i) {
-    const PixelRect& sw = f.legend_swatches[i];
-    ASSERT_GT(sw.width, 0) << "the shown robots are the first ones";
-    EXPECT_TRUE(f.layout.legend.contains(sw.x, sw.y + sw.height)) << "swatch " << i << " fits";
-    EXPECT_EQ(f.image.at(sw.x + sw.width / 2, sw.y + sw.height / 2),
-              palette_color(static_cast<int>(i)));
-  }
-  // The "and N more" row right under the last swatch has text (dark pixels).
-  const PixelRect& last = f.legend_swatches[shown - 1];
-  const int y0 = last.y + last.height + 2, y1 = y0 + last.height + last.height / 2;
-  int dark = 0;
-  for (int y = y0; y < y1; ++y) {
-    for (int x = last.x; x < f.layout.legend.x + f.layout.legend.width; ++x) {
-      dark += channel_gap(f.image.at(x, y), {0, 0, 0}) < 90;
-    }
-  }
-  EXPECT_GT(dark, 30) << "no 'and N more' row";
-}
-
 TEST_F(TopDownRendererTest, StartEndAndTargetMarkersAndLegendAreDrawn) {
   TopDownRenderer r(model_, opts(1280, 960));
   const PathScene scene = testing::test_scene();

@@ -1,6 +1,6 @@
 // The flat layer drawn over the model: grid with row/column numbers, numbered target rings,
-// robot paths with start discs and end arrows, title and legend. Layout sizes are measured
-// with the same fonts the drawing uses.
+// robot paths with start discs and end arrows, title and legend (legend.h). Labels never
+// overlap (label_placer.h). Layout sizes are measured with the same fonts the drawing uses.
 #pragma once
 
 #include <vector>

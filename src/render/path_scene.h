@@ -32,7 +32,7 @@ struct Failure {
 struct RobotTrack {
   std::string name;                 // legend text, e.g. "garcia0 (10.0.0.1)"
   std::vector<PoseSample> samples;  // the path; may be empty (legend entry only)
-  std::optional<Rgb8> color;        // path colour; unset: palette colour of its index
+  std::optional<Rgb8> color;        // path colour; unset: robot_colours.h picks one
   std::string body;                 // optional model body with a free joint to place at the
                                     // track's pose (empty: the body is drawn where mjData has it)
   std::vector<Failure> failures;    // by time; each draws a cross (X) in its colour at its pose
@@ -77,8 +77,9 @@ void validate_scene(const PathScene& scene);
 // (position linearly, yaw along the shorter arc). Empty when the track starts after `until`.
 std::vector<PoseSample> track_until(const RobotTrack& track, double until);
 
-// The colour robot i gets when its track sets none: 10 well-separated colours, then hues
-// spread by the golden angle. None is close to the renderer's grid, target or text colours.
+// The colour robot i of a small team (robot_colours.h) gets when its track sets none: 10
+// well-separated colours, then hues spread by the golden angle. None is close to the
+// renderer's grid, target or text colours.
 Rgb8 palette_color(int i);
 
 }  // namespace garcia::render

@@ -52,25 +52,25 @@ std::vector<std::optional<PixelPoint>> place_labels(const std::vector<LabelReque
   }
   std::vector<std::optional<PixelPoint>> out(labels.size());
   std::vector<Box> placed;
+  auto hits = [](const std::vector<Box>& boxes, const Box& b) {
+    return std::any_of(boxes.begin(), boxes.end(), [&](const Box& o) { return o.overlaps(b); });
+  };
   for (std::size_t i = 0; i < labels.size(); ++i) {
-    for (const PixelPoint& q : candidates(labels[i].ring, labels[i].width, g)) {
-      const Box b = label_box(q, labels[i].width, g);
-      if (!inside(b, g.region)) continue;
-      if (std::any_of(g.keep_out.begin(), g.keep_out.end(),
-                      [&](const Box& o) { return o.overlaps(b); })) {
-        continue;
+    for (const bool strict : {true, false}) {
+      for (const PixelPoint& q : candidates(labels[i].ring, labels[i].width, g)) {
+        const Box b = label_box(q, labels[i].width, g);
+        if (!inside(b, g.region) || hits(g.keep_out, b) || hits(placed, b)) continue;
+        if (strict && hits(g.avoid, b)) continue;
+        bool on_ring = false;
+        for (std::size_t j = 0; j < rings.size() && !on_ring; ++j) {
+          on_ring = j != i && rings[j].overlaps(b);
+        }
+        if (on_ring) continue;
+        out[i] = q;
+        placed.push_back(b);
+        break;
       }
-      if (std::any_of(placed.begin(), placed.end(), [&](const Box& o) { return o.overlaps(b); })) {
-        continue;
-      }
-      bool on_ring = false;
-      for (std::size_t j = 0; j < rings.size() && !on_ring; ++j) {
-        on_ring = j != i && rings[j].overlaps(b);
-      }
-      if (on_ring) continue;
-      out[i] = q;
-      placed.push_back(b);
-      break;
+      if (out[i]) break;
     }
   }
   return out;

@@ -27,13 +27,15 @@ struct LabelGeometry {
   double ring_r = 0.0;        // outer radius of every ring
   Box region{};               // where boxes may go (the map's panel)
   std::vector<Box> keep_out;  // boxes no label may overlap (the grid's number bands)
+  std::vector<Box> avoid;     // boxes a label overlaps only where nothing else is free
 };
 
 // The top-left text corner of each label (nullopt: no free place, the label is left out).
 // Tried in order: upper right, upper left, lower right, lower left of the ring at 0.72 ring
 // radii, then right, left, above, below, then the four corners one and two text heights
 // farther out; the first whose padded box lies in the region and overlaps no keep-out box, no
-// label placed before (in request order) and no other request's ring.
+// label placed before (in request order), no other request's ring and no avoid box; failing
+// that, the first of them that overlaps only avoid boxes.
 std::vector<std::optional<PixelPoint>> place_labels(const std::vector<LabelRequest>& labels,
                                                     const LabelGeometry& g);
 

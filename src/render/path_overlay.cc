@@ -208,8 +208,9 @@ struct Labels {
   std::vector<std::string> text;
 };
 
-// Label geometry: text height, padding, ring radius, and the map's panel (the picture less
-// the title strip and the legend).
+// Label geometry: text height, padding, ring radius, the map's panel (the picture less the
+// title strip and the legend), what labels keep off (the row and column numbers) and what
+// they avoid where they can (the robots' start discs).
 LabelGeometry label_geometry(const Frame& f, double ring_out) {
   const PixelRect& L = f.layout.legend;
   const bool bottom = L.width > 0 && L.height > 0 && L.x == 0 && L.y > 0;
@@ -219,11 +220,18 @@ LabelGeometry label_geometry(const Frame& f, double ring_out) {
                     std::max(1.0, f.th / 8.0),
                     ring_out,
                     Box{0.0, static_cast<double>(f.layout.title.height), right, lower},
+                    {},
                     {}};
   if (f.opts.grid_numbers) {  // the bands the row and column numbers take
     const double m = f.layout.margin_px, top = f.nw.v - f.lw, left = f.nw.u - f.lw;
     geo.keep_out.push_back({left - m, top - m, f.se.u + f.lw, top});
     geo.keep_out.push_back({left - m, top - m, left, f.se.v + f.lw});
+  }
+  const double r = 1.8 * f.m.w;  // start discs (their rims may show)
+  for (const RobotTrack& t : f.scene.robots) {
+    if (t.samples.empty()) continue;
+    const PixelPoint c = f.v.world_to_pixel(t.samples.front().x, t.samples.front().y);
+    geo.avoid.push_back({c.u - r, c.v - r, c.u + r, c.v + r});
   }
   return geo;
 }

@@ -25,7 +25,7 @@ bool inside(const PixelRect& in, const PixelRect& out) {
 }
 
 LabelGeometry geometry() {
-  return {10.0, 1.0, 5.0, Box{0, 0, 200, 200}, {}};
+  return {10.0, 1.0, 5.0, Box{0, 0, 200, 200}, {}, {}};
 }
 
 TEST(LabelPlacer, TheFirstLabelGoesUpperRightAndTheNextAvoidsIt) {
@@ -55,6 +55,20 @@ TEST(LabelPlacer, KeepOutBoxesRingsAndTheRegionAreRespected) {
   EXPECT_FALSE(place_labels({{{6, 6}, 20}}, g)[0]);
 }
 
+TEST(LabelPlacer, AvoidBoxesAreLeftFreeWhereAnotherPlaceIsFree) {
+  LabelGeometry g = geometry();
+  const Box upper_right{55, 30, 80, 48};
+  g.avoid.push_back(upper_right);
+  const auto at = place_labels({{{50, 50}, 20}}, g);
+  ASSERT_TRUE(at[0]);
+  EXPECT_FALSE(label_box(*at[0], 20, g).overlaps(upper_right));
+  // With every place avoided, the first one is taken anyway.
+  g.avoid = {Box{0, 0, 200, 200}};
+  const auto anyway = place_labels({{{50, 50}, 20}}, g);
+  ASSERT_TRUE(anyway[0]);
+  EXPECT_DOUBLE_EQ(anyway[0]->u, 50 + 0.72 * 5.0);
+}
+
 TEST(LabelPlacer, AFullRegionLeavesALabelOutRatherThanOverlapping) {
   // Twenty rings on one spot: at most the 16 trial places, each used once.
   std::vector<LabelRequest> req(20, LabelRequest{{100, 100}, 8});
@@ -79,7 +93,8 @@ TEST_F(CrowdLabelsTest, ASmallMissionKeepsItsFullLabels) {
 }
 
 TEST_F(CrowdLabelsTest, HundredTargetsGetDisjointLabelsInsideTheMap) {
-  // At least 95 of 100 labelled; 200 targets on 10-pixel cells leave room for about half.
+  // At least 95 of 100 labelled (measured 99 and 100); 200 targets on 10-pixel cells leave room
+  // for about half (110).
   for (auto [n, size, percent] :
        {std::tuple{100, ImageSize{800, 960}, 95}, std::tuple{100, ImageSize{1280, 960}, 95},
         std::tuple{200, ImageSize{800, 960}, 50}}) {

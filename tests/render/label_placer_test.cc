@@ -119,5 +119,19 @@ TEST_F(CrowdLabelsTest, HundredTargetsGetDisjointLabelsInsideTheMap) {
   }
 }
 
+TEST_F(CrowdLabelsTest, EveryFrameOfACrowdLabelsItsTargetsTheSameWay) {
+  TopDownRenderer r(model_, RenderOptions{.size = {800, 960}});
+  const PathScene scene = testing::crowd_scene(100, 40, 40, 7);
+  const RenderedFrame early = r.render(scene, nullptr, 2.0);  // nothing served yet
+  const RenderedFrame last = r.render(scene);
+  EXPECT_FALSE(early.full_labels);
+  EXPECT_FALSE(last.full_labels);
+  for (std::size_t i = 0; i < scene.targets.size(); ++i) {
+    EXPECT_EQ(early.targets[i].label.x, last.targets[i].label.x) << "target " << i;
+    EXPECT_EQ(early.targets[i].label.y, last.targets[i].label.y) << "target " << i;
+  }
+  EXPECT_EQ(early.layout.legend.y, last.layout.legend.y);
+}
+
 }  // namespace
 }  // namespace garcia::render

@@ -1,5 +1,5 @@
-// The layout: the grid fits the free area at a uniform scale, North up, and the mapping is
-// exact and invertible.
+// The layout: the grid fits the free area (beside a legend panel or above a legend strip) at a
+// uniform scale, North up, and the mapping is exact and invertible.
 #include "render/view_layout.h"
 
 #include <gtest/gtest.h>
@@ -23,6 +23,21 @@ TEST(ViewLayout, GridFitsBesideTheLegendAndBelowTheTitle) {
   EXPECT_LT(nw.v, se.v);                                          // North is up
   EXPECT_TRUE(L.grid.contains(nw.u, nw.v));
   EXPECT_TRUE(L.grid.contains(se.u - 0.01, se.v - 0.01));
+}
+
+TEST(ViewLayout, ALegendStripAtTheBottomTakesTheWidthAndLeavesTheMapAbove) {
+  const maps::GridSpec g{40, 40, 0.25, 0.0, 0.0};  // 10 m square
+  const ViewLayout L = compute_layout({800, 960}, g, 999, 40, 30.0, 300);
+  EXPECT_EQ(L.legend.x, 0);
+  EXPECT_EQ(L.legend.y, 660);
+  EXPECT_EQ(L.legend.width, 800);
+  EXPECT_EQ(L.legend.height, 300);
+  // Height-limited: (960 - 40 - 300 - 60) px for 10 m; the grid ends above the strip.
+  EXPECT_DOUBLE_EQ(L.view.pixels_per_metre, 560.0 / 10.0);
+  EXPECT_LE(L.grid.y + L.grid.height, 660 - 30);
+  EXPECT_GE(L.grid.y, 40 + 30);
+  // A strip taller than half of what the title leaves is cut to that half.
+  EXPECT_EQ(compute_layout({800, 960}, g, 0, 40, 30.0, 900).legend.height, 460);
 }
 
 TEST(ViewLayout, PixelToWorldInvertsWorldToPixel) {

@@ -11,9 +11,10 @@
 namespace garcia::render {
 namespace {
 
-constexpr Rgb8 kOutline{30, 30, 30};  // dark rim around swatches
-constexpr Rgb8 kKey{120, 120, 120};   // legend key symbols (start, end, target)
-const char* const kLegendTitle = "Robots";
+constexpr Rgb8 kOutline{30, 30, 30};                 // dark rim around swatches
+constexpr Rgb8 kKey{120, 120, 120};                  // legend key symbols (start, end, target)
+const char* const kLegendTitle = "Robots";           // the list's title
+const char* const kTableTitle = "Robots by number";  // the table's title
 
 // The legend's key rows: what each symbol means, only those the scene uses beyond the first
 // three (a scene without a mission's verdicts keeps start, end, target[, blocked]).
@@ -135,6 +136,7 @@ LegendPlan plan_legend(const PathScene& scene, const MjText& text, const RenderO
   t.cell_w = sw + std::round(th / 4.0) + text.width(std::to_string(n > 0 ? n - 1 : 0)) +
              std::round(0.6 * th);
   const double key_w = th + th / 2.0 + widest_key(scene, text);
+  const double title_w = text.width(kTableTitle);
   const std::size_t n_keys = legend_keys(scene).size();
   auto ceil_div = [](std::size_t a, std::size_t b) { return b == 0 ? 0 : (a + b - 1) / b; };
   LegendPlan right = t;  // rows down the panel, as many columns as needed, up to half the width
@@ -145,7 +147,8 @@ LegendPlan plan_legend(const PathScene& scene, const MjText& text, const RenderO
   right.cols = std::min(right.cols, max_cols);
   right.rows =
       std::min<int>(right.rows, std::max<int>(1, static_cast<int>(ceil_div(n, right.cols))));
-  right.width = static_cast<int>(std::ceil(th + std::max(right.cols * t.cell_w, key_w) + th / 2.0));
+  right.width = static_cast<int>(
+      std::ceil(th + std::max({right.cols * t.cell_w, key_w, title_w}) + th / 2.0));
   fill_table(&right, n);
   LegendPlan bottom = t;  // columns across the picture, keys at the end, as many rows as needed
   bottom.bottom = true;
@@ -296,7 +299,7 @@ void draw_legend_text(const LegendCanvas& c, const LegendPlan& plan) {
   }
   const TableGeom g = table_geom(plan, th, L);
   const std::size_t n = c.scene.robots.size();
-  c.text.draw(kLegendTitle + std::string(" by number"), g.x0, g.title_v, ink);
+  c.text.draw(kTableTitle, g.x0, g.title_v, ink);
   const double dv = (plan.row_h - th) / 2.0;
   for (std::size_t i = 0; i < plan.listed; ++i) {
     const PixelRect cell = g.cell(plan, i);

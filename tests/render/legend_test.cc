@@ -54,7 +54,8 @@ TEST_F(LegendTest, ASmallTeamKeepsItsListOfNames) {
 TEST_F(LegendTest, ACrowdIsListedWholeInATableInsideThePicture) {
   for (auto [n, size, bottom] :
        {std::tuple{100, ImageSize{800, 960}, true}, std::tuple{100, ImageSize{1280, 960}, false},
-        std::tuple{200, ImageSize{800, 960}, true}, std::tuple{60, ImageSize{640, 480}, false}}) {
+        std::tuple{200, ImageSize{800, 960}, true}, std::tuple{60, ImageSize{640, 480}, false},
+        std::tuple{40, ImageSize{1280, 960}, false}}) {
     TopDownRenderer r(model_, RenderOptions{.size = size});
     const PathScene scene = testing::crowd_scene(n, 40, 40, 7);
     const RenderedFrame f = r.render(scene);
@@ -78,6 +79,10 @@ TEST_F(LegendTest, ACrowdIsListedWholeInATableInsideThePicture) {
         ASSERT_TRUE(disjoint(sw, f.legend_swatches[j])) << what << ": swatches " << i << ", " << j;
       }
     }
+    // The title row's text ends inside the panel, clear of its right edge.
+    const PixelRect& top = f.legend_swatches.front();
+    EXPECT_EQ(dark_pixels(f.image, L.x + L.width - 4, L.y, L.x + L.width, top.y - 1), 0)
+        << what << ": the title runs to the edge";
     // The table's right column of text ends inside the picture: the widest number fits.
     int right = 0;
     for (const PixelRect& sw : f.legend_swatches) right = std::max(right, sw.x + sw.width);

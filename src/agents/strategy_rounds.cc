@@ -118,6 +118,7 @@ void RoundsStrategy::decide(RobotContext& r, SimNanos now) {
   State& s = current_.emplace();
   s.rows = round.rows;
   s.dist = r.registry().make_distributed(config.allocator, config.allocator_params);
+  s.began = now;
   std::vector<double> v0 =
       s.dist->begin(static_cast<int>(round.rows.size()), round.rec.self_row, round.own_row);
   s.current = 0;
@@ -137,6 +138,15 @@ void RoundsStrategy::advance(RobotContext& r, SimNanos now) {
   State& s = *current_;
   const AgentConfig& config = r.config();
   const int m = static_cast<int>(round.targets.size());
+  if (now >= s.began + from_seconds(2 * config.answer_timeout_s)) {
+    round.rec.converged = false;
+    r.end_round("not-converged",
+                "no assignment after " + std::to_string(s.current) + " rounds in " +
+                    std::to_string(static_cast<int>(2 * config.answer_timeout_s)) +
+                    " s (two answer timeouts): the robots' views of the team may differ",
+                now);
+    return;
+  }
   while (r.phase() == AgentPhase::kRounds) {
     const int k = s.current;
     std::vector<std::vector<double>> received;

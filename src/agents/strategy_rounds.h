@@ -26,6 +26,7 @@ struct RoundsExchange {
   std::vector<std::vector<double>> own_history;  // own vector per round, as on the wire
   bool done = false;                             // the allocator gave its answer
   std::vector<double> final_outgoing;            // when done: answer to later-round queries
+  SimNanos began = 0;                            // decide(): when round 0's vector went out
 };
 
 class RoundsStrategy final : public DecisionStrategy {

@@ -109,10 +109,14 @@ bool LockstepGate::quiescent_locked() const {
 }
 
 std::string LockstepGate::busy_names_locked() const {
+  constexpr int kNamed = 5;  // a 100-robot start lists five, then counts the rest
   std::ostringstream who;
+  int n = 0;
   for (const auto& p : participants_) {
-    if (p.active && !p.parked) who << " '" << p.name << "'";
+    if (!p.active || p.parked) continue;
+    if (n++ < kNamed) who << " '" << p.name << "'";
   }
+  if (n > kNamed) who << " and " << n - kNamed << " more";
   return who.str();
 }
 

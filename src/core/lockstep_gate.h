@@ -112,7 +112,7 @@ class LockstepGate {
     std::function<bool()> waker;  // set_waker
   };
   bool quiescent_locked() const;  // all active parked and nothing in flight
-  std::string busy_names_locked() const;  // " 'a' 'b'" of the active participants not parked
+  std::string busy_names_locked() const;  // " 'a' 'b'" of the busy ones (five, then a count)
   void shutdown_locked();                 // shutdown() with the lock held
 
   Options options_;

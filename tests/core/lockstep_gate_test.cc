@@ -104,6 +104,11 @@ TEST(LockstepGate, AParticipantStuckForStuckAfterEndsTheRunNamingIt) {
   EXPECT_EQ(gate.stuck(), " 'robot 7'");
   EXPECT_TRUE(gate.is_shut_down());
   EXPECT_EQ(gate.stats().watchdog_fires, 0u);
+  // A crowd is named by its first five and counted.
+  LockstepGate crowd({ClockMode::kLockstep, 1.0, 50ms, 100ms});
+  for (int i = 0; i < 7; ++i) crowd.join("r" + std::to_string(i));
+  EXPECT_FALSE(crowd.await_quiescence());
+  EXPECT_EQ(crowd.stuck(), " 'r0' 'r1' 'r2' 'r3' 'r4' and 2 more");
 }
 
 // A slow tick is not a stuck one: messages handled one by one, each within the watchdog period

@@ -277,6 +277,10 @@ class Parser {
   bool relay(QueryRelay* m) {
     if (f_.n < 6) return reject("RELAY needs a hop count and a message (fields 3, 4..)");
     if (!integer(3, "hops", 2, 1'000'000, &m->hops)) return false;
+    // A RELAY in a RELAY is refused before it is parsed: no recursion deeper than one level.
+    if (f_.n > 6 && f_[4] == "Q" && f_[6] == "RELAY") {
+      return reject("RELAY carries Q.RELAY, not a BEACON, PREF, PREFC, XPREF, XPREFC or BID");
+    }
     const std::string_view last = f_[f_.n - 1];
     const std::string_view inner(f_[4].data(),
                                  static_cast<std::size_t>(last.data() + last.size() - f_[4].data()));

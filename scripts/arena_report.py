@@ -115,10 +115,12 @@ def interval(metric, mean, ci):
         return None, None
     lo_bound, hi_bound = BOUNDS.get(metric, DEFAULT_BOUNDS)
     lo, hi = mean - (ci or 0.0), mean + (ci or 0.0)
+    # Clipped to the bounds, never past the mean itself: a cost gap below 0 is possible when
+    # the assignment is invalid (two robots on one target cost less than the optimum).
     if lo_bound is not None:
-        lo = max(lo, lo_bound)
+        lo = min(max(lo, lo_bound), mean)
     if hi_bound is not None:
-        hi = min(hi, hi_bound)
+        hi = max(min(hi, hi_bound), mean)
     return lo, hi
 
 

@@ -80,6 +80,15 @@ EpisodeResult run_and_write(const Scenario& s) {
   return run.result;
 }
 
+// `s` again over the perfect radio, on ports udp and udp + 1, into `dir`.
+EpisodeResult rerun_perfect(Scenario s, int udp, const std::string& dir) {
+  s.radio = RadioSpec{};
+  s.network.udp_port = udp;
+  s.network.tcp_port = udp + 1;
+  s.outputs.dir = dir;
+  return run_and_write(s);
+}
+
 class RadioEpisode : public testing::NoMujocoWarnings {};
 
 TEST_F(RadioEpisode, DiscOfThreeMetresDeliversNothingBeyondThreeMetres) {
@@ -217,11 +226,7 @@ TEST_F(RadioEpisode, ShippedRadioSplitDisagreesAndPutsTwoRobotsOnOneTarget) {
   EXPECT_FALSE(r.radio->vfc);
   EXPECT_EQ(testing::schema_errors("result.schema.json", tmp.file("result.json")), "");
   // The same instance over the perfect radio agrees on a valid assignment.
-  s.radio = RadioSpec{};
-  s.network.udp_port = 36112;
-  s.network.tcp_port = 36113;
-  s.outputs.dir = whole.str();
-  const EpisodeResult p = run_and_write(s);
+  const EpisodeResult p = rerun_perfect(s, 36112, whole.str());
   EXPECT_EQ(p.outcome, Outcome::kCompleted) << p.reason;
   EXPECT_TRUE(p.agreement && p.valid);
   EXPECT_FALSE(p.radio);
@@ -262,12 +267,7 @@ TEST_F(RadioEpisode, ShippedRadioSplitAgreesThroughFusionCentres) {
   EXPECT_GE(relayed, 4) << "each end's beacon and PREF reached the other end";
   EXPECT_EQ(testing::schema_errors("result.schema.json", tmp.file("result.json")), "");
   // The perfect radio's assignment, robot by robot.
-  s.radio = RadioSpec{};
-  s.network.udp_port = 36116;
-  s.network.tcp_port = 36117;
-  s.outputs.dir = whole.str();
-  const EpisodeResult p = run_and_write(s);
-  EXPECT_EQ(p.assignment, r.assignment);
+  EXPECT_EQ(rerun_perfect(s, 36116, whole.str()).assignment, r.assignment);
 }
 
 // CBBA over a 3 m disc on a 10 x 10 m arena: two robots 8.5 m apart, out of each other's

@@ -80,6 +80,14 @@ EpisodeResult run_and_write(const Scenario& s) {
   return run.result;
 }
 
+// A shipped scenario on ports udp and udp + 1, its endpoints in 127.0.<block>.x, into `dir`.
+Scenario shipped_radio(const std::string& name, int udp, int block, const std::string& dir) {
+  Scenario s = testing::shipped_scenario(name, udp, dir);
+  s.network.robot_base = "127.0." + std::to_string(block) + ".10";
+  s.network.host_address = "127.0." + std::to_string(block) + ".2";
+  return s;
+}
+
 // `s` again over the perfect radio, on ports udp and udp + 1, into `dir`.
 EpisodeResult rerun_perfect(Scenario s, int udp, const std::string& dir) {
   s.radio = RadioSpec{};
@@ -208,9 +216,7 @@ TEST_F(RadioEpisode, AWallBetweenTwoRobotsBlocksTheirMessagesOnlyWithWalls) {
 // all three. Each end decides on a matrix without the other end.
 TEST_F(RadioEpisode, ShippedRadioSplitDisagreesAndPutsTwoRobotsOnOneTarget) {
   testing::TempDir tmp("radio-split"), whole("radio-split-perfect");
-  Scenario s = testing::shipped_scenario("radio-split.json", 36110, tmp.str());
-  s.network.robot_base = "127.0.39.10";
-  s.network.host_address = "127.0.39.2";
+  Scenario s = shipped_radio("radio-split.json", 36110, 39, tmp.str());
   const EpisodeResult r = run_and_write(s);
   EXPECT_EQ(r.outcome, Outcome::kNoAgreement) << r.reason;
   EXPECT_FALSE(r.agreement) << "column-decided's views disagree";
@@ -238,9 +244,7 @@ TEST_F(RadioEpisode, ShippedRadioSplitDisagreesAndPutsTwoRobotsOnOneTarget) {
 // radio, though the ends never hear each other.
 TEST_F(RadioEpisode, ShippedRadioSplitAgreesThroughFusionCentres) {
   testing::TempDir tmp("radio-split-vfc"), whole("radio-split-vfc-perfect");
-  Scenario s = testing::shipped_scenario("radio-split.json", 36114, tmp.str());
-  s.network.robot_base = "127.0.40.10";
-  s.network.host_address = "127.0.40.2";
+  Scenario s = shipped_radio("radio-split.json", 36114, 40, tmp.str());
   s.radio.vfc = true;
   const EpisodeResult r = run_and_write(s);
   EXPECT_EQ(r.outcome, Outcome::kCompleted) << r.reason;
@@ -319,9 +323,7 @@ TEST_F(RadioEpisode, CbbaDrivesADisconnectedTeamAndAgreesOnceInRange) {
 // resolve their conflicts as they drive into range and end agreed, on a valid assignment.
 TEST_F(RadioEpisode, ShippedRadioRangeBaseSplitsColumnDecidedButNotCbba) {
   testing::TempDir tmp("radio-range"), cbba("radio-range-cbba");
-  Scenario s = testing::shipped_scenario("radio-range-base.json", 36120, tmp.str());
-  s.network.robot_base = "127.0.42.10";
-  s.network.host_address = "127.0.42.2";
+  Scenario s = shipped_radio("radio-range-base.json", 36120, 42, tmp.str());
   const EpisodeResult r = run_and_write(s);
   EXPECT_EQ(r.outcome, Outcome::kNoAgreement) << r.reason;
   EXPECT_FALSE(r.valid);
